@@ -1,0 +1,29 @@
+# Stancelab: `make demo` sets up and runs the main job; `make test` sets up and runs every test.
+PYTHON ?= python3.11
+VENV := .venv
+UV := $(shell command -v uv 2>/dev/null || echo $(HOME)/.local/bin/uv)
+export UV_PROJECT_ENVIRONMENT := $(VENV)
+
+.PHONY: setup test demo lint bench clean
+
+$(VENV)/.synced: pyproject.toml uv.lock
+	@command -v uv >/dev/null 2>&1 || [ -x "$(UV)" ] || $(PYTHON) -m pip install --user --quiet uv
+	$(UV) sync --frozen --python $(PYTHON)
+	@touch $@
+
+setup: $(VENV)/.synced
+
+test: setup
+	$(VENV)/bin/python -m pytest -q -p no:cacheprovider
+
+demo: setup
+	$(VENV)/bin/python -m cli.demo
+
+lint: setup
+	$(VENV)/bin/ruff check feasibility scenes balance cli web tests
+
+bench: setup
+	$(VENV)/bin/python bench/run_all.py
+
+clean:
+	rm -rf $(VENV)

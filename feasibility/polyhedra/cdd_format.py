@@ -1,0 +1,180 @@
+"""cddlib's text formats: ``.ine`` (H-representation) and ``.ext`` (V-representation).
+
+An H row ``b a1 ... ad`` means ``b + a . x >= 0``; a V row ``1 v1 ... vd`` is a point and
+``0 r1 ... rd`` a ray. ``linearity k i1 ... ik`` lists the 1-based rows that are equalities (H)
+or lines (V). ``integer`` and ``rational`` entries (``p/q``) are read exactly into floats.
+
+This module parses and formats text only; reading and writing files is the caller's job.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+
+from feasibility.exceptions import PolyhedronError
+from feasibility.polyhedra.h_polyhedron import HPolyhedron
+from feasibility.polyhedra.v_polyhedron import VPolyhedron
+
+__all__ = ["CddData", "format_cdd", "parse_cdd"]
+
+
+@dataclass(frozen=True)
+class CddData:
+    """A parsed cddlib file.
+
+    Attributes:
+        polyhedron: the H- or V-polyhedron it describes. A V file with rays or lines but no
+            point is read as a cone (the origin is added as its vertex), as cddlib does.
+        number_type: the declared number type ("integer", "rational" or "real").
+        comments: the comment and name lines before the representation keyword.
+        vertex_free_cone: True for a V file that lists no point (cddlib's homogeneous cone).
+    """
+
+    polyhedron: HPolyhedron | VPolyhedron
+    number_type: str
+    comments: tuple[str, ...] = ()
+    vertex_free_cone: bool = False
+
+
+def _number(token: str, line_no: int) -> float:
+    try:
+        return float(Fraction(token))
+    except (ValueError, ZeroDivisionError) as exc:
+        raise PolyhedronError(f"line {line_no}: cannot read number {token!r}") from exc
+
+
+def parse_cdd(text: str) -> CddData:
+    """Parse cddlib ``.ine``/``.ext`` text.
+
+    Returns:
+        A :class:`CddData` whose polyhedron is in the file's coordinates (x in R^d, d = n - 1).
+
+    Raises:
+        PolyhedronError: with the line number, when the text is not a valid cddlib file.
+    """
+    lines = text.splitlines()
+    kind: str | None = None
+    linearity: list[int] = []
+    comments: list[str] = []
+    rows: list[list[float]] = []
+    size: tuple[int, int] | None = None
+    number_type = "real"
+    i = 0
+    while i < len(lines):
+        raw = lines[i].strip()
+        i += 1
+        low = raw.lower()
+        if low.startswith("h-representation"):
+            kind = "H"
+        elif low.startswith("v-representation"):
+            kind = "V"
+        elif low.startswith("linearity"):
+            parts = raw.split()
+            try:
+                count = int(parts[1])
+                linearity = [int(p) for p in parts[2 : 2 + count]]
+            except (IndexError, ValueError) as exc:
+                raise PolyhedronError(f"line {i}: malformed linearity line {raw!r}") from exc
+            if len(linearity) != count:
+                raise PolyhedronError(f"line {i}: linearity announces {count} rows")
+        elif low == "begin":
+            if i >= len(lines):
+                raise PolyhedronError(f"line {i}: 'begin' is not followed by a size line")
+            header = lines[i].split()
+            i += 1
+            try:
+                size = (int(header[0]), int(header[1]))
+            except (IndexError, ValueError) as exc:
+                raise PolyhedronError(f"line {i}: expected 'm n numbertype'") from exc
+            number_type = header[2].lower() if len(header) > 2 else "real"
+            while len(rows) < size[0]:
+                if i >= len(lines):
+                    raise PolyhedronError(f"expected {size[0]} rows, found {len(rows)}")
+                tokens = lines[i].split()
+                i += 1
+                if not tokens:
+                    continue
+                if len(tokens) != size[1]:
+                    raise PolyhedronError(
+                        f"line {i}: expected {size[1]} numbers, got {len(tokens)}"
+                    )
+                rows.append([_number(t, i) for t in tokens])
+        elif low == "end":
+            break
+        elif kind is None and raw:
+            comments.append(raw)
+    if kind is None or size is None:
+        raise PolyhedronError("no 'H-representation'/'V-representation' block with 'begin'")
+    matrix = np.array(rows, dtype=float).reshape(size[0], size[1])
+    lin = np.zeros(size[0], dtype=bool)
+    for k in linearity:
+        if not 1 <= k <= size[0]:
+            raise PolyhedronError(f"linearity row {k} is outside 1..{size[0]}")
+        lin[k - 1] = True
+    d = size[1] - 1
+    if kind == "H":
+        b, a = matrix[:, 0], -matrix[:, 1:]  # b + A' x >= 0  <=>  (-A') x <= b
+        poly: HPolyhedron | VPolyhedron = HPolyhedron(
+            a[~lin], b[~lin], -a[lin], b[lin], dim=d
+        )  # A_eq x = b_eq from b + A' x = 0
+        return CddData(poly, number_type, tuple(comments))
+    kind_col = matrix[:, 0]
+    if np.any((kind_col != 0) & (kind_col != 1)):
+        raise PolyhedronError("V rows must start with 1 (point) or 0 (ray)")
+    points = matrix[(kind_col == 1) & ~lin, 1:]
+    rays = matrix[(kind_col == 0) & ~lin, 1:]
+    lines_ = matrix[lin, 1:]
+    if np.any(kind_col[lin] != 0):
+        raise PolyhedronError("a linearity row of a V-representation must be a ray (start with 0)")
+    cone = points.shape[0] == 0
+    if cone:
+        points = np.zeros((1, d))
+    return CddData(VPolyhedron(points, rays, lines_, dim=d), number_type, tuple(comments), cone)
+
+
+def _fmt(value: float) -> str:
+    if value == 0:
+        return "0"
+    if float(value).is_integer() and abs(value) < 1e15:
+        return str(int(value))
+    return repr(float(value))
+
+
+def format_cdd(poly: HPolyhedron | VPolyhedron, *, comments: tuple[str, ...] = (),
+               vertex_free_cone: bool = False) -> str:
+    """Format a polyhedron as cddlib text (``real`` number type, equalities/lines as linearity).
+
+    Args:
+        poly: the polyhedron.
+        comments: lines written first, each prefixed by ``*``.
+        vertex_free_cone: for a cone V-polyhedron, omit the origin (cddlib's homogeneous output).
+    """
+    out = [f"* {c}" for c in comments]
+    if isinstance(poly, HPolyhedron):
+        body = np.vstack([
+            np.hstack([poly.b_eq[:, None], -poly.A_eq]),
+            np.hstack([poly.b[:, None], -poly.A]),
+        ])
+        n_lin = poly.n_equalities
+        out.append("H-representation")
+    else:
+        verts = poly.vertices
+        if vertex_free_cone and poly.is_cone and (poly.rays.shape[0] or poly.lines.shape[0]):
+            verts = verts[:0]
+        body = np.vstack([
+            np.hstack([np.zeros((poly.lines.shape[0], 1)), poly.lines]),
+            np.hstack([np.ones((verts.shape[0], 1)), verts]),
+            np.hstack([np.zeros((poly.rays.shape[0], 1)), poly.rays]),
+        ])
+        n_lin = poly.lines.shape[0]
+        out.append("V-representation")
+    if n_lin:
+        out.append("linearity " + " ".join(str(k) for k in [n_lin, *range(1, n_lin + 1)]))
+    out.append("begin")
+    out.append(f" {body.shape[0]} {poly.dim + 1} real")
+    out.extend(" " + " ".join(_fmt(v) for v in row) for row in body)
+    out.append("end")
+    return "\n".join(out) + "\n"

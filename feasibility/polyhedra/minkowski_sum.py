@@ -1,0 +1,125 @@
+"""Minkowski sums in V-form with pruning (thesis Def. 3.8, eq. 3.48; Fig. 3.11 step 3).
+
+V_1 + V_2 = conv{v_i + w_j} + cone(R_1 u R_2) + span(L_1 u L_2). Sums are formed pairwise and
+pruned after each step, so the 16^n vertex combinations of n rectangular contacts with f_min > 0
+never all exist at once. Pruning uses the facets of the running sum from the double description
+(:func:`extreme_generators`): a generator is extreme iff the facets through it have full rank.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from feasibility.exceptions import PolyhedronError
+from feasibility.polyhedra.double_description import v_to_h
+from feasibility.polyhedra.h_polyhedron import HPolyhedron
+from feasibility.polyhedra.v_polyhedron import VPolyhedron
+from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
+
+__all__ = ["extreme_generators", "minkowski_sum"]
+
+_SLACK = 10.0  # incidence band for pruning, in units of Tolerances.incidence
+
+
+def _rank(rows: np.ndarray, rel_tol: float) -> int:
+    if rows.shape[0] == 0:
+        return 0
+    sigma = np.linalg.svd(rows, compute_uv=False)
+    return int(np.sum(sigma > rel_tol * max(1.0, float(sigma[0]))))
+
+
+def extreme_generators(
+    v: VPolyhedron, *, tolerances: Tolerances = DEFAULT_TOLERANCES
+) -> tuple[VPolyhedron, HPolyhedron]:
+    """Drop the generators of `v` that are not extreme, using its facets.
+
+    Returns:
+        (pruned V-polyhedron, its minimal H-representation), same coordinates as `v`. A vertex is
+        kept iff the facets and equalities tight at it have rank d - l (l = lineality dimension),
+        a ray iff the facets containing it have rank d - l - 1; duplicates are merged.
+    """
+    if v.is_empty:
+        return v, v_to_h(v, tolerances=tolerances)
+    d = v.dim
+    lines = _orthonormal_basis(v.lines) if v.lines.shape[0] else v.lines
+    verts, rays = v.vertices, v.rays
+    if lines.shape[0]:  # minimal-face representatives orthogonal to the lineality space
+        verts = verts - (verts @ lines.T) @ lines
+        rays = rays - (rays @ lines.T) @ lines
+    verts = _unique(verts, tolerances)
+    rays = _unique(_unit(rays, tolerances.rank), tolerances)
+    v = VPolyhedron(verts, rays, lines, dim=d)
+    h = v_to_h(v, tolerances=tolerances)
+    lin = lines.shape[0]
+    scale = np.maximum(1.0, np.linalg.norm(verts, axis=1))
+    tight_v = np.abs(verts @ h.A.T - h.b) <= _SLACK * tolerances.incidence * scale[:, None]
+    tight_r = np.abs(rays @ h.A.T) <= _SLACK * tolerances.incidence
+    keep_v = [_rank(np.vstack([h.A_eq, h.A[t]]), tolerances.rank) >= d - lin for t in tight_v]
+    keep_r = [_rank(np.vstack([h.A_eq, h.A[t]]), tolerances.rank) >= d - lin - 1 for t in tight_r]
+    pruned = VPolyhedron(verts[np.array(keep_v, dtype=bool)],
+                         rays[np.array(keep_r, dtype=bool)] if rays.shape[0] else rays,
+                         lines, dim=d)
+    return pruned, h
+
+
+def _unit(rows: np.ndarray, rel_tol: float) -> np.ndarray:
+    """Unit-norm rows, dropping (near-)zero ones (a ray inside the lineality space)."""
+    if rows.shape[0] == 0:
+        return rows
+    norms = np.linalg.norm(rows, axis=1)
+    live = norms > rel_tol
+    return rows[live] / norms[live, None]
+
+
+def _unique(rows: np.ndarray, tol: Tolerances) -> np.ndarray:
+    """Merge rows equal up to tol.incidence relative to their norm (sorting, then neighbours)."""
+    if rows.shape[0] <= 1:
+        return rows
+    scale = max(1.0, float(np.abs(rows).max()))
+    keys = np.round(rows / (scale * tol.incidence * 100)).astype(np.int64)
+    _, first = np.unique(keys, axis=0, return_index=True)
+    return rows[np.sort(first)]
+
+
+def minkowski_sum(
+    polyhedra: Sequence[VPolyhedron],
+    *,
+    prune: bool = True,
+    tolerances: Tolerances = DEFAULT_TOLERANCES,
+) -> VPolyhedron:
+    """Minkowski sum of V-polyhedra of one dimension (3.48).
+
+    Args:
+        polyhedra: the summands, at least one, all in the same coordinates and frame.
+        prune: remove non-extreme generators after each pairwise sum (exact, by the double
+            description); without it the vertex count is the product of the inputs'.
+        tolerances: numerical thresholds.
+
+    Returns:
+        The sum, in the coordinates and frame of the inputs; empty if any summand is empty.
+    """
+    if not polyhedra:
+        raise PolyhedronError("minkowski_sum needs at least one polyhedron")
+    d = polyhedra[0].dim
+    if any(p.dim != d for p in polyhedra):
+        raise PolyhedronError(
+            f"all summands must have the same dimension, got {[p.dim for p in polyhedra]}"
+        )
+    if any(p.is_empty for p in polyhedra):
+        return VPolyhedron.empty(d)
+    total = polyhedra[0]
+    for nxt in polyhedra[1:]:
+        verts = (total.vertices[:, None, :] + nxt.vertices[None, :, :]).reshape(-1, d)
+        total = VPolyhedron(verts, np.vstack([total.rays, nxt.rays]),
+                            np.vstack([total.lines, nxt.lines]), dim=d)
+        if prune:
+            total, _ = extreme_generators(total, tolerances=tolerances)
+    return total
+
+
+def _orthonormal_basis(lines: np.ndarray) -> np.ndarray:
+    _, sigma, vt = np.linalg.svd(lines, full_matrices=False)
+    rank = int(np.sum(sigma > 1e-9 * max(1.0, float(sigma[0]))))
+    return vt[:rank]
