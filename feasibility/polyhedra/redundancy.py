@@ -123,6 +123,9 @@ def prune_v(v: VPolyhedron, *, tolerances: Tolerances = DEFAULT_TOLERANCES) -> V
         rays = rays / np.linalg.norm(rays, axis=1, keepdims=True)
     verts = _unique_rows(verts, tolerances.verify)
     rays = _unique_rows(rays, tolerances.verify)
+    lines, rays = _implicit_lines(rays, lines, v.dim, tolerances)
+    if lines.shape[0]:
+        verts = _unique_rows(verts - (verts @ lines.T) @ lines, tolerances.verify)
 
     keep_r = np.ones(rays.shape[0], dtype=bool)
     for i in range(rays.shape[0]):
@@ -138,6 +141,25 @@ def prune_v(v: VPolyhedron, *, tolerances: Tolerances = DEFAULT_TOLERANCES) -> V
         if others.any() and _in_combination(verts[i], verts[others], rays, lines, tolerances):
             keep_v[i] = False
     return VPolyhedron(verts[keep_v], rays, lines, dim=v.dim)
+
+
+def _implicit_lines(rays: np.ndarray, lines: np.ndarray, dim: int, tol: Tolerances
+                    ) -> tuple[np.ndarray, np.ndarray]:
+    """Move rays r with -r in cone(rays) + span(lines) to the lineality space (one LP each)."""
+    changed = True
+    while changed and rays.shape[0]:
+        changed = False
+        for i in range(rays.shape[0]):
+            if _in_combination(-rays[i], np.zeros((0, dim)), rays, lines, tol):
+                basis = np.vstack([lines, rays[i]])
+                lines = orthonormal_range(basis, tol.rank).T
+                rays = rays - (rays @ lines.T) @ lines
+                norms = np.linalg.norm(rays, axis=1)
+                rays = rays[norms > tol.rank] / norms[norms > tol.rank, None]
+                rays = _unique_rows(rays, tol.verify)
+                changed = True
+                break
+    return lines, rays
 
 
 def _unique_rows(rows: np.ndarray, tol: float) -> np.ndarray:
