@@ -6,7 +6,11 @@ from feasibility.polyhedra.chebyshev_center import ChebyshevBall, chebyshev_cent
 from feasibility.polyhedra.double_description import h_to_v, v_to_h
 from feasibility.polyhedra.h_polyhedron import HPolyhedron
 from feasibility.polyhedra.intersection import h_contains_h, h_contains_v, intersect
-from feasibility.polyhedra.minkowski_sum import extreme_generators, minkowski_sum
+from feasibility.polyhedra.minkowski_sum import (
+    extreme_generators,
+    minkowski_sum,
+    minkowski_sum_with_facets,
+)
 from feasibility.polyhedra.projection import affine_slice, project, project_h
 from feasibility.polyhedra.redundancy import canonical_h, implicit_equalities, prune_v
 from feasibility.polyhedra.v_polyhedron import VPolyhedron
@@ -29,6 +33,7 @@ __all__ = [
     "implicit_equalities",
     "intersect",
     "minkowski_sum",
+    "minkowski_sum_with_facets",
     "parse_cdd",
     "project",
     "project_h",

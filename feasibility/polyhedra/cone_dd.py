@@ -13,8 +13,9 @@ Numerics (thesis-ch3.md section 11; the thesis gives no tolerances, A12):
   a near-degenerate input never silently loses a ray;
 - incidence sets of new rays are inherited combinatorially (Z(new) = Z(r+) & Z(r-) + {row}),
   which is exact, rather than recomputed from rounded values;
-- adjacency is the combinatorial test: r+ and r- are adjacent iff their common zero set has at
-  least dim - 2 rows and no third ray's zero set contains it (Fukuda & Prodon 1996, Prop. 7).
+- adjacency (Fukuda & Prodon 1996, Props. 7-8): r+ and r- must share at least dim - 2 zero rows;
+  the algebraic test (those rows have rank dim - 2) decides, and where its rank is numerically
+  unclear the combinatorial test (no third ray's zero set contains the common set) does.
 """
 
 from __future__ import annotations
@@ -22,13 +23,23 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg
+import scipy.sparse
 
 from feasibility.exceptions import NumericalError
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 
 __all__ = ["ConeGenerators", "cone_generators", "null_space", "orthonormal_range"]
 
-_PAIR_CHUNK = 4096  # candidate pairs tested at once by the containment product
+_PAIR_CHUNK = 4096  # candidate pairs tested at once
+_MAX_ZERO = 1e-8  # a ray whose zero band exceeds this cannot certify any incidence
+# Third-smallest eigenvalue of a common-row Gram matrix (rows at unit norm), relative to its
+# largest: above _RANK_POSITIVE (a relative singular value > 1e-4) the rank is certainly
+# dim - 2. Gram eigenvalues cannot certify a rank deficiency (their error is ~1e-16 |S|), so
+# the other pairs go to an SVD of the rows, which can (thresholds on sigma / sigma_max).
+_RANK_POSITIVE = 1e-8
+_SVD_POSITIVE = 1e-10
+_SVD_ZERO = 1e-13
 
 
 @dataclass(frozen=True)
@@ -82,50 +93,151 @@ def _unit_rows(matrix: np.ndarray, rel_tol: float) -> tuple[np.ndarray, np.ndarr
     return out, keep
 
 
-def _classify(values: np.ndarray, tol: Tolerances, row: int) -> np.ndarray:
-    """Return the sign (-1, 0, +1) of each scaled inner product, refusing ambiguous ones."""
+def _classify(values: np.ndarray, errors: np.ndarray, tol: Tolerances, row: int) -> np.ndarray:
+    """Return the sign (-1, 0, +1) of each scaled inner product, refusing ambiguous ones.
+
+    A ray with a forward error estimate e (from :func:`_refine`) has zero band
+    z = max(tol.zero, 4 e) and ambiguity band a = max(tol.ambiguous, 10 z): |s| <= z is an
+    incidence, |s| >= a a strict sign, anything in between raises. A ray so ill-determined that
+    z exceeds ``_MAX_ZERO`` cannot resolve any |s| < a and raises too.
+    """
     magnitude = np.abs(values)
-    ambiguous = (magnitude > tol.zero) & (magnitude < tol.ambiguous)
+    zero = np.maximum(tol.zero, 4.0 * errors)
+    band = np.maximum(tol.ambiguous, 10.0 * zero)
+    ambiguous = (magnitude < band) & ((magnitude > zero) | (zero > _MAX_ZERO))
     if np.any(ambiguous):
-        worst = float(magnitude[ambiguous].min())
+        k = int(np.flatnonzero(ambiguous)[np.argmin(magnitude[ambiguous])])
         raise NumericalError(
-            f"double description: input row {row} passes within {worst:.1e} (relative) of a "
-            f"vertex or ray, inside the ambiguity band ({tol.zero:.0e}, {tol.ambiguous:.0e}); "
-            "the input is nearly degenerate: round or perturb it, or change Tolerances"
+            f"double description: input row {row} passes within {magnitude[k]:.1e} (relative) "
+            f"of a vertex or ray known only to {zero[k]:.0e}, inside the ambiguity band "
+            f"({zero[k]:.0e}, {band[k]:.0e}); the input is nearly degenerate: round or perturb "
+            "it, or change Tolerances"
         )
     signs = np.zeros(values.shape, dtype=np.int8)
-    signs[values > tol.zero] = 1
-    signs[values < -tol.zero] = -1
+    signs[values > zero] = 1
+    signs[values < -zero] = -1
     return signs
 
 
+def _refine(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray, dim: int
+            ) -> tuple[np.ndarray, np.ndarray]:
+    """Recompute rays as the null vectors of their incident rows, with forward error estimates.
+
+    Each extreme ray spans null(W_Z) for its zero set Z (rank dim - 1). The SVD gives that
+    vector to working precision and its smallest nonzero singular value sigma; the estimate
+    of the ray's error is 8 eps sqrt(|Z|) / (sigma / sigma_max). Rows are stacked with zero
+    padding so that one batched SVD serves all rays.
+    """
+    n = rays.shape[0]
+    if n == 0 or dim == 1:  # in one dimension the ray is +-1 itself: nothing to refine
+        return rays, np.zeros(n)
+    sizes = zero_sets.sum(axis=1)
+    stack = np.zeros((n, int(sizes.max()), dim))
+    ray_idx, row_idx = np.nonzero(zero_sets)
+    slot = np.arange(ray_idx.size) - np.repeat(np.cumsum(sizes) - sizes, sizes)
+    stack[ray_idx, slot] = work[row_idx]
+    _, sigma, vt = np.linalg.svd(stack, full_matrices=True)
+    null = vt[:, -1, :]
+    null *= np.sign(np.einsum("ij,ij->i", null, rays))[:, None]
+    top = np.maximum(sigma[:, 0], 1e-300)
+    relative = sigma[:, dim - 2] / top if dim >= 2 else np.ones(n)
+    errors = 8.0 * np.finfo(float).eps * np.sqrt(sizes) / np.maximum(relative, 1e-300)
+    return null, errors
+
+
 def _adjacent_pairs(
-    zero_sets: np.ndarray, pos: np.ndarray, neg: np.ndarray, dim: int
+    zero_sets: np.ndarray, pos: np.ndarray, neg: np.ndarray, dim: int, outer: np.ndarray,
+    work: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Return the (pos, neg) ray index pairs that are adjacent (combinatorial test)."""
+    """Return the (pos, neg) ray index pairs that are adjacent.
+
+    Candidates must share at least dim - 2 zero rows. Each candidate is then decided by the
+    algebraic test, rank of its common rows = dim - 2, from the eigenvalues of the Gram matrix
+    sum_{j in common} w_j w_j^T (``outer`` holds the flattened w_j w_j^T). Candidates whose third
+    smallest eigenvalue is neither clearly zero nor clearly positive fall back to the exact
+    combinatorial test (no third ray's zero set contains the common set).
+    """
     zp = zero_sets[pos]
     zn = zero_sets[neg]
-    # |Z(p) & Z(n)| for every pair through one integer product.
-    counts = zp.astype(np.float32) @ zn.T.astype(np.float32)
+    counts = zp.astype(np.float32) @ zn.T.astype(np.float32)  # |Z(p) & Z(n)| for every pair
     ip, jn = np.nonzero(counts >= dim - 2)
-    if ip.size == 0:
-        return ip, jn
-    zf = zero_sets.T.astype(np.float32)
+    if ip.size == 0 or dim <= 2:
+        return pos[ip], neg[jn]
     keep = np.zeros(ip.size, dtype=bool)
+    unsure_idx: list[np.ndarray] = []
     for start in range(0, ip.size, _PAIR_CHUNK):
         sl = slice(start, start + _PAIR_CHUNK)
         common = zp[ip[sl]] & zn[jn[sl]]
-        size = common.sum(axis=1)
-        # Number of rays (all of them, p and n included) whose zero set contains `common`.
-        containing = (common.astype(np.float32) @ zf) >= size[:, None] - 0.5
-        keep[sl] = containing.sum(axis=1) == 2
+        gram = (scipy.sparse.csr_matrix(common, dtype=float) @ outer).reshape(-1, dim, dim)
+        eig = np.linalg.eigvalsh(gram)
+        level = eig[:, 2] / np.maximum(1.0, eig[:, -1])  # rank >= dim - 2 iff eig[2] > 0
+        keep[sl] = level > _RANK_POSITIVE  # certified: eigenvalue error is ~1e-16 |S|
+        unsure = np.flatnonzero(level <= _RANK_POSITIVE) + start
+        if unsure.size:
+            unsure_idx.append(unsure)
+    if unsure_idx:
+        idx = np.concatenate(unsure_idx)
+        keep[idx] = _rank_by_svd(zp[ip[idx]] & zn[jn[idx]], work, dim, zero_sets)
     return pos[ip[keep]], neg[jn[keep]]
+
+
+def _rank_by_svd(common: np.ndarray, work: np.ndarray, dim: int, zero_sets: np.ndarray
+                 ) -> np.ndarray:
+    """Adjacency of pairs the Gram test could not certify: SVD of the common rows themselves.
+
+    Singular values carry an absolute error of ~1e-16, so sigma_{dim-2} / sigma_1 above
+    _SVD_POSITIVE certifies rank dim - 2 (adjacent) and below _SVD_ZERO certifies rank < dim - 2
+    (not adjacent). The rare pairs in between get the exact combinatorial test.
+    """
+    result = np.zeros(common.shape[0], dtype=bool)
+    for start in range(0, common.shape[0], _PAIR_CHUNK):
+        block = common[start : start + _PAIR_CHUNK]
+        sizes = block.sum(axis=1)
+        stack = np.zeros((block.shape[0], max(int(sizes.max()), dim), dim))
+        pair_idx, row_idx = np.nonzero(block)
+        slot = np.arange(pair_idx.size) - np.repeat(np.cumsum(sizes) - sizes, sizes)
+        stack[pair_idx, slot] = work[row_idx]
+        sigma = np.linalg.svd(stack, compute_uv=False)
+        level = sigma[:, dim - 3] / np.maximum(sigma[:, 0], 1e-300)
+        adjacent = level > _SVD_POSITIVE
+        unclear = np.flatnonzero((level >= _SVD_ZERO) & ~adjacent)
+        if unclear.size:
+            sub = block[unclear]
+            containing = (sub.astype(np.float32) @ zero_sets.T.astype(np.float32)
+                          ) >= sub.sum(axis=1)[:, None] - 0.5
+            adjacent[unclear] = containing.sum(axis=1) == 2
+        result[start : start + block.shape[0]] = adjacent
+    return result
+
+
+def _insertion_order(work: np.ndarray, start: np.ndarray) -> np.ndarray:
+    """Order the remaining rows so that likely non-redundant rows come first.
+
+    Redundant rows cost little once every non-redundant row is in (they cut no ray), so the
+    intermediate cones stay close to the final one. A row is likely non-redundant when it is
+    extreme in the cone spanned by the rows: cut that cone by e . x = 1 (e the mean row) and
+    take the rows that maximise fixed pseudo-random directions on that section. Rows with
+    e . w <= 0 go first. The order never changes the result, only the time.
+    """
+    rest = np.setdiff1d(np.arange(work.shape[0]), start, assume_unique=True)
+    if rest.size <= 2:
+        return rest
+    e = work.mean(axis=0)
+    height = work[rest] @ e
+    low = height <= 1e-3 * max(float(np.abs(height).max()), 1e-300)
+    if np.all(low):
+        return rest
+    section = work[rest[~low]] / height[~low, None]
+    directions = np.random.default_rng(0).normal(size=(work.shape[1], min(4 * rest.size, 4096)))
+    winners = np.argmax(section @ directions, axis=0)
+    _, first = np.unique(winners, return_index=True)
+    likely = rest[~low][winners[np.sort(first)]]
+    ordered = np.concatenate([rest[low], likely])
+    return np.concatenate([ordered, np.setdiff1d(rest, ordered, assume_unique=True)])
 
 
 def _initial_basis(rows: np.ndarray, dim: int, rel_tol: float) -> np.ndarray:
     """Pick `dim` well-conditioned, linearly independent rows by QR with column pivoting."""
-    import scipy.linalg
-
     _, r, perm = scipy.linalg.qr(rows.T, mode="economic", pivoting=True)
     diag = np.abs(np.diag(r))
     if diag.size < dim or diag[dim - 1] <= rel_tol * max(1.0, float(diag[0])):
@@ -183,29 +295,36 @@ def cone_generators(
     work, _ = _unit_rows(reduced_unit @ complement_z, tol.rank)  # rows in u coordinates
     n_work = work.shape[0]
     start = _initial_basis(work, dim, tol.rank)
-    rays = np.linalg.inv(work[start]).T  # row j satisfies work[start] @ ray_j = e_j
+    order = np.concatenate([start, _insertion_order(work, start)])
+    work = work[order]  # from here on, row k is the k-th row inserted
+    outer = np.einsum("ij,ik->ijk", work, work).reshape(n_work, dim * dim)
+    rays = np.linalg.inv(work[:dim]).T  # row j satisfies work[:dim] @ ray_j = e_j
     rays /= np.linalg.norm(rays, axis=1, keepdims=True)
     zero_sets = np.zeros((dim, n_work), dtype=bool)
-    zero_sets[:, start] = ~np.eye(dim, dtype=bool)
+    zero_sets[:, :dim] = ~np.eye(dim, dtype=bool)
+    rays, errors = _refine(rays, zero_sets[:, :dim], work[:dim], dim)
 
-    for i in np.setdiff1d(np.arange(n_work), start, assume_unique=True):
-        signs = _classify(rays @ work[i], tol, int(row_ids[i]))
+    for i in range(dim, n_work):
+        values = rays @ work[i]
+        signs = _classify(values, errors, tol, int(row_ids[order[i]]))
         pos = np.flatnonzero(signs > 0)
         neg = np.flatnonzero(signs < 0)
         zero_sets[:, i] = signs == 0
         if neg.size == 0:
             continue
-        if pos.size:
-            ip, jn = _adjacent_pairs(zero_sets, pos, neg, dim)
+        if pos.size:  # only the rows inserted so far enter the adjacency test
+            ip, jn = _adjacent_pairs(zero_sets[:, : i + 1], pos, neg, dim, outer[: i + 1],
+                                         work[: i + 1])
         else:
             ip = jn = np.zeros(0, dtype=int)
-        values = rays @ work[i]
         new_rays = values[ip, None] * rays[jn] - values[jn, None] * rays[ip]
         new_rays /= np.linalg.norm(new_rays, axis=1, keepdims=True)
         new_zero = zero_sets[ip] & zero_sets[jn]
         new_zero[:, i] = True
+        new_rays, new_errors = _refine(new_rays, new_zero[:, : i + 1], work[: i + 1], dim)
         survivors = signs >= 0
         rays = np.vstack([rays[survivors], new_rays])
+        errors = np.concatenate([errors[survivors], new_errors])
         zero_sets = np.vstack([zero_sets[survivors], new_zero])
         if rays.shape[0] == 0:
             break
@@ -217,7 +336,7 @@ def cone_generators(
     incidence[:, ~nonzero] = True  # zero rows hold with equality everywhere
     if rays_y.shape[0]:
         incidence[:, np.flatnonzero(nonzero)[~live]] = True
-        incidence[:, row_ids] = zero_sets
+        incidence[:, row_ids[order]] = zero_sets
     return ConeGenerators(rays_y, _orthonormal(lines, tol), incidence)
 
 

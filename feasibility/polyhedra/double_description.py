@@ -60,7 +60,8 @@ def h_to_v(h: HPolyhedron, *, tolerances: Tolerances = DEFAULT_TOLERANCES) -> VP
     a = h.A / x_scale
     a_eq = h.A_eq / x_scale
     t_scale = float(max(np.max(np.abs(h.b), initial=0.0), np.max(np.abs(h.b_eq), initial=0.0)))
-    t_scale = t_scale if t_scale > 0 else 1.0  # t = t' / t_scale
+    # t = t' / t_scale; a b column of round-off (a cone written with 1e-17 offsets) stays as is
+    t_scale = t_scale if t_scale > _MIN_COLUMN_SCALE else 1.0
     rows = np.vstack([np.hstack([h.b[:, None] / t_scale, -a]), np.eye(1, d + 1)])
     eqs = np.hstack([h.b_eq[:, None] / t_scale, -a_eq])
     gens = cone_generators(rows, eqs, tolerances=tolerances)
@@ -130,6 +131,9 @@ def v_to_h(
         a, b = _cdd_row_at_infinity(v, a, b, tolerances)
     a, b = _normalise(a, b)
     a_eq, b_eq = _orthonormal_equalities(a_eq, b_eq, tolerances)
+    size = _SNAP * 10 * max(1.0, float(np.abs(v.vertices).max()))
+    b = np.where(np.abs(b) <= size, 0.0, b)  # offsets of round-off size: the set is a cone there
+    b_eq = np.where(np.abs(b_eq) <= size, 0.0, b_eq)
     return HPolyhedron(a, b, a_eq, b_eq, dim=d)
 
 

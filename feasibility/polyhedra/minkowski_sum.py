@@ -13,12 +13,13 @@ from collections.abc import Sequence
 import numpy as np
 
 from feasibility.exceptions import PolyhedronError
+from feasibility.polyhedra.cone_dd import null_space
 from feasibility.polyhedra.double_description import v_to_h
 from feasibility.polyhedra.h_polyhedron import HPolyhedron
 from feasibility.polyhedra.v_polyhedron import VPolyhedron
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 
-__all__ = ["extreme_generators", "minkowski_sum"]
+__all__ = ["extreme_generators", "minkowski_sum", "minkowski_sum_with_facets"]
 
 _SLACK = 10.0  # incidence band for pruning, in units of Tolerances.incidence
 
@@ -52,6 +53,11 @@ def extreme_generators(
     rays = _unique(_unit(rays, tolerances.rank), tolerances)
     v = VPolyhedron(verts, rays, lines, dim=d)
     h = v_to_h(v, tolerances=tolerances)
+    implicit = null_space(np.vstack([h.A, h.A_eq]), tolerances.rank).T  # lineality of P
+    if implicit.shape[0] > lines.shape[0]:  # rays that combine into lines (e.g. force closure)
+        lines = implicit
+        verts = _unique(verts - (verts @ lines.T) @ lines, tolerances)
+        rays = _unique(_unit(rays - (rays @ lines.T) @ lines, tolerances.rank), tolerances)
     lin = lines.shape[0]
     scale = np.maximum(1.0, np.linalg.norm(verts, axis=1))
     tight_v = np.abs(verts @ h.A.T - h.b) <= _SLACK * tolerances.incidence * scale[:, None]
@@ -100,23 +106,60 @@ def minkowski_sum(
     Returns:
         The sum, in the coordinates and frame of the inputs; empty if any summand is empty.
     """
+    if not prune:
+        _check(polyhedra)
+        total = polyhedra[0]
+        for nxt in polyhedra[1:]:
+            total = _pair_sum(total, nxt, recession_complete=False)
+        return total
+    return minkowski_sum_with_facets(polyhedra, tolerances=tolerances)[0]
+
+
+def minkowski_sum_with_facets(
+    polyhedra: Sequence[VPolyhedron],
+    *,
+    tolerances: Tolerances = DEFAULT_TOLERANCES,
+) -> tuple[VPolyhedron, HPolyhedron]:
+    """Minkowski sum with pruning, returning the minimal V- and H-forms (Fig. 3.11 steps 3-4).
+
+    All rays and lines are put in from the start (the recession cone of the sum is the sum of
+    the recession cones), so each pairwise vertex sum is pruned against the full cone and the
+    vertex count stays small. The facets of the last pruning step are the H-form.
+
+    Returns:
+        (V-form, H-form) of the sum, in the coordinates and frame of the inputs.
+    """
+    _check(polyhedra)
+    d = polyhedra[0].dim
+    if any(p.is_empty for p in polyhedra):
+        return VPolyhedron.empty(d), HPolyhedron.empty(d)
+    rays = np.vstack([p.rays for p in polyhedra])
+    lines = np.vstack([p.lines for p in polyhedra])
+    total = VPolyhedron(polyhedra[0].vertices, rays, lines, dim=d)
+    total, h = extreme_generators(total, tolerances=tolerances)
+    for nxt in polyhedra[1:]:
+        if nxt.vertices.shape[0] == 1 and not np.any(nxt.vertices):
+            continue  # adding a cone whose rays are already in: nothing changes
+        total, h = extreme_generators(_pair_sum(total, nxt, recession_complete=True),
+                                      tolerances=tolerances)
+    return total, h
+
+
+def _check(polyhedra: Sequence[VPolyhedron]) -> None:
     if not polyhedra:
         raise PolyhedronError("minkowski_sum needs at least one polyhedron")
-    d = polyhedra[0].dim
-    if any(p.dim != d for p in polyhedra):
-        raise PolyhedronError(
-            f"all summands must have the same dimension, got {[p.dim for p in polyhedra]}"
-        )
-    if any(p.is_empty for p in polyhedra):
-        return VPolyhedron.empty(d)
-    total = polyhedra[0]
-    for nxt in polyhedra[1:]:
-        verts = (total.vertices[:, None, :] + nxt.vertices[None, :, :]).reshape(-1, d)
-        total = VPolyhedron(verts, np.vstack([total.rays, nxt.rays]),
-                            np.vstack([total.lines, nxt.lines]), dim=d)
-        if prune:
-            total, _ = extreme_generators(total, tolerances=tolerances)
-    return total
+    dims = [p.dim for p in polyhedra]
+    if any(dim != dims[0] for dim in dims):
+        raise PolyhedronError(f"all summands must have the same dimension, got {dims}")
+
+
+def _pair_sum(a: VPolyhedron, b: VPolyhedron, *, recession_complete: bool) -> VPolyhedron:
+    """conv{v + w} + recession cone; `recession_complete`: a already holds every ray and line."""
+    d = a.dim
+    verts = (a.vertices[:, None, :] + b.vertices[None, :, :]).reshape(-1, d)
+    if recession_complete:
+        return VPolyhedron(verts, a.rays, a.lines, dim=d)
+    return VPolyhedron(verts, np.vstack([a.rays, b.rays]), np.vstack([a.lines, b.lines]), dim=d)
 
 
 def _orthonormal_basis(lines: np.ndarray) -> np.ndarray:

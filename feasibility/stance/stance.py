@@ -113,3 +113,17 @@ class Stance:
         c = _vec(com, "com", 3)
         f_gravity = self.mass * self.gravity
         return np.concatenate([-f_gravity, -np.cross(c, f_gravity)]) - self.load_wrench_at_origin()
+
+    def required_contact_wrench_affine(self) -> tuple[np.ndarray, np.ndarray]:
+        """The required contact wrench as an affine function of the CoM's x-y (3.52 with A1 fixed).
+
+        w(c) = w0 + W (c_x, c_y): with gravity along -z the CoM height does not enter.
+
+        Returns:
+            (w0 (6,), W (6, 2)): (f [N], tau [N·m]) about the world origin, world axes, and its
+            derivative [N·m/m] with respect to the CoM's world x and y.
+        """
+        w0 = self.required_contact_wrench(np.zeros(3))
+        columns = [self.required_contact_wrench(np.eye(3)[i]) - w0 for i in range(2)]
+        return w0, np.column_stack(columns)
+
