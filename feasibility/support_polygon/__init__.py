@@ -21,8 +21,8 @@ from feasibility.support_polygon.support_polygon import PolygonKind, SupportPoly
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 
 __all__ = [
-    "METHODS",
     "ComMargin",
+    "METHODS",
     "PolygonKind",
     "SupportPolygon",
     "com_margin",
