@@ -52,7 +52,8 @@ class Tolerances:
                 raise InvalidInputError(f"Tolerances.{name} must be > 0, got {value}")
         if not self.zero < self.ambiguous:
             raise InvalidInputError(
-                f"Tolerances.zero must be < Tolerances.ambiguous, got {self.zero} >= {self.ambiguous}"
+                "Tolerances.zero must be < Tolerances.ambiguous, "
+                f"got {self.zero} >= {self.ambiguous}"
             )
 
 

@@ -32,7 +32,7 @@ _MESSAGES = {
 
 
 def verdict_from_margin(margin: float, band: float) -> Verdict:
-    """Map a signed margin (positive inside) to a verdict with an UNCERTAIN band of half-width band."""
+    """Map a signed margin (positive inside) to a verdict; |margin| <= band is UNCERTAIN."""
     if margin > band:
         return Verdict.FEASIBLE
     if margin < -band:

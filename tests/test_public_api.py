@@ -1,4 +1,4 @@
-"""Every package's facade: __all__ resolves, is sorted, star-imports, and exceptions share a root."""
+"""Package facades: __all__ resolves, is sorted, star-imports; exceptions share one root."""
 
 from __future__ import annotations
 

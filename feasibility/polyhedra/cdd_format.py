@@ -46,8 +46,81 @@ def _number(token: str, line_no: int) -> float:
         raise PolyhedronError(f"line {line_no}: cannot read number {token!r}") from exc
 
 
+@dataclass
+class _Block:
+    kind: str | None = None
+    number_type: str = "real"
+    linearity: tuple[int, ...] = ()
+    comments: tuple[str, ...] = ()
+    size: tuple[int, int] | None = None
+    rows: tuple[tuple[float, ...], ...] = ()
+
+
+def _read_linearity(raw: str, line_no: int) -> tuple[int, ...]:
+    parts = raw.split()
+    try:
+        count = int(parts[1])
+        rows = tuple(int(p) for p in parts[2 : 2 + count])
+    except (IndexError, ValueError) as exc:
+        raise PolyhedronError(f"line {line_no}: malformed linearity line {raw!r}") from exc
+    if len(rows) != count:
+        raise PolyhedronError(f"line {line_no}: linearity announces {count} rows")
+    return rows
+
+
+def _read_matrix(lines: list[str], i: int, block: _Block) -> int:
+    """Read the size line and the rows after 'begin' into `block`; return the next line index."""
+    if i >= len(lines):
+        raise PolyhedronError(f"line {i}: 'begin' is not followed by a size line")
+    header = lines[i].split()
+    i += 1
+    try:
+        block.size = (int(header[0]), int(header[1]))
+    except (IndexError, ValueError) as exc:
+        raise PolyhedronError(f"line {i}: expected 'm n numbertype'") from exc
+    block.number_type = header[2].lower() if len(header) > 2 else "real"
+    rows = []
+    while len(rows) < block.size[0]:
+        if i >= len(lines):
+            raise PolyhedronError(f"expected {block.size[0]} rows, found {len(rows)}")
+        tokens = lines[i].split()
+        i += 1
+        if not tokens:
+            continue
+        if len(tokens) != block.size[1]:
+            raise PolyhedronError(f"line {i}: expected {block.size[1]} numbers, got {len(tokens)}")
+        rows.append(tuple(_number(t, i) for t in tokens))
+    block.rows = tuple(rows)
+    return i
+
+
+def _scan(text: str) -> _Block:
+    lines = text.splitlines()
+    block = _Block()
+    comments: list[str] = []
+    i = 0
+    while i < len(lines):
+        raw = lines[i].strip()
+        i += 1
+        low = raw.lower()
+        if low.startswith("h-representation"):
+            block.kind = "H"
+        elif low.startswith("v-representation"):
+            block.kind = "V"
+        elif low.startswith("linearity"):
+            block.linearity = _read_linearity(raw, i)
+        elif low == "begin":
+            i = _read_matrix(lines, i, block)
+        elif low == "end":
+            break
+        elif block.kind is None and raw:
+            comments.append(raw)
+    block.comments = tuple(comments)
+    return block
+
+
 def parse_cdd(text: str) -> CddData:
-    """Parse cddlib ``.ine``/``.ext`` text.
+    """Parse cddlib ``.ine``/``.ext`` text (options after ``end`` are ignored, as cddlib does).
 
     Returns:
         A :class:`CddData` whose polyhedron is in the file's coordinates (x in R^d, d = n - 1).
@@ -55,84 +128,33 @@ def parse_cdd(text: str) -> CddData:
     Raises:
         PolyhedronError: with the line number, when the text is not a valid cddlib file.
     """
-    lines = text.splitlines()
-    kind: str | None = None
-    linearity: list[int] = []
-    comments: list[str] = []
-    rows: list[list[float]] = []
-    size: tuple[int, int] | None = None
-    number_type = "real"
-    i = 0
-    while i < len(lines):
-        raw = lines[i].strip()
-        i += 1
-        low = raw.lower()
-        if low.startswith("h-representation"):
-            kind = "H"
-        elif low.startswith("v-representation"):
-            kind = "V"
-        elif low.startswith("linearity"):
-            parts = raw.split()
-            try:
-                count = int(parts[1])
-                linearity = [int(p) for p in parts[2 : 2 + count]]
-            except (IndexError, ValueError) as exc:
-                raise PolyhedronError(f"line {i}: malformed linearity line {raw!r}") from exc
-            if len(linearity) != count:
-                raise PolyhedronError(f"line {i}: linearity announces {count} rows")
-        elif low == "begin":
-            if i >= len(lines):
-                raise PolyhedronError(f"line {i}: 'begin' is not followed by a size line")
-            header = lines[i].split()
-            i += 1
-            try:
-                size = (int(header[0]), int(header[1]))
-            except (IndexError, ValueError) as exc:
-                raise PolyhedronError(f"line {i}: expected 'm n numbertype'") from exc
-            number_type = header[2].lower() if len(header) > 2 else "real"
-            while len(rows) < size[0]:
-                if i >= len(lines):
-                    raise PolyhedronError(f"expected {size[0]} rows, found {len(rows)}")
-                tokens = lines[i].split()
-                i += 1
-                if not tokens:
-                    continue
-                if len(tokens) != size[1]:
-                    raise PolyhedronError(
-                        f"line {i}: expected {size[1]} numbers, got {len(tokens)}"
-                    )
-                rows.append([_number(t, i) for t in tokens])
-        elif low == "end":
-            break
-        elif kind is None and raw:
-            comments.append(raw)
-    if kind is None or size is None:
+    block = _scan(text)
+    if block.kind is None or block.size is None:
         raise PolyhedronError("no 'H-representation'/'V-representation' block with 'begin'")
-    matrix = np.array(rows, dtype=float).reshape(size[0], size[1])
-    lin = np.zeros(size[0], dtype=bool)
-    for k in linearity:
-        if not 1 <= k <= size[0]:
-            raise PolyhedronError(f"linearity row {k} is outside 1..{size[0]}")
+    m, n = block.size
+    matrix = np.array(block.rows, dtype=float).reshape(m, n)
+    lin = np.zeros(m, dtype=bool)
+    for k in block.linearity:
+        if not 1 <= k <= m:
+            raise PolyhedronError(f"linearity row {k} is outside 1..{m}")
         lin[k - 1] = True
-    d = size[1] - 1
-    if kind == "H":
+    d = n - 1
+    if block.kind == "H":
         b, a = matrix[:, 0], -matrix[:, 1:]  # b + A' x >= 0  <=>  (-A') x <= b
-        poly: HPolyhedron | VPolyhedron = HPolyhedron(
-            a[~lin], b[~lin], -a[lin], b[lin], dim=d
-        )  # A_eq x = b_eq from b + A' x = 0
-        return CddData(poly, number_type, tuple(comments))
+        poly = HPolyhedron(a[~lin], b[~lin], -a[lin], b[lin], dim=d)  # b + A' x = 0 on lin
+        return CddData(poly, block.number_type, block.comments)
     kind_col = matrix[:, 0]
     if np.any((kind_col != 0) & (kind_col != 1)):
         raise PolyhedronError("V rows must start with 1 (point) or 0 (ray)")
-    points = matrix[(kind_col == 1) & ~lin, 1:]
-    rays = matrix[(kind_col == 0) & ~lin, 1:]
-    lines_ = matrix[lin, 1:]
     if np.any(kind_col[lin] != 0):
         raise PolyhedronError("a linearity row of a V-representation must be a ray (start with 0)")
+    points = matrix[(kind_col == 1) & ~lin, 1:]
+    rays = matrix[(kind_col == 0) & ~lin, 1:]
     cone = points.shape[0] == 0
     if cone:
         points = np.zeros((1, d))
-    return CddData(VPolyhedron(points, rays, lines_, dim=d), number_type, tuple(comments), cone)
+    return CddData(VPolyhedron(points, rays, matrix[lin, 1:], dim=d), block.number_type,
+                   block.comments, cone)
 
 
 def _fmt(value: float) -> str:

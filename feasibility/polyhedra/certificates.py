@@ -107,8 +107,9 @@ def verify_pair(
     e_r = np.abs(v.rays @ hn.A_eq.T)
     e_l = np.abs(v.lines @ hn.A_eq.T)
     worst, worst_row, worst_gen = -np.inf, -1, ("", -1)
-    for label, block, is_ineq in (("vertex", s_v, True), ("ray", s_r, True), ("line", s_l, True),
-                                  ("vertex", e_v, False), ("ray", e_r, False), ("line", e_l, False)):
+    blocks = (("vertex", s_v, True), ("ray", s_r, True), ("line", s_l, True),
+              ("vertex", e_v, False), ("ray", e_r, False), ("line", e_l, False))
+    for label, block, is_ineq in blocks:
         if block.size and block.max() > worst:
             worst = float(block.max())
             i, j = np.unravel_index(int(np.argmax(block)), block.shape)

@@ -54,7 +54,8 @@ def chebyshev_center(h: HPolyhedron) -> ChebyshevBall:
     if res.status is LpStatus.INFEASIBLE:
         raise EmptySetError("the polyhedron is empty: it has no Chebyshev centre")
     if res.status is LpStatus.UNBOUNDED:
-        res2 = solve_lp(np.zeros(d), A_ub=a if a.shape[0] else None, b_ub=h.b if a.shape[0] else None,
+        res2 = solve_lp(np.zeros(d), A_ub=a if a.shape[0] else None,
+                        b_ub=h.b if a.shape[0] else None,
                         A_eq=h.A_eq if h.n_equalities else None,
                         b_eq=h.b_eq if h.n_equalities else None)
         return ChebyshevBall(res2.x, float("inf"))

@@ -248,6 +248,48 @@ def _initial_basis(rows: np.ndarray, dim: int, rel_tol: float) -> np.ndarray:
     return np.asarray(perm[:dim])
 
 
+def _double_description(work: np.ndarray, dim: int, labels: np.ndarray, tol: Tolerances
+                        ) -> tuple[np.ndarray, np.ndarray]:
+    """Insert the rows of `work` one at a time; the first `dim` rows are the starting basis.
+
+    Returns:
+        The extreme rays of {u : work @ u >= 0} (unit norm, shape (r, dim)) and their zero
+        sets over the rows of `work`, shape (r, m). `labels` name the rows in error messages.
+    """
+    n_work = work.shape[0]
+    outer = np.einsum("ij,ik->ijk", work, work).reshape(n_work, dim * dim)
+    rays = np.linalg.inv(work[:dim]).T  # row j satisfies work[:dim] @ ray_j = e_j
+    rays /= np.linalg.norm(rays, axis=1, keepdims=True)
+    zero_sets = np.zeros((dim, n_work), dtype=bool)
+    zero_sets[:, :dim] = ~np.eye(dim, dtype=bool)
+    rays, errors = _refine(rays, zero_sets[:, :dim], work[:dim], dim)
+    for i in range(dim, n_work):
+        values = rays @ work[i]
+        signs = _classify(values, errors, tol, int(labels[i]))
+        pos = np.flatnonzero(signs > 0)
+        neg = np.flatnonzero(signs < 0)
+        zero_sets[:, i] = signs == 0
+        if neg.size == 0:
+            continue
+        if pos.size:  # only the rows inserted so far enter the adjacency test
+            ip, jn = _adjacent_pairs(zero_sets[:, : i + 1], pos, neg, dim, outer[: i + 1],
+                                     work[: i + 1])
+        else:
+            ip = jn = np.zeros(0, dtype=int)
+        new_rays = values[ip, None] * rays[jn] - values[jn, None] * rays[ip]
+        new_rays /= np.linalg.norm(new_rays, axis=1, keepdims=True)
+        new_zero = zero_sets[ip] & zero_sets[jn]
+        new_zero[:, i] = True
+        new_rays, new_errors = _refine(new_rays, new_zero[:, : i + 1], work[: i + 1], dim)
+        survivors = signs >= 0
+        rays = np.vstack([rays[survivors], new_rays])
+        errors = np.concatenate([errors[survivors], new_errors])
+        zero_sets = np.vstack([zero_sets[survivors], new_zero])
+        if rays.shape[0] == 0:
+            break
+    return rays, zero_sets
+
+
 def cone_generators(
     rows: np.ndarray,
     equalities: np.ndarray | None = None,
@@ -293,41 +335,9 @@ def cone_generators(
         )
 
     work, _ = _unit_rows(reduced_unit @ complement_z, tol.rank)  # rows in u coordinates
-    n_work = work.shape[0]
     start = _initial_basis(work, dim, tol.rank)
     order = np.concatenate([start, _insertion_order(work, start)])
-    work = work[order]  # from here on, row k is the k-th row inserted
-    outer = np.einsum("ij,ik->ijk", work, work).reshape(n_work, dim * dim)
-    rays = np.linalg.inv(work[:dim]).T  # row j satisfies work[:dim] @ ray_j = e_j
-    rays /= np.linalg.norm(rays, axis=1, keepdims=True)
-    zero_sets = np.zeros((dim, n_work), dtype=bool)
-    zero_sets[:, :dim] = ~np.eye(dim, dtype=bool)
-    rays, errors = _refine(rays, zero_sets[:, :dim], work[:dim], dim)
-
-    for i in range(dim, n_work):
-        values = rays @ work[i]
-        signs = _classify(values, errors, tol, int(row_ids[order[i]]))
-        pos = np.flatnonzero(signs > 0)
-        neg = np.flatnonzero(signs < 0)
-        zero_sets[:, i] = signs == 0
-        if neg.size == 0:
-            continue
-        if pos.size:  # only the rows inserted so far enter the adjacency test
-            ip, jn = _adjacent_pairs(zero_sets[:, : i + 1], pos, neg, dim, outer[: i + 1],
-                                         work[: i + 1])
-        else:
-            ip = jn = np.zeros(0, dtype=int)
-        new_rays = values[ip, None] * rays[jn] - values[jn, None] * rays[ip]
-        new_rays /= np.linalg.norm(new_rays, axis=1, keepdims=True)
-        new_zero = zero_sets[ip] & zero_sets[jn]
-        new_zero[:, i] = True
-        new_rays, new_errors = _refine(new_rays, new_zero[:, : i + 1], work[: i + 1], dim)
-        survivors = signs >= 0
-        rays = np.vstack([rays[survivors], new_rays])
-        errors = np.concatenate([errors[survivors], new_errors])
-        zero_sets = np.vstack([zero_sets[survivors], new_zero])
-        if rays.shape[0] == 0:
-            break
+    rays, zero_sets = _double_description(work[order], dim, row_ids[order], tol)
 
     rays_y = rays @ complement_z.T @ basis_eq.T
     if rays_y.size:

@@ -66,7 +66,7 @@ class VPolyhedron:
     @classmethod
     def cone(cls, rays: npt.ArrayLike, lines: npt.ArrayLike | None = None, *,
              dim: int | None = None) -> VPolyhedron:
-        """Return cone(rays) + span(lines): the origin is its only vertex."""
+        """Build the cone cone(rays) + span(lines), whose only vertex is the origin."""
         r = np.atleast_2d(np.asarray(rays, dtype=float))
         d = dim if dim is not None else r.shape[1]
         return cls(np.zeros((1, d)), r.reshape(-1, d), lines, dim=d)

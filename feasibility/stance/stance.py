@@ -91,7 +91,7 @@ class Stance:
 
     @property
     def weight(self) -> float:
-        """m |g| [N]."""
+        """Weight m |g| [N]."""
         return self.mass * float(np.linalg.norm(self.gravity))
 
     def load_wrench_at_origin(self) -> np.ndarray:
