@@ -66,7 +66,7 @@ class VPolyhedron:
     @classmethod
     def cone(cls, rays: npt.ArrayLike, lines: npt.ArrayLike | None = None, *,
              dim: int | None = None) -> VPolyhedron:
-        """Build the cone cone(rays) + span(lines), whose only vertex is the origin."""
+        """Build a cone: the conic hull of the rays plus the span of the lines (apex at 0)."""
         r = np.atleast_2d(np.asarray(rays, dtype=float))
         d = dim if dim is not None else r.shape[1]
         return cls(np.zeros((1, d)), r.reshape(-1, d), lines, dim=d)
