@@ -141,7 +141,7 @@ def parse_cdd(text: str) -> CddData:
     d = n - 1
     if block.kind == "H":
         b, a = matrix[:, 0], -matrix[:, 1:]  # b + A' x >= 0  <=>  (-A') x <= b
-        poly = HPolyhedron(a[~lin], b[~lin], -a[lin], b[lin], dim=d)  # b + A' x = 0 on lin
+        poly = HPolyhedron(a[~lin], b[~lin], a[lin], b[lin], dim=d)  # b + A' x = 0 on lin
         return CddData(poly, block.number_type, block.comments)
     kind_col = matrix[:, 0]
     if np.any((kind_col != 0) & (kind_col != 1)):
