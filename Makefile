@@ -23,6 +23,11 @@ lint: setup
 	$(VENV)/bin/ruff check feasibility scenes balance cli web tests
 
 bench: setup
+	@if command -v dpkg >/dev/null 2>&1 && ! dpkg -s libcdd-dev libgmp-dev >/dev/null 2>&1; then \
+		sudo=$$([ "$$(id -u)" -eq 0 ] || echo sudo); \
+		$$sudo apt-get update && $$sudo apt-get install -y libcdd-dev libgmp-dev; \
+	fi
+	$(UV) sync --frozen --python $(PYTHON) --group bench
 	$(VENV)/bin/python bench/run_all.py
 
 clean:

@@ -1,0 +1,78 @@
+"""`stancelab check SCENE`: is the stance feasible at its CoM, and by how much."""
+
+from __future__ import annotations
+
+import enum
+from typing import Annotated
+
+import typer
+
+from cli.console import stdout_console
+from cli.exceptions import CliInputError
+from cli.exit_codes import exit_code_for
+from cli.json_output import emit_json, evaluation_to_json
+from cli.text_output import print_evaluation
+from scenes import load_scene_reference
+from scenes.evaluation import evaluate_scene
+
+
+class Method(enum.StrEnum):
+    """Support polygon methods as named on the command line."""
+
+    SLICE = "slice"
+    BRETL = "bretl"
+    LP = "lp"
+
+
+_LIBRARY_METHOD = {Method.SLICE: "slice", Method.BRETL: "ray_shooting", Method.LP: "lp"}
+
+
+def library_method(method: Method) -> str:
+    """The feasibility library's name of a command-line method (bretl -> ray_shooting)."""
+    return _LIBRARY_METHOD[method]
+
+
+def parse_com(text: str) -> tuple[float, float, float]:
+    """Parse ``--com X,Y,Z`` [m].
+
+    Raises:
+        CliInputError: not three finite numbers.
+    """
+    parts = [p.strip() for p in text.replace(" ", ",").split(",") if p.strip()]
+    try:
+        values = tuple(float(p) for p in parts)
+    except ValueError:
+        values = ()
+    if len(values) != 3 or not all(abs(v) < float("inf") for v in values):
+        raise CliInputError("--com", f"expected three numbers X,Y,Z in metres, got {text!r}")
+    return values  # type: ignore[return-value]
+
+
+def check(
+    scene: Annotated[str, typer.Argument(help="Scene file (.yaml, .json) or built-in scene name.")],
+    *,
+    com: Annotated[
+        str | None,
+        typer.Option("--com", help="CoM X,Y,Z [m] to evaluate instead of the scene's."),
+    ] = None,
+    method: Annotated[
+        Method, typer.Option("--method", help="Support polygon method (bretl = ray shooting).")
+    ] = Method.SLICE,
+    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
+    robustness: Annotated[
+        bool, typer.Option("--robustness/--no-robustness", help="Solve the robustness SOCP.")
+    ] = True,
+) -> None:
+    """Check a stance: contacts, wrench cone, support polygon, CoM margin, loads.
+
+    Exit status: 0 feasible, 1 infeasible (or uncertain), 2 bad input.
+    """
+    loaded = load_scene_reference(scene)
+    if com is not None:
+        loaded = loaded.with_com(parse_com(com))
+    evaluation = evaluate_scene(loaded, method=library_method(method), robustness=robustness)
+    if as_json:
+        emit_json(evaluation_to_json(evaluation))
+    else:
+        print_evaluation(stdout_console(), evaluation)
+    raise typer.Exit(int(exit_code_for(evaluation.verdict)))

@@ -1,0 +1,80 @@
+"""`stancelab convert FILE.ine|FILE.ext`: H <-> V conversion by our double description.
+
+A drop-in for cddlib's ``scdd``: reads cddlib text, writes cddlib text (``real`` numbers), with no
+GPL or native dependency. Nothing is written over the input; an existing ``-o`` needs --force.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from cli.canonical_form import canonical_layout
+from cli.console import print_note
+from cli.exceptions import CliInputError
+from cli.exit_codes import ExitCode
+from cli.json_output import emit_text
+from cli.output_files import check_output_path, write_text_output
+from feasibility.exceptions import PolyhedronError
+from feasibility.polyhedra import HPolyhedron, format_cdd, h_to_v, parse_cdd, v_to_h
+
+
+def _read(path: Path) -> str:
+    try:
+        return path.read_text(encoding="utf-8")
+    except FileNotFoundError as exc:
+        raise CliInputError(str(path), "file not found") from exc
+    except IsADirectoryError as exc:
+        raise CliInputError(str(path), "is a directory, not a cddlib file") from exc
+    except (OSError, UnicodeDecodeError) as exc:
+        raise CliInputError(str(path), f"cannot be read: {exc}") from exc
+
+
+def convert(
+    file: Annotated[Path, typer.Argument(help="cddlib .ine (H) or .ext (V) file.")],
+    *,
+    output: Annotated[
+        Path | None, typer.Option("--output", "-o", help="Write here instead of stdout.")
+    ] = None,
+    canonical: Annotated[
+        bool,
+        typer.Option("--canonical", help="Minimal rows in a fixed order (equal sets print "
+                     "equal text), instead of cddlib's layout."),
+    ] = False,
+    force: Annotated[
+        bool, typer.Option("--force", help="Overwrite an existing output file.")
+    ] = False,
+) -> None:
+    """Convert an H-representation to a V-representation or back (cddlib format).
+
+    Exit status: 0 converted, 1 the polyhedron is empty, 2 bad input.
+    """
+    if output is not None:
+        check_output_path(output, force=force, inputs=(file,))
+    try:
+        data = parse_cdd(_read(file))
+    except PolyhedronError as exc:
+        raise CliInputError(str(file), str(exc)) from exc
+    source = data.polyhedron
+    if isinstance(source, HPolyhedron):
+        result = h_to_v(source)
+        empty = result.is_empty
+        kind = "V-representation"
+    else:
+        result = v_to_h(source, cdd_convention=not canonical)
+        empty = source.is_empty
+        kind = "H-representation"
+    if canonical:
+        result = canonical_layout(result)
+    comment = f"{kind} of {file.name}, computed by stancelab convert (double description)"
+    text = format_cdd(result, comments=(comment,),
+                      vertex_free_cone=data.vertex_free_cone and not canonical)
+    if output is None:
+        emit_text(text)
+    else:
+        write_text_output(output, text)
+        print_note(f"wrote {output}")
+    if empty:
+        raise typer.Exit(int(ExitCode.NEGATIVE))

@@ -1,0 +1,48 @@
+"""`stancelab polygon SCENE -o FILE.svg|.png`: a top-view figure of the support polygon."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from cli.commands.check import Method, library_method, parse_com
+from cli.console import print_note
+from cli.exit_codes import exit_code_for
+from cli.figures.polygon_figure import save_polygon_figure
+from cli.output_files import check_output_path
+from scenes import load_scene_reference
+from scenes.evaluation import evaluate_scene
+
+
+def polygon(
+    scene: Annotated[str, typer.Argument(help="Scene file (.yaml, .json) or built-in scene name.")],
+    *,
+    output: Annotated[
+        Path, typer.Option("--output", "-o", help="Figure file, .svg or .png.")
+    ],
+    com: Annotated[
+        str | None,
+        typer.Option("--com", help="CoM X,Y,Z [m] to show instead of the scene's."),
+    ] = None,
+    method: Annotated[
+        Method, typer.Option("--method", help="Support polygon method (bretl = ray shooting).")
+    ] = Method.SLICE,
+    force: Annotated[
+        bool, typer.Option("--force", help="Overwrite an existing output file.")
+    ] = False,
+) -> None:
+    """Draw contacts, support polygon, CoM and margin, seen from above.
+
+    Exit status: 0 feasible, 1 infeasible (the figure is written either way), 2 bad input.
+    """
+    loaded = load_scene_reference(scene)
+    inputs = [Path(loaded.file)] if Path(loaded.file).exists() else []
+    check_output_path(output, force=force, inputs=inputs, suffixes=(".svg", ".png"))
+    if com is not None:
+        loaded = loaded.with_com(parse_com(com))
+    evaluation = evaluate_scene(loaded, method=library_method(method), robustness=False)
+    save_polygon_figure(evaluation, output)
+    print_note(f"wrote {output}")
+    raise typer.Exit(int(exit_code_for(evaluation.verdict)))

@@ -1,0 +1,1 @@
+"""Matplotlib figures of command results (Agg backend, no pyplot)."""

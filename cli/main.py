@@ -1,0 +1,68 @@
+"""The `stancelab` command: a Typer app with one thin module per command.
+
+Errors are handled here and only here: a :class:`~feasibility.exceptions.StancelabError` (bad
+input, IO, a numerical failure we detect) prints one line on stderr and exits 2; anything else is
+a bug in stancelab and exits 101 with its traceback.
+"""
+
+from __future__ import annotations
+
+import sys
+import traceback
+from typing import Any
+
+import typer
+from typer.core import TyperGroup
+from typer.exceptions import TyperException
+
+from cli.commands import check, convert, polygon, scenes, schema
+from cli.console import print_error
+from cli.exit_codes import ExitCode
+from feasibility.exceptions import StancelabError
+
+__all__ = ["app", "main"]
+
+
+class _StancelabGroup(TyperGroup):
+    """Command group that turns our exceptions into exit codes (the single handler)."""
+
+    def invoke(self, ctx: Any) -> Any:
+        try:
+            return super().invoke(ctx)
+        except StancelabError as exc:
+            print_error(str(exc))
+            raise typer.Exit(int(ExitCode.BAD_INPUT)) from None
+        except (typer.Exit, typer.Abort, TyperException):  # exits and usage errors (exit 2)
+            raise
+        except Exception as exc:  # a bug: keep the traceback, distinct exit code
+            traceback.print_exc(file=sys.stderr)
+            print_error(f"internal error ({type(exc).__name__}); this is a bug in stancelab")
+            raise typer.Exit(int(ExitCode.INTERNAL)) from None
+
+
+app = typer.Typer(
+    name="stancelab",
+    cls=_StancelabGroup,
+    help="Contact feasibility of multi-contact humanoid stances: support polygons, contact "
+    "wrench cones and cddlib conversions.\n\nExit status: 0 feasible/ok, 1 infeasible, "
+    "2 bad input, 101 internal error.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+    rich_markup_mode=None,
+    context_settings={"help_option_names": ["-h", "--help"]},
+)
+app.command("check")(check.check)
+app.command("polygon")(polygon.polygon)
+app.command("convert")(convert.convert)
+app.command("schema")(schema.schema)
+app.command("scenes")(scenes.scenes)
+
+
+def main() -> None:
+    """Run the app (``python -m cli.main``)."""
+    app()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,264 @@
+"""Evaluate a scene with the feasibility pipeline: the job `stancelab check` and `make demo` run.
+
+For a scene it builds the stance, the total contact wrench set P(A, b) (thesis Fig. 3.11), the
+static support polygon (3.52-3.56) by the chosen method and, at the CoM, the wrench check (3.51),
+the CoM's signed distance to the polygon edge, the force robustness (Del Prete et al. 2016) and
+how much of each load the stance could carry. The verdict is the wrench check's at the CoM
+(exact for the wrench, whatever the polygon method); without a CoM it says whether any CoM
+balances (a non-empty polygon).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+import numpy as np
+
+from feasibility.contacts import Contact
+from feasibility.exceptions import StancelabError
+from feasibility.stance import (
+    ComWrenchCheck,
+    Stance,
+    StanceWrenchSet,
+    build_stance_wrench_set,
+    check_com_wrench,
+    force_robustness,
+)
+from feasibility.support_polygon import (
+    ComMargin,
+    SupportPolygon,
+    com_margin,
+    compute_support_polygon,
+    slicing,
+)
+from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
+from feasibility.verdict import Verdict
+from scenes.exceptions import SceneError, SceneEvaluationError
+from scenes.scene import Scene, SceneContact
+from scenes.to_stance import scene_to_stance
+
+__all__ = [
+    "LOAD_CAPACITY_CAP",
+    "ContactSummary",
+    "LoadCapacity",
+    "PolygonMethod",
+    "SceneEvaluation",
+    "evaluate_scene",
+    "load_capacities",
+]
+
+PolygonMethod = Literal["slice", "ray_shooting", "lp"]
+
+LOAD_CAPACITY_CAP = 100.0
+"""Largest load factor searched by :func:`load_capacities` (dimensionless)."""
+
+_BISECTION_STEPS = 50
+
+
+@dataclass(frozen=True)
+class ContactSummary:
+    """What `check` prints per contact.
+
+    Attributes:
+        scene_contact: the contact as the scene gives it (pyramid, whether it is the default...).
+        n_faces: inequality plus equality rows of its wrench cone (face form, contact frame).
+        n_generators: vertices, rays and lines of its wrench cone (span form).
+    """
+
+    scene_contact: SceneContact
+    n_faces: int
+    n_generators: int
+
+
+@dataclass(frozen=True)
+class LoadCapacity:
+    """How much of one load the stance could carry at the CoM, the other loads unchanged.
+
+    Attributes:
+        name: the load's name.
+        carried: whether the stance balances with the load as given (factor 1).
+        factor: the largest factor s in [0, LOAD_CAPACITY_CAP] such that the load times s is
+            still carried, or None when no factor in [0, 1] is; equal to the cap when capped.
+    """
+
+    name: str
+    carried: bool
+    factor: float | None
+
+
+@dataclass(frozen=True)
+class SceneEvaluation:
+    """Everything `stancelab check` reports for one scene.
+
+    Attributes:
+        scene: the evaluated scene (with the CoM that was evaluated).
+        method: the support polygon method.
+        verdict: FEASIBLE / INFEASIBLE / UNCERTAIN (see the module docstring).
+        contacts: one summary per contact, scene order.
+        wrench_set: P(A, b) about the world origin, world axes.
+        polygon: the static support polygon [m], world x-y.
+        com: the CoM [m], world frame, shape (3,), or None.
+        com_check: the (3.51) check of the required wrench at the CoM, or None.
+        com_margin: the CoM's signed distance [m] to the polygon boundary, or None.
+        robustness: force robustness [N] at the CoM; None when not finite or not computed.
+        robustness_status: "optimal", "optimal_inaccurate", "unbounded" (internal stress
+            without fmax), "infeasible", "skipped" or "no com".
+        loads: per-load capacities (empty without loads or without a CoM).
+        timings: wall time [s] per step ("stance", "wrench_set", "polygon", "com", "robustness",
+            "loads", "total").
+    """
+
+    scene: Scene
+    method: str
+    verdict: Verdict
+    contacts: tuple[ContactSummary, ...]
+    wrench_set: StanceWrenchSet
+    polygon: SupportPolygon
+    com: np.ndarray | None
+    com_check: ComWrenchCheck | None
+    com_margin: ComMargin | None
+    robustness: float | None
+    robustness_status: str
+    loads: tuple[LoadCapacity, ...]
+    timings: dict[str, float] = field(default_factory=dict)
+
+
+def _timed(timings: dict[str, float], key: str, fn: Callable[[], Any]) -> Any:
+    start = time.perf_counter()
+    result = fn()
+    timings[key] = time.perf_counter() - start
+    return result
+
+
+def _summary(scene_contact: SceneContact, contact: Contact) -> ContactSummary:
+    face, span = contact.face_matrix(), contact.span_matrix()
+    n_faces = face.A.shape[0] + face.A_eq.shape[0]
+    n_generators = span.vertices.shape[0] + span.rays.shape[0] + span.lines.shape[0]
+    return ContactSummary(scene_contact, n_faces, n_generators)
+
+
+def evaluate_scene(
+    scene: Scene,
+    *,
+    method: PolygonMethod = "slice",
+    robustness: bool = True,
+    tolerances: Tolerances = DEFAULT_TOLERANCES,
+) -> SceneEvaluation:
+    """Run the feasibility pipeline on a scene at its CoM (``scene.com``, may be None).
+
+    Args:
+        scene: the scene (use ``scene.with_com(...)`` to evaluate another CoM).
+        method: support polygon method: "slice" (3.53-3.56), "ray_shooting" (Bretl & Lall)
+            or "lp" (LP oracle).
+        robustness: also solve the force-robustness SOCP (the slowest step).
+        tolerances: numerical tolerances for every step.
+
+    Returns:
+        A :class:`SceneEvaluation`; polygon and CoM in the world frame [m], wrenches about the
+        world origin [N], [N·m].
+
+    Raises:
+        SceneError: a value the contact models reject.
+        SceneEvaluationError: the pipeline failed on this scene (e.g. a numerically ambiguous
+            sign test in the double description), naming the scene's file.
+    """
+    try:
+        return _evaluate(scene, method=method, robustness=robustness, tolerances=tolerances)
+    except (SceneError, SceneEvaluationError):
+        raise
+    except StancelabError as exc:
+        raise SceneEvaluationError(scene.file, str(exc)) from exc
+
+
+def _evaluate(scene: Scene, *, method: PolygonMethod, robustness: bool,
+              tolerances: Tolerances) -> SceneEvaluation:
+    timings: dict[str, float] = {}
+    start = time.perf_counter()
+    stance = _timed(timings, "stance", lambda: scene_to_stance(scene))
+    summaries = tuple(_summary(sc, c)
+                      for sc, c in zip(scene.contacts, stance.contacts, strict=True))
+    wrench_set = _timed(timings, "wrench_set",
+                        lambda: build_stance_wrench_set(stance, tolerances=tolerances))
+    if method == "slice":  # reuse P(A, b) instead of building it a second time
+        polygon = _timed(timings, "polygon", lambda: slicing.compute(
+            stance, tolerances=tolerances, wrench_set=wrench_set))
+    else:
+        polygon = _timed(timings, "polygon", lambda: compute_support_polygon(
+            stance, method=method, tolerances=tolerances))
+    com = None if scene.com is None else np.array(scene.com, dtype=float)
+    com_check = margin = None
+    robust_value, robust_status = None, "no com" if com is None else "skipped"
+    loads: tuple[LoadCapacity, ...] = ()
+    if com is not None:
+        required = stance.required_contact_wrench(com)
+        com_check = _timed(timings, "com", lambda: check_com_wrench(
+            wrench_set, required, tolerances=tolerances))
+        margin = com_margin(polygon, com, tolerances=tolerances)
+        if robustness:
+            robust_value, robust_status = _timed(timings, "robustness", lambda: _robustness(
+                stance, com, tolerances))
+        loads = _timed(timings, "loads", lambda: load_capacities(
+            wrench_set, stance, com, tolerances=tolerances))
+        verdict = com_check.verdict
+    else:
+        verdict = Verdict.INFEASIBLE if polygon.empty else Verdict.FEASIBLE
+    timings["total"] = time.perf_counter() - start
+    return SceneEvaluation(scene, polygon.method or method, verdict, summaries, wrench_set,
+                           polygon, com, com_check, margin, robust_value, robust_status, loads,
+                           timings)
+
+
+def _robustness(
+    stance: Stance, com: np.ndarray, tolerances: Tolerances
+) -> tuple[float | None, str]:
+    result = force_robustness(stance, com, tolerances=tolerances)
+    status = str(getattr(result.status, "value", result.status))
+    value = float(result.value)
+    return (value if np.isfinite(value) else None), status
+
+
+def load_capacities(
+    wrench_set: StanceWrenchSet,
+    stance: Stance,
+    com: np.ndarray,
+    *,
+    tolerances: Tolerances = DEFAULT_TOLERANCES,
+) -> tuple[LoadCapacity, ...]:
+    """For each load, the largest factor it can be scaled by and still be carried at `com`.
+
+    The required contact wrench is linear in each load's factor s: w(s) = w_others - s l, with
+    l the load about the world origin (Stance.required_contact_wrench, (3.51)); the feasible
+    factors form an interval, found by bisection on the (3.51) verdict.
+
+    Returns:
+        One :class:`LoadCapacity` per load of `stance`, in order.
+    """
+    required = stance.required_contact_wrench(com)
+
+    def feasible(base: np.ndarray, load: np.ndarray, factor: float) -> bool:
+        check = check_com_wrench(wrench_set, base - factor * load, tolerances=tolerances)
+        return check.verdict is Verdict.FEASIBLE
+
+    out = []
+    for load in stance.loads:
+        l_origin = load.wrench_at_origin()
+        base = required + l_origin  # the requirement without this load
+        carried = feasible(base, l_origin, 1.0)
+        if carried:
+            low, high = 1.0, LOAD_CAPACITY_CAP
+        elif feasible(base, l_origin, 0.0):
+            low, high = 0.0, 1.0
+        else:
+            out.append(LoadCapacity(load.name, carried=False, factor=None))
+            continue
+        if feasible(base, l_origin, high):
+            out.append(LoadCapacity(load.name, carried=carried, factor=high))
+            continue
+        for _ in range(_BISECTION_STEPS):
+            mid = 0.5 * (low + high)
+            low, high = (mid, high) if feasible(base, l_origin, mid) else (low, mid)
+        out.append(LoadCapacity(load.name, carried=carried, factor=low))
+    return tuple(out)

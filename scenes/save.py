@@ -1,0 +1,111 @@
+"""Scene -> YAML, round-trip stable: ``load_scene(save_scene(s, p)) == s``.
+
+Saved files are explicit: every contact's pyramid is written out (also when the source relied on
+the default), and nothing is written over an existing file unless the caller asks.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from scenes.exceptions import SceneError
+from scenes.scene import DEFAULT_GRAVITY, Scene, SceneContact
+
+__all__ = ["save_scene", "scene_to_data", "scene_to_yaml"]
+
+_HEADER = "# Stancelab scene: see docs/scene-format.md (SI units, world frame z up)\n"
+
+
+def _contact_data(contact: SceneContact) -> dict[str, Any]:
+    data: dict[str, Any] = {"name": contact.name}
+    if contact.link is not None:
+        data["link"] = contact.link
+    data["type"] = contact.type
+    data["position"] = list(contact.position)
+    if contact.rpy is not None:
+        data["rpy"] = list(contact.rpy)
+    elif contact.quat_wxyz is not None:
+        data["orientation"] = list(contact.quat_wxyz)
+    if contact.size is not None:
+        data["size"] = list(contact.size)
+    if contact.extent_x is not None and contact.extent_y is not None:
+        data["extent"] = {"x": list(contact.extent_x), "y": list(contact.extent_y)}
+    if contact.vertices is not None:
+        data["vertices"] = [list(v) for v in contact.vertices]
+    data["friction"] = contact.friction
+    data["pyramid"] = {"kind": contact.pyramid.kind, "edges": contact.pyramid.edges}
+    if contact.model is not None:
+        data["model"] = contact.model
+    data["fmin"] = contact.fmin
+    if contact.fmax is not None:
+        data["fmax"] = contact.fmax
+    return data
+
+
+def scene_to_data(scene: Scene) -> dict[str, Any]:
+    """Return the scene as a document in the scene-file layout (plain dicts, lists, floats).
+
+    The mass is left out when it came from the robot model; gravity when it is the default.
+    """
+    data: dict[str, Any] = {"name": scene.name}
+    for key in ("description", "source", "robot"):
+        if getattr(scene, key) is not None:
+            data[key] = getattr(scene, key)
+    if not scene.mass_from_robot:
+        data["mass"] = scene.mass
+    if scene.com is not None:
+        data["com"] = list(scene.com)
+    if tuple(scene.gravity) != DEFAULT_GRAVITY:
+        data["gravity"] = list(scene.gravity)
+    if scene.expect is not None:
+        data["expect"] = scene.expect
+    data["contacts"] = [_contact_data(c) for c in scene.contacts]
+    if scene.loads:
+        data["loads"] = [
+            {"name": ld.name, "point": list(ld.point), "wrench": list(ld.wrench)}
+            for ld in scene.loads
+        ]
+    return data
+
+
+def scene_to_yaml(scene: Scene) -> str:
+    """Return the scene as YAML text (block mappings, flow-style number lists)."""
+    body = yaml.safe_dump(scene_to_data(scene), sort_keys=False, default_flow_style=None,
+                          allow_unicode=True, width=100)
+    return _HEADER + body
+
+
+def save_scene(scene: Scene, path: str | Path, *, overwrite: bool = False) -> Path:
+    """Write the scene as YAML to `path` (atomically: a temporary file, then a rename).
+
+    Args:
+        scene: the scene.
+        path: the target file.
+        overwrite: replace an existing file; without it an existing file is an error.
+
+    Returns:
+        The path written.
+
+    Raises:
+        SceneError: the file exists (and not `overwrite`), or it cannot be written.
+    """
+    target = Path(path)
+    if target.exists() and not overwrite:
+        raise SceneError(str(path), "", "already exists; refusing to overwrite it")
+    text = scene_to_yaml(scene)
+    tmp: str | None = None
+    try:
+        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+        with os.fdopen(fd, "w", encoding="utf-8") as handle:
+            handle.write(text)
+        os.replace(tmp, target)
+    except OSError as exc:
+        if tmp is not None:
+            Path(tmp).unlink(missing_ok=True)
+        raise SceneError(str(path), "", f"cannot be written: {exc.strerror or exc}") from exc
+    return target

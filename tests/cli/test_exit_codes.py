@@ -1,0 +1,18 @@
+"""Exit codes: the values of the contract and the single verdict mapping."""
+
+from __future__ import annotations
+
+from cli.exit_codes import ExitCode, exit_code_for
+from feasibility.verdict import Verdict
+
+
+def test_exit_code_values():
+    """0 ok, 1 negative verdict, 2 bad input, 101 internal error (ruff/ty convention)."""
+    assert [int(c) for c in ExitCode] == [0, 1, 2, 101]
+
+
+def test_verdicts_map_to_codes():
+    """FEASIBLE -> 0; INFEASIBLE and UNCERTAIN (not shown feasible) -> 1."""
+    assert exit_code_for(Verdict.FEASIBLE) is ExitCode.OK
+    assert exit_code_for(Verdict.INFEASIBLE) is ExitCode.NEGATIVE
+    assert exit_code_for(Verdict.UNCERTAIN) is ExitCode.NEGATIVE
