@@ -130,3 +130,27 @@ def test_whole_space_under_force_closure() -> None:
     ws = build_stance_wrench_set(Stance(contacts, mass=76.4))
     assert ws.v.lines.shape[0] == 6 and ws.n_facets == 0
     assert isinstance(ws.h, HPolyhedron) and ws.h.n_equalities == 0
+
+
+@pytest.mark.parametrize("roll", [np.pi / 2, 1.57, 1.5707963])
+def test_rounded_right_angles_are_fine(roll: float) -> None:
+    """A wall contact typed with a rounded pi/2 (1.57) converts and certifies like the exact one."""
+    feet = [_foot("left", 0.1, 50.0), _foot("right", -0.1, 50.0)]
+    hand = PointContact("hand", Transform.from_rpy(translation=[0.1, -0.45, 1.42],
+                                                   rpy=[-roll, 0.0, 0.0]),
+                        friction=0.0, pyramid=INNER4, fmin=20.0)
+    ws = build_stance_wrench_set(Stance([*feet, hand], mass=76.4))
+    assert ws.verify().ok
+
+
+def test_chimney_slice_is_unbounded() -> None:
+    """Two rectangles pressing on opposite walls (y = ±0.5 m) hold any CoM: UNBOUNDED polygon."""
+    from feasibility.support_polygon import PolygonKind, compute_support_polygon
+
+    walls = [RectangleContact.centred(name, Transform.from_rpy(translation=[0, y, 1.0],
+                                                               rpy=[roll, 0, 0]),
+                                      size=(0.2, 0.1), friction=0.8, pyramid=INNER4,
+                                      model="thesis")
+             for name, y, roll in (("left", 0.5, np.pi / 2), ("right", -0.5, -np.pi / 2))]
+    polygon = compute_support_polygon(Stance(walls, mass=30.0), method="slice")
+    assert polygon.kind is PolygonKind.UNBOUNDED
