@@ -17,7 +17,7 @@ import numpy as np
 import numpy.typing as npt
 
 from feasibility.contacts.friction_pyramid import PyramidSpec
-from feasibility.spatial import Transform
+from feasibility.spatial import Transform, quat_wxyz_to_matrix, rpy_to_matrix
 
 __all__ = [
     "DEFAULT_GRAVITY",
@@ -43,6 +43,19 @@ DEFAULT_RECTANGLE_MODEL: RectangleModel = "thesis"
 
 DEFAULT_GRAVITY: Vec3 = (0.0, 0.0, -9.81)
 """Gravity acceleration [m/s^2], world frame (z up), when a scene gives none."""
+
+
+AXIS_SNAP = 1e-7
+"""Rotation-matrix entries this close to 0, 1 or -1 are snapped to it when a scene is read."""
+
+
+def snap_rotation(rotation: np.ndarray) -> np.ndarray:
+    """Snap near-axis-aligned entries of a rotation matrix, then re-orthonormalise (polar SVD)."""
+    r = np.asarray(rotation, dtype=float).copy()
+    for target in (0.0, 1.0, -1.0):
+        r[np.abs(r - target) <= AXIS_SNAP] = target
+    u, _, vt = np.linalg.svd(r)
+    return u @ vt
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -87,12 +100,18 @@ class SceneContact:
 
     @property
     def transform_contact_to_world(self) -> Transform:
-        """Pose of the contact frame: p_world = R p_contact + position (quaternion normalised)."""
+        """Pose of the contact frame: p_world = R p_contact + position.
+
+        The quaternion is normalised, and rotation entries within ``AXIS_SNAP`` of 0 or ±1 are
+        snapped (then re-orthonormalised): a typed right angle such as ``1.5707963`` means pi/2,
+        and the 3e-8 it is off would otherwise make the polyhedra nearly degenerate.
+        """
         if self.rpy is not None:
-            return Transform.from_rpy(translation=self.position, rpy=self.rpy)
-        quat = np.array(self.quat_wxyz if self.quat_wxyz is not None else (1.0, 0.0, 0.0, 0.0))
-        return Transform.from_quat_wxyz(translation=self.position,
-                                        quat_wxyz=quat / np.linalg.norm(quat))
+            rotation = rpy_to_matrix(self.rpy)
+        else:
+            quat = np.array(self.quat_wxyz if self.quat_wxyz is not None else (1, 0, 0, 0.0))
+            rotation = quat_wxyz_to_matrix(quat / np.linalg.norm(quat))
+        return Transform(snap_rotation(rotation), self.position)
 
     @property
     def rectangle_extent(self) -> tuple[tuple[float, float], tuple[float, float]]:
