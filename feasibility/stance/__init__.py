@@ -8,15 +8,22 @@ from feasibility.stance.com_wrench_check import (
 from feasibility.stance.robustness import ForceRobustness, RobustnessStatus, force_robustness
 from feasibility.stance.stance import ExternalLoad, Stance
 from feasibility.stance.wrench_distribution import (
+    ContactConstraints,
+    DistributionResiduals,
     WrenchDistribution,
     WrenchDistributionLp,
+    build_contact_constraints,
     build_wrench_distribution,
+    required_wrench_affine,
     solve_wrench_distribution,
+    solve_wrench_distribution_lp,
 )
 from feasibility.stance.wrench_set import StanceWrenchSet, build_stance_wrench_set
 
 __all__ = [
     "ComWrenchCheck",
+    "ContactConstraints",
+    "DistributionResiduals",
     "ExternalLoad",
     "ForceRobustness",
     "RobustnessStatus",
@@ -24,10 +31,13 @@ __all__ = [
     "StanceWrenchSet",
     "WrenchDistribution",
     "WrenchDistributionLp",
+    "build_contact_constraints",
     "build_stance_wrench_set",
     "build_wrench_distribution",
     "check_com_wrench",
     "force_robustness",
+    "required_wrench_affine",
     "solve_wrench_distribution",
+    "solve_wrench_distribution_lp",
     "wrench_at_com_to_origin",
 ]

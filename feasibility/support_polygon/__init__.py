@@ -16,6 +16,7 @@ from typing import Literal
 from feasibility.exceptions import InvalidInputError
 from feasibility.stance.stance import Stance
 from feasibility.support_polygon import lp_oracle, ray_shooting, slicing
+from feasibility.support_polygon.lp_oracle import OracleVerdict, lp_oracle_contains, lp_oracle_margin
 from feasibility.support_polygon.margins import ComMargin, com_margin
 from feasibility.support_polygon.support_polygon import PolygonKind, SupportPolygon
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
@@ -23,10 +24,13 @@ from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 __all__ = [
     "ComMargin",
     "METHODS",
+    "OracleVerdict",
     "PolygonKind",
     "SupportPolygon",
     "com_margin",
     "compute_support_polygon",
+    "lp_oracle_contains",
+    "lp_oracle_margin",
 ]
 
 METHODS: Mapping[str, Callable[..., SupportPolygon]] = MappingProxyType({
