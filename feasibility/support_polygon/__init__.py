@@ -16,7 +16,11 @@ from typing import Literal
 from feasibility.exceptions import InvalidInputError
 from feasibility.stance.stance import Stance
 from feasibility.support_polygon import lp_oracle, ray_shooting, slicing
-from feasibility.support_polygon.lp_oracle import OracleVerdict, lp_oracle_contains, lp_oracle_margin
+from feasibility.support_polygon.lp_oracle import (
+    OracleVerdict,
+    lp_oracle_contains,
+    lp_oracle_margin,
+)
 from feasibility.support_polygon.margins import ComMargin, com_margin
 from feasibility.support_polygon.support_polygon import PolygonKind, SupportPolygon
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
