@@ -47,7 +47,11 @@ from feasibility.stance.wrench_distribution import (
     required_wrench_affine,
 )
 from feasibility.support_polygon.span_lp import SpanLp, SupportShot
-from feasibility.support_polygon.support_polygon import PolygonKind, SupportPolygon
+from feasibility.support_polygon.support_polygon import (
+    CLIP_BOX_HALF_WIDTH,
+    PolygonKind,
+    SupportPolygon,
+)
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 
 __all__ = [
@@ -58,11 +62,6 @@ __all__ = [
     "shoot_polygon",
 ]
 
-CLIP_BOX_HALF_WIDTH = 5.0
-"""Half-width [m] of the square box, centred on the contacts, that clips unbounded polygons.
-
-The same value as ``slicing.CLIP_HALF_WIDTH`` so that every method clips alike (one shared home
-in support_polygon.py would be better)."""
 
 MAX_SHOTS = 2000
 """Largest number of support LPs before ray shooting gives up (NumericalError)."""

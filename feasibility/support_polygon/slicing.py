@@ -22,6 +22,7 @@ from feasibility.polyhedra.redundancy import canonical_h
 from feasibility.stance.stance import Stance
 from feasibility.stance.wrench_set import StanceWrenchSet, build_stance_wrench_set
 from feasibility.support_polygon.support_polygon import (
+    CLIP_BOX_HALF_WIDTH,
     PolygonKind,
     SupportPolygon,
     polygon_from_halfplanes,
@@ -30,8 +31,6 @@ from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 
 __all__ = ["compute", "polygon_from_h2", "slice_wrench_set"]
 
-CLIP_HALF_WIDTH = 5.0
-"""Half-width [m] of the box, centred on the contacts, that clips an unbounded polygon's drawing."""
 
 
 def slice_wrench_set(stance: Stance, wrench_set: StanceWrenchSet) -> HPolyhedron:
@@ -46,8 +45,8 @@ def polygon_from_h2(h2: HPolyhedron, *, centre: np.ndarray, method: str, seconds
 
     Returns:
         A :class:`SupportPolygon` with ccw vertices; an unbounded polygon is clipped to the square
-        of half-width ``CLIP_HALF_WIDTH`` around `centre` for its vertex list, and keeps its exact
-        half-planes.
+        of half-width ``CLIP_BOX_HALF_WIDTH`` around `centre` for its vertex list, and keeps its
+        exact half-planes.
     """
     v = h_to_v(h2, tolerances=tolerances)
     if v.is_empty:
@@ -56,9 +55,9 @@ def polygon_from_h2(h2: HPolyhedron, *, centre: np.ndarray, method: str, seconds
     if v.rays.shape[0] or v.lines.shape[0]:
         a = np.vstack([canon.A, canon.A_eq, -canon.A_eq])
         b = np.concatenate([canon.b, canon.b_eq, -canon.b_eq])
-        verts = polygon_from_halfplanes(a, b, box=CLIP_HALF_WIDTH, centre=centre)
+        verts = polygon_from_halfplanes(a, b, box=CLIP_BOX_HALF_WIDTH, centre=centre)
         return SupportPolygon(PolygonKind.UNBOUNDED, verts, canon.A, canon.b, method, seconds,
-                              clip_box=CLIP_HALF_WIDTH)
+                              clip_box=CLIP_BOX_HALF_WIDTH)
     verts = ccw_order(v.vertices)
     kind = {1: PolygonKind.POINT, 2: PolygonKind.SEGMENT}.get(verts.shape[0], PolygonKind.BOUNDED)
     a, b = (canon.A, canon.b) if kind is PolygonKind.BOUNDED else (None, None)

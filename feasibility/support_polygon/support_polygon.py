@@ -10,7 +10,17 @@ import numpy.typing as npt
 
 from feasibility.exceptions import InvalidInputError
 
-__all__ = ["PolygonKind", "SupportPolygon", "polygon_area", "polygon_from_halfplanes"]
+__all__ = [
+    "CLIP_BOX_HALF_WIDTH",
+    "PolygonKind",
+    "SupportPolygon",
+    "polygon_area",
+    "polygon_from_halfplanes",
+]
+
+CLIP_BOX_HALF_WIDTH = 5.0
+"""Half-width [m] of the square, centred on the contacts, that clips the drawing of an unbounded
+polygon (every method uses it, so they clip alike)."""
 
 
 class PolygonKind(enum.Enum):
