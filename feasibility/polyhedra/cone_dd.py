@@ -33,6 +33,7 @@ __all__ = ["ConeGenerators", "cone_generators", "null_space", "orthonormal_range
 
 _PAIR_CHUNK = 4096  # candidate pairs tested at once
 _MAX_ZERO = 1e-8  # a ray whose zero band exceeds this cannot certify any incidence
+_DENSE_GRAM = 200_000  # common-row masks up to this many entries use a dense product
 # Third-smallest eigenvalue of a common-row Gram matrix (rows at unit norm), relative to its
 # largest: above _RANK_POSITIVE (a relative singular value > 1e-4) the rank is certainly
 # dim - 2. Gram eigenvalues cannot certify a rank deficiency (their error is ~1e-16 |S|), so
@@ -145,6 +146,18 @@ def _refine(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray, dim: int
     return null, errors
 
 
+def _overlap_counts(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """|a_i & b_j| for boolean rows, by one BLAS product (exact in float64 up to 2^53).
+
+    A non-finite entry (seen once from a BLAS kernel on this kind of machine) falls back to an
+    integer product, so a count is never wrong.
+    """
+    counts = a.astype(np.float64) @ b.T.astype(np.float64)
+    if not np.all(np.isfinite(counts)):
+        counts = (a.astype(np.int32) @ b.T.astype(np.int32)).astype(np.float64)
+    return counts
+
+
 def _adjacent_pairs(
     zero_sets: np.ndarray, pos: np.ndarray, neg: np.ndarray, dim: int, outer: np.ndarray,
     work: np.ndarray,
@@ -159,7 +172,7 @@ def _adjacent_pairs(
     """
     zp = zero_sets[pos]
     zn = zero_sets[neg]
-    counts = zp.astype(np.float32) @ zn.T.astype(np.float32)  # |Z(p) & Z(n)| for every pair
+    counts = _overlap_counts(zp, zn)  # |Z(p) & Z(n)| for every pair
     ip, jn = np.nonzero(counts >= dim - 2)
     if ip.size == 0 or dim <= 2:
         return pos[ip], neg[jn]
@@ -168,7 +181,10 @@ def _adjacent_pairs(
     for start in range(0, ip.size, _PAIR_CHUNK):
         sl = slice(start, start + _PAIR_CHUNK)
         common = zp[ip[sl]] & zn[jn[sl]]
-        gram = (scipy.sparse.csr_matrix(common, dtype=float) @ outer).reshape(-1, dim, dim)
+        if common.size <= _DENSE_GRAM:
+            gram = (common.astype(float) @ outer).reshape(-1, dim, dim)
+        else:
+            gram = (scipy.sparse.csr_matrix(common, dtype=float) @ outer).reshape(-1, dim, dim)
         eig = np.linalg.eigvalsh(gram)
         level = eig[:, 2] / np.maximum(1.0, eig[:, -1])  # rank >= dim - 2 iff eig[2] > 0
         keep[sl] = level > _RANK_POSITIVE  # certified: eigenvalue error is ~1e-16 |S|
@@ -203,8 +219,7 @@ def _rank_by_svd(common: np.ndarray, work: np.ndarray, dim: int, zero_sets: np.n
         unclear = np.flatnonzero((level >= _SVD_ZERO) & ~adjacent)
         if unclear.size:
             sub = block[unclear]
-            containing = (sub.astype(np.float32) @ zero_sets.T.astype(np.float32)
-                          ) >= sub.sum(axis=1)[:, None] - 0.5
+            containing = _overlap_counts(sub, zero_sets) >= sub.sum(axis=1)[:, None] - 0.5
             adjacent[unclear] = containing.sum(axis=1) == 2
         result[start : start + block.shape[0]] = adjacent
     return result
