@@ -14,6 +14,7 @@ import numpy as np
 
 from feasibility.exceptions import InvalidInputError
 from feasibility.lp import LpStatus, solve_lp
+from feasibility.polyhedra.cone_dd import matrix_rank
 from feasibility.polyhedra.h_polyhedron import HPolyhedron
 from feasibility.polyhedra.v_polyhedron import VPolyhedron
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
@@ -60,13 +61,6 @@ def affine_dimension(v: VPolyhedron, rel_tol: float = 1e-9) -> int:
     if span.shape[0] == 0:
         return 0
     sigma = np.linalg.svd(span, compute_uv=False)
-    return int(np.sum(sigma > rel_tol * max(1.0, float(sigma[0]))))
-
-
-def _rank(rows: np.ndarray, rel_tol: float) -> int:
-    if rows.shape[0] == 0:
-        return 0
-    sigma = np.linalg.svd(rows, compute_uv=False)
     return int(np.sum(sigma > rel_tol * max(1.0, float(sigma[0]))))
 
 
@@ -127,14 +121,14 @@ def verify_pair(
     non_facets = []
     for j in range(hn.n_inequalities):
         tight = np.vstack([homog_v[inc_v[:, j]], homog_r[inc_r[:, j]], homog_l])
-        if not inc_v[:, j].any() or _rank(tight, tolerances.rank) != dim:
+        if not inc_v[:, j].any() or matrix_rank(tight, tolerances.rank) != dim:
             non_facets.append(j)
     # A vertex (ray) is extreme iff its tight rows, with the equalities, have rank d - l
     # (d - l - 1 for a ray of the recession cone), l being the lineality dimension.
     non_extreme: list[tuple[str, int]] = []
     for label, inc, needed in (("vertex", inc_v, d - lin_dim), ("ray", inc_r, d - lin_dim - 1)):
         for i in range(inc.shape[0]):
-            if _rank(np.vstack([hn.A_eq, hn.A[inc[i]]]), tolerances.rank) < needed:
+            if matrix_rank(np.vstack([hn.A_eq, hn.A[inc[i]]]), tolerances.rank) < needed:
                 non_extreme.append((label, i))
     mismatches = 0
     if n_directions:

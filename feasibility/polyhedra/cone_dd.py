@@ -29,7 +29,13 @@ import scipy.sparse
 from feasibility.exceptions import NumericalError
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 
-__all__ = ["ConeGenerators", "cone_generators", "null_space", "orthonormal_range"]
+__all__ = [
+    "ConeGenerators",
+    "cone_generators",
+    "matrix_rank",
+    "null_space",
+    "orthonormal_range",
+]
 
 _PAIR_CHUNK = 4096  # candidate pairs tested at once
 _MAX_ZERO = 1e-8  # a ray whose zero band exceeds this cannot certify any incidence
@@ -71,6 +77,14 @@ def null_space(matrix: np.ndarray, rel_tol: float) -> np.ndarray:
     threshold = rel_tol * max(1.0, float(sigma[0]) if sigma.size else 0.0)
     rank = int(np.sum(sigma > threshold))
     return vt[rank:].T.copy()
+
+
+def matrix_rank(rows: np.ndarray, rel_tol: float) -> int:
+    """Numerical rank: singular values above ``rel_tol * max(1, sigma_max)``."""
+    if rows.shape[0] == 0:
+        return 0
+    sigma = np.linalg.svd(rows, compute_uv=False)
+    return int(np.sum(sigma > rel_tol * max(1.0, float(sigma[0]))))
 
 
 def orthonormal_range(matrix: np.ndarray, rel_tol: float) -> np.ndarray:

@@ -13,7 +13,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from feasibility.exceptions import PolyhedronError
-from feasibility.polyhedra.cone_dd import null_space
+from feasibility.polyhedra.cone_dd import matrix_rank, null_space, orthonormal_range
 from feasibility.polyhedra.double_description import v_to_h
 from feasibility.polyhedra.h_polyhedron import HPolyhedron
 from feasibility.polyhedra.v_polyhedron import VPolyhedron
@@ -22,13 +22,6 @@ from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 __all__ = ["extreme_generators", "minkowski_sum", "minkowski_sum_with_facets"]
 
 _SLACK = 10.0  # incidence band for pruning, in units of Tolerances.incidence
-
-
-def _rank(rows: np.ndarray, rel_tol: float) -> int:
-    if rows.shape[0] == 0:
-        return 0
-    sigma = np.linalg.svd(rows, compute_uv=False)
-    return int(np.sum(sigma > rel_tol * max(1.0, float(sigma[0]))))
 
 
 def extreme_generators(
@@ -44,7 +37,7 @@ def extreme_generators(
     if v.is_empty:
         return v, v_to_h(v, tolerances=tolerances)
     d = v.dim
-    lines = _orthonormal_basis(v.lines) if v.lines.shape[0] else v.lines
+    lines = orthonormal_range(v.lines, tolerances.rank).T if v.lines.shape[0] else v.lines
     verts, rays = v.vertices, v.rays
     if lines.shape[0]:  # minimal-face representatives orthogonal to the lineality space
         verts = verts - (verts @ lines.T) @ lines
@@ -62,8 +55,11 @@ def extreme_generators(
     scale = np.maximum(1.0, np.linalg.norm(verts, axis=1))
     tight_v = np.abs(verts @ h.A.T - h.b) <= _SLACK * tolerances.incidence * scale[:, None]
     tight_r = np.abs(rays @ h.A.T) <= _SLACK * tolerances.incidence
-    keep_v = [_rank(np.vstack([h.A_eq, h.A[t]]), tolerances.rank) >= d - lin for t in tight_v]
-    keep_r = [_rank(np.vstack([h.A_eq, h.A[t]]), tolerances.rank) >= d - lin - 1 for t in tight_r]
+    def rank(tight: np.ndarray) -> int:
+        return matrix_rank(np.vstack([h.A_eq, h.A[tight]]), tolerances.rank)
+
+    keep_v = [rank(t) >= d - lin for t in tight_v]
+    keep_r = [rank(t) >= d - lin - 1 for t in tight_r]
     pruned = VPolyhedron(verts[np.array(keep_v, dtype=bool)],
                          rays[np.array(keep_r, dtype=bool)] if rays.shape[0] else rays,
                          lines, dim=d)
@@ -162,7 +158,3 @@ def _pair_sum(a: VPolyhedron, b: VPolyhedron, *, recession_complete: bool) -> VP
     return VPolyhedron(verts, np.vstack([a.rays, b.rays]), np.vstack([a.lines, b.lines]), dim=d)
 
 
-def _orthonormal_basis(lines: np.ndarray) -> np.ndarray:
-    _, sigma, vt = np.linalg.svd(lines, full_matrices=False)
-    rank = int(np.sum(sigma > 1e-9 * max(1.0, float(sigma[0]))))
-    return vt[:rank]
