@@ -40,6 +40,8 @@ __all__ = [
 _PAIR_CHUNK = 4096  # candidate pairs tested at once
 _MAX_ZERO = 1e-8  # a ray whose zero band exceeds this cannot certify any incidence
 _DENSE_GRAM = 200_000  # common-row masks up to this many entries use a dense product
+_EPS = float(np.finfo(float).eps)
+_REFINE_ABOVE = 1e-12  # new rays whose propagated error bound exceeds this are recomputed (SVD)
 # Third-smallest eigenvalue of a common-row Gram matrix (rows at unit norm), relative to its
 # largest: above _RANK_POSITIVE (a relative singular value > 1e-4) the rank is certainly
 # dim - 2. Gram eigenvalues cannot certify a rank deficiency (their error is ~1e-16 |S|), so
@@ -306,10 +308,18 @@ def _double_description(work: np.ndarray, dim: int, labels: np.ndarray, tol: Tol
         else:
             ip = jn = np.zeros(0, dtype=int)
         new_rays = values[ip, None] * rays[jn] - values[jn, None] * rays[ip]
-        new_rays /= np.linalg.norm(new_rays, axis=1, keepdims=True)
+        norms = np.linalg.norm(new_rays, axis=1)
+        new_rays /= norms[:, None]
         new_zero = zero_sets[ip] & zero_sets[jn]
         new_zero[:, i] = True
-        new_rays, new_errors = _refine(new_rays, new_zero[:, : i + 1], work[: i + 1], dim)
+        # Forward error of r = a r- - b r+ (unit parents with errors e, a and b computed to
+        # e + eps): (|a| e + |b| e + 2 (e + eps)) / |r|. Rays above _REFINE_ABOVE are recomputed.
+        parent = np.maximum(errors[ip], errors[jn]) + 4 * _EPS
+        new_errors = (np.abs(values[ip]) + np.abs(values[jn]) + 2.0) * parent / norms
+        loose = np.flatnonzero(new_errors > _REFINE_ABOVE)
+        if loose.size:
+            new_rays[loose], new_errors[loose] = _refine(
+                new_rays[loose], new_zero[loose, : i + 1], work[: i + 1], dim)
         survivors = signs >= 0
         rays = np.vstack([rays[survivors], new_rays])
         errors = np.concatenate([errors[survivors], new_errors])
