@@ -14,10 +14,14 @@ $(VENV)/.synced: pyproject.toml uv.lock
 setup: $(VENV)/.synced
 
 test: setup
+	@if [ ! -x /usr/bin/chromium ] && command -v apt-get >/dev/null 2>&1; then \
+		sudo=$$([ "$$(id -u)" -eq 0 ] || echo sudo); \
+		$$sudo apt-get update && $$sudo apt-get install -y chromium; \
+	fi
 	$(VENV)/bin/python -m pytest -q -p no:cacheprovider
 
 demo: setup
-	$(VENV)/bin/python -m cli.demo
+	$(VENV)/bin/python -m cli.demo --report report
 
 lint: setup
 	$(VENV)/bin/ruff check feasibility scenes balance cli web tests

@@ -15,7 +15,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from bench import bench_cwc_conversion, bench_support_polygon  # noqa: E402
+from bench import bench_cwc_conversion, bench_support_polygon, bench_web_update  # noqa: E402
 
 
 def _verdict(*, met: bool) -> str:
@@ -52,6 +52,8 @@ def main() -> None:
               f"{_verdict(met=max(ratios) <= 0.1 and accurate)}")
     else:
         print("goal polygon: not measured (pypoman missing)")
+    print()
+    print(bench_web_update.report(bench_web_update.run()))
 
 
 if __name__ == "__main__":

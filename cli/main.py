@@ -15,7 +15,7 @@ import typer
 from typer.core import TyperGroup
 from typer.exceptions import TyperException
 
-from cli.commands import check, convert, polygon, scenes, schema, validate, web
+from cli.commands import check, convert, polygon, report, scenes, schema, validate, web
 from cli.console import print_error
 from cli.exit_codes import ExitCode
 from feasibility.exceptions import StancelabError
@@ -59,6 +59,7 @@ app.command("schema")(schema.schema)
 app.command("scenes")(scenes.scenes)
 app.command("web")(web.web)
 app.command("validate")(validate.validate)
+app.command("report")(report.report)
 
 
 def main() -> None:

@@ -1,0 +1,132 @@
+"""The app in a real browser: Debian's chromium driven by Playwright (no `playwright install`).
+
+Each test loads the page, drives the GUI controls as a user would, and checks both what is drawn
+(screenshot pixels of the polygon's colour) and the session's scene state.
+"""
+
+from __future__ import annotations
+
+import io
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.spatial import ConvexHull
+
+from web.app import start_app
+from web.polygon_view import POLYGON_COLOR
+from web.settings import ServerSettings
+
+CHROMIUM = Path("/usr/bin/chromium")
+ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+        "--disable-component-update", "--disable-sync"]
+
+pytestmark = pytest.mark.skipif(
+    not CHROMIUM.exists(),
+    reason="/usr/bin/chromium is missing: `apt-get install chromium` (make test does this)")
+
+
+@pytest.fixture(scope="module")
+def browser():
+    sync_api = pytest.importorskip("playwright.sync_api")
+    with sync_api.sync_playwright() as playwright:
+        chromium = playwright.chromium.launch(executable_path=str(CHROMIUM), args=ARGS)
+        yield chromium
+        chromium.close()
+
+
+@pytest.fixture()
+def app():
+    settings = ServerSettings(port=0, show_robot=False, robustness=False, light_graphics=True,
+                              validation_duration=0.4)
+    server = start_app("flat_double_support", settings=settings)
+    yield server
+    server.stop()
+
+
+def _open(browser, app):
+    page = browser.new_page(viewport={"width": 1280, "height": 800})
+    page.goto(app.url)
+    (session,) = app.wait_for_sessions(1)
+    page.get_by_label("Friction").wait_for(timeout=20000)
+    return page, session
+
+
+def _polygon_pixels(page) -> np.ndarray:
+    """Mask of screenshot pixels close to the polygon colour (the 3D view only)."""
+    from PIL import Image
+
+    image = np.asarray(Image.open(io.BytesIO(page.screenshot())).convert("RGB"), dtype=int)
+    return np.all(np.abs(image - np.array(POLYGON_COLOR)) <= 40, axis=2)
+
+
+def _wait_for(condition, timeout: float = 10.0) -> None:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if condition():
+            return
+        time.sleep(0.1)
+    raise AssertionError("condition not met in time")
+
+
+def _set_number(page, label: str, value: str, index: int = 0) -> None:
+    field = page.get_by_label(label) if index == 0 else page.locator(
+        f"xpath=(//label[text()='{label}']/ancestor::div[2]//input)[{index + 1}]")
+    field.fill(value)
+    field.press("Enter")
+
+
+def _hull_area(scene) -> float:
+    corners = np.vstack([c.outline_world()[:, :2] for c in scene.contacts])
+    return float(ConvexHull(corners).volume)
+
+
+def test_polygon_drawn_and_follows_a_size_edit(browser, app) -> None:
+    """The polygon is on screen; growing a foot in the panel changes the polygon, the margin
+    and the drawing, and the new polygon is the convex hull of the feet (flat, fmin = 0)."""
+    page, session = _open(browser, app)
+    time.sleep(1.5)  # let WebGL draw
+    before = _polygon_pixels(page)
+    assert before.sum() > 50
+    start = session.snapshot()
+    assert start["area"] == pytest.approx(0.2 * 0.27, rel=1e-6)
+    assert start["margin"] == pytest.approx(0.1, abs=1e-6)
+    _set_number(page, "Size [m]", "0.5")
+    _wait_for(lambda: session.scene.contact("left_foot").size[0] == 0.5)
+    after = session.snapshot()
+    assert after["area"] == pytest.approx(_hull_area(session.scene), rel=1e-5)
+    assert after["area"] > start["area"] + 0.01
+    assert after["margin"] != pytest.approx(start["margin"], abs=1e-3)
+    page.get_by_text(f"CoM margin: {1000 * after['margin']:.1f} mm").wait_for(timeout=5000)
+    time.sleep(1.0)
+    drawn = _polygon_pixels(page)
+    assert drawn.sum() > 50
+    assert np.logical_xor(before, drawn).sum() > 50  # the drawn outline moved
+    page.close()
+
+
+def test_invalid_edit_shows_message_and_keeps_scene(browser, app) -> None:
+    """A negative friction typed in the panel shows the rejection; the scene is unchanged."""
+    page, session = _open(browser, app)
+    scene = session.scene
+    _set_number(page, "Friction", "-0.1")
+    message = "contacts[0].friction: must be >= 0, got -0.1"
+    page.get_by_text(message).wait_for(timeout=5000)
+    assert session.scene == scene
+    assert session.snapshot()["message"] == message
+    page.close()
+
+
+def test_validate_runs_and_loads_playback(browser, app) -> None:
+    """"Validate" runs MuJoCo in the background, shows the outcome and enables playback."""
+    page, session = _open(browser, app)
+    page.get_by_role("button", name="Validate").click()
+    page.get_by_text("Outcome:").wait_for(timeout=25000)
+    report = session.report
+    assert report is not None
+    assert report.outcome.value in ("passed", "fell", "slipped", "qp_infeasible")
+    assert report.trajectory.duration == pytest.approx(0.4, abs=0.01)
+    _wait_for(lambda: session.validation_panel.playback.frames > 0)
+    assert not session.validation_panel.playback.slider.disabled
+    page.close()

@@ -1,0 +1,69 @@
+"""The robot panel: "Solve posture", "Validate" with progress, metrics, trajectory playback.
+
+Validation runs MuJoCo in the background (see :mod:`web.session`); the buttons are disabled
+meanwhile.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from web.playback import Playback
+from web.robot_actions import availability
+
+__all__ = ["ValidationPanel", "report_markdown"]
+
+
+def report_markdown(report: Any) -> str:
+    """The metrics of a balance ``ValidationReport`` as Markdown (SI units)."""
+    m = report.metrics
+    lines = [
+        f"**Outcome:** {report.outcome.value} ({'PASS' if report.passed else 'FAIL'})",
+        f"**Robot:** {report.robot}, {report.trajectory.duration:.2f} s simulated",
+        f"**CoM error:** max {1000 * m.com_error_max:.1f} mm, final "
+        f"{1000 * m.com_error_final:.1f} mm",
+        f"**Slip:** max {1000 * m.slip_max:.2f} mm",
+        "**Min normal force:** " + ", ".join(f"{k} {v:.1f} N"
+                                             for k, v in m.min_normal_force.items()),
+        f"**QP failures:** {m.qp_failures}; real-time factor {m.real_time_factor:.2f}",
+    ]
+    lines.extend(f"*{note}*" for note in report.notes)
+    return "  \n".join(lines)
+
+
+class ValidationPanel:
+    """Posture and validation controls of one tab.
+
+    Args:
+        gui: the tab's Viser GUI API.
+        on_solve: called (no arguments) when "Solve posture" is clicked.
+        on_validate: called (no arguments) when "Validate" is clicked.
+        pose: poses the drawn robot from a MuJoCo qpos (for playback).
+    """
+
+    def __init__(self, gui: Any, *, on_solve: Any, on_validate: Any, pose: Any) -> None:
+        reasons = availability()
+        with gui.add_folder("Robot"):
+            self.solve = gui.add_button("Solve posture")
+            self.validate = gui.add_button("Validate")
+            self.progress = gui.add_progress_bar(0.0, visible=False, animated=True)
+            self.result = gui.add_markdown(" ".join(r for r in reasons.values() if r))
+            self.playback = Playback(gui, pose)
+        self.solve.on_click(lambda _: on_solve())
+        self.validate.on_click(lambda _: on_validate())
+
+    def start(self, text: str) -> None:
+        """Disable the buttons and show the progress bar and `text` while a job runs."""
+        self.solve.disabled = self.validate.disabled = True
+        self.progress.value = 0.0
+        self.progress.visible = True
+        self.result.content = text
+
+    def finish(self) -> None:
+        """Enable the buttons again and hide the progress bar."""
+        self.solve.disabled = self.validate.disabled = False
+        self.progress.visible = False
+
+    def set_progress(self, fraction: float) -> None:
+        """Show progress in [0, 1]."""
+        self.progress.value = float(100.0 * fraction)
