@@ -6,14 +6,19 @@ signed distance to the polygon edge [m], the (3.51) wrench margin to the nearest
 P(A, b) [N], the force robustness [N], the support polygon's area [m^2], the number of facets of
 P(A, b) and the time [s]. A scene that fails is reported in its row; the others still run. Exit
 status 0 when every verdict is as expected, 1 otherwise.
+
+With ``--report DIR`` (what ``make demo`` runs) the library goes through `stancelab report`
+instead (in parallel, with the top-view figures and 3D posture images, cached), the table is
+built from its results, and the last line says where the report's index page is.
 """
 
 from __future__ import annotations
 
 import math
+import os
 import time
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 from rich.table import Table
@@ -63,10 +68,45 @@ def _row(evaluation: SceneEvaluation, seconds: float) -> list[str | Text]:
     ]
 
 
+def _record_row(record: dict[str, Any]) -> tuple[list[str | Text], bool]:
+    """(table row, verdict as expected) of one `stancelab report` record."""
+    check = record.get("check")
+    if check is None:
+        return [record.get("scene") or record["file"], Text("error", style="bold red"), "NO",
+                Text(str(record["error"]), style="red"), "", "", "", "", ""], False
+    ok = check["expect"] is None or check["expect"] == check["verdict"]
+    robust = check["robustness"]
+    return [check["scene"], Text(check["verdict"], style="green" if ok else "bold red"),
+            "-" if check["expect"] is None else ("yes" if ok else "NO"),
+            _signed(check["com_margin"], 3), _signed(check["wrench_margin"], 0),
+            "-" if robust is None else f"{round(robust) + 0:.0f}",
+            f"{check['support_polygon']['area']:.4f}", str(check["cwc"]["facets"]),
+            f"{check['timings']['total']:.2f}"], ok
+
+
+def _report_rows(output: Path) -> tuple[list[list[str | Text]], bool, Path]:
+    from cli.commands.report import run_with_progress
+    from cli.report.batch import BatchOptions
+
+    files = [str(entry.file) for entry in list_library()]
+    options = BatchOptions(output=output, workers=max(1, os.cpu_count() or 1))
+    result = run_with_progress(files, options)
+    rows, all_ok = [], result.summary["failed"] == 0
+    for record in result.records:
+        row, ok = _record_row(record)
+        rows.append(row)
+        all_ok &= ok
+    return rows, all_ok, result.index
+
+
 def demo(
     *,
     figures: Annotated[
         Path | None, typer.Option("--figures", help="Also write one top-view SVG per scene here.")
+    ] = None,
+    report: Annotated[
+        Path | None, typer.Option("--report", help="Run `stancelab report` on the library into "
+                                  "this folder and build the table from it.")
     ] = None,
 ) -> None:
     """Evaluate the whole built-in scene library and print a summary table."""
@@ -77,6 +117,11 @@ def demo(
     table.add_column("verdict", no_wrap=True, min_width=10)
     for header in ("ok", "margin", "wrench", "robust", "area", "facets", "time"):
         table.add_column(header, justify="right", no_wrap=True)
+    if report is not None:
+        rows, all_ok, index = _report_rows(report)
+        for row in rows:
+            table.add_row(*row)
+        _finish(table, all_ok, f"index page: {index}")
     if figures is not None:
         figures.mkdir(parents=True, exist_ok=True)
     all_ok = True
@@ -94,11 +139,17 @@ def demo(
         table.add_row(*_row(evaluation, seconds))
         if figures is not None:
             save_polygon_figure(evaluation, figures / f"{entry.file.stem}.svg")
-    stdout_console().print(table)
     if figures is not None:
         print_note(f"wrote the figures to {figures}")
+    _finish(table, all_ok)
+
+
+def _finish(table: Table, all_ok: bool, last_line: str | None = None) -> None:  # noqa: FBT001
+    stdout_console().print(table)
     summary = "every verdict as expected" if all_ok else "some verdicts NOT as expected"
     stdout_console().print(Text(summary, style="bold green" if all_ok else "bold red"))
+    if last_line is not None:
+        stdout_console().print(last_line, soft_wrap=True)
     raise typer.Exit(int(ExitCode.OK if all_ok else ExitCode.NEGATIVE))
 
 

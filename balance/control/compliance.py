@@ -1,0 +1,98 @@
+"""Cartesian compliances of chapter 4, parameters in world axes (ref = W), as the MCB uses them.
+
+Translational stiffness (4.15): F_A = (-K_trans x_DA; 0) with x_DA = x_A - x_D.
+Rotational stiffness (4.22, 4.28): co-stiffness K~ = tr(K_rot)/2 I - K_rot,
+S(tau_A) = K~ R_D R_A^T - R_A R_D^T K~; small errors give tau_A ~= -K_rot theta.
+Damping (4.32): F_A = -D (v_A - Omega_AD v_D), Omega_AD = blkdiag(I, R_A R_D^T) (Table 4.4).
+All wrenches are (f [N]; tau [N·m]) acting on frame A, world axes, about A's origin.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import numpy.typing as npt
+
+__all__ = [
+    "cartesian_compliance",
+    "co_stiffness",
+    "damping_wrench",
+    "rotational_potential_quaternion",
+    "rotational_potential_trace",
+    "rotational_torque",
+    "translational_wrench",
+]
+
+
+def co_stiffness(k_rot: npt.ArrayLike) -> np.ndarray:
+    """Return K~ = tr(K)/2 I - K (3, 3) [N·m/rad] (4.22)."""
+    k = np.asarray(k_rot, dtype=float)
+    return 0.5 * np.trace(k) * np.eye(3) - k
+
+
+def translational_wrench(x_a: npt.ArrayLike, x_d: npt.ArrayLike,
+                         k_trans: npt.ArrayLike) -> np.ndarray:
+    """Return F_A = (-K x_DA; 0) (6,) [N, N·m], world axes (4.15)."""
+    f = -np.asarray(k_trans, float) @ (np.asarray(x_a, float) - np.asarray(x_d, float))
+    return np.concatenate([f, np.zeros(3)])
+
+
+def rotational_torque(rotation_a: npt.ArrayLike, rotation_d: npt.ArrayLike,
+                      k_rot: npt.ArrayLike) -> np.ndarray:
+    """Return tau_A (3,) [N·m], world axes: vee(K~ R_D R_A^T - R_A R_D^T K~) (4.28)."""
+    r_a = np.asarray(rotation_a, float)
+    r_d = np.asarray(rotation_d, float)
+    k_tilde = co_stiffness(k_rot)
+    s = k_tilde @ r_d @ r_a.T - r_a @ r_d.T @ k_tilde
+    return np.array([s[2, 1], s[0, 2], s[1, 0]])
+
+
+def rotational_potential_trace(rotation_a: npt.ArrayLike, rotation_d: npt.ArrayLike,
+                               k_rot: npt.ArrayLike) -> float:
+    """Return V = -tr(R_A^T K~ R_D) + tr(K~) [J] (4.22), ref W."""
+    k_tilde = co_stiffness(k_rot)
+    return float(-np.trace(np.asarray(rotation_a, float).T @ k_tilde
+                           @ np.asarray(rotation_d, float)) + np.trace(k_tilde))
+
+
+def rotational_potential_quaternion(rotation_a: npt.ArrayLike, rotation_d: npt.ArrayLike,
+                                    k_rot: npt.ArrayLike) -> float:
+    """Return V = 2 eps^T R_D^T K R_D eps [J] (4.18), eps the vector part of quat(R_D^T R_A)."""
+    from feasibility.spatial import matrix_to_quat_wxyz
+
+    r_d = np.asarray(rotation_d, float)
+    eps = matrix_to_quat_wxyz(r_d.T @ np.asarray(rotation_a, float))[1:]
+    return float(2.0 * eps @ r_d.T @ np.asarray(k_rot, float) @ r_d @ eps)
+
+
+def damping_wrench(twist_a: npt.ArrayLike, twist_d: npt.ArrayLike, damping: npt.ArrayLike,
+                   *, rotation_a: npt.ArrayLike, rotation_d: npt.ArrayLike) -> np.ndarray:
+    """Return F_A = -D (v_A - Omega_AD v_D) (6,), Omega_AD = blkdiag(I, R_A R_D^T) (4.32)."""
+    v_d = np.array(twist_d, dtype=float)
+    v_d[3:] = np.asarray(rotation_a, float) @ np.asarray(rotation_d, float).T @ v_d[3:]
+    return -np.asarray(damping, float) @ (np.asarray(twist_a, float) - v_d)
+
+
+def cartesian_compliance(
+    *,
+    position: npt.ArrayLike,
+    rotation: npt.ArrayLike,
+    twist: npt.ArrayLike,
+    position_target: npt.ArrayLike,
+    rotation_target: npt.ArrayLike,
+    k_trans: npt.ArrayLike,
+    k_rot: npt.ArrayLike,
+    damping: npt.ArrayLike,
+) -> tuple[np.ndarray, float]:
+    """Return (F_A (6,) [N, N·m] on frame A, world axes; stored energy V^K [J]) (4.10), v_D = 0.
+
+    Used for the CoM/base compliance (6.1) (A = frame C: x_c and R_b) and the interaction
+    compliances (6.3).
+    """
+    wrench = translational_wrench(position, position_target, k_trans)
+    wrench[3:] += rotational_torque(rotation, rotation_target, k_rot)
+    wrench += damping_wrench(twist, np.zeros(6), damping, rotation_a=rotation,
+                             rotation_d=rotation_target)
+    dx = np.asarray(position, float) - np.asarray(position_target, float)
+    energy = 0.5 * dx @ np.asarray(k_trans, float) @ dx
+    energy += rotational_potential_trace(rotation, rotation_target, k_rot)
+    return wrench, float(energy)

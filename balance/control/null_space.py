@@ -1,0 +1,46 @@
+"""Null-space posture controller (6.31)-(6.33)."""
+
+from __future__ import annotations
+
+import numpy as np
+import numpy.typing as npt
+from scipy.linalg import cho_factor, cho_solve
+
+__all__ = ["null_space_projector", "null_space_torque", "posture_torque"]
+
+
+def posture_torque(q: npt.ArrayLike, q_dot: npt.ArrayLike, q_desired: npt.ArrayLike, *,
+                   stiffness: float, damping: float) -> np.ndarray:
+    """Return tau_pose = -K_pose (q - q_d) - D_pose q_dot (n,) [N·m] (6.33)."""
+    return (-stiffness * (np.asarray(q, float) - np.asarray(q_desired, float))
+            - damping * np.asarray(q_dot, float))
+
+
+def null_space_torque(joint_jacobian: npt.ArrayLike, joint_inertia: npt.ArrayLike,
+                      torque: npt.ArrayLike, *, regularisation: float = 1e-8) -> np.ndarray:
+    """Return N_null tau (n,) [N·m], N_null = I - J'^T (J'^{M+})^T (6.31)-(6.32).
+
+    J'^{M+} = M_qq^-1 J'^T (J' M_qq^-1 J'^T)^-1 is the dynamically consistent pseudoinverse with
+    the CoM-coordinate joint inertia M_qq (3.20); a small `regularisation` keeps the inverse
+    defined near singular J'.
+    """
+    jp = np.asarray(joint_jacobian, float)
+    m = np.asarray(joint_inertia, float)
+    tau = np.asarray(torque, float)
+    factor = cho_factor(m, check_finite=False)
+    solved = cho_solve(factor, np.column_stack([jp.T, tau]), check_finite=False)
+    m_inv_jt, m_inv_tau = solved[:, :-1], solved[:, -1]
+    lam_inv = jp @ m_inv_jt
+    lam_inv[np.diag_indices_from(lam_inv)] += regularisation
+    y = np.linalg.solve(lam_inv, jp @ m_inv_tau)
+    return tau - jp.T @ y
+
+
+def null_space_projector(joint_jacobian: npt.ArrayLike, joint_inertia: npt.ArrayLike, *,
+                         regularisation: float = 1e-8) -> np.ndarray:
+    """Return N_null (n, n) (6.31), column by column (for tests; the controller uses the above)."""
+    n = np.asarray(joint_inertia).shape[0]
+    return np.column_stack([null_space_torque(joint_jacobian, joint_inertia, e,
+                                              regularisation=regularisation)
+                            for e in np.eye(n)])
+

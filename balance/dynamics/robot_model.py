@@ -1,0 +1,146 @@
+"""`RobotModel`: the Pinocchio model of a profile's MJCF file, with its contact frames added.
+
+Pinocchio conventions stay inside this adapter: configurations q (nq,) hold the base quaternion as
+(x, y, z, w) and velocities v (nv,) hold the base twist in base (local) axes; see
+:mod:`balance.conventions` for the MuJoCo side. ``data.oMf`` (Pinocchio's "origin-to-frame"
+placements) is read only here.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import numpy.typing as npt
+import pinocchio as pin
+
+from balance.exceptions import RobotModelError
+from balance.robots.profile import RobotProfile
+from feasibility.spatial import Transform
+
+__all__ = ["RobotModel"]
+
+_LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+
+
+class RobotModel:
+    """A floating-base robot: mass, CoM, M(q), g(q), frame poses and Jacobians.
+
+    Call :meth:`update` with (q, v) before reading kinematic quantities; they refer to the last
+    update.
+
+    Raises:
+        RobotModelError: on construction, when the file cannot be parsed, has no free joint, or a
+            profile frame names a body the model lacks.
+    """
+
+    def __init__(self, profile: RobotProfile) -> None:
+        path = profile.model_path()
+        try:
+            model = pin.buildModelFromMJCF(str(path), pin.JointModelFreeFlyer())
+        except Exception as exc:  # Pinocchio raises ValueError/RuntimeError with the reason
+            try:
+                model = pin.buildModelFromMJCF(str(path))
+            except Exception:
+                raise RobotModelError(f"cannot build a Pinocchio model from {path}: {exc}") from exc
+        if model.nq != model.nv + 1 or model.joints[1].shortname() != "JointModelFreeFlyer":
+            raise RobotModelError(f"robot model {path} has no floating base (free joint)")
+        self.profile = profile
+        self._frame_ids: dict[str, int] = {}
+        for frame in profile.contact_frames:
+            if not model.existBodyName(frame.body):
+                raise RobotModelError(f"robot {profile.name!r}: contact frame {frame.name!r} "
+                                      f"is on body {frame.body!r}, which the model lacks")
+            body_id = model.getBodyId(frame.body)
+            parent = model.frames[body_id]
+            t = frame.transform_frame_to_body
+            placement = parent.placement * pin.SE3(t.rotation, t.translation)
+            new = pin.Frame(f"contact:{frame.name}", parent.parentJoint, body_id, placement,
+                            pin.FrameType.OP_FRAME)
+            self._frame_ids[frame.name] = model.addFrame(new, append_inertia=False)
+        self.model = model
+        self.data = model.createData()
+        self.joint_names: tuple[str, ...] = tuple(model.names[2:])
+        self.n_joints = model.nv - 6
+        self.mass = float(pin.computeTotalMass(model))
+        self.torque_limits = np.array(model.effortLimit[6:], dtype=float)
+        self.q_lower = np.array(model.lowerPositionLimit[7:], dtype=float)
+        self.q_upper = np.array(model.upperPositionLimit[7:], dtype=float)
+        self.q = pin.neutral(model)
+        self.v = np.zeros(model.nv)
+
+    def frame_id(self, name: str) -> int:
+        """Return the Pinocchio id of contact frame `name` (RobotModelError if unknown)."""
+        if name not in self._frame_ids:
+            self.profile.frame(name)  # raises with the list of frames
+        return self._frame_ids[name]
+
+    def update(self, q: npt.ArrayLike, v: npt.ArrayLike | None = None) -> None:
+        """Compute kinematics, frame placements, joint Jacobians and the CoM at (q, v)."""
+        self.q = np.asarray(q, dtype=float)
+        self.v = np.zeros(self.model.nv) if v is None else np.asarray(v, dtype=float)
+        pin.forwardKinematics(self.model, self.data, self.q, self.v)
+        pin.computeJointJacobians(self.model, self.data, self.q)
+        pin.updateFramePlacements(self.model, self.data)
+        pin.centerOfMass(self.model, self.data, self.q, self.v, compute_subtree_coms=False)
+        pin.jacobianCenterOfMass(self.model, self.data, self.q, compute_subtree_coms=False)
+
+    def com(self) -> np.ndarray:
+        """Return the CoM x_c [m], world frame, shape (3,)."""
+        return np.array(self.data.com[0])
+
+    def com_velocity(self) -> np.ndarray:
+        """Return the CoM velocity [m/s], world frame, shape (3,)."""
+        return np.array(self.data.vcom[0])
+
+    def com_jacobian(self) -> np.ndarray:
+        """Return J_com (3, nv) [m]: x_c_dot = J_com v, world axes, Pinocchio's v."""
+        return np.array(self.data.Jcom)
+
+    def base_rotation(self) -> np.ndarray:
+        """Return R_b (3, 3), base-to-world rotation."""
+        return np.array(self.data.oMi[1].rotation)
+
+    def base_angular_velocity(self) -> np.ndarray:
+        """Return omega_b [rad/s], world axes, shape (3,)."""
+        return self.base_rotation() @ self.v[3:6]
+
+    def frame_transform(self, name: str) -> Transform:
+        """Return the pose of contact frame `name`: p_world = R p_frame + t."""
+        placement = self.data.oMf[self.frame_id(name)]  # oMf: frame -> world placement
+        return Transform(placement.rotation, placement.translation)
+
+    def frame_position(self, name: str) -> np.ndarray:
+        """Return the origin [m] of contact frame `name`, world frame, shape (3,)."""
+        return np.array(self.data.oMf[self.frame_id(name)].translation)
+
+    def frame_rotation(self, name: str) -> np.ndarray:
+        """Return the frame-to-world rotation (3, 3) of contact frame `name`."""
+        return np.array(self.data.oMf[self.frame_id(name)].rotation)
+
+    def frame_jacobian(self, name: str) -> np.ndarray:
+        """Return J_i (6, nv): (x_dot_i; omega_i) in world axes (LOCAL_WORLD_ALIGNED) = J_i v."""
+        return pin.getFrameJacobian(self.model, self.data, self.frame_id(name), _LWA)
+
+    def frame_twist(self, name: str) -> np.ndarray:
+        """Return (x_dot_i [m/s]; omega_i [rad/s]) of frame `name`, world axes, shape (6,)."""
+        return self.frame_jacobian(name) @ self.v
+
+    def mass_matrix(self) -> np.ndarray:
+        """Return M(q) (nv, nv) [kg, kg·m, kg·m^2] in Pinocchio's coordinates (3.9)."""
+        upper = pin.crba(self.model, self.data, self.q)
+        return np.triu(upper) + np.triu(upper, 1).T
+
+    def gravity(self) -> np.ndarray:
+        """Return g(q) (nv,) [N, N·m], the generalised gravity force of (3.9), Pinocchio's v."""
+        return np.array(pin.computeGeneralizedGravity(self.model, self.data, self.q))
+
+    def integrate(self, q: npt.ArrayLike, dv: npt.ArrayLike) -> np.ndarray:
+        """Return q (+) dv on the configuration manifold, shape (nq,)."""
+        return np.array(pin.integrate(self.model, np.asarray(q, float), np.asarray(dv, float)))
+
+    def configuration(self, *, base_position: npt.ArrayLike, base_quat_wxyz: npt.ArrayLike,
+                      joints: npt.ArrayLike) -> np.ndarray:
+        """Return q (nq,) of a base pose (position [m], world; quaternion w, x, y, z) and joints."""
+        from balance.conventions import quat_wxyz_to_xyzw
+
+        return np.concatenate([np.asarray(base_position, float),
+                               quat_wxyz_to_xyzw(base_quat_wxyz), np.asarray(joints, float)])

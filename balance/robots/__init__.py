@@ -1,0 +1,31 @@
+"""Robot profiles: built-in humanoids by name, and :class:`RobotProfile` for any other model."""
+
+from __future__ import annotations
+
+from balance.exceptions import RobotModelError
+from balance.robots.profile import ContactFrame, RobotProfile
+
+__all__ = ["ContactFrame", "RobotProfile", "builtin_profile", "builtin_robot_names"]
+
+
+def builtin_robot_names() -> tuple[str, ...]:
+    """Return the names of the robots that have a built-in profile."""
+    return ("apollo", "g1")
+
+
+def builtin_profile(name: str) -> RobotProfile:
+    """Return the built-in profile `name` ("g1", "apollo").
+
+    Raises:
+        RobotModelError: for other names, listing the built-in ones.
+    """
+    if name == "g1":
+        from balance.robots.g1 import G1_PROFILE
+
+        return G1_PROFILE
+    if name == "apollo":
+        from balance.robots.apollo import APOLLO_PROFILE
+
+        return APOLLO_PROFILE
+    raise RobotModelError(f"no built-in profile for robot {name!r}; built-in profiles are "
+                          f"{', '.join(builtin_robot_names())}")

@@ -1,0 +1,136 @@
+"""The simulation loop: 1 kHz control on the simulator's state, pushes, recording."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+
+import mujoco
+import numpy as np
+
+from balance.control.mcb_controller import McbController
+from balance.exceptions import SimulationError
+from balance.sim.blas_threads import single_threaded_blas
+from balance.sim.pushes import Push
+from balance.sim.trajectory import Trajectory
+from balance.sim.world_builder import World
+
+__all__ = ["measured_contact_wrenches", "run"]
+
+
+def measured_contact_wrenches(world: World, names: Sequence[str],
+                              points: np.ndarray) -> np.ndarray:
+    """Return the simulated wrench (psi_sup, 6) [N, N·m] each surface applies to the robot.
+
+    World axes, about `points` (psi_sup, 3) (the support frames' origins).
+    """
+    model, data = world.model, world.data
+    index = {world.surface_geoms[name]: k for k, name in enumerate(names)}
+    out = np.zeros((len(names), 6))
+    local = np.zeros(6)
+    for c in range(data.ncon):
+        contact = data.contact[c]
+        k = index.get(contact.geom1)
+        sign = 1.0  # the force on geom2 (the robot) is +frame^T f when the surface is geom1
+        if k is None:
+            k = index.get(contact.geom2)
+            sign = -1.0
+            if k is None:
+                continue
+        mujoco.mj_contactForce(model, data, c, local)
+        frame = contact.frame.reshape(3, 3)
+        f = sign * frame.T @ local[:3]
+        r = contact.pos - points[k]
+        out[k, :3] += f
+        out[k, 3:] += (r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2],
+                       r[0] * f[1] - r[1] * f[0])
+    return out
+
+
+def run(world: World, controller: McbController, *, duration: float,
+        pushes: Sequence[Push] = (),
+        schedule: Callable[[float, McbController], None] | None = None,
+        qpos_every: int = 20) -> Trajectory:
+    """Simulate `duration` [s] with `controller` at every simulator step (1 kHz by default).
+
+    Args:
+        world: the compiled world (its data is advanced).
+        controller: the MCB controller, called at every simulator step.
+        duration: simulated time [s].
+        pushes: pushes to apply.
+        schedule: called as schedule(t, controller) before each step (moving set points).
+        qpos_every: stride [steps] of the recorded configurations.
+
+    Raises:
+        SimulationError: the state becomes non-finite.
+    """
+    model = world.model
+    steps = int(round(duration / world.timestep))
+    names = tuple(s.name for s in controller.supports)
+    psi = len(controller.frames)
+    n = controller.robot.n_joints
+    body_ids = {p.body: model.body(p.body).id for p in pushes}
+    rec_t = np.zeros(steps)
+    rec_com = np.zeros((steps, 3))
+    rec_target = np.zeros((steps, 3))
+    rec_pos = np.zeros((steps, len(names), 3))
+    rec_rot = np.zeros((steps, len(names), 3, 3))
+    rec_cmd = np.zeros((steps, psi, 6))
+    rec_meas = np.zeros((steps, len(names), 6))
+    rec_tau = np.zeros((steps, n))
+    rec_ok = np.zeros(steps, dtype=bool)
+    rec_status: list[str] = []
+    rec_time = np.zeros((steps, 3))
+    rec_qpos = []
+    normals = None
+    start_wall = time.perf_counter()
+    with single_threaded_blas():
+        normals = _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, names,
+                        (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, rec_meas, rec_tau,
+                         rec_ok, rec_status, rec_time, rec_qpos))
+    wall = time.perf_counter() - start_wall
+    return Trajectory(rec_t, rec_com, rec_target, names, rec_pos, rec_rot, rec_cmd, rec_meas,
+                      normals if normals is not None else np.zeros((len(names), 3)), rec_tau,
+                      controller.robot.torque_limits.copy(), rec_ok, tuple(rec_status),
+                      rec_time, np.array(rec_qpos), qpos_every, wall)
+
+
+def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, names, records):
+    (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, rec_meas, rec_tau, rec_ok,
+     rec_status, rec_time, rec_qpos) = records
+    model, data = world.model, world.data
+    normals = None
+    for k in range(steps):
+        t = data.time
+        if schedule is not None:
+            schedule(t, controller)
+        out = controller.step(data.qpos, data.qvel)
+        data.ctrl[:] = out.torques
+        data.xfrc_applied[:] = 0.0
+        for push in pushes:
+            if push.active(t):
+                data.xfrc_applied[body_ids[push.body], :3] += push.force
+        t0 = time.perf_counter()
+        mujoco.mj_step(model, data)
+        t_sim = time.perf_counter() - t0
+        if not np.all(np.isfinite(data.qpos)):
+            raise SimulationError(f"the simulation diverged at t = {t:.3f} s")
+        robot = controller.robot
+        positions = np.array([robot.frame_position(s.frame) for s in controller.supports])
+        rec_rot[k] = [robot.frame_rotation(s.frame) for s in controller.supports]
+        if normals is None:
+            normals = np.array([robot.frame_rotation(s.frame)[:, 2]
+                                for s in controller.supports])
+        rec_t[k] = t
+        rec_com[k] = robot.com()
+        rec_target[k] = controller.com_target
+        rec_pos[k] = positions
+        rec_cmd[k] = out.wrenches
+        rec_meas[k] = measured_contact_wrenches(world, names, positions)
+        rec_tau[k] = out.torques
+        rec_ok[k] = out.qp_solved
+        rec_status.append(out.qp_status)
+        rec_time[k] = (out.time_dynamics, out.time_qp, t_sim)
+        if k % qpos_every == 0:
+            rec_qpos.append(data.qpos.copy())
+    return normals

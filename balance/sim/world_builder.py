@@ -1,0 +1,212 @@
+"""Scene + posture -> MuJoCo world: the robot with torque motors, a surface under every contact.
+
+* Every contact gets a static box whose top face is the contact plane (oriented with the contact,
+  extending 10 cm beyond it), friction from the scene (priority 2, so the scene's friction wins
+  over the robot geoms'), optionally soft (``SoftGround``: solref timeconst/dampratio).
+* Point contacts get a 1 cm sphere on the robot touching the plane at the frame origin, and
+  surface contacts on frames without sole geometry (a palm) a 1 cm thick pad with the contact's
+  outline; their surfaces collide only with those (contype/conaffinity bit 2). The point model
+  (3.44) is frictionless by choice (a conservative model); the simulated surface gets at least
+  ``POINT_SURFACE_FRICTION`` so that a hand does not slide along a wall it leans on (the thesis's
+  TORO hands had friction too).
+* Friction cones are elliptic with impratio 10: MuJoCo's default soft pyramidal friction lets a
+  palm under a steady tangential load creep at ~9 mm/s.
+* A floor plane 5 cm below the lowest surface catches falls.
+* Loads: :class:`AttachedMass` bodies fixed to robot frames (a box in the hands has mass).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from balance.exceptions import SimulationError
+from balance.robots.profile import RobotProfile
+from balance.robots.torque_motors import load_spec_with_torque_motors
+from feasibility.spatial import matrix_to_quat_wxyz
+from scenes.scene import Scene
+
+__all__ = ["AttachedMass", "SoftGround", "World", "build_world"]
+
+_SURFACE_MARGIN = 0.10
+_SURFACE_HALF_THICKNESS = 0.02
+_HAND_SPHERE = 0.01
+POINT_SURFACE_FRICTION = 1.0
+"""Least Coulomb friction of a simulated surface under a point contact."""
+
+
+@dataclass(frozen=True)
+class SoftGround:
+    """Soft contact for a surface: MuJoCo solref (timeconst [s], dampratio) and solimp."""
+
+    timeconst: float = 0.03
+    dampratio: float = 1.0
+    solimp: tuple[float, float, float] = (0.5, 0.95, 0.02)
+
+
+@dataclass(frozen=True)
+class AttachedMass:
+    """A body of `mass` [kg] fixed to robot contact frame `frame` at its origin (a carried box)."""
+
+    frame: str
+    mass: float
+    half_size: tuple[float, float, float] = (0.05, 0.05, 0.05)
+
+
+@dataclass
+class World:
+    """A compiled world.
+
+    Attributes:
+        model, data: MuJoCo model and data (qpos at the posture).
+        surface_geoms: contact name -> geom id of its surface.
+        timestep: [s].
+    """
+
+    model: mujoco.MjModel
+    data: mujoco.MjData
+    surface_geoms: dict[str, int] = field(default_factory=dict)
+    timestep: float = 0.001
+
+
+def _surface_half_size(scene_contact) -> tuple[float, float]:
+    outline = scene_contact.outline_in_contact_frame()
+    half = np.max(np.abs(outline), axis=0) + _SURFACE_MARGIN
+    return float(half[0]), float(half[1])
+
+
+def _add_surface(spec: mujoco.MjSpec, contact, soft: SoftGround | None, *, padded: bool
+                 ) -> None:
+    transform = contact.transform_contact_to_world
+    hx, hy = _surface_half_size(contact)
+    geom = spec.worldbody.add_geom()
+    geom.name = f"surface:{contact.name}"
+    geom.type = mujoco.mjtGeom.mjGEOM_BOX
+    geom.size = [hx, hy, _SURFACE_HALF_THICKNESS]
+    geom.pos = transform.apply(np.array([[0.0, 0.0, -_SURFACE_HALF_THICKNESS]]))[0]
+    geom.quat = matrix_to_quat_wxyz(transform.rotation)
+    friction = contact.friction
+    if contact.type == "point":
+        friction = max(friction, POINT_SURFACE_FRICTION)
+    geom.friction = [friction, 0.005, 0.0001]
+    geom.priority = 2
+    geom.condim = 3 if friction > 0 else 1
+    geom.rgba = [0.55, 0.6, 0.65, 1.0]
+    geom.contype = 2 if padded else 1  # explicit: some models' defaults disable collisions
+    geom.conaffinity = geom.contype
+    geom.group = 0
+    if soft is not None:
+        geom.solref = [soft.timeconst, soft.dampratio]
+        geom.solimp = [*soft.solimp, 0.5, 2.0]
+
+
+def _add_robot_pad(spec: mujoco.MjSpec, profile: RobotProfile, contact, frame_name: str
+                   ) -> None:
+    """A sphere (point contact) or a box with the contact's outline, touching the frame's plane."""
+    frame = profile.frame(frame_name)
+    pad = spec.body(frame.body).add_geom()
+    pad.name = f"contact_pad:{contact.name}"
+    to_body = frame.transform_frame_to_body
+    if contact.type == "point":
+        pad.type = mujoco.mjtGeom.mjGEOM_SPHERE
+        pad.size = [_HAND_SPHERE, 0, 0]
+        centre = np.zeros(2)
+    else:
+        outline = contact.outline_in_contact_frame()
+        low, high = outline.min(axis=0), outline.max(axis=0)
+        centre = 0.5 * (low + high)
+        pad.type = mujoco.mjtGeom.mjGEOM_BOX
+        pad.size = [*(0.5 * (high - low)), _HAND_SPHERE]
+        pad.quat = matrix_to_quat_wxyz(to_body.rotation)
+    pad.pos = to_body.apply(np.array([[centre[0], centre[1], _HAND_SPHERE]]))[0]
+    pad.contype = 2
+    pad.conaffinity = 2
+    pad.density = 0.0
+
+
+def _add_floor(spec: mujoco.MjSpec, height: float) -> None:
+    floor = spec.worldbody.add_geom()
+    floor.name = "floor"
+    floor.type = mujoco.mjtGeom.mjGEOM_PLANE
+    floor.size = [0, 0, 0.05]
+    floor.pos = [0, 0, height]
+    floor.rgba = [0.3, 0.35, 0.4, 1.0]
+    floor.contype = 1
+    floor.conaffinity = 1
+    floor.group = 0
+
+
+def _add_load(spec: mujoco.MjSpec, profile: RobotProfile, k: int, load: AttachedMass) -> None:
+    frame = profile.frame(load.frame)
+    body = spec.body(frame.body).add_body()
+    body.name = f"load:{k}:{load.frame}"
+    body.pos = list(frame.translation)
+    body.mass = load.mass
+    hx, hy, hz = load.half_size
+    body.inertia = [load.mass * (hy**2 + hz**2) / 3, load.mass * (hx**2 + hz**2) / 3,
+                    load.mass * (hx**2 + hy**2) / 3]
+    body.explicitinertial = True
+    box = body.add_geom()
+    box.type = mujoco.mjtGeom.mjGEOM_BOX
+    box.size = list(load.half_size)
+    box.contype = 0
+    box.conaffinity = 0
+    box.density = 0.0
+    box.rgba = [0.8, 0.5, 0.2, 1.0]
+
+
+def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
+                frame_of: Mapping[str, str], soft: Mapping[str, SoftGround] | None = None,
+                attached: Sequence[AttachedMass] = (), timestep: float = 0.001) -> World:
+    """Build the world of `scene` with the robot at `qpos`.
+
+    Args:
+        scene: contacts (surfaces are built under each) with friction.
+        profile: the robot (model file, contact frames, geoms to enable).
+        qpos: initial MuJoCo configuration (nq,), base quaternion (w, x, y, z).
+        frame_of: contact name -> robot contact frame.
+        soft: contact name -> soft surface parameters.
+        attached: bodies fixed to robot frames (carried loads).
+        timestep: simulator step [s].
+
+    Raises:
+        SimulationError: the spec does not compile or names a missing geom.
+    """
+    soft = soft or {}
+    spec, _ = load_spec_with_torque_motors(profile.model_path())
+    spec.option.timestep = timestep
+    # MuJoCo's soft friction creeps under a sustained tangential load (a palm on a table slid
+    # 9 mm/s); elliptic cones with impratio 10 make friction nearly rigid.
+    spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
+    spec.option.impratio = 10.0
+    for name in profile.collision_geoms:
+        robot_geom = spec.geom(name)
+        if robot_geom is None:
+            raise SimulationError(f"robot {profile.name!r} has no geom {name!r}")
+        robot_geom.contype = 1
+        robot_geom.conaffinity = 1
+    lowest = np.inf
+    for contact in scene.contacts:
+        frame = profile.frame(frame_of[contact.name])
+        padded = contact.type == "point" or frame.kind != "rectangle"
+        _add_surface(spec, contact, soft.get(contact.name), padded=padded)
+        lowest = min(lowest, float(np.min(contact.outline_world()[:, 2])))
+        if padded:
+            _add_robot_pad(spec, profile, contact, frame_of[contact.name])
+    _add_floor(spec, lowest - 0.05)
+    for k, load in enumerate(attached):
+        _add_load(spec, profile, k, load)
+    try:
+        model = spec.compile()
+    except Exception as exc:
+        raise SimulationError(f"the MuJoCo world of scene {scene.name!r} does not compile: "
+                              f"{exc}") from exc
+    data = mujoco.MjData(model)
+    data.qpos[:] = qpos
+    data.qvel[:] = 0.0
+    mujoco.mj_forward(model, data)
+    surfaces = {c.name: model.geom(f"surface:{c.name}").id for c in scene.contacts}
+    return World(model, data, surfaces, timestep)

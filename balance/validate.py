@@ -1,0 +1,293 @@
+"""`validate_scene`: posture, MuJoCo world, MCB controller, run with pushes, and a verdict.
+
+Decisions (recorded in the report's ``notes``):
+
+* A scene without ``robot`` runs on the default robot, ``g1``. When its mass differs from the
+  robot's by more than 5 % (the library's TORO-scale scenes, 76.4 kg), loads are scaled by
+  robot mass / scene mass and the CoM height is the robot's standing height (the horizontal CoM
+  is kept: static balance depends on it only, Sec. 3.6).
+* A load that is a pure force is held by both hands (when the scene has no hand contact): the
+  posture puts the hands 10 cm either side of the load point; each hand is an interaction task
+  (6.3) with feedforward -f/2 (Exp. 2), and in the simulator carries a body of half the load's
+  mass (a vertical load) or a constant force f/2 (otherwise).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from balance.control.gains import McbGains
+from balance.control.mcb_controller import InteractionTask, McbController, SupportTask
+from balance.dynamics.robot_model import RobotModel
+from balance.posture.scene_posture import contact_frame_name, solve_scene_posture
+from balance.robots import builtin_profile
+from balance.robots.profile import RobotProfile
+from balance.sim.harness import run
+from balance.sim.metrics import RunMetrics, compute_metrics
+from balance.sim.pushes import Push
+from balance.sim.trajectory import Trajectory
+from balance.sim.world_builder import AttachedMass, SoftGround, World, build_world
+from feasibility.exceptions import InvalidInputError
+from scenes.scene import Scene
+from scenes.to_stance import contact_from_scene
+
+__all__ = ["Outcome", "PreparedRun", "ValidationReport", "ValidationSettings",
+           "prepare_validation", "validate_scene"]
+
+DEFAULT_ROBOT = "g1"
+
+
+class Outcome(enum.Enum):
+    """How a validation run ended."""
+
+    PASSED = "passed"
+    FELL = "fell"
+    SLIPPED = "slipped"
+    QP_INFEASIBLE = "qp_infeasible"
+
+
+@dataclass(frozen=True, kw_only=True)
+class ValidationSettings:
+    """Options of :func:`validate_scene`.
+
+    Attributes:
+        duration: simulated time [s].
+        pushes: pushes to apply.
+        robot: robot name overriding the scene's.
+        gains: MCB gains (default: the robot profile's).
+        com_target: CoM set point [m], world frame (default: the scene's / the robust point).
+        soft_contacts: names of contacts whose surface is soft (``soft_ground``).
+        soft_ground: the soft contact parameters.
+        settle: time [s] excluded from the slip/force/CoM-max metrics.
+        slip_tolerance: max support displacement [m] to pass.
+        com_tolerance: max final CoM error [m] to pass.
+        fall_distance: CoM error [m] that counts as a fall.
+        timestep: simulator and control period [s] (1 kHz).
+        schedule: schedule(t, controller) before each step (moving set points).
+    """
+
+    duration: float = 5.0
+    pushes: tuple[Push, ...] = ()
+    robot: str | None = None
+    gains: McbGains | None = None
+    com_target: tuple[float, float, float] | None = None
+    soft_contacts: tuple[str, ...] = ()
+    soft_ground: SoftGround = SoftGround()
+    settle: float = 0.2
+    slip_tolerance: float = 0.01
+    com_tolerance: float = 0.03
+    fall_distance: float = 0.25
+    timestep: float = 0.001
+    schedule: Callable[[float, McbController], None] | None = field(default=None, compare=False)
+
+    def __post_init__(self) -> None:
+        if not self.duration > 0.0:
+            raise InvalidInputError(f"duration must be > 0, got {self.duration}")
+        if not 0.0 < self.timestep <= 0.01:
+            raise InvalidInputError(f"timestep must be in (0, 0.01] s, got {self.timestep}")
+
+
+@dataclass
+class PreparedRun:
+    """Everything :func:`validate_scene` builds before simulating (tests drive it directly)."""
+
+    scene: Scene
+    profile: RobotProfile
+    robot: RobotModel
+    world: World
+    controller: McbController
+    posture_residuals: Mapping[str, float]
+    notes: list[str]
+
+
+@dataclass(frozen=True)
+class ValidationReport:
+    """The verdict and the metrics of a validation run.
+
+    Attributes:
+        scene: scene name; robot: robot name.
+        outcome: :class:`Outcome`; passed: outcome is PASSED.
+        metrics: the :class:`RunMetrics`.
+        fmin: contact name -> its scene fmin [N].
+        posture_residuals: task -> residual of the initial posture.
+        notes: decisions taken for this scene (scaling, held loads).
+        trajectory: the recorded run.
+    """
+
+    scene: str
+    robot: str
+    outcome: Outcome
+    metrics: RunMetrics
+    fmin: Mapping[str, float]
+    posture_residuals: Mapping[str, float]
+    notes: tuple[str, ...]
+    trajectory: Trajectory = field(repr=False, compare=False)
+
+    @property
+    def passed(self) -> bool:
+        """Whether the outcome is PASSED."""
+        return self.outcome is Outcome.PASSED
+
+    def to_dict(self) -> dict[str, object]:
+        """Return the JSON object of ``stancelab validate --json`` (stable keys)."""
+        m = self.metrics
+        return {
+            "scene": self.scene, "robot": self.robot, "outcome": self.outcome.value,
+            "passed": self.passed, "fell": m.fell, "com_error_max": m.com_error_max,
+            "com_error_final": m.com_error_final, "slip_max": m.slip_max, "slip": dict(m.slip),
+            "min_normal_force": dict(m.min_normal_force), "fmin": dict(self.fmin),
+            "min_commanded_normal_force": dict(m.min_commanded_normal_force),
+            "force_error_rms": dict(m.force_error_rms), "torque_ratio_max": m.torque_ratio_max,
+            "qp_failures": m.qp_failures, "real_time_factor": m.real_time_factor,
+            "controller_step_ms": dict(m.controller_step_ms),
+            "breakdown_ms": dict(m.breakdown_ms), "duration": self.trajectory.duration,
+            "posture_residuals": dict(self.posture_residuals), "notes": list(self.notes),
+        }
+
+
+def _held_load(scene: Scene, profile: RobotProfile, frames: set[str], notes: list[str],
+               scale: float):
+    """Return (hand targets, per-hand load force (3,)) of the first pure-force load, or None."""
+    hands = profile.hand_frames
+    for load in scene.loads:
+        force = scale * np.array(load.wrench[:3])
+        if np.allclose(load.wrench[3:], 0.0) and not frames & set(hands):
+            point = np.array(load.point)
+            targets = {hands[0]: point + [0.0, 0.1, 0.0], hands[1]: point - [0.0, 0.1, 0.0]}
+            notes.append(f"load {load.name!r} is held by both hands at {point.round(3).tolist()}")
+            return targets, force / 2.0
+    return None
+
+
+def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRun:
+    """Solve the posture, build the world and the controller of `scene`.
+
+    Raises:
+        RobotModelError, PostureUnreachable, SimulationError: with a one-line reason.
+    """
+    notes: list[str] = []
+    robot_name = settings.robot or scene.robot or DEFAULT_ROBOT
+    if scene.robot is None and settings.robot is None:
+        notes.append(f"the scene names no robot; using {DEFAULT_ROBOT}")
+    profile = builtin_profile(robot_name)
+    robot = RobotModel(profile)
+    scale = 1.0
+    com_target = None if settings.com_target is None else np.array(settings.com_target, float)
+    if (scene.robot is None and not scene.mass_from_robot
+            and abs(scene.mass - robot.mass) > 0.05 * robot.mass):
+        scale = robot.mass / scene.mass
+        notes.append(f"scene mass {scene.mass:g} kg scaled to the robot's {robot.mass:.1f} kg "
+                     "(loads scaled, CoM height from the standing posture)")
+        if com_target is None and scene.com is not None:
+            robot.update(robot.configuration(base_position=[0, 0, profile.base_height],
+                                             base_quat_wxyz=[1, 0, 0, 0],
+                                             joints=profile.standing_vector(robot.joint_names)))
+            height = float(robot.com()[2]) + float(np.mean([c.position[2]
+                                                             for c in scene.contacts]))
+            com_target = np.array([scene.com[0], scene.com[1], height])
+    frame_of = {c.name: contact_frame_name(c) for c in scene.contacts}
+    held = _held_load(scene, profile, set(frame_of.values()), notes, scale)
+    posture = solve_scene_posture(scene, robot, com_target=com_target,
+                                  hand_targets=held[0] if held else None)
+    gravity = float(np.linalg.norm(scene.gravity))
+    attached, interactions, pushes = [], [], []
+    robot.update(posture.q)
+    if held:
+        for hand in held[0]:
+            force = held[1]
+            if np.allclose(force[:2], 0.0) and force[2] < 0.0:
+                attached.append(AttachedMass(hand, -force[2] / gravity))
+            else:
+                pushes.append(Push(profile.frame(hand).body, start=0.0, duration=1e9,
+                                   force=force))
+            interactions.append(InteractionTask(hand, hand, robot.frame_transform(hand),
+                                                np.concatenate([-force, np.zeros(3)])))
+    soft = {name: settings.soft_ground for name in settings.soft_contacts}
+    unknown = set(soft) - set(frame_of)
+    if unknown:
+        raise InvalidInputError(f"soft contacts {sorted(unknown)} are not contacts of the scene")
+    world = build_world(scene, profile, posture.qpos, frame_of=frame_of, soft=soft,
+                        attached=attached, timestep=settings.timestep)
+    supports = [SupportTask.from_contact(_effective_contact(c, profile, notes), frame_of[c.name])
+                for c in scene.contacts]
+    gains = settings.gains or profile.gains
+    controller = McbController(robot, supports=supports, interactions=interactions,
+                               com_target=robot.com(), base_rotation_target=robot.base_rotation(),
+                               joint_targets=posture.q[7:], gains=gains, gravity=gravity)
+    prepared = PreparedRun(scene, profile, robot, world, controller, posture.residuals, notes)
+    prepared.extra_pushes = tuple(pushes)  # type: ignore[attr-defined]
+    return prepared
+
+
+def _effective_contact(contact, profile: RobotProfile, notes: list[str]):
+    """Return the scene contact as the controller constrains it.
+
+    A rectangle is intersected with the robot sole it is on (the real foot cannot push beyond
+    its collision geometry).
+    """
+    frame = profile.frame(contact_frame_name(contact))
+    if contact.type != "rectangle" or frame.kind != "rectangle" or frame.extent_x is None:
+        return contact_from_scene(contact)
+    (x0, x1), (y0, y1) = contact.rectangle_extent
+    ex = (max(x0, frame.extent_x[0]), min(x1, frame.extent_x[1]))
+    ey = (max(y0, frame.extent_y[0]), min(y1, frame.extent_y[1]))
+    if (ex, ey) != ((x0, x1), (y0, y1)):
+        notes.append(f"contact {contact.name!r} clipped to the robot's sole: x {ex}, y {ey} m")
+        contact = dataclasses.replace(contact, size=None, extent_x=ex, extent_y=ey)
+    return contact_from_scene(contact)
+
+
+def _outcome(metrics: RunMetrics, trajectory: Trajectory, settings: ValidationSettings,
+             notes: list[str]) -> Outcome:
+    error = np.linalg.norm(trajectory.com - trajectory.com_target, axis=1)
+    if metrics.fell:
+        fall_time = float(trajectory.time[np.argmax(error > settings.fall_distance)])
+        if metrics.first_qp_failure is not None and metrics.first_qp_failure <= fall_time:
+            return Outcome.QP_INFEASIBLE
+        return Outcome.FELL
+    if metrics.qp_failures:
+        return Outcome.QP_INFEASIBLE
+    if metrics.slip_max > settings.slip_tolerance:
+        return Outcome.SLIPPED
+    if metrics.com_error_final > settings.com_tolerance:
+        notes.append(f"the CoM did not return within {settings.com_tolerance} m")
+        return Outcome.FELL
+    return Outcome.PASSED
+
+
+def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
+                   ) -> ValidationReport:
+    """Run `scene` in MuJoCo under the MCB controller and judge it.
+
+    Returns:
+        The :class:`ValidationReport` (metrics in SI units, world frame).
+
+    Raises:
+        RobotModelError, PostureUnreachable, SimulationError, InvalidInputError.
+    """
+    settings = settings or ValidationSettings()
+    prepared = prepare_validation(scene, settings)
+    pushes = (*settings.pushes, *getattr(prepared, "extra_pushes", ()))
+    for push in pushes:
+        if push.body not in {prepared.world.model.body(i).name
+                             for i in range(prepared.world.model.nbody)}:
+            raise InvalidInputError(f"push body {push.body!r} is not a body of the robot")
+    trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
+                     pushes=pushes, schedule=settings.schedule)
+    metrics = compute_metrics(trajectory, settle=settings.settle,
+                              fall_distance=settings.fall_distance)
+    notes = list(prepared.notes)
+    outcome = _outcome(metrics, trajectory, settings, notes)
+    fmin = {c.name: c.fmin for c in scene.contacts}
+    return ValidationReport(scene.name, prepared.profile.name, outcome, metrics, fmin,
+                            dict(prepared.posture_residuals), tuple(notes), trajectory)
+
+
+def with_settings(settings: ValidationSettings, **changes: object) -> ValidationSettings:
+    """Return a copy of `settings` with `changes` (keyword-only dataclass replace)."""
+    return dataclasses.replace(settings, **changes)

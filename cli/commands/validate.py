@@ -1,0 +1,92 @@
+"""`stancelab validate SCENE`: hold the scene's posture in MuJoCo under the MCB controller.
+
+Settles into the posture, holds, applies the pushes, and reports pass/fall, CoM error, slip,
+minimum normal forces against fmin, commanded vs simulated contact forces, torques against
+limits, controller time per step and the real-time factor. Exit 0 pass, 1 fail, 2 bad input.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from cli.console import print_note, stdout_console
+from cli.exit_codes import ExitCode
+from cli.json_output import emit_json
+from cli.output_files import check_output_path
+from scenes import load_scene_reference
+
+__all__ = ["validate"]
+
+
+def validate(
+    scene: Annotated[str, typer.Argument(help="Scene file (.yaml, .json) or built-in scene name.")],
+    *,
+    duration: Annotated[float, typer.Option("--duration", help="Simulated time [s].")] = 5.0,
+    push: Annotated[
+        list[str] | None,
+        typer.Option("--push", help="BODY@START:FX,FY,FZ[/DUR] force [N], or ...J for an "
+                     "impulse [N·s]; repeatable. E.g. torso_link@2:0,6,0J/0.1"),
+    ] = None,
+    robot: Annotated[str | None, typer.Option("--robot", help="Robot (default: the scene's, "
+                                                              "else g1).")] = None,
+    soft: Annotated[list[str] | None,
+                    typer.Option("--soft", help="Contact on soft ground; repeatable.")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    plot: Annotated[Path | None, typer.Option("--plot", help="Write CoM/force/CoP plots "
+                                                             "(.png, .svg, .pdf).")] = None,
+    video: Annotated[Path | None, typer.Option("--video", help="Render an .mp4 (EGL).")] = None,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite output files.")] = False,
+) -> None:
+    """Validate a stance in simulation. Exit status: 0 pass, 1 fail, 2 bad input."""
+    from balance.sim.pushes import Push
+    from balance.validate import ValidationSettings, validate_scene
+
+    loaded = load_scene_reference(scene)
+    for output, suffixes in ((plot, (".png", ".svg", ".pdf")), (video, (".mp4",))):
+        if output is not None:
+            check_output_path(output, force=force, suffixes=suffixes)
+    settings = ValidationSettings(duration=duration,
+                                  pushes=tuple(Push.parse(p) for p in push or ()),
+                                  robot=robot, soft_contacts=tuple(soft or ()))
+    report = validate_scene(loaded, settings=settings)
+    if plot is not None:
+        from cli.figures.trajectory_plots import save_trajectory_plots
+
+        save_trajectory_plots(report.trajectory, plot, title=f"{report.scene} ({report.robot})")
+    if video is not None:
+        from balance.sim.render import RenderUnavailable, render_video
+
+        try:
+            render_video(loaded, report, video)
+        except RenderUnavailable as exc:
+            print_note(f"no video: {exc}")
+    if as_json:
+        emit_json(report.to_dict())
+    else:
+        _print_report(report)
+    raise typer.Exit(int(ExitCode.OK if report.passed else ExitCode.NEGATIVE))
+
+
+def _print_report(report) -> None:
+    console = stdout_console()
+    m = report.metrics
+    console.print(f"scene {report.scene} on {report.robot}: {report.outcome.value.upper()}")
+    for note in report.notes:
+        console.print(f"  note: {note}")
+    console.print(f"  CoM error: max {m.com_error_max * 100:.2f} cm, "
+                  f"final {m.com_error_final * 100:.2f} cm")
+    console.print(f"  slip: max {m.slip_max * 1000:.1f} mm")
+    for name, value in m.min_normal_force.items():
+        console.print(f"  {name}: min normal force {value:.1f} N (fmin {report.fmin[name]:g} N, "
+                      f"commanded min {m.min_commanded_normal_force[name]:.1f} N, "
+                      f"sim-vs-commanded rms {m.force_error_rms[name]:.1f} N)")
+    console.print(f"  torques: max {m.torque_ratio_max * 100:.0f} % of the limit")
+    console.print(f"  QP failures: {m.qp_failures}")
+    b = m.breakdown_ms
+    console.print(f"  controller step: median {m.controller_step_ms['median']:.3f} ms, "
+                  f"p99 {m.controller_step_ms['p99']:.3f} ms (dynamics {b['dynamics']:.3f}, "
+                  f"QP {b['qp']:.3f}, simulation {b['simulation']:.3f} ms)")
+    console.print(f"  real-time factor: {m.real_time_factor:.2f}")

@@ -1,0 +1,65 @@
+"""Chapter 4 compliances: potentials agree, small-angle stiffness, wrench signs."""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+from balance.control.compliance import (
+    cartesian_compliance,
+    co_stiffness,
+    rotational_potential_quaternion,
+    rotational_potential_trace,
+    rotational_torque,
+    translational_wrench,
+)
+
+K_ROT = np.array([[30.0, 2.0, 0.0], [2.0, 20.0, 1.0], [0.0, 1.0, 10.0]])
+
+
+def test_co_stiffness_closed_form() -> None:
+    """K~ = tr(K)/2 I - K (4.22): for diag(30, 20, 10) it is diag(0, 10, 20)."""
+    np.testing.assert_allclose(co_stiffness(np.diag([30.0, 20.0, 10.0])),
+                               np.diag([0.0, 10.0, 20.0]))
+
+
+def test_trace_and_quaternion_potentials_are_equal() -> None:
+    """(4.18) and (4.22) give the same energy for random rotations (App. 11.1)."""
+    rng = np.random.default_rng(1)
+    for _ in range(20):
+        r_a = pin.exp3(rng.normal(size=3))
+        r_d = pin.exp3(rng.normal(size=3))
+        np.testing.assert_allclose(rotational_potential_trace(r_a, r_d, K_ROT),
+                                   rotational_potential_quaternion(r_a, r_d, K_ROT), atol=1e-10)
+
+
+def test_small_angle_torque_is_minus_k_theta() -> None:
+    """For R_A = exp(S(theta)) R_D with |theta| = 1e-6 rad, tau_A = -K_rot theta (4.28)."""
+    r_d = pin.exp3(np.array([0.3, -0.2, 0.5]))
+    theta = 1e-6 * np.array([1.0, -2.0, 0.5])
+    torque = rotational_torque(pin.exp3(theta) @ r_d, r_d, K_ROT)
+    np.testing.assert_allclose(torque, -K_ROT @ theta, rtol=1e-5, atol=1e-14)
+
+
+def test_torque_is_minus_gradient_of_potential() -> None:
+    """tau_A = -dV/dtheta: finite differences of (4.22) along world rotations match (4.28)."""
+    rng = np.random.default_rng(5)
+    r_a, r_d = pin.exp3(rng.normal(size=3)), pin.exp3(rng.normal(size=3))
+    h = 1e-6
+    grad = np.array([(rotational_potential_trace(pin.exp3(h * e) @ r_a, r_d, K_ROT)
+                      - rotational_potential_trace(pin.exp3(-h * e) @ r_a, r_d, K_ROT)) / (2 * h)
+                     for e in np.eye(3)])
+    np.testing.assert_allclose(rotational_torque(r_a, r_d, K_ROT), -grad, atol=1e-6)
+
+
+def test_translational_wrench_and_damping() -> None:
+    """F = (-K dx; 0) - D v (4.15, 4.32) and the energy 1/2 dx^T K dx at R_A = R_D."""
+    k = np.diag([100.0, 200.0, 300.0])
+    np.testing.assert_allclose(translational_wrench([1.0, 1.0, 1.0], [0.9, 1.0, 1.2], k),
+                               [-10.0, 0.0, 60.0, 0.0, 0.0, 0.0])
+    wrench, energy = cartesian_compliance(
+        position=[0.1, 0.0, 0.0], rotation=np.eye(3), twist=[0, 1.0, 0, 0, 0, 2.0],
+        position_target=np.zeros(3), rotation_target=np.eye(3), k_trans=k, k_rot=K_ROT,
+        damping=np.diag([1.0, 2.0, 3.0, 4.0, 5.0, 6.0]))
+    np.testing.assert_allclose(wrench, [-10.0, -2.0, 0.0, 0.0, 0.0, -12.0])
+    assert energy == 0.5 * 100.0 * 0.01

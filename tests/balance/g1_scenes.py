@@ -1,0 +1,50 @@
+"""G1-scale versions of the thesis 6.1.3 scenes (TORO numbers scaled by mass 33.34 / 76.4).
+
+Feet: the G1 sole rectangles (x in [-0.05, 0.12], y in [-0.025, 0.025] m) 0.2 m apart.
+"""
+
+from __future__ import annotations
+
+import math
+
+from scenes.scene import DEFAULT_PYRAMID, Scene, SceneContact, SceneLoad
+
+G1_MASS = 33.341142
+SCALE = G1_MASS / 76.4
+SOLE_X = (-0.05, 0.12)
+SOLE_Y = (-0.025, 0.025)
+
+
+def feet(*, fmin: float = 0.0, friction: float = 0.7) -> tuple[SceneContact, SceneContact]:
+    """Both feet flat on the ground at y = +-0.1 m."""
+    return tuple(SceneContact(name=f"{side}_foot", link=f"{side}_foot", type="rectangle",
+                              position=(0.0, y, 0.0), extent_x=SOLE_X, extent_y=SOLE_Y,
+                              friction=friction, pyramid=DEFAULT_PYRAMID, model="thesis",
+                              fmin=fmin)
+                 for side, y in (("left", 0.1), ("right", -0.1)))
+
+
+def flat_feet_scene(com_x: float) -> Scene:
+    """Flat double support with the CoM at (com_x, 0, 0.66) m."""
+    return Scene(name="g1-feet", contacts=feet(), mass=G1_MASS, com=(com_x, 0.0, 0.66),
+                 robot="g1")
+
+
+def hand_on_wall_scene() -> Scene:
+    """Exp. 1: feet (fmin 50 N scaled) plus the right hand, a frictionless point contact
+    (3.44) on a wall to the right (normal +y), fmin 20 N scaled."""
+    hand = SceneContact(name="right_hand", link="right_hand", type="point",
+                        position=(0.15, -0.33, 0.85), rpy=(-math.pi / 2, 0.0, 0.0),
+                        friction=0.0, pyramid=DEFAULT_PYRAMID, fmin=20.0 * SCALE)
+    return Scene(name="g1-hand-on-wall", contacts=(*feet(fmin=50.0 * SCALE, friction=0.5657),
+                                                    hand),
+                 mass=G1_MASS, com=(0.0, 0.0, 0.66), robot="g1")
+
+
+def lift_box_scene() -> Scene:
+    """Exp. 2: a box of 16 % of the robot's mass held in both hands 30 cm in front."""
+    box = 0.16 * G1_MASS * 9.81
+    return Scene(name="g1-lift-box", contacts=feet(fmin=50.0 * SCALE, friction=0.5657),
+                 mass=G1_MASS, com=(0.0, 0.0, 0.66), robot="g1",
+                 loads=(SceneLoad(name="box", point=(0.3, 0.0, 0.8),
+                                  wrench=(0.0, 0.0, -box, 0.0, 0.0, 0.0)),))

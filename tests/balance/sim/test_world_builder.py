@@ -1,0 +1,73 @@
+"""World builder: a surface under every contact, oriented with it, scene friction, loads, soft."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from balance.dynamics.robot_model import RobotModel
+from balance.posture.scene_posture import contact_frame_name, solve_scene_posture
+from balance.robots import builtin_profile
+from balance.sim.world_builder import POINT_SURFACE_FRICTION, AttachedMass, SoftGround, build_world
+from scenes import load_library_scene
+from tests.balance.g1_scenes import hand_on_wall_scene
+
+
+@pytest.fixture(scope="module")
+def built():
+    profile = builtin_profile("g1")
+    robot = RobotModel(profile)
+    scene = hand_on_wall_scene()
+    posture = solve_scene_posture(scene, robot)
+    frames = {c.name: contact_frame_name(c) for c in scene.contacts}
+    world = build_world(scene, profile, posture.qpos, frame_of=frames,
+                        soft={"left_foot": SoftGround(timeconst=0.05)},
+                        attached=[AttachedMass("left_hand", 2.0)])
+    return scene, world
+
+
+def test_surfaces_lie_on_the_contact_planes(built) -> None:
+    """Each surface box's top face contains the contact origin and its z axis is the normal."""
+    scene, world = built
+    for contact in scene.contacts:
+        g = world.surface_geoms[contact.name]
+        rotation = world.data.geom_xmat[g].reshape(3, 3)
+        transform = contact.transform_contact_to_world
+        np.testing.assert_allclose(rotation[:, 2], transform.rotation[:, 2], atol=1e-12)
+        top = world.data.geom_xpos[g] + rotation[:, 2] * world.model.geom_size[g][2]
+        np.testing.assert_allclose(top, transform.translation, atol=1e-12)
+
+
+def test_friction_softness_and_loads(built) -> None:
+    """Feet surfaces carry the scene's mu (priority over the robot's 0.6), the hand wall at
+    least POINT_SURFACE_FRICTION; the soft foot surface has solref (0.05, 1); the load adds 2 kg."""
+    scene, world = built
+    model = world.model
+    left = world.surface_geoms["left_foot"]
+    assert model.geom_friction[left][0] == scene.contact("left_foot").friction
+    foot_geom = next(g for g in range(model.ngeom) if model.geom_bodyid[g] == model.body(
+        "left_ankle_roll_link").id and model.geom_type[g] == 2)  # a sole sphere
+    assert model.geom_priority[left] > model.geom_priority[foot_geom]
+    assert model.geom_friction[world.surface_geoms["right_hand"]][0] == POINT_SURFACE_FRICTION
+    np.testing.assert_allclose(model.geom_solref[left], [0.05, 1.0])
+    robot_mass = RobotModel(builtin_profile("g1")).mass
+    assert float(np.sum(model.body_mass)) == pytest.approx(robot_mass + 2.0, rel=1e-9)
+
+
+def test_robot_starts_on_its_surfaces() -> None:
+    """At the posture of flat double support, all 4 sole spheres of each foot touch the ground
+    plane z = 0 (< 1 mm)."""
+    profile = builtin_profile("g1")
+    robot = RobotModel(profile)
+    scene = load_library_scene("flat_double_support")
+    posture = solve_scene_posture(scene, robot)
+    world = build_world(scene, profile, posture.qpos,
+                        frame_of={c.name: contact_frame_name(c) for c in scene.contacts})
+    model, data = world.model, world.data
+    for side in ("left", "right"):
+        body = model.body(f"{side}_ankle_roll_link").id
+        spheres = [g for g in range(model.ngeom)
+                   if model.geom_bodyid[g] == body and model.geom_type[g] == 2]
+        assert len(spheres) == 4
+        bottoms = [data.geom_xpos[g][2] - model.geom_size[g][0] for g in spheres]
+        np.testing.assert_allclose(bottoms, 0.0, atol=1e-3)

@@ -1,0 +1,117 @@
+"""Thesis 6.1.3 experiments on the G1 in MuJoCo, scaled to its mass (33.3 kg vs TORO's 76.4 kg).
+
+Each run is a few seconds of simulated time at 1 kHz under the MCB controller.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from balance.sim.pushes import Push
+from balance.validate import ValidationSettings, validate_scene
+from feasibility.spatial import Transform
+from tests.balance.g1_scenes import (
+    SOLE_X,
+    SOLE_Y,
+    flat_feet_scene,
+    hand_on_wall_scene,
+    lift_box_scene,
+)
+
+
+def _at(trajectory, t: float) -> int:
+    return int(np.searchsorted(trajectory.time, t))
+
+
+@pytest.fixture(scope="module")
+def hand_on_wall():
+    """CoM 10 cm toward the wall (t 0.3-1.3 s; the feet reach y = -12.5 cm), hold, then 5 cm
+    away from it (t 2.0-3.5 s)."""
+    def schedule(t, controller):
+        y = -0.10 * min(1.0, max(0.0, (t - 0.3) / 1.0))
+        if t > 2.0:
+            y = -0.10 + 0.15 * min(1.0, (t - 2.0) / 1.5)
+        controller.set_com_target([controller.com_target[0], y, controller.com_target[2]])
+
+    scene = hand_on_wall_scene()
+    return scene, validate_scene(scene, settings=ValidationSettings(duration=4.5,
+                                                                    schedule=schedule))
+
+
+def test_hand_takes_load_as_the_com_approaches_it(hand_on_wall) -> None:
+    """Exp. 1 (Fig. 6.3): the commanded hand normal force exceeds fmin by > 10 N with the CoM
+    toward the wall, and sits at fmin (within 1 N) with the CoM away from it; the simulated hand
+    force follows the commanded one (within 3 N) at both holds."""
+    scene, report = hand_on_wall
+    tr = report.trajectory
+    fmin = scene.contact("right_hand").fmin
+    toward, away = _at(tr, 1.9), _at(tr, 4.4)
+    # the point contact (3.44) carries a force along its (rolling) normal only: |f| = f_n
+    commanded = np.linalg.norm(tr.commanded[:, 2, :3], axis=1)
+    measured = np.einsum("tj,tj->t", tr.measured[:, 2, :3], tr.frame_rotations[:, 2, :, 2])
+    assert commanded[toward] > fmin + 10.0
+    assert abs(commanded[away] - fmin) < 1.0
+    assert abs(measured[toward] - commanded[toward]) < 3.0
+    assert abs(measured[away] - commanded[away]) < 3.0
+    assert report.metrics.qp_failures == 0 and not report.metrics.fell
+
+
+def test_feet_keep_their_cop_inside_and_the_com_on_target(hand_on_wall) -> None:
+    """Exp. 1: every commanded foot CoP (in its sole frame) stays inside the sole rectangle
+    (0.1 mm) at all times; at both static holds the simulated CoPs lie inside the hull of the
+    foot's contact spheres (toe at y = +-3 cm, 1 mm); the static CoM error is < 1 cm at both
+    holds. (Slip is reported, not asserted: the feet creep a few cm in this run.)"""
+    _, report = hand_on_wall
+    tr = report.trajectory
+    after = tr.time > 0.2
+    commanded = tr.cop_local("commanded")
+    measured = tr.cop_local("measured")
+    for k in range(2):
+        loaded = after & (tr.commanded[:, k, 2] > 5.0)
+        local = commanded[loaded, k]
+        assert local[:, 0].min() >= SOLE_X[0] - 1e-4 and local[:, 0].max() <= SOLE_X[1] + 1e-4
+        assert np.abs(local[:, 1]).max() <= SOLE_Y[1] + 1e-4
+        for i in (_at(tr, 1.9), _at(tr, 4.4)):
+            assert SOLE_X[0] - 1e-3 <= measured[i, k, 0] <= SOLE_X[1] + 1e-3
+            assert abs(measured[i, k, 1]) <= 0.03 + 1e-3
+    error = np.linalg.norm(tr.com - tr.com_target, axis=1)
+    assert error[_at(tr, 1.9)] < 0.01 and error[_at(tr, 4.4)] < 0.01
+
+
+def test_lifting_a_box_of_16_percent_mass_moves_the_com_less_than_1_cm() -> None:
+    """Exp. 2 (Fig. 6.4): hands holding a 5.3 kg box (16 % of 33.3 kg, feedforward m g / 2 per
+    hand) rise 10 cm; the CoM error grows by < 1 cm, the feet stay (< 1 cm) and the QP solves."""
+    targets: dict[str, Transform] = {}
+
+    def schedule(t, controller):
+        if not targets:
+            targets.update({task.name: task.transform_target_to_world
+                            for task in controller.interactions})
+        lift = 0.10 * min(1.0, max(0.0, (t - 0.5) / 1.5))
+        for name, target in targets.items():
+            controller.set_interaction_target(
+                name, Transform(target.rotation, target.translation + [0.0, 0.0, lift]))
+
+    report = validate_scene(lift_box_scene(), settings=ValidationSettings(duration=3.0,
+                                                                          schedule=schedule))
+    tr = report.trajectory
+    error = np.linalg.norm(tr.com - tr.com_target, axis=1)
+    assert error.max() - error[_at(tr, 0.5)] < 0.01
+    assert report.metrics.slip_max < 0.01 and report.metrics.qp_failures == 0
+    hands = np.array([tr.commanded[-1, 2, 2], tr.commanded[-1, 3, 2]])
+    np.testing.assert_allclose(hands, -0.16 * 33.341142 * 9.81 / 2, rtol=0.15)
+
+
+def test_kick_on_soft_ground_does_not_topple() -> None:
+    """Exp. 3 (Fig. 6.5): on soft ground (solref timeconst 0.03 s) a 6 N·s kick from the left
+    unloads the left foot toward fmin = 0 (below 60 % of its static share) but the robot stays
+    up and its CoM returns within 1 cm."""
+    scene = flat_feet_scene(0.02)
+    kick = Push("torso_link", start=0.8, duration=0.1, impulse=[0.0, -6.0, 0.0])
+    report = validate_scene(scene, settings=ValidationSettings(
+        duration=2.5, soft_contacts=("left_foot", "right_foot"), pushes=(kick,)))
+    m = report.metrics
+    assert not m.fell and m.com_error_final < 0.01 and m.qp_failures == 0
+    static_share = 33.341142 * 9.81 / 2
+    assert m.min_commanded_normal_force["left_foot"] < 0.6 * static_share

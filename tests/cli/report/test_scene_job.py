@@ -1,0 +1,52 @@
+"""A job never raises: failures of the analysis or of the code become failed records."""
+
+from __future__ import annotations
+
+import pytest
+
+import scenes.evaluation
+from cli.report.scene_job import JobSettings, SceneJob, run_scene_job
+from scenes import load_library_scene
+from scenes.exceptions import SceneEvaluationError
+
+SETTINGS = JobSettings(robustness=False, posture_image=False)
+
+
+@pytest.fixture
+def job() -> SceneJob:
+    return SceneJob("toe", "toe.yaml", {"friction": 0.5}, load_library_scene("toe-off"), SETTINGS)
+
+
+@pytest.mark.parametrize(("error", "message"), [
+    (SceneEvaluationError("toe.yaml", "degenerate"),
+     "toe.yaml: cannot evaluate the scene: degenerate"),
+    (RuntimeError("boom\nsecond line"), "internal error: RuntimeError: boom second line"),
+])
+def test_failures_become_failed_records(monkeypatch, job, error, message):
+    """Our error keeps its one line; an unexpected one is named as internal, on one line."""
+    def fail(*args, **kwargs):
+        raise error
+
+    monkeypatch.setattr(scenes.evaluation, "evaluate_scene", fail)
+    outcome = run_scene_job(job)
+    assert outcome.record["status"] == "failed" and outcome.record["error"] == message
+    assert outcome.record["scene"] == "toe-off"
+    assert outcome.record["parameters"] == {"friction": 0.5}
+    assert outcome.figures == {}
+
+
+def test_a_good_job_has_the_check_document_and_the_figure(job):
+    """toe-off: status ok, the check verdict feasible, a top-view SVG, no simulation asked."""
+    outcome = run_scene_job(job)
+    assert outcome.record["status"] == "ok" and outcome.record["error"] is None
+    assert outcome.record["check"]["verdict"] == "feasible"
+    assert outcome.record["validation"] is None and outcome.record["agreement"] is None
+    assert outcome.figures["polygon.svg"].startswith(b"<?xml")
+
+
+def test_settings_are_checked():
+    """A bad method or duration is refused when the settings are made."""
+    with pytest.raises(ValueError, match="method must be one of slice, ray_shooting, lp, got 'x'"):
+        JobSettings(method="x")
+    with pytest.raises(ValueError, match=r"duration must be > 0 s, got 0.0"):
+        JobSettings(duration=0.0)
