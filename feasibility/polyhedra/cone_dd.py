@@ -40,8 +40,8 @@ __all__ = [
 _PAIR_CHUNK = 4096  # candidate pairs tested at once
 _MAX_ZERO = 1e-8  # a ray whose zero band exceeds this cannot certify any incidence
 _DENSE_GRAM = 200_000  # common-row masks up to this many entries use a dense product
+_DIRECT_COMBINATORIAL = 2_000_000  # pairs x rays x rows up to which the exact test runs alone
 _EPS = float(np.finfo(float).eps)
-_REFINE_ABOVE = 1e-12  # new rays whose propagated error bound exceeds this are recomputed (SVD)
 # Third-smallest eigenvalue of a common-row Gram matrix (rows at unit norm), relative to its
 # largest: above _RANK_POSITIVE (a relative singular value > 1e-4) the rank is certainly
 # dim - 2. Gram eigenvalues cannot certify a rank deficiency (their error is ~1e-16 |S|), so
@@ -192,6 +192,9 @@ def _adjacent_pairs(
     ip, jn = np.nonzero(counts >= dim - 2)
     if ip.size == 0 or dim <= 2:
         return pos[ip], neg[jn]
+    if ip.size * zero_sets.size <= _DIRECT_COMBINATORIAL:  # small: the exact test is cheapest
+        keep = _no_third_ray_contains(zp[ip] & zn[jn], zero_sets)
+        return pos[ip[keep]], neg[jn[keep]]
     keep = np.zeros(ip.size, dtype=bool)
     unsure_idx: list[np.ndarray] = []
     for start in range(0, ip.size, _PAIR_CHUNK):
@@ -211,6 +214,12 @@ def _adjacent_pairs(
         idx = np.concatenate(unsure_idx)
         keep[idx] = _rank_by_svd(zp[ip[idx]] & zn[jn[idx]], work, dim, zero_sets)
     return pos[ip[keep]], neg[jn[keep]]
+
+
+def _no_third_ray_contains(common: np.ndarray, zero_sets: np.ndarray) -> np.ndarray:
+    """The exact combinatorial test: only the pair's own two rays contain the common set."""
+    containing = _overlap_counts(common, zero_sets) >= common.sum(axis=1)[:, None] - 0.5
+    return containing.sum(axis=1) == 2
 
 
 def _rank_by_svd(common: np.ndarray, work: np.ndarray, dim: int, zero_sets: np.ndarray
@@ -234,9 +243,7 @@ def _rank_by_svd(common: np.ndarray, work: np.ndarray, dim: int, zero_sets: np.n
         adjacent = level > _SVD_POSITIVE
         unclear = np.flatnonzero((level >= _SVD_ZERO) & ~adjacent)
         if unclear.size:
-            sub = block[unclear]
-            containing = _overlap_counts(sub, zero_sets) >= sub.sum(axis=1)[:, None] - 0.5
-            adjacent[unclear] = containing.sum(axis=1) == 2
+            adjacent[unclear] = _no_third_ray_contains(block[unclear], zero_sets)
         result[start : start + block.shape[0]] = adjacent
     return result
 
@@ -313,10 +320,11 @@ def _double_description(work: np.ndarray, dim: int, labels: np.ndarray, tol: Tol
         new_zero = zero_sets[ip] & zero_sets[jn]
         new_zero[:, i] = True
         # Forward error of r = a r- - b r+ (unit parents with errors e, a and b computed to
-        # e + eps): (|a| e + |b| e + 2 (e + eps)) / |r|. Rays above _REFINE_ABOVE are recomputed.
+        # e + eps): (|a| e + |b| e + 2 (e + eps)) / |r|. Rays whose bound would widen the zero
+        # band beyond tol.zero are recomputed from their incident rows.
         parent = np.maximum(errors[ip], errors[jn]) + 4 * _EPS
         new_errors = (np.abs(values[ip]) + np.abs(values[jn]) + 2.0) * parent / norms
-        loose = np.flatnonzero(new_errors > _REFINE_ABOVE)
+        loose = np.flatnonzero(4.0 * new_errors > tol.zero)  # would widen the zero band
         if loose.size:
             new_rays[loose], new_errors[loose] = _refine(
                 new_rays[loose], new_zero[loose, : i + 1], work[: i + 1], dim)
