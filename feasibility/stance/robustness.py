@@ -43,6 +43,8 @@ from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 
 __all__ = ["ForceRobustness", "RobustnessStatus", "force_robustness"]
 
+_ZERO_FORCE = 1e-7  # |robustness| below this fraction of the weight is reported as 0 N
+
 
 class RobustnessStatus(enum.Enum):
     """Outcome of the robustness SOCP."""
@@ -138,6 +140,8 @@ def force_robustness(
         required=required, fmin=np.array([c.fmin for c in stance.contacts]),
         fmax=np.array([np.inf if c.fmax is None else c.fmax for c in stance.contacts]),
     )
+    if abs(value) <= _ZERO_FORCE * max(1.0, stance.weight):
+        value = 0.0  # e.g. a frictionless contact: the solver returns +-1e-9 N, not a signed 0
     forces = distances = None
     if f is not None:
         cuts = np.cumsum(sizes)[:-1]
