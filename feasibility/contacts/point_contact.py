@@ -12,8 +12,6 @@ from __future__ import annotations
 import numpy as np
 
 from feasibility.contacts.contact import Contact, pyramid_forces
-from feasibility.contacts.friction_pyramid import PyramidSpec
-from feasibility.spatial import Transform
 
 __all__ = ["PointContact"]
 
@@ -29,19 +27,6 @@ class PointContact(Contact):
     friction 0, (3.44)). Its span form has the pyramid edges (0, 0, 1, 0, 0, 0 for friction 0)
     as rays, normalised to f_z = 1. See :class:`Contact` for the attributes.
     """
-
-    def __init__(
-        self,
-        name: str,
-        transform_contact_to_world: Transform,
-        *,
-        friction: float,
-        pyramid: PyramidSpec,
-        fmin: float = 0.0,
-        fmax: float | None = None,
-    ) -> None:
-        super().__init__(name, transform_contact_to_world, friction=friction, pyramid=pyramid,
-                         fmin=fmin, fmax=fmax)
 
     def force_points(self) -> np.ndarray:
         """Return the single force point, the contact-frame origin [m], shape (1, 3)."""
