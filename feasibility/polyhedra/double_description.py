@@ -59,6 +59,12 @@ def h_to_v(h: HPolyhedron, *, tolerances: Tolerances = DEFAULT_TOLERANCES) -> VP
     x_scale = _column_scale(h.A, h.A_eq)  # x = x' / x_scale
     a = h.A / x_scale
     a_eq = h.A_eq / x_scale
+    if h.is_homogeneous:  # a cone: no homogenising coordinate needed
+        cone = cone_generators(-a, a_eq, tolerances=tolerances)
+        rays = cone.rays / x_scale
+        lines = cone.lines / x_scale
+        return VPolyhedron(np.zeros((1, d)), _unit(_off_lines(rays, lines, tolerances)),
+                           _basis(lines, tolerances), dim=d)
     t_scale = float(max(np.max(np.abs(h.b), initial=0.0), np.max(np.abs(h.b_eq), initial=0.0)))
     # t = t' / t_scale; a b column of round-off (a cone written with 1e-17 offsets) stays as is
     t_scale = t_scale if t_scale > _MIN_COLUMN_SCALE else 1.0
@@ -108,6 +114,13 @@ def v_to_h(
     d = v.dim
     if v.is_empty:
         return HPolyhedron.empty(d)
+    if v.is_cone:  # polar of cone(R) + span(L) in R^d directly (its facet at infinity is 1 >= 0)
+        scale = _column_scale(v.rays, v.lines)
+        polar = cone_generators(v.rays / scale, v.lines / scale, tolerances=tolerances)
+        a, b = _normalise(-polar.rays / scale, np.zeros(polar.rays.shape[0]))
+        a_eq, b_eq = _orthonormal_equalities(polar.lines / scale, np.zeros(polar.lines.shape[0]),
+                                             tolerances)
+        return HPolyhedron(a, b, a_eq, b_eq, dim=d)
     centre = v.vertices.mean(axis=0)
     scale = _column_scale(v.vertices - centre, v.rays, v.lines)  # x' = (x - centre) / scale
     n_vert = v.vertices.shape[0]
@@ -135,6 +148,23 @@ def v_to_h(
     b = np.where(np.abs(b) <= size, 0.0, b)  # offsets of round-off size: the set is a cone there
     b_eq = np.where(np.abs(b_eq) <= size, 0.0, b_eq)
     return HPolyhedron(a, b, a_eq, b_eq, dim=d)
+
+
+def _basis(lines: np.ndarray, tol: Tolerances) -> np.ndarray:
+    """Orthonormal rows spanning `lines` (shape (l, d))."""
+    return orthonormal_range(lines, tol.rank).T if lines.size else lines.reshape(0, lines.shape[1])
+
+
+def _off_lines(rays: np.ndarray, lines: np.ndarray, tol: Tolerances) -> np.ndarray:
+    """Rays projected orthogonally to the lineality space (in the caller's units)."""
+    basis = _basis(lines, tol)
+    return rays - (rays @ basis.T) @ basis if basis.shape[0] else rays
+
+
+def _unit(rows: np.ndarray) -> np.ndarray:
+    if rows.shape[0] == 0:
+        return rows
+    return rows / np.linalg.norm(rows, axis=1, keepdims=True)
 
 
 def _cdd_row_at_infinity(
