@@ -1,4 +1,4 @@
-"""The app in a real browser: Debian's chromium driven by Playwright (no `playwright install`).
+"""The app in a real browser: Debian's chromium (/usr/bin/chromium) driven by Playwright.
 
 Each test loads the page, drives the GUI controls as a user would, and checks both what is drawn
 (screenshot pixels of the polygon's colour) and the session's scene state.
