@@ -31,7 +31,6 @@ from bench.scenes import polygon_scenes  # noqa: E402
 from feasibility.exceptions import StancelabError  # noqa: E402
 from feasibility.stance.wrench_distribution import (  # noqa: E402
     build_contact_constraints,
-    required_wrench_affine,
 )
 from feasibility.support_polygon import lp_oracle, ray_shooting  # noqa: E402
 
@@ -47,7 +46,7 @@ def _slice():
 def pypoman_polygon(projection, stance) -> np.ndarray:
     """pypoman's Bretl-Lall on the lifted LP of `stance`; vertices (k, 2)."""
     cons = build_contact_constraints(stance)
-    w0, b_mat = required_wrench_affine(stance)
+    w0, b_mat = stance.required_contact_wrench_affine()
     n6 = 6 * cons.n_contacts
     a = np.hstack([cons.A_ub, np.zeros((cons.A_ub.shape[0], 2))])
     c = np.vstack([np.hstack([cons.A_eq, np.zeros((cons.A_eq.shape[0], 2))]),

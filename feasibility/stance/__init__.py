@@ -14,7 +14,6 @@ from feasibility.stance.wrench_distribution import (
     WrenchDistributionLp,
     build_contact_constraints,
     build_wrench_distribution,
-    required_wrench_affine,
     solve_wrench_distribution,
     solve_wrench_distribution_lp,
 )
@@ -36,7 +35,6 @@ __all__ = [
     "build_wrench_distribution",
     "check_com_wrench",
     "force_robustness",
-    "required_wrench_affine",
     "solve_wrench_distribution",
     "solve_wrench_distribution_lp",
     "wrench_at_com_to_origin",

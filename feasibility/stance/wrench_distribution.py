@@ -20,8 +20,9 @@ Building the LP (:func:`build_wrench_distribution`) is kept apart from solving i
   internal stress (thesis 3.3) no larger than needed. A true QP is not used so that
   :mod:`feasibility` needs only scipy here.
 
-The shared pieces (:func:`build_contact_constraints`, :func:`required_wrench_affine`) are
-reused by the support-polygon methods, which free the CoM.
+The shared pieces (:func:`build_contact_constraints` and
+:meth:`Stance.required_contact_wrench_affine`) are reused by the support-polygon methods,
+which free the CoM.
 """
 
 from __future__ import annotations
@@ -47,7 +48,6 @@ __all__ = [
     "WrenchDistributionLp",
     "build_contact_constraints",
     "build_wrench_distribution",
-    "required_wrench_affine",
     "solve_wrench_distribution",
     "solve_wrench_distribution_lp",
 ]
@@ -140,21 +140,6 @@ def build_contact_constraints(stance: Stance) -> ContactConstraints:
         contact_map=_read_only(g), names=tuple(c.name for c in stance.contacts),
         points=_read_only(points),
     )
-
-
-def required_wrench_affine(stance: Stance) -> tuple[np.ndarray, np.ndarray]:
-    """Return (w0, B) with required_contact_wrench((x, y, z)) = w0 + B (x, y) for every z.
-
-    Gravity is along -z, so tau = -c x m g is linear in the CoM's horizontal position and does
-    not depend on its height (thesis (3.52) with tau = r x f, A1); loads do not depend on c.
-
-    Returns:
-        w0: the required wrench (f [N], tau [N·m]) about the world origin for c = 0, shape (6,).
-        B: its derivative with respect to (c_x, c_y) [N·m / m], shape (6, 2).
-    """
-    w0 = stance.required_contact_wrench(np.zeros(3))
-    b = np.column_stack([stance.required_contact_wrench(e) - w0 for e in np.eye(3)[:2]])
-    return w0, b
 
 
 @dataclass(frozen=True)

@@ -40,7 +40,6 @@ from feasibility.stance.stance import Stance
 from feasibility.stance.wrench_distribution import (
     ContactConstraints,
     build_contact_constraints,
-    required_wrench_affine,
 )
 from feasibility.support_polygon.ray_shooting import (
     CLIP_BOX_HALF_WIDTH,
@@ -87,7 +86,7 @@ class _Oracle:
         self.a_ub = cons.A_ub[~vacuous] / norms[~vacuous, None]
         self.b_ub = cons.b_ub[~vacuous] / norms[~vacuous]
         self.a_eq, self.b_eq, self.g = cons.A_eq, cons.b_eq, cons.contact_map
-        self.w0, self.b_mat = required_wrench_affine(stance)
+        self.w0, self.b_mat = stance.required_contact_wrench_affine()
         self.n6 = 6 * cons.n_contacts
         self.cap = stance.weight
         self.count = 0

@@ -44,7 +44,6 @@ from feasibility.lp import LpStatus, solve_lp
 from feasibility.stance.stance import Stance
 from feasibility.stance.wrench_distribution import (
     build_contact_constraints,
-    required_wrench_affine,
 )
 from feasibility.support_polygon.span_lp import SpanLp, SupportShot
 from feasibility.support_polygon.support_polygon import (
@@ -348,7 +347,7 @@ class _FaceLp:
 
     def __init__(self, stance: Stance, *, centre: np.ndarray, box: float) -> None:
         cons = build_contact_constraints(stance)
-        w0, b_mat = required_wrench_affine(stance)
+        w0, b_mat = stance.required_contact_wrench_affine()
         n6 = 6 * cons.n_contacts
         self._n = n6 + 2
         self._a_ub = np.hstack([cons.A_ub, np.zeros((cons.A_ub.shape[0], 2))])

@@ -5,7 +5,7 @@ wrench is a combination of its generators (``contact.span_matrix()``, moved to t
 origin): F_i = sum_k lambda_ik v_ik + sum_l mu_il r_il with lambda, mu >= 0 and
 sum_k lambda_ik = 1 (no vertex row when the only vertex is the origin, i.e. a cone). Balance
 w = W lambda = w0 + B c (eq. 3.26 with the required wrench of
-:func:`~feasibility.stance.wrench_distribution.required_wrench_affine`) splits, with
+:meth:`~feasibility.stance.stance.Stance.required_contact_wrench_affine`) splits, with
 B = U S V^T (rank 2), into
 
 - four equalities N^T W lambda = N^T w0 (N spans the null space of B^T: forces and tau_z), and
@@ -30,7 +30,6 @@ import numpy as np
 
 from feasibility.exceptions import NumericalError
 from feasibility.stance.stance import Stance
-from feasibility.stance.wrench_distribution import required_wrench_affine
 from feasibility.wrench import wrench_to_world_matrix
 
 __all__ = ["SpanLp", "SupportShot"]
@@ -73,7 +72,7 @@ class SpanLp:
     """
 
     def __init__(self, stance: Stance, *, centre: np.ndarray, box: float) -> None:
-        w0, b_mat = required_wrench_affine(stance)
+        w0, b_mat = stance.required_contact_wrench_affine()
         columns, convexity = [], []
         for contact in stance.contacts:
             span = contact.span_matrix()

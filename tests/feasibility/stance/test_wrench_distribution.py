@@ -13,7 +13,6 @@ from feasibility.stance.stance import ExternalLoad, Stance
 from feasibility.stance.wrench_distribution import (
     build_contact_constraints,
     build_wrench_distribution,
-    required_wrench_affine,
     solve_wrench_distribution,
     solve_wrench_distribution_lp,
 )
@@ -180,7 +179,7 @@ def test_required_wrench_is_affine_in_the_horizontal_com():
     """required_contact_wrench(c) = w0 + B c_xy for any height (3.52), loads included."""
     load = ExternalLoad("push", (0.1, 0.2, 1.3), (15.0, -4.0, 2.0, 0.5, 0.0, -1.0))
     stance = Stance(symmetric_feet().contacts, mass=42.0, loads=[load])
-    w0, b = required_wrench_affine(stance)
+    w0, b = stance.required_contact_wrench_affine()
     rng = np.random.default_rng(3)
     for c in rng.uniform(-2, 2, size=(5, 3)):
         np.testing.assert_allclose(w0 + b @ c[:2], stance.required_contact_wrench(c),

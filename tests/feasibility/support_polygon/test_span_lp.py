@@ -8,7 +8,6 @@ import pytest
 from feasibility.lp import LpStatus, solve_lp
 from feasibility.stance.wrench_distribution import (
     build_contact_constraints,
-    required_wrench_affine,
 )
 from feasibility.support_polygon import span_lp
 from feasibility.support_polygon.ray_shooting import clip_box_centre
@@ -18,7 +17,7 @@ from tests.known_answers import TILTED_SCENES, four_flat_points, two_horizontal_
 def face_support_value(stance, d: np.ndarray, box: float = 10.0) -> float:
     """Reference: max d . c_xy by HiGHS on the face (H) form, independent of the span form."""
     cons = build_contact_constraints(stance)
-    w0, b_mat = required_wrench_affine(stance)
+    w0, b_mat = stance.required_contact_wrench_affine()
     n6 = 6 * cons.n_contacts
     centre = clip_box_centre(stance)
     res = solve_lp(np.r_[np.zeros(n6), -d],
