@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import os
-import tempfile
 from collections.abc import Iterable
 from pathlib import Path
 
 from cli.exceptions import CliInputError
+from scenes.save import write_text_atomically
 
 __all__ = ["check_output_path", "write_text_output"]
 
@@ -46,13 +46,7 @@ def write_text_output(output: Path, text: str) -> None:
     Raises:
         CliInputError: the file cannot be written.
     """
-    tmp: str | None = None
     try:
-        fd, tmp = tempfile.mkstemp(dir=output.parent, prefix=f".{output.name}.", suffix=".tmp")
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            handle.write(text)
-        os.replace(tmp, output)
+        write_text_atomically(output, text)
     except OSError as exc:
-        if tmp is not None:
-            Path(tmp).unlink(missing_ok=True)
         raise CliInputError(str(output), f"cannot be written: {exc.strerror or exc}") from exc

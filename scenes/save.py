@@ -97,15 +97,28 @@ def save_scene(scene: Scene, path: str | Path, *, overwrite: bool = False) -> Pa
     target = Path(path)
     if target.exists() and not overwrite:
         raise SceneError(str(path), "", "already exists; refusing to overwrite it")
-    text = scene_to_yaml(scene)
+    try:
+        write_text_atomically(target, scene_to_yaml(scene))
+    except OSError as exc:
+        raise SceneError(str(path), "", f"cannot be written: {exc.strerror or exc}") from exc
+    return target
+
+
+def write_text_atomically(target: Path, text: str) -> None:
+    """Write `text` to a temporary file beside `target`, then rename it over `target`.
+
+    A reader never sees a half-written file and a failed write leaves nothing behind.
+
+    Raises:
+        OSError: the file cannot be written (the temporary file is removed).
+    """
     tmp: str | None = None
     try:
         fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
         with os.fdopen(fd, "w", encoding="utf-8") as handle:
             handle.write(text)
         os.replace(tmp, target)
-    except OSError as exc:
+    except OSError:
         if tmp is not None:
             Path(tmp).unlink(missing_ok=True)
-        raise SceneError(str(path), "", f"cannot be written: {exc.strerror or exc}") from exc
-    return target
+        raise
