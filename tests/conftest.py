@@ -7,6 +7,9 @@ from pathlib import Path
 
 from hypothesis import HealthCheck, settings
 
+# MuJoCo picks its OpenGL backend at first import; render headless whatever a test imports first.
+os.environ.setdefault("MUJOCO_GL", "egl")
+
 settings.register_profile(
     "ci", max_examples=60, deadline=None, derandomize=True,
     suppress_health_check=[HealthCheck.too_slow],

@@ -37,7 +37,8 @@ def validate(
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
     plot: Annotated[Path | None, typer.Option("--plot", help="Write CoM/force/CoP plots "
                                                              "(.png, .svg, .pdf).")] = None,
-    video: Annotated[Path | None, typer.Option("--video", help="Render an .mp4 (EGL).")] = None,
+    video: Annotated[Path | None, typer.Option("--video", help="Render an H.264 .mp4 (MuJoCo "
+                                                               "on EGL, encoded by PyAV).")] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite output files.")] = False,
 ) -> None:
     """Validate a stance in simulation. Exit status: 0 pass, 1 fail, 2 bad input."""
@@ -60,7 +61,8 @@ def validate(
         from balance.sim.render import RenderUnavailable, render_video
 
         try:
-            render_video(loaded, report, video)
+            frames = render_video(loaded, report, video)
+            print_note(f"video: {video} ({frames} frames)")
         except RenderUnavailable as exc:
             print_note(f"no video: {exc}")
     if as_json:
