@@ -1,4 +1,4 @@
-"""`RobotModel`: the Pinocchio model of a profile's MJCF file, with its contact frames added.
+"""`RobotModel`: the Pinocchio model of a profile's MJCF or URDF file, with its contact frames.
 
 Pinocchio conventions stay inside this adapter: configurations q (nq,) hold the base quaternion as
 (x, y, z, w) and velocities v (nv,) hold the base twist in base (local) axes; see
@@ -34,13 +34,7 @@ class RobotModel:
 
     def __init__(self, profile: RobotProfile) -> None:
         path = profile.model_path()
-        try:
-            model = pin.buildModelFromMJCF(str(path), pin.JointModelFreeFlyer())
-        except Exception as exc:  # Pinocchio raises ValueError/RuntimeError with the reason
-            try:
-                model = pin.buildModelFromMJCF(str(path))
-            except Exception:
-                raise RobotModelError(f"cannot build a Pinocchio model from {path}: {exc}") from exc
+        model = self._build(path)
         if model.nq != model.nv + 1 or model.joints[1].shortname() != "JointModelFreeFlyer":
             raise RobotModelError(f"robot model {path} has no floating base (free joint)")
         self.profile = profile
@@ -66,6 +60,21 @@ class RobotModel:
         self.q_upper = np.array(model.upperPositionLimit[7:], dtype=float)
         self.q = pin.neutral(model)
         self.v = np.zeros(model.nv)
+
+    @staticmethod
+    def _build(path) -> pin.Model:
+        """Pinocchio model of an MJCF (free joint from the file) or URDF (floating root link)."""
+        try:
+            if path.suffix.lower() == ".urdf":
+                return pin.buildModelFromUrdf(str(path), pin.JointModelFreeFlyer())
+            return pin.buildModelFromMJCF(str(path), pin.JointModelFreeFlyer())
+        except Exception as exc:  # Pinocchio raises ValueError/RuntimeError with the reason
+            try:
+                if path.suffix.lower() != ".urdf":
+                    return pin.buildModelFromMJCF(str(path))
+            except Exception:  # noqa: BLE001 - the first error is the one to report
+                pass
+            raise RobotModelError(f"cannot build a Pinocchio model from {path}: {exc}") from exc
 
     def frame_id(self, name: str) -> int:
         """Return the Pinocchio id of contact frame `name` (RobotModelError if unknown)."""

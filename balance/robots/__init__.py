@@ -1,4 +1,8 @@
-"""Robot profiles: built-in humanoids by name, and :class:`RobotProfile` for any other model."""
+"""Robot profiles: built-in humanoids by name, and :class:`RobotProfile` for any other model.
+
+``talos`` is built in but its model comes with the optional extra ``talos``; without it, building
+its model raises an error that says how to install it.
+"""
 
 from __future__ import annotations
 
@@ -10,11 +14,11 @@ __all__ = ["ContactFrame", "RobotProfile", "builtin_profile", "builtin_robot_nam
 
 def builtin_robot_names() -> tuple[str, ...]:
     """Return the names of the robots that have a built-in profile."""
-    return ("apollo", "g1")
+    return ("apollo", "g1", "talos")
 
 
 def builtin_profile(name: str) -> RobotProfile:
-    """Return the built-in profile `name` ("g1", "apollo").
+    """Return the built-in profile `name` ("g1", "apollo", "talos").
 
     Raises:
         RobotModelError: for other names, listing the built-in ones.
@@ -27,5 +31,9 @@ def builtin_profile(name: str) -> RobotProfile:
         from balance.robots.apollo import APOLLO_PROFILE
 
         return APOLLO_PROFILE
+    if name == "talos":
+        from balance.robots.talos import TALOS_PROFILE
+
+        return TALOS_PROFILE
     raise RobotModelError(f"no built-in profile for robot {name!r}; built-in profiles are "
                           f"{', '.join(builtin_robot_names())}")

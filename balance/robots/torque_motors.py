@@ -3,6 +3,8 @@
 Menagerie humanoids ship position servos (``<position kp=...>``). The MCB controller commands joint
 torques, so each actuator becomes ``<motor gear="1">`` on the same joint, with ``ctrlrange`` and
 ``forcerange`` set to the joint's ``actuatorfrcrange`` (or the servo's own ``forcerange``).
+A URDF has no actuators: every joint but the free one gets a motor, limited by the URDF's
+``effort`` (see :mod:`balance.robots.urdf_model`).
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ import numpy as np
 
 from balance.exceptions import RobotModelError
 
-__all__ = ["load_spec_with_torque_motors", "torque_motors_in_place"]
+__all__ = ["add_joint_actuators", "load_spec_with_torque_motors", "torque_motors_in_place"]
 
 
 def torque_motors_in_place(spec: mujoco.MjSpec) -> dict[str, float]:
@@ -48,12 +50,28 @@ def torque_motors_in_place(spec: mujoco.MjSpec) -> dict[str, float]:
     return limits
 
 
+def add_joint_actuators(spec: mujoco.MjSpec) -> None:
+    """Add an actuator (named after its joint) on every hinge and slide joint of `spec`."""
+    for joint in spec.joints:
+        if joint.type in (mujoco.mjtJoint.mjJNT_HINGE, mujoco.mjtJoint.mjJNT_SLIDE):
+            actuator = spec.add_actuator()
+            actuator.name = joint.name
+            actuator.trntype = mujoco.mjtTrn.mjTRN_JOINT
+            actuator.target = joint.name
+
+
 def load_spec_with_torque_motors(path: Path) -> tuple[mujoco.MjSpec, dict[str, float]]:
-    """Read the MJCF at `path` and rewrite its actuators; return (spec, joint -> limit [N·m]).
+    """Read the MJCF or URDF at `path` with torque motors; return (spec, joint -> limit [N·m]).
 
     Raises:
         RobotModelError: the file cannot be read or an actuator cannot be rewritten.
     """
+    if path.suffix.lower() == ".urdf":
+        from balance.robots.urdf_model import load_urdf_spec
+
+        spec = load_urdf_spec(path)
+        add_joint_actuators(spec)
+        return spec, torque_motors_in_place(spec)
     try:
         spec = mujoco.MjSpec.from_file(str(path))
     except Exception as exc:  # MuJoCo raises ValueError with the parser message
