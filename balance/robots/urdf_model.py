@@ -14,6 +14,9 @@ two agree:
   Pinocchio's order; a mismatch raises).
 * Visual geoms are dropped (the collision geoms remain); fixed links are fused into their parents
   (MuJoCo's ``fusestatic``), so contact frames must be on links that a movable joint carries.
+* Robot geoms collide with the world only (``contype`` 1, ``conaffinity`` 0): URDF collision
+  meshes are coarse hulls that overlap at the joints (Talos's thighs and hips, 9 cm deep), and
+  MuJoCo excludes only parent-child pairs.
 * The root body gets a free joint; every other joint keeps the URDF's ``effort`` as MuJoCo's
   ``actuatorfrcrange``, which :mod:`balance.robots.torque_motors` turns into a motor.
 """
@@ -138,6 +141,9 @@ def load_urdf_spec(urdf: Path) -> mujoco.MjSpec:
     roots = [body for body in spec.worldbody.bodies]
     if len(roots) != 1:
         raise RobotModelError(f"robot file {urdf.name!r} has {len(roots)} root links, not one")
+    for geom in spec.geoms:
+        geom.contype = 1
+        geom.conaffinity = 0
     free = roots[0].add_freejoint()
     free.name = "root_joint"
     order = tuple(joint.name for joint in spec.joints if joint.type != mujoco.mjtJoint.mjJNT_FREE)
