@@ -39,8 +39,7 @@ _PACKAGE = "package://"
 
 
 def mesh_cache_dir() -> Path:
-    """Return the folder of converted meshes: ``$STANCELAB_CACHE/meshes`` or
-    ``~/.cache/stancelab/meshes``."""
+    """Return the folder of converted meshes (``$STANCELAB_CACHE/meshes``, else ~/.cache)."""
     root = os.environ.get("STANCELAB_CACHE")
     base = Path(root) if root else Path.home() / ".cache" / "stancelab"
     return base / "meshes"

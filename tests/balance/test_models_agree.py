@@ -9,8 +9,9 @@ import pytest
 
 from balance.conventions import pinocchio_to_mujoco_qpos, velocity_map_mujoco_to_pinocchio
 from balance.dynamics.robot_model import RobotModel
-from balance.robots import builtin_profile, builtin_robot_names
+from balance.robots import builtin_profile
 from balance.robots.torque_motors import load_spec_with_torque_motors
+from tests.balance.robot_params import robot_params
 
 
 def _random_configuration(robot: RobotModel, rng: np.random.Generator) -> np.ndarray:
@@ -23,7 +24,7 @@ def _random_configuration(robot: RobotModel, rng: np.random.Generator) -> np.nda
                                joints=joints)
 
 
-@pytest.mark.parametrize("name", builtin_robot_names())
+@pytest.mark.parametrize("name", robot_params())
 def test_mass_matrix_gravity_and_com_agree(name: str) -> None:
     """At 3 random configurations M, g (mapped by P = blkdiag(R^T, I, I)) and the CoM agree."""
     profile = builtin_profile(name)
@@ -48,7 +49,7 @@ def test_mass_matrix_gravity_and_com_agree(name: str) -> None:
         assert robot.mass == pytest.approx(float(np.sum(model.body_mass)), rel=1e-12)
 
 
-@pytest.mark.parametrize("name", builtin_robot_names())
+@pytest.mark.parametrize("name", robot_params())
 def test_torque_motors_keep_the_joint_limits(name: str) -> None:
     """Every actuator becomes a unit-gear motor whose ctrl range equals the joint's torque limit."""
     profile = builtin_profile(name)

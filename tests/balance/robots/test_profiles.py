@@ -8,14 +8,15 @@ import pytest
 
 from balance.dynamics.robot_model import RobotModel
 from balance.exceptions import RobotModelError
-from balance.robots import builtin_profile, builtin_robot_names
+from balance.robots import builtin_profile
 from balance.robots.torque_motors import load_spec_with_torque_motors
 from balance.sim.pushes import Push
 from balance.validate import Outcome, ValidationSettings, validate_scene
 from scenes.scene import DEFAULT_PYRAMID, Scene, SceneContact
+from tests.balance.robot_params import robot_params
 
 
-@pytest.mark.parametrize("name", builtin_robot_names())
+@pytest.mark.parametrize("name", robot_params())
 def test_sole_corners_lie_on_the_collision_geometry(name: str) -> None:
     """Each sole rectangle's corners are within 2 mm (in height) of the lowest collision point
     of the foot at the standing posture, i.e. the rectangle matches the geometry that touches."""

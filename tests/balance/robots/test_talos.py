@@ -1,0 +1,100 @@
+"""Talos (optional extra ``talos``): URDF mass, soles on the foot boxes, and it stands when pushed.
+
+Skipped, with the install line, when ``example-robot-data`` is missing; ``make test`` installs it.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+
+import mujoco
+import numpy as np
+import pytest
+
+from balance.dynamics.robot_model import RobotModel
+from balance.robots import builtin_profile
+from balance.robots.torque_motors import load_spec_with_torque_motors
+from balance.sim.pushes import Push
+from balance.validate import Outcome, ValidationSettings, validate_scene
+from scenes.load import load_scene
+from scenes.robot_registry import resolve_robot
+from tests.balance.robot_params import require_robot
+from tests.conftest import REPO
+
+
+@pytest.fixture(scope="module")
+def talos():
+    """(profile, Pinocchio model, compiled MuJoCo model) of Talos."""
+    require_robot("talos")
+    profile = builtin_profile("talos")
+    spec, _ = load_spec_with_torque_motors(profile.model_path())
+    return profile, RobotModel(profile), spec.compile()
+
+
+def test_total_mass_is_the_urdf_sum(talos) -> None:
+    """Pinocchio's and MuJoCo's total mass equal the sum of the URDF's <mass value=...>."""
+    _, robot, model = talos
+    root = ET.parse(resolve_robot("talos")).getroot()
+    urdf_sum = sum(float(m.get("value")) for m in root.findall("link/inertial/mass"))
+    assert urdf_sum == pytest.approx(90.272192, abs=1e-9)
+    assert robot.mass == pytest.approx(urdf_sum, rel=1e-12)
+    assert float(np.sum(model.body_mass)) == pytest.approx(urdf_sum, rel=1e-12)
+    assert robot.n_joints == model.nu == 32
+
+
+def test_sole_rectangle_is_the_bottom_of_the_foot_box(talos) -> None:
+    """The sole rectangle's corners are the corners of the bottom face of the foot's collision
+    box (URDF <box size="0.21 0.13 0.02"/> 0.1 m below the ankle), in the ankle link, to 1e-12."""
+    profile, _, model = talos
+    root = ET.parse(resolve_robot("talos")).getroot()
+    for side in ("left", "right"):
+        frame = profile.frame(f"{side}_foot")
+        link = root.find(f"link[@name='{frame.body}']")
+        box = link.find("collision/geometry/box")
+        size = np.array([float(v) for v in box.get("size").split()])
+        centre = np.array([float(v) for v in link.find("collision/origin").get("xyz").split()])
+        urdf_corners = np.array([centre + 0.5 * size * [sx, sy, -1.0]
+                                 for sx in (-1, 1) for sy in (-1, 1)])
+        to_body = frame.transform_frame_to_body
+        corners = to_body.apply(np.array([[x, y, 0.0] for x in frame.extent_x
+                                          for y in frame.extent_y]))
+        np.testing.assert_allclose(corners, urdf_corners, atol=1e-12)
+        body = model.body(frame.body).id  # MuJoCo compiled the same box on the same body
+        boxes = [g for g in range(model.ngeom) if model.geom_bodyid[g] == body
+                 and model.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX]
+        assert len(boxes) == 1
+        np.testing.assert_allclose(model.geom_size[boxes[0]], 0.5 * size, atol=1e-12)
+        np.testing.assert_allclose(model.geom_pos[boxes[0]], centre, atol=1e-12)
+
+
+def test_standing_posture_puts_the_soles_on_the_ground(talos) -> None:
+    """At the profile's standing posture and base height both soles are level at z = 0."""
+    profile, robot, _ = talos
+    robot.update(robot.configuration(base_position=[0, 0, profile.base_height],
+                                     base_quat_wxyz=[1, 0, 0, 0],
+                                     joints=profile.standing_vector(robot.joint_names)))
+    for side in ("left_foot", "right_foot"):
+        assert abs(robot.frame_position(side)[2]) < 2e-4
+        assert robot.frame_rotation(side)[2, 2] > 1 - 1e-5
+    assert robot.com()[2] == pytest.approx(0.88, abs=0.01)
+
+
+def test_talos_holds_flat_double_support_with_a_push(talos) -> None:
+    """The library's flat double support (feet 0.2 m apart) on Talos: the posture puts the soles
+    on the scene's feet, each carries half the weight, and a 20 N·s lateral push is absorbed."""
+    profile, robot, _ = talos
+    scene = load_scene(REPO / "scenes" / "library" / "flat_double_support.yaml")
+    push = Push("base_link", start=0.5, duration=0.1, impulse=[0.0, 20.0, 0.0])
+    report = validate_scene(scene, settings=ValidationSettings(robot="talos", duration=2.0,
+                                                               pushes=(push,)))
+    assert report.robot == "talos"
+    assert report.outcome is Outcome.PASSED, report.notes
+    for name in ("contact:left_foot", "contact:right_foot"):
+        assert report.posture_residuals[name] < 1e-3
+    m = report.metrics
+    assert m.com_error_final < 0.01 and m.slip_max < 0.005 and m.qp_failures == 0
+    traj = report.trajectory
+    weight = robot.mass * 9.81
+    before_push = traj.time < 0.5
+    normal = np.einsum("tkj,kj->tk", traj.measured[before_push, :, :3], traj.normals)
+    np.testing.assert_allclose(normal.mean(axis=0), [weight / 2, weight / 2], rtol=0.02)
