@@ -10,9 +10,18 @@ from rich.text import Text
 
 from cli.console import stdout_console
 from cli.json_output import emit_json, emit_text
+from feasibility.exceptions import InvalidInputError
 from scenes import list_library
 from scenes.library import library_path
 from scenes.robot_registry import read_robot_model, resolve_robot, robot_names
+
+
+def _robot_row(robot: str) -> tuple[str, float | None, str | None]:
+    """(name, summed mass [kg], None), or (name, None, install line) for a missing extra."""
+    try:
+        return robot, read_robot_model(resolve_robot(robot)).mass, None
+    except InvalidInputError as exc:
+        return robot, None, str(exc)
 
 
 def scenes(
@@ -31,13 +40,15 @@ def scenes(
         emit_text(library_path(name).read_text(encoding="utf-8"))
         return
     if robots:
-        rows = [(r, read_robot_model(resolve_robot(r)).mass) for r in robot_names()]
+        rows = [_robot_row(r) for r in robot_names()]
         if as_json:
-            emit_json({"robots": [{"name": r, "mass": m} for r, m in rows]})
+            emit_json({"robots": [{"name": r, "mass": m} if missing is None else
+                                  {"name": r, "mass": None, "not_installed": missing}
+                                  for r, m, missing in rows]})
             return
         table = Table("robot", "mass [kg]", box=None)
-        for robot, mass in rows:
-            table.add_row(robot, f"{mass:.2f}")
+        for robot, mass, missing in rows:
+            table.add_row(robot, f"{mass:.2f}" if missing is None else f"- ({missing})")
         stdout_console().print(table)
         return
     entries = list_library()

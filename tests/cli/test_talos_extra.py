@@ -43,3 +43,13 @@ def test_scene_naming_talos_exits_2_naming_the_field(talos_missing, run_cli, tmp
     assert result.exit_code == 2
     assert "robot" in result.stderr and "stancelab[talos]" in result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
+
+
+def test_robot_listing_marks_talos_not_installed(talos_missing, run_cli) -> None:
+    import json
+
+    document = json.loads(run_cli("scenes", "--robots", "--json").stdout)
+    rows = {r["name"]: r for r in document["robots"]}
+    assert rows["talos"]["mass"] is None
+    assert "stancelab[talos]" in rows["talos"]["not_installed"]
+    assert abs(rows["g1"]["mass"] - 33.341142) < 1e-9

@@ -1,19 +1,35 @@
-"""Robot registry: built-in names -> Menagerie files, masses summed from the XML, frames."""
+"""Robot registry: built-in names -> Menagerie files (or an extra's URDF), masses, frames."""
 
 from __future__ import annotations
 
 import pytest
 
 from feasibility.exceptions import InvalidInputError
-from scenes.robot_registry import ROBOTS, read_robot_model, resolve_robot, robot_names
+from scenes.robot_registry import (
+    EXTRA_ROBOTS,
+    ROBOTS,
+    read_robot_model,
+    resolve_robot,
+    robot_names,
+)
+from tests.balance.robot_params import require_robot
 
 
 def test_every_built_in_robot_file_exists_and_has_mass():
     """Each registered model file is shipped by the asset package and lists a positive mass."""
-    for name in robot_names():
+    for name in ROBOTS:
         info = read_robot_model(resolve_robot(name))
         assert info.path.is_file() and info.format == "mjcf"
         assert info.mass > 0
+
+
+def test_talos_is_the_extra_urdf_with_its_mass_and_links():
+    """talos resolves to example-robot-data's talos_reduced_box.urdf: 90.272192 kg, ankle links."""
+    require_robot("talos")
+    info = read_robot_model(resolve_robot("talos"))
+    assert info.path.name == "talos_reduced_box.urdf" and info.format == "urdf"
+    assert info.mass == pytest.approx(90.272192, abs=1e-9)
+    assert {"base_link", "leg_left_6_link", "arm_right_7_link"} <= info.frames
 
 
 def test_g1_mass_and_frames():
@@ -46,4 +62,4 @@ def test_unknown_names_and_bad_files_raise_with_the_choices(tmp_path):
     bad.write_text("<svg/>")
     with pytest.raises(InvalidInputError, match=r"neither MJCF \(<mujoco>\) nor URDF"):
         read_robot_model(bad)
-    assert set(ROBOTS) == set(robot_names())
+    assert {*ROBOTS, *EXTRA_ROBOTS} == set(robot_names())
