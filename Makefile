@@ -13,7 +13,11 @@ $(VENV)/.synced: pyproject.toml uv.lock
 
 setup: $(VENV)/.synced
 
+# `make test` also installs the optional robot extra talos (example-robot-data, ~130 MB) so that
+# its tests run; `make setup` and `make demo` do not. No stamp: `make bench` syncs exactly and
+# would remove it, and a satisfied sync takes 0.3 s.
 test: setup
+	$(UV) sync --frozen --inexact --python $(PYTHON) --extra talos
 	@if [ ! -x /usr/bin/chromium ] && command -v apt-get >/dev/null 2>&1; then \
 		sudo=$$([ "$$(id -u)" -eq 0 ] || echo sudo); \
 		$$sudo apt-get update && $$sudo apt-get install -y chromium; \
