@@ -8,11 +8,13 @@ Soles: each foot's collision box (0.21 x 0.13 x 0.02 m, centred 0.1 m below the 
 ``leg_*_6_link``, axes those of the link); the sole frame is the centre of its bottom face, 0.11 m
 below the ankle (the URDF's ``*_sole_link`` is 3 mm above it), so the rectangle is
 x in [-0.105, 0.105], y in [-0.065, 0.065] [m].
-Hands: a point at the gripper base (9.25 cm below ``arm_*_7_link``), z (into the robot) along the
-link's +y (right hand) or -y (left), so the outside of the hand presses on a wall beside the robot,
-as for G1. Knees: the front of the knee collision mesh (x = 0.074 m, 4.5 cm below the knee axis),
-z along the link's -x.
-The standing posture is the SRDF's ``half_sitting`` (base 1.019 m above the soles' ground);
+Hands: a point at the end of the closed gripper's fingers (24.4 cm below ``arm_*_7_link``, the
+lowest point of its collision meshes; MuJoCo fuses the gripper's fixed links into it), z (into the
+robot) along the link's +z, up the forearm: the gripper pushes with its end.
+Knees: the front of the knee collision mesh (x = 0.074 m, 4.5 cm below the knee axis), z along
+the link's -x.
+The standing posture is the SRDF's ``half_sitting``, whose base height 1.019 m puts the sole links
+at z = 0 (so the sole frames, 3 mm lower, stand on z = 0 with the base at 1.022 m);
 gains are G1's scaled by 90.27 / 33.34.
 """
 
@@ -31,6 +33,7 @@ TALOS_SOLE_EXTENT_X = (-0.105, 0.105)
 TALOS_SOLE_EXTENT_Y = (-0.065, 0.065)
 """Sole rectangle y range [m] (the collision box's width 0.13 m)."""
 _SOLE_BELOW_ANKLE = 0.11
+_GRIPPER_END = 0.244
 _MASS = 90.272192
 _G1_MASS = 33.341142
 
@@ -48,10 +51,8 @@ def _sole(side: str) -> ContactFrame:
 
 
 def _hand(side: str) -> ContactFrame:
-    sign = 1.0 if side == "right" else -1.0
     return ContactFrame(name=f"{side}_hand", body=f"arm_{side}_7_link",
-                        translation=(0.0, 0.0, -0.0925), quat_wxyz=(_S, -sign * _S, 0.0, 0.0),
-                        kind="point")
+                        translation=(0.0, 0.0, -_GRIPPER_END), kind="point")
 
 
 def _knee(side: str) -> ContactFrame:

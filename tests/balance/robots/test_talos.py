@@ -98,3 +98,24 @@ def test_talos_holds_flat_double_support_with_a_push(talos) -> None:
     before_push = traj.time < 0.5
     normal = np.einsum("tkj,kj->tk", traj.measured[before_push, :, :3], traj.normals)
     np.testing.assert_allclose(normal.mean(axis=0), [weight / 2, weight / 2], rtol=0.02)
+
+
+def test_hand_point_is_the_end_of_the_gripper(talos) -> None:
+    """The hand point is the lowest point (along the forearm) of the collision meshes MuJoCo fused
+    into ``arm_*_7_link`` (the closed gripper's fingers), to 0.5 mm."""
+    profile, _, model = talos
+    for side in ("left", "right"):
+        frame = profile.frame(f"{side}_hand")
+        body = model.body(frame.body).id
+        lowest = []
+        for g in range(model.ngeom):
+            if model.geom_bodyid[g] != body or model.geom_type[g] != mujoco.mjtGeom.mjGEOM_MESH:
+                continue
+            mesh = model.geom_dataid[g]
+            start, count = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
+            rotation = np.zeros(9)
+            mujoco.mju_quat2Mat(rotation, model.geom_quat[g])
+            vertices = model.geom_pos[g] + model.mesh_vert[start:start + count] @ (
+                rotation.reshape(3, 3).T)
+            lowest.append(vertices[:, 2].min())
+        assert frame.translation[2] == pytest.approx(min(lowest), abs=5e-4)
