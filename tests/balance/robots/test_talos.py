@@ -18,6 +18,7 @@ from balance.sim.pushes import Push
 from balance.validate import Outcome, ValidationSettings, validate_scene
 from scenes.load import load_scene
 from scenes.robot_registry import resolve_robot
+from scenes.scene import DEFAULT_PYRAMID, Scene, SceneContact
 from tests.balance.robot_params import require_robot
 from tests.conftest import REPO
 
@@ -119,3 +120,45 @@ def test_hand_point_is_the_end_of_the_gripper(talos) -> None:
                 rotation.reshape(3, 3).T)
             lowest.append(vertices[:, 2].min())
         assert frame.translation[2] == pytest.approx(min(lowest), abs=5e-4)
+
+
+def test_knee_point_is_the_front_of_the_knee_mesh(talos) -> None:
+    """The knee point is on the front (max x) of the knee collision mesh at its height, to 1 mm."""
+    profile, _, model = talos
+    for side in ("left", "right"):
+        frame = profile.frame(f"{side}_knee")
+        body = model.body(frame.body).id
+        meshes = [g for g in range(model.ngeom) if model.geom_bodyid[g] == body
+                  and model.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH]
+        assert len(meshes) == 1
+        g = meshes[0]
+        mesh = model.geom_dataid[g]
+        start, count = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
+        rotation = np.zeros(9)
+        mujoco.mju_quat2Mat(rotation, model.geom_quat[g])
+        vertices = model.geom_pos[g] + model.mesh_vert[start:start + count] @ (
+            rotation.reshape(3, 3).T)
+        near = vertices[np.abs(vertices[:, 2] - frame.translation[2]) < 0.015]
+        assert frame.translation[0] == pytest.approx(near[:, 0].max(), abs=1e-3)
+
+
+def test_talos_leans_on_a_wall_with_its_gripper() -> None:
+    """Feet 0.2 m apart, the CoM 12 cm to the right, the right gripper's end on a wall 0.6 m to
+    the right at 1 m height with f_min = 20 N: Talos holds for 1 s with the hand pressing
+    >= 20 N and neither hand nor feet slipping."""
+    require_robot("talos")
+    feet = tuple(SceneContact(name=f"{side}_foot", link=f"{side}_foot", type="rectangle",
+                              position=(0.0, y, 0.0), extent_x=(-0.105, 0.105),
+                              extent_y=(-0.065, 0.065), friction=0.7, pyramid=DEFAULT_PYRAMID,
+                              model="thesis")
+                 for side, y in (("left", 0.1), ("right", -0.1)))
+    hand = SceneContact(name="right_hand", link="right_hand", type="point",
+                        position=(0.0, -0.6, 1.0), rpy=(-np.pi / 2, 0.0, 0.0), friction=0.0,
+                        pyramid=DEFAULT_PYRAMID, fmin=20.0)
+    scene = Scene(name="talos-hand-on-wall", contacts=(*feet, hand), mass=90.272192,
+                  com=(0.0, -0.12, 0.85), robot="talos")
+    report = validate_scene(scene, settings=ValidationSettings(duration=1.0))
+    assert report.outcome is Outcome.PASSED, report.notes
+    m = report.metrics
+    assert m.min_normal_force["right_hand"] >= 20.0
+    assert m.slip["right_hand"] < 1e-3 and m.slip_max < 0.005
