@@ -128,7 +128,7 @@ CASES = [
      "s.yaml: mass: is required when no robot is given"),
     ("unknown_robot", "s.yaml", BASE.replace("mass: 30.0", "robot: r2d2"),
      "s.yaml: robot: unknown robot 'r2d2'; built-in robots are apollo, berkeley_humanoid, g1, "
-     "g1_with_hands, h1, op3, t1, or give a path to an .xml or .urdf file"),
+     "g1_with_hands, h1, op3, t1, talos, or give a path to an .xml or .urdf file"),
     ("robot_file_missing", "s.yaml", BASE.replace("mass: 30.0", "robot: models/r2d2.urdf"),
      "s.yaml: robot: robot file 'models/r2d2.urdf' not found"),
     ("unknown_link", "s.yaml", BASE.replace("mass: 30.0", "robot: g1") + "    link: left_foo\n",
