@@ -1,4 +1,4 @@
-"""The robot's visual geometry for the viewer: MJCF geoms as trimesh meshes, posed by MuJoCo.
+"""The robot's visual geometry for the viewer: MJCF/URDF geoms as trimesh meshes, posed by MuJoCo.
 
 balance/ offers no mesh-in-posture helper, so this module loads the model with MuJoCo and
 turns each visual geom (mesh, box, sphere, capsule, cylinder, ellipsoid) into a trimesh mesh in
@@ -64,7 +64,8 @@ class RobotMeshes:
     """A robot model's visual geoms and its MuJoCo forward kinematics.
 
     Args:
-        model_path: MJCF file.
+        model_path: MJCF file, or URDF (read as the simulator reads it, with a free root joint
+            and its visual geoms, :func:`balance.robots.urdf_model.load_urdf_spec`).
 
     Raises:
         InvalidInputError: MuJoCo cannot load the file.
@@ -75,7 +76,12 @@ class RobotMeshes:
 
         self._mujoco = mujoco
         try:
-            self.model = mujoco.MjModel.from_xml_path(str(model_path))
+            if model_path.suffix.lower() == ".urdf":
+                from balance.robots.urdf_model import load_urdf_spec
+
+                self.model = load_urdf_spec(model_path, visual=True).compile()
+            else:
+                self.model = mujoco.MjModel.from_xml_path(str(model_path))
         except Exception as exc:  # MuJoCo's adapter boundary: any load failure is bad input
             raise InvalidInputError(f"robot file {model_path.name!r} cannot be loaded by "
                                     f"MuJoCo: {exc}") from exc
@@ -132,17 +138,14 @@ class RobotMeshes:
 
 
 def load_robot_meshes(robot: str, *, base_dir: Path | None = None) -> RobotMeshes:
-    """Load a built-in robot (name) or an MJCF path for drawing.
+    """Load a built-in robot (name) or an MJCF or URDF path for drawing.
 
     Raises:
-        InvalidInputError: unknown robot, missing file, a URDF (not drawn), or a MuJoCo error.
+        InvalidInputError: unknown robot, missing file (or extra), or a MuJoCo error.
     """
     from scenes.robot_registry import resolve_robot
 
-    path = resolve_robot(robot, base_dir=base_dir)
-    if path.suffix.lower() == ".urdf":
-        raise InvalidInputError(f"robot file {path.name!r} is a URDF; the viewer draws MJCF only")
-    return RobotMeshes(path)
+    return RobotMeshes(resolve_robot(robot, base_dir=base_dir))
 
 
 class RobotMeshCache:

@@ -12,12 +12,13 @@ two agree:
   ``meshes/``), named by a hash of the source file's path and modification time.
 * ``<joint>`` elements are sorted by name, so both models number the joints alike (checked against
   Pinocchio's order; a mismatch raises).
-* Visual geoms are dropped (the collision geoms remain); fixed links are fused into their parents
+* Visual geoms are dropped unless asked for (drawing); fixed links are fused into their parents
   (MuJoCo's ``fusestatic``), so contact frames must be on links that a movable joint carries.
 * Robot geoms collide with the world only (``contype`` 1, ``conaffinity`` 0): URDF collision
   meshes are coarse hulls that overlap at the joints (Talos's thighs and hips, 9 cm deep), and
   MuJoCo excludes only parent-child pairs.
-* The root body gets a free joint; every other joint keeps the URDF's ``effort`` as MuJoCo's
+* The root body gets a free joint, and stands (``qpos0``) with its lowest collision point at z = 0
+  in the zero configuration; every other joint keeps the URDF's ``effort`` as MuJoCo's
   ``actuatorfrcrange``, which :mod:`balance.robots.torque_motors` turns into a motor.
 """
 
@@ -29,6 +30,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import mujoco
+import numpy as np
 
 from balance.exceptions import RobotModelError
 
@@ -36,6 +38,8 @@ __all__ = ["load_urdf_spec", "mesh_cache_dir", "pinocchio_joint_order", "urdf_fo
 
 _MUJOCO_MESH_SUFFIXES = (".stl", ".obj", ".msh")
 _PACKAGE = "package://"
+_COLLISION_GROUP = 3
+_ROOT_HEIGHT: dict[tuple[str, int], float] = {}  # (URDF path, mtime) -> qpos0 base height [m]
 
 
 def mesh_cache_dir() -> Path:
@@ -89,8 +93,10 @@ def _readable_mesh(path: Path) -> Path:
     return target
 
 
-def urdf_for_mujoco(urdf: Path) -> str:
+def urdf_for_mujoco(urdf: Path, *, visual: bool = False) -> str:
     """Return the URDF text MuJoCo parses: absolute (converted) meshes, joints sorted by name.
+
+    Visual geoms are kept only when `visual`.
 
     Raises:
         RobotModelError: unreadable XML, no ``<robot>`` root, or a missing mesh.
@@ -110,7 +116,8 @@ def urdf_for_mujoco(urdf: Path) -> str:
         root.remove(joint)
     root.extend(sorted(joints, key=lambda joint: joint.get("name", "")))
     extension = ET.Element("mujoco")
-    ET.SubElement(extension, "compiler", strippath="false", discardvisual="true",
+    ET.SubElement(extension, "compiler", strippath="false",
+                  discardvisual="false" if visual else "true",
                   fusestatic="true", balanceinertia="false")
     root.insert(0, extension)
     return ET.tostring(root, encoding="unicode")
@@ -124,15 +131,43 @@ def pinocchio_joint_order(urdf: Path) -> tuple[str, ...]:
     return tuple(model.names[2:])
 
 
-def load_urdf_spec(urdf: Path) -> mujoco.MjSpec:
+def _lowest_collision_point(spec: mujoco.MjSpec) -> float:
+    """Return the lowest z [m] of the collision geoms at the zero configuration, root at 0.
+
+    Mesh vertices and box corners count exactly, other primitives by their bounding sphere.
+    """
+    model = spec.compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    lowest = np.inf
+    corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float)
+    for g in np.flatnonzero(model.geom_group == _COLLISION_GROUP):
+        rotation = data.geom_xmat[g].reshape(3, 3)
+        if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH:
+            mesh = model.geom_dataid[g]
+            start, count = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
+            points = model.mesh_vert[start:start + count]
+        elif model.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX:
+            points = corners * model.geom_size[g]
+        else:
+            lowest = min(lowest, data.geom_xpos[g][2] - model.geom_rbound[g])
+            continue
+        lowest = min(lowest, float(np.min(data.geom_xpos[g][2] + points @ rotation[2])))
+    return 0.0 if not np.isfinite(lowest) else float(lowest)
+
+
+def load_urdf_spec(urdf: Path, *, visual: bool = False) -> mujoco.MjSpec:
     """Return the MuJoCo spec of a URDF humanoid with a free joint on its root link.
+
+    Collision geoms go to group 3 (the Menagerie's collision-only group); with `visual`, the
+    URDF's visual geoms (group 1, colliding with nothing) are kept for drawing.
 
     Raises:
         RobotModelError: the URDF does not parse, has several root links, or MuJoCo's joint
             order differs from Pinocchio's.
     """
     try:
-        spec = mujoco.MjSpec.from_string(urdf_for_mujoco(urdf))
+        spec = mujoco.MjSpec.from_string(urdf_for_mujoco(urdf, visual=visual))
     except RobotModelError:
         raise
     except Exception as exc:  # MuJoCo raises ValueError with the parser message
@@ -141,10 +176,16 @@ def load_urdf_spec(urdf: Path) -> mujoco.MjSpec:
     if len(roots) != 1:
         raise RobotModelError(f"robot file {urdf.name!r} has {len(roots)} root links, not one")
     for geom in spec.geoms:
-        geom.contype = 1
-        geom.conaffinity = 0
+        if geom.contype or geom.conaffinity:  # a collision geom (visual ones have 0 and 0)
+            geom.contype = 1
+            geom.conaffinity = 0
+            geom.group = _COLLISION_GROUP
     free = roots[0].add_freejoint()
     free.name = "root_joint"
+    stamp = (str(urdf.resolve()), urdf.stat().st_mtime_ns)
+    if stamp not in _ROOT_HEIGHT:
+        _ROOT_HEIGHT[stamp] = -_lowest_collision_point(spec.copy())
+    roots[0].pos = [0.0, 0.0, _ROOT_HEIGHT[stamp]]
     order = tuple(joint.name for joint in spec.joints if joint.type != mujoco.mjtJoint.mjJNT_FREE)
     expected = pinocchio_joint_order(urdf)
     if order != expected:

@@ -38,3 +38,18 @@ def test_bad_qpos_shape(g1) -> None:
     with pytest.raises(InvalidInputError,
                        match=rf"^Expected qpos to have shape \({g1.model.nq},\) but got \(3,\)$"):
         g1.geom_poses(np.zeros(3))
+
+
+def test_talos_urdf_draws_its_visual_meshes() -> None:
+    """Talos (a URDF, optional extra) is drawn with its visual meshes, not the collision hulls,
+    with the simulator's qpos layout (free root joint, 32 joints)."""
+    from tests.balance.robot_params import require_robot
+
+    require_robot("talos")
+    talos = RobotMeshCache().get("talos")
+    assert talos.model.nq == 7 + 32
+    assert len(talos.geoms) > 30
+    for geom in talos.geoms:
+        assert talos.model.geom_group[geom.geom_id] != 3
+        assert talos.model.geom_contype[geom.geom_id] == 0
+    assert len(talos.geom_poses(talos.qpos0)) == len(talos.geoms)

@@ -50,17 +50,19 @@ def toy(tmp_path, monkeypatch) -> Path:
 
 
 def test_joint_order_mass_and_limits_match_pinocchio(toy) -> None:
-    """MuJoCo numbers the joints as Pinocchio (by name), the masses and M(q0) agree, and the
-    motors carry the URDF's effort limits."""
+    """MuJoCo numbers the joints as Pinocchio (by name), the root stands on z = 0 (the 0.3 m
+    base box's bottom), the masses and M agree, and the motors carry the URDF's effort limits."""
     spec, limits = load_spec_with_torque_motors(toy)
     model = spec.compile()
     pinocchio = pin.buildModelFromUrdf(str(toy), pin.JointModelFreeFlyer())
     names = tuple(model.joint(i).name for i in range(model.njnt))
     assert names == ("root_joint", "a_hip", "a_knee", "z_hip") == tuple(pinocchio.names[1:])
     assert model.jnt_type[0] == mujoco.mjtJoint.mjJNT_FREE
+    np.testing.assert_allclose(model.qpos0[:7], [0, 0, 0.15, 1, 0, 0, 0], atol=1e-9)  # box on z=0
     assert float(model.body_mass.sum()) == pytest.approx(8.0, rel=1e-12)
     assert limits == {"a_hip": 40.0, "a_knee": 50.0, "z_hip": 30.0}
     q = pin.neutral(pinocchio)
+    q[2] = 0.15
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
     m_mj = np.zeros((model.nv, model.nv))
