@@ -25,7 +25,7 @@ from balance.control.gains import McbGains
 from balance.control.mcb_controller import InteractionTask, McbController, SupportTask
 from balance.dynamics.robot_model import RobotModel
 from balance.posture.scene_posture import contact_frame_name, solve_scene_posture
-from balance.robots import builtin_profile
+from balance.robots import resolve_profile
 from balance.robots.profile import RobotProfile
 from balance.sim.harness import run
 from balance.sim.metrics import RunMetrics, compute_metrics
@@ -174,7 +174,7 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     robot_name = settings.robot or scene.robot or DEFAULT_ROBOT
     if scene.robot is None and settings.robot is None:
         notes.append(f"the scene names no robot; using {DEFAULT_ROBOT}")
-    profile = builtin_profile(robot_name)
+    profile = resolve_profile(robot_name)
     robot = RobotModel(profile)
     scale = 1.0
     com_target = None if settings.com_target is None else np.array(settings.com_target, float)

@@ -1,5 +1,8 @@
 """Robot profiles: built-in humanoids by name, and :class:`RobotProfile` for any other model.
 
+Any other MJCF/URDF humanoid gets a profile in Python or as a YAML profile file
+(:mod:`balance.robots.profile_file`).
+
 ``talos`` is built in but its model comes with the optional extra ``talos``; without it, building
 its model raises an error that says how to install it.
 """
@@ -9,7 +12,8 @@ from __future__ import annotations
 from balance.exceptions import RobotModelError
 from balance.robots.profile import ContactFrame, RobotProfile
 
-__all__ = ["ContactFrame", "RobotProfile", "builtin_profile", "builtin_robot_names"]
+__all__ = ["ContactFrame", "RobotProfile", "builtin_profile", "builtin_robot_names",
+           "resolve_profile"]
 
 
 def builtin_robot_names() -> tuple[str, ...]:
@@ -37,3 +41,16 @@ def builtin_profile(name: str) -> RobotProfile:
         return TALOS_PROFILE
     raise RobotModelError(f"no built-in profile for robot {name!r}; built-in profiles are "
                           f"{', '.join(builtin_robot_names())}")
+
+
+def resolve_profile(robot: str) -> RobotProfile:
+    """Return the profile of a built-in robot name or of a YAML profile file (.yaml/.yml).
+
+    Raises:
+        RobotModelError: unknown name; ProfileFileError (a RobotModelError) for a bad file.
+    """
+    from balance.robots.profile_file import is_profile_file, load_profile_file
+
+    if is_profile_file(robot):
+        return load_profile_file(robot)
+    return builtin_profile(robot)

@@ -41,8 +41,11 @@ def frame_times(n_samples: int, sample_dt: float, fps: int) -> np.ndarray:
     return np.arange(0, n_samples, stride)
 
 
-def render_video(scene, report, path: Path, settings: VideoSettings = VideoSettings()) -> int:
+def render_video(scene, report, path: Path, settings: VideoSettings = VideoSettings(), *,
+                 robot: str | None = None) -> int:
     """Render `report.trajectory` of `scene` to the H.264 .mp4 `path`; returns the frame count.
+
+    `robot` is the robot name or profile file the run used (default: ``report.robot``).
 
     The camera looks at the robot's CoM (world frame) from a fixed azimuth/elevation. The
     file is written next to `path` and renamed into place, so a failed render leaves nothing.
@@ -55,7 +58,7 @@ def render_video(scene, report, path: Path, settings: VideoSettings = VideoSetti
 
     from balance.validate import ValidationSettings, prepare_validation
 
-    prepared = prepare_validation(scene, ValidationSettings(robot=report.robot))
+    prepared = prepare_validation(scene, ValidationSettings(robot=robot or report.robot))
     model, data = prepared.world.model, prepared.world.data
     try:
         renderer = mujoco.Renderer(model, height=settings.height, width=settings.width)

@@ -30,8 +30,9 @@ def validate(
         typer.Option("--push", help="BODY@START:FX,FY,FZ[/DUR] force [N], or ...J for an "
                      "impulse [N·s]; repeatable. E.g. torso_link@2:0,6,0J/0.1"),
     ] = None,
-    robot: Annotated[str | None, typer.Option("--robot", help="Robot (default: the scene's, "
-                                                              "else g1).")] = None,
+    robot: Annotated[str | None, typer.Option("--robot", help="Robot name (g1, apollo, talos) or a "
+                                                "YAML profile file (docs/robot-profiles.md); "
+                                                "default: the scene's, else g1.")] = None,
     soft: Annotated[list[str] | None,
                     typer.Option("--soft", help="Contact on soft ground; repeatable.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
@@ -61,7 +62,7 @@ def validate(
         from balance.sim.render import RenderUnavailable, render_video
 
         try:
-            frames = render_video(loaded, report, video)
+            frames = render_video(loaded, report, video, robot=robot)
             print_note(f"video: {video} ({frames} frames)")
         except RenderUnavailable as exc:
             print_note(f"no video: {exc}")
