@@ -1,8 +1,11 @@
 """Clarabel adapter for the wrench QP: built once with a fixed dense pattern, updated each step.
 
 Clarabel keeps its factorisation structure when only the values of P, q, A and b change
-(``solver.update``; presolve off and no dropped structural zeros). P's upper triangle and A are
-stored with every entry explicit so that the sparsity pattern never changes between steps.
+(``solver.update`` with the data vectors; presolve off and no dropped structural zeros). P's
+upper triangle and A are stored with every entry explicit so that the sparsity pattern never
+changes between steps. :class:`ClarabelDenseQp` is that solver on plain dense arrays (used by
+the reduced cQP); :class:`ClarabelWrenchSolver` is it on a :class:`WrenchQp` (the reference
+formulation).
 """
 
 from __future__ import annotations
@@ -17,9 +20,10 @@ from scipy import sparse
 from balance.control.wrench_qp import WrenchQp
 from balance.exceptions import QpSolverError
 
-__all__ = ["ClarabelWrenchSolver", "QpSolution"]
+__all__ = ["ClarabelDenseQp", "ClarabelOptions", "ClarabelWrenchSolver", "QpSolution"]
 
 _SOLVED = {"Solved", "AlmostSolved"}
+_INFEASIBLE = {"PrimalInfeasible", "AlmostPrimalInfeasible"}
 
 
 @dataclass(frozen=True)
@@ -31,7 +35,7 @@ class QpSolution:
         status: Clarabel's status name ("Solved", "PrimalInfeasible", ...).
         solved: status is Solved or AlmostSolved.
         solve_time: wall time of update + solve [s].
-        iterations: interior-point iterations.
+        iterations: interior-point iterations (summed over the solves of one step).
     """
 
     x: np.ndarray
@@ -41,11 +45,127 @@ class QpSolution:
     iterations: int
 
 
+@dataclass(frozen=True, kw_only=True)
+class ClarabelOptions:
+    """Clarabel settings of one wrench-QP solver.
+
+    Attributes:
+        tolerance: tol_gap_abs = tol_gap_rel = tol_feas (Clarabel's, on its scaled problem).
+        max_iter: interior-point iteration limit.
+        equilibrate: Ruiz equilibration, computed once on the first problem and kept by every
+            update.
+        iterative_refinement: refine each KKT solve.
+    """
+
+    tolerance: float = 1e-9
+    max_iter: int = 50
+    equilibrate: bool = True
+    iterative_refinement: bool = True
+
+    def settings(self) -> clarabel.DefaultSettings:
+        """Return Clarabel's settings object (presolve off, structural zeros kept: updatable)."""
+        settings = clarabel.DefaultSettings()
+        settings.verbose = False
+        settings.presolve_enable = False
+        settings.input_sparse_dropzeros = False
+        settings.max_iter = self.max_iter
+        settings.tol_gap_abs = self.tolerance
+        settings.tol_gap_rel = self.tolerance
+        settings.tol_feas = self.tolerance
+        settings.equilibrate_enable = self.equilibrate
+        settings.iterative_refinement_enable = self.iterative_refinement
+        return settings
+
+
 def _dense_upper_csc(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     rows = np.concatenate([np.arange(j + 1) for j in range(n)])
     cols = np.concatenate([np.full(j + 1, j) for j in range(n)])
     indptr = np.concatenate([[0], np.cumsum(np.arange(1, n + 1))])
     return rows, cols, rows.astype(np.int64), indptr.astype(np.int64)
+
+
+def dense_pattern_matrices(p: np.ndarray, a: np.ndarray, a_mask: np.ndarray | None = None
+                           ) -> tuple[sparse.csc_matrix, sparse.csc_matrix,
+                                      np.ndarray, tuple[np.ndarray, np.ndarray]]:
+    """Return triu(P) and A as CSC with fixed patterns, and where their data come from.
+
+    P's pattern is its whole upper triangle; A's is `a_mask` (every entry when None), entries
+    outside it being zero in every problem of the sequence. Returns (P, A, flat indices of P's
+    data in ``p.ravel()``, (rows, cols) of A's data in `a`), each in CSC order.
+    """
+    n, m = p.shape[0], a.shape[0]
+    rows, cols, p_indices, p_indptr = _dense_upper_csc(n)
+    flat = rows * n + cols
+    p_csc = sparse.csc_matrix((p.ravel()[flat], p_indices, p_indptr), shape=(n, n))
+    mask = np.ones((m, n), dtype=bool) if a_mask is None else np.asarray(a_mask, dtype=bool)
+    a_cols, a_rows = np.nonzero(mask.T)  # column-major: sorted by column, then row
+    indptr = np.concatenate([[0], np.cumsum(mask.sum(axis=0))]).astype(np.int64)
+    a_csc = sparse.csc_matrix((a[a_rows, a_cols], a_rows.astype(np.int64), indptr),
+                              shape=(m, n))
+    return p_csc, a_csc, flat, (a_rows, a_cols)
+
+
+class ClarabelDenseQp:
+    """min 1/2 x^T P x + q^T x  s.t.  A x <= b, on one Clarabel solver of fixed shape.
+
+    Args:
+        p, q, a, b: the first problem (dense; P symmetric). Its values set Clarabel's
+            equilibration, which later updates keep.
+        a_mask: A's structural nonzeros (m, n) bool (default: all); entries outside it must
+            stay zero in every update.
+        options: Clarabel's settings (default: :class:`ClarabelOptions`, the robust ones).
+
+    Raises:
+        QpSolverError: Clarabel rejects the data (on construction or update).
+    """
+
+    def __init__(self, p: np.ndarray, q: np.ndarray, a: np.ndarray, b: np.ndarray, *,
+                 a_mask: np.ndarray | None = None, options: ClarabelOptions | None = None
+                 ) -> None:
+        self.shape = (p.shape[0], a.shape[0])
+        p_csc, a_csc, self._p_flat, self._a_entries = dense_pattern_matrices(p, a, a_mask)
+        settings = (options or ClarabelOptions()).settings()
+        try:
+            self._solver = clarabel.DefaultSolver(p_csc, np.array(q, float), a_csc,
+                                                  np.array(b, float),
+                                                  [clarabel.NonnegativeConeT(a.shape[0])],
+                                                  settings)
+        except BaseException as exc:  # Rust panics surface as BaseException subclasses
+            raise QpSolverError(f"Clarabel rejected the wrench QP: {exc}", "SetupError") from exc
+        self._fresh = True
+
+    def update(self, p: np.ndarray, q: np.ndarray, a: np.ndarray, b: np.ndarray) -> None:
+        """Replace the values (same shapes); the first call after construction is a no-op."""
+        if self._fresh:
+            self._fresh = False
+            return
+        # Python lists: clarabel's bindings read them ~5 times faster than numpy arrays
+        try:
+            self._solver.update(P=p.ravel()[self._p_flat].tolist(), q=q.tolist(),
+                                A=a[self._a_entries].tolist(), b=b.tolist())
+        except BaseException as exc:
+            raise QpSolverError(f"Clarabel update failed: {exc}", "UpdateError") from exc
+
+    def solve(self) -> tuple[np.ndarray | None, str, bool, int]:
+        """Return (x or None, status name, solved, iterations); never raises on infeasibility.
+
+        ``solved`` is False for every status but Solved / AlmostSolved; the status names
+        PrimalInfeasible when the constraints contradict each other.
+        """
+        self._fresh = False
+        try:
+            solution = self._solver.solve()
+        except BaseException as exc:
+            raise QpSolverError(f"Clarabel failed: {exc}", "Panic") from exc
+        status = str(solution.status).split(".")[-1]
+        solved = status in _SOLVED
+        return (np.array(solution.x) if solved else None, status, solved,
+                int(solution.iterations))
+
+    @staticmethod
+    def is_infeasible(status: str) -> bool:
+        """Whether `status` certifies that the constraints have no solution."""
+        return status in _INFEASIBLE
 
 
 class ClarabelWrenchSolver:
@@ -57,48 +177,18 @@ class ClarabelWrenchSolver:
     """
 
     def __init__(self, qp: WrenchQp, *, max_iter: int = 50, tolerance: float = 1e-9) -> None:
-        n = qp.p.shape[0]
-        m = qp.a.shape[0]
-        self._shape = (n, m, qp.cone_sizes)
-        self._p_rows, self._p_cols, p_indices, p_indptr = _dense_upper_csc(n)
-        p = sparse.csc_matrix((qp.p[self._p_rows, self._p_cols], p_indices, p_indptr),
-                              shape=(n, n))
-        a_indices = np.tile(np.arange(m, dtype=np.int64), n)
-        a_indptr = np.arange(0, m * n + 1, m, dtype=np.int64)
-        a = sparse.csc_matrix((qp.a.ravel(order="F"), a_indices, a_indptr), shape=(m, n))
-        settings = clarabel.DefaultSettings()
-        settings.verbose = False
-        settings.presolve_enable = False
-        settings.input_sparse_dropzeros = False
-        settings.max_iter = max_iter
-        settings.tol_gap_abs = tolerance
-        settings.tol_gap_rel = tolerance
-        settings.tol_feas = tolerance
-        cones = [clarabel.NonnegativeConeT(size) for size in qp.cone_sizes]
-        try:
-            self._solver = clarabel.DefaultSolver(p, qp.q.copy(), a, qp.b.copy(), cones, settings)
-        except BaseException as exc:  # Rust panics surface as BaseException subclasses
-            raise QpSolverError(f"Clarabel rejected the wrench QP: {exc}", "SetupError") from exc
-        self._fresh = True
+        self._shape = (qp.p.shape[0], qp.a.shape[0], qp.cone_sizes)
+        self._qp = ClarabelDenseQp(qp.p, qp.q, qp.a, qp.b,
+                                   options=ClarabelOptions(tolerance=tolerance,
+                                                           max_iter=max_iter))
 
     def solve(self, qp: WrenchQp) -> QpSolution:
         """Update the solver with `qp`'s values and solve; never raises on infeasibility."""
         if (qp.p.shape[0], qp.a.shape[0], qp.cone_sizes) != self._shape:
             raise QpSolverError("the wrench QP changed shape; build a new solver", "ShapeChanged")
         start = time.perf_counter()
-        if not self._fresh:
-            try:
-                self._solver.update(P=qp.p[self._p_rows, self._p_cols], q=qp.q,
-                                    A=qp.a.ravel(order="F"), b=qp.b)
-            except BaseException as exc:
-                raise QpSolverError(f"Clarabel update failed: {exc}", "UpdateError") from exc
-        self._fresh = False
-        try:
-            solution = self._solver.solve()
-        except BaseException as exc:
-            raise QpSolverError(f"Clarabel failed: {exc}", "Panic") from exc
+        self._qp.update(qp.p, qp.q, qp.a, qp.b)
+        x, status, solved, iterations = self._qp.solve()
         elapsed = time.perf_counter() - start
-        status = str(solution.status).split(".")[-1]
-        solved = status in _SOLVED
-        x = np.array(solution.x) if solved else np.full(qp.p.shape[0], np.nan)
-        return QpSolution(x, status, solved, elapsed, int(solution.iterations))
+        return QpSolution(x if solved else np.full(qp.p.shape[0], np.nan), status, solved,
+                          elapsed, iterations)

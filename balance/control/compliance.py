@@ -86,13 +86,23 @@ def cartesian_compliance(
     """Return (F_A (6,) [N, N·m] on frame A, world axes; stored energy V^K [J]) (4.10), v_D = 0.
 
     Used for the CoM/base compliance (6.1) (A = frame C: x_c and R_b) and the interaction
-    compliances (6.3).
+    compliances (6.3). The sum of :func:`translational_wrench`, :func:`rotational_torque` and
+    :func:`damping_wrench` with :func:`rotational_potential_trace`, written out once (it runs
+    at every control step).
     """
-    wrench = translational_wrench(position, position_target, k_trans)
-    wrench[3:] += rotational_torque(rotation, rotation_target, k_rot)
-    wrench += damping_wrench(twist, np.zeros(6), damping, rotation_a=rotation,
-                             rotation_d=rotation_target)
-    dx = np.asarray(position, float) - np.asarray(position_target, float)
-    energy = 0.5 * dx @ np.asarray(k_trans, float) @ dx
-    energy += rotational_potential_trace(rotation, rotation_target, k_rot)
-    return wrench, float(energy)
+    dx = np.subtract(position, position_target, dtype=float)
+    r_a = np.asarray(rotation, float)
+    r_d = np.asarray(rotation_target, float)
+    k_rot = np.asarray(k_rot, float)
+    k_tilde = -k_rot
+    k_tilde[np.diag_indices(3)] += 0.5 * (k_rot[0, 0] + k_rot[1, 1] + k_rot[2, 2])
+    k_rd = k_tilde @ r_d
+    s = k_rd @ r_a.T - r_a @ (r_d.T @ k_tilde)
+    wrench = -(np.asarray(damping, float) @ np.asarray(twist, float))
+    k_dx = np.asarray(k_trans, float) @ dx
+    wrench[:3] -= k_dx
+    wrench[3] += s[2, 1]
+    wrench[4] += s[0, 2]
+    wrench[5] += s[1, 0]
+    energy = 0.5 * float(dx @ k_dx) - float(np.vdot(r_a, k_rd)) + float(np.trace(k_tilde))
+    return wrench, energy

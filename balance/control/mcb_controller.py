@@ -1,15 +1,20 @@
 """`McbController`: the basic multi-contact balancing controller (thesis 6.1) with (6.2).
 
 One :meth:`McbController.step`:
-1. kinematics at (q, v) (MuJoCo state converted in :mod:`balance.conventions`);
+1. kinematics and M(q) at (q, v), one Pinocchio pass (MuJoCo state converted in
+   :mod:`balance.conventions`), into a preallocated :class:`ComJacobianWorkspace`;
 2. CoM/base compliance F_c^cpl (6.1) and interaction compliances F_int^cpl (6.3)-(6.5);
-3. the cQP (6.9)-(6.14) on Clarabel, built once and updated;
+3. the cQP (6.9)-(6.14) on Clarabel, built once and updated. By default in its reduced form
+   (:class:`ReducedWrenchQp`: support equalities substituted, wrenches in contact axes) with
+   screened torque rows (:class:`TorqueScreenedSolver`), which gives the full cQP's solution;
+   ``formulation="reference"`` solves :func:`build_wrench_qp`'s problem as written;
 4. tau = -J'^T F_opt (6.17) with the CoM-coordinate J' (3.22), which already compensates gravity;
 5. tau' = tau + N_null tau_pose (6.31)-(6.33), clipped to the torque limits.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -18,13 +23,21 @@ from typing import Literal
 import numpy as np
 import numpy.typing as npt
 
-from balance.control.clarabel_solver import ClarabelWrenchSolver
+from balance.control.clarabel_solver import (
+    ClarabelDenseQp,
+    ClarabelOptions,
+    ClarabelWrenchSolver,
+    QpSolution,
+)
 from balance.control.compliance import cartesian_compliance
 from balance.control.gains import McbGains
 from balance.control.null_space import null_space_torque, posture_torque
+from balance.control.reduced_wrench_qp import ReducedWrenchQp
+from balance.control.support_reduction import SupportReduction
+from balance.control.torque_screening import TorqueScreenedSolver
 from balance.control.wrench_qp import build_wrench_qp
 from balance.conventions import mujoco_to_pinocchio_q, mujoco_to_pinocchio_v
-from balance.dynamics.com_jacobians import com_coordinates_joint_inertia, com_frame_jacobians
+from balance.dynamics.com_jacobian_workspace import ComJacobianWorkspace
 from balance.dynamics.robot_model import RobotModel
 from feasibility.contacts import Contact
 from feasibility.spatial import Transform
@@ -34,30 +47,42 @@ __all__ = ["InteractionTask", "McbController", "McbStep", "SupportTask"]
 
 @dataclass(frozen=True)
 class SupportTask:
-    """A support end-effector: a robot frame and its contact model.
+    """A support end-effector: a robot frame and its contact model (6.13).
 
     Attributes:
         name: the contact's name.
         frame: robot contact frame.
-        a_local: rows (r, 6) on the local wrench (f; tau) about the frame origin, contact axes
-            (the contact's face matrix, equalities as +- pairs).
+        a_local: inequality rows (r, 6) on the local wrench (f; tau) about the frame origin,
+            contact axes (the contact's face matrix).
         b: (r,) right-hand side [N, N·m].
+        a_eq_local: equality rows (e, 6), same axes (a frictionless point contact's); may be
+            empty.
+        b_eq: (e,).
     """
 
     name: str
     frame: str
     a_local: np.ndarray
     b: np.ndarray
+    a_eq_local: np.ndarray = field(default_factory=lambda: np.zeros((0, 6)))
+    b_eq: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     @classmethod
     def from_contact(cls, contact: Contact, frame: str) -> SupportTask:
         """Build from a feasibility contact (its face matrix, (3.42) / (3.44) / polygon)."""
         face = contact.face_matrix()
-        a, b = [face.A], [face.b]
-        if face.A_eq.shape[0]:
-            a += [face.A_eq, -face.A_eq]
-            b += [face.b_eq, -face.b_eq]
-        return cls(contact.name, frame, np.vstack(a), np.concatenate(b))
+        return cls(contact.name, frame, np.asarray(face.A, float), np.asarray(face.b, float),
+                   np.asarray(face.A_eq, float).reshape(-1, 6),
+                   np.asarray(face.b_eq, float).reshape(-1))
+
+    def stacked_rows(self) -> tuple[np.ndarray, np.ndarray]:
+        """Return (A, b) with the equalities as +- inequality pairs (the reference cQP's rows)."""
+        return (np.vstack([self.a_local, self.a_eq_local, -self.a_eq_local]),
+                np.concatenate([self.b, self.b_eq, -self.b_eq]))
+
+    def reduction(self) -> SupportReduction:
+        """Return the reduced coordinates with the equalities substituted out."""
+        return SupportReduction.from_rows(self.a_local, self.b, self.a_eq_local, self.b_eq)
 
 
 @dataclass(frozen=True)
@@ -117,13 +142,28 @@ class McbController:
         gains: every gain and weight.
         gravity: |g| [m/s^2].
         qp_solver: "clarabel" (default, interior point) or "osqp" (optional, warm-started ADMM).
+        formulation: "reduced" (default: equalities substituted, torque rows screened; the same
+            solution) or "reference" (the cQP exactly as :func:`build_wrench_qp` writes it).
+        torque_slots: joints whose torque rows the reduced cQP always holds (the others are
+            checked at its solution and added when they bind).
+        clarabel_options: Clarabel's settings for the reduced cQP (its tolerance is
+            ``gains.qp_tolerance``); the full-row fallback and the reference formulation use
+            Clarabel's robust defaults (equilibration, iterative refinement).
     """
+
+    #: The reduced cQP's Clarabel settings: its rows are unit-scaled and its variables in
+    #: newtons, so equilibration (kept from the first problem) only adds iterations, and the
+    #: KKT solves are accurate enough without refinement (bench/bench_controller_step.py
+    #: compares the result with the reference formulation).
+    FAST_CLARABEL = ClarabelOptions(equilibrate=False, iterative_refinement=False)
 
     def __init__(self, robot: RobotModel, *, supports: Sequence[SupportTask],
                  interactions: Sequence[InteractionTask] = (), com_target: npt.ArrayLike,
                  base_rotation_target: npt.ArrayLike, joint_targets: npt.ArrayLike,
                  gains: McbGains, gravity: float = 9.81,
-                 qp_solver: Literal["clarabel", "osqp"] = "clarabel") -> None:
+                 qp_solver: Literal["clarabel", "osqp"] = "clarabel",
+                 formulation: Literal["reduced", "reference"] = "reduced",
+                 torque_slots: int = 4, clarabel_options: ClarabelOptions | None = None) -> None:
         self.robot = robot
         self.supports = tuple(supports)
         self.interactions = list(interactions)
@@ -144,8 +184,18 @@ class McbController:
         self._q_int = np.tile(gains.q_int, n_int)
         self._tau_max = gains.torque_limit_fraction * robot.torque_limits
         self.qp_solver = qp_solver
-        self._solver: ClarabelWrenchSolver | None = None
+        self.formulation = formulation
+        self.torque_slots = torque_slots
+        self.clarabel_options = clarabel_options or self.FAST_CLARABEL
+        self._kinematics = ComJacobianWorkspace(robot, self.frames)
+        self._reduced = ReducedWrenchQp([s.reduction() for s in self.supports], n_int,
+                                        q_com=gains.q_com, q_sup=self._q_sup, q_int=self._q_int,
+                                        torque_limits=self._tau_max)
+        self._stacked_rows = [s.stacked_rows() for s in self.supports]
+        self._solver: TorqueScreenedSolver | ClarabelWrenchSolver | None = None
         self._last = np.zeros(6 * (n_sup + n_int))
+        self._f_int = np.zeros(6 * n_int)
+        self._twist_c = np.zeros(6)
 
     def set_com_target(self, com_target: npt.ArrayLike) -> None:
         """Move the CoM set point x_c,d [m], world frame."""
@@ -162,46 +212,104 @@ class McbController:
         raise KeyError(f"no interaction task {name!r}")
 
     def step(self, qpos: npt.ArrayLike, qvel: npt.ArrayLike) -> McbStep:
-        """Return the torques for MuJoCo state (qpos, qvel) (free joint first, see conventions)."""
+        """Return the torques for MuJoCo state (qpos, qvel) (free joint first, see conventions).
+
+        ``time_dynamics`` covers steps 1, 2, 4 and 5 of the module docstring, ``time_qp`` the
+        cQP's assembly, update and solve (step 3).
+        """
         start = time.perf_counter()
-        robot = self.robot
+        robot, kin = self.robot, self._kinematics
         q = mujoco_to_pinocchio_q(qpos)
         v = mujoco_to_pinocchio_v(qpos, qvel)
-        robot.update(q, v)
-        jac = com_frame_jacobians(robot, self.frames)
-        rotation_b = robot.base_rotation()
-        twist_c = np.concatenate([robot.com_velocity(), rotation_b @ v[3:6]])
+        robot.update_dynamics(q, v)
+        kin.update()
+        twist_c = self._twist_c
+        twist_c[:3] = kin.com_velocity
+        twist_c[3:] = kin.base_angular_velocity
         f_c, energy = cartesian_compliance(
-            position=robot.com(), rotation=rotation_b, twist=twist_c,
+            position=kin.com, rotation=kin.base_rotation, twist=twist_c,
             position_target=self.com_target, rotation_target=self.base_rotation_target,
             k_trans=self._k_trans, k_rot=self._k_rot, damping=self._d_com)
         n_sup = len(self.supports)
-        f_int = []
+        f_int = self._f_int
         for k, task in enumerate(self.interactions):
             i = n_sup + k
             target = task.transform_target_to_world
             f_i, e_i = cartesian_compliance(
-                position=jac.positions[i], rotation=jac.rotations[i],
-                twist=robot.frame_twist(task.frame), position_target=target.translation,
+                position=kin.positions[i], rotation=kin.rotations[i],
+                twist=kin.frame_jacobians[i] @ v, position_target=target.translation,
                 rotation_target=target.rotation, k_trans=self._k_int_t, k_rot=self._k_int_r,
                 damping=self._d_int)
-            f_int.append(f_i + task.feedforward)
+            f_int[6 * k:6 * k + 6] = f_i + task.feedforward
             energy += e_i
-        rows = []
-        for k, support in enumerate(self.supports):
-            r_t = jac.rotations[k].T
-            a_world = np.hstack([support.a_local[:, :3] @ r_t, support.a_local[:, 3:] @ r_t])
-            rows.append((support.name, a_world, support.b))
         w = self.gravity_wrench + f_c
+        t_qp = time.perf_counter()
+        if self.formulation == "reference":
+            solution, wrenches = self._distribute_reference(w)
+        else:
+            solution, wrenches = self._distribute_reduced(w)
+        if solution.solved:
+            self._last = wrenches
+        wrenches = self._last
+        t1 = time.perf_counter()
+        t_qp = t1 - t_qp
+        tau = -(kin.joint.T @ wrenches)
+        tau_pose = posture_torque(q[7:], v[6:], self.joint_targets,
+                                  stiffness=self.gains.posture_stiffness,
+                                  damping=self.gains.posture_damping)
+        m_qq = kin.joint_inertia(robot.mass_matrix_view())
+        tau += null_space_torque(kin.joint, m_qq, tau_pose)
+        limits = robot.torque_limits
+        np.clip(tau, -limits, limits, out=tau)
+        end = time.perf_counter()
+        return McbStep(tau, wrenches.reshape(-1, 6).copy(), w,
+                       kin.wrench_map @ wrenches - w, solution.status, solution.solved,
+                       energy, end - start - t_qp, t_qp, end - start)
+
+    def _distribute_reduced(self, w: np.ndarray) -> tuple[QpSolution, np.ndarray]:
+        """Solve the reduced cQP; return (solution, F (6 psi,) world axes)."""
+        kin, rq = self._kinematics, self._reduced
+        rq.update(wrench_map=kin.wrench_map, joint_jacobian=kin.joint,
+                  support_rotations=kin.rotations, com_wrench=w, interaction_wrench=self._f_int)
+        if not isinstance(self._solver, TorqueScreenedSolver):
+            self._solver = self._screened_solver()
+        solution = self._solver.solve()
+        return solution, rq.wrenches(solution.x) if solution.solved else solution.x
+
+    def _screened_solver(self) -> TorqueScreenedSolver:
+        """Build the reduced cQP's solver: fast settings, robust full-row fallback."""
+        if self.qp_solver == "osqp":
+            from balance.control.osqp_solver import OsqpDenseQp
+
+            return TorqueScreenedSolver(self._reduced, OsqpDenseQp, slots=self.torque_slots)
+        fast = dataclasses.replace(self.clarabel_options, tolerance=self.gains.qp_tolerance)
+        robust = ClarabelOptions(tolerance=self.gains.qp_tolerance)
+
+        def screened(p, q, a, b, *, a_mask):
+            return ClarabelDenseQp(p, q, a, b, a_mask=a_mask, options=fast)
+
+        def full(p, q, a, b, *, a_mask):
+            return ClarabelDenseQp(p, q, a, b, a_mask=a_mask, options=robust)
+
+        return TorqueScreenedSolver(self._reduced, screened, full_factory=full,
+                                    slots=self.torque_slots)
+
+    def _distribute_reference(self, w: np.ndarray) -> tuple[QpSolution, np.ndarray]:
+        """Solve the cQP as :func:`build_wrench_qp` writes it (world axes, +- equality pairs)."""
+        kin = self._kinematics
+        rows = []
+        for k, (support, (a_local, b)) in enumerate(zip(self.supports, self._stacked_rows,
+                                                        strict=True)):
+            r_t = kin.rotations[k].T
+            rows.append((support.name, np.hstack([a_local[:, :3] @ r_t, a_local[:, 3:] @ r_t]),
+                         b))
+        n_sup = len(self.supports)
         qp = build_wrench_qp(
-            adjoint=jac.adjoint, joint_jacobian=jac.joint, contact_rows=rows, com_wrench=w,
-            interaction_wrench=np.concatenate(f_int) if f_int else np.zeros(0),
-            support_default=np.zeros(6 * n_sup), q_com=self.gains.q_com, q_sup=self._q_sup,
-            q_int=self._q_int, torque_limits=self._tau_max)
-        mass_matrix = robot.mass_matrix()
-        m_qq = com_coordinates_joint_inertia(robot, mass_matrix)
-        t_dyn = time.perf_counter() - start
-        if self._solver is None:
+            adjoint=kin.adjoint(), joint_jacobian=kin.joint, contact_rows=rows, com_wrench=w,
+            interaction_wrench=self._f_int.copy(), support_default=np.zeros(6 * n_sup),
+            q_com=self.gains.q_com, q_sup=self._q_sup, q_int=self._q_int,
+            torque_limits=self._tau_max)
+        if self._solver is None or isinstance(self._solver, TorqueScreenedSolver):
             if self.qp_solver == "osqp":
                 from balance.control.osqp_solver import OsqpWrenchSolver
 
@@ -209,19 +317,4 @@ class McbController:
             else:
                 self._solver = ClarabelWrenchSolver(qp, tolerance=self.gains.qp_tolerance)
         solution = self._solver.solve(qp)
-        if solution.solved:
-            self._last = solution.x
-        wrenches = self._last
-        t_qp = solution.solve_time
-        t1 = time.perf_counter()
-        tau = -jac.joint.T @ wrenches
-        tau_pose = posture_torque(q[7:], v[6:], self.joint_targets,
-                                  stiffness=self.gains.posture_stiffness,
-                                  damping=self.gains.posture_damping)
-        tau += null_space_torque(jac.joint, m_qq, tau_pose)
-        limits = robot.torque_limits
-        tau = np.clip(tau, -limits, limits)
-        t_dyn += time.perf_counter() - t1
-        return McbStep(tau, wrenches.reshape(-1, 6).copy(), w,
-                       jac.adjoint.T @ wrenches - w, solution.status, solution.solved,
-                       energy, t_dyn, t_qp, time.perf_counter() - start)
+        return solution, solution.x

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import numpy.typing as npt
-from scipy.linalg import cho_factor, cho_solve
+from scipy.linalg import lapack
+
+from feasibility.exceptions import NumericalError
 
 __all__ = ["null_space_projector", "null_space_torque", "posture_torque"]
 
@@ -25,14 +27,17 @@ def null_space_torque(joint_jacobian: npt.ArrayLike, joint_inertia: npt.ArrayLik
     defined near singular J'.
     """
     jp = np.asarray(joint_jacobian, float)
-    m = np.asarray(joint_inertia, float)
     tau = np.asarray(torque, float)
-    factor = cho_factor(m, check_finite=False)
-    solved = cho_solve(factor, np.column_stack([jp.T, tau]), check_finite=False)
-    m_inv_jt, m_inv_tau = solved[:, :-1], solved[:, -1]
-    lam_inv = jp @ m_inv_jt
+    factor, info = lapack.dpotrf(np.asarray(joint_inertia, float), lower=False, clean=False)
+    if info != 0:
+        raise NumericalError("the joint inertia M_qq is not positive definite (Cholesky failed)")
+    rhs = np.empty((jp.shape[1], jp.shape[0] + 1))
+    rhs[:, :-1] = jp.T
+    rhs[:, -1] = tau
+    solved, _ = lapack.dpotrs(factor, rhs, lower=False)
+    lam_inv = jp @ solved[:, :-1]
     lam_inv[np.diag_indices_from(lam_inv)] += regularisation
-    y = np.linalg.solve(lam_inv, jp @ m_inv_tau)
+    y = np.linalg.solve(lam_inv, jp @ solved[:, -1])
     return tau - jp.T @ y
 
 

@@ -3,6 +3,7 @@
 OSQP (ADMM, warm-started from the previous step) is offered because it can be several times
 faster per step; its answers are less exact (tolerances 1e-6 relative), which
 ``bench/bench_controller_step.py`` measures against Clarabel on the same runs.
+:class:`OsqpDenseQp` mirrors :class:`~balance.control.clarabel_solver.ClarabelDenseQp`.
 """
 
 from __future__ import annotations
@@ -11,47 +12,73 @@ import time
 
 import numpy as np
 import osqp
-from scipy import sparse
 
-from balance.control.clarabel_solver import QpSolution, _dense_upper_csc
+from balance.control.clarabel_solver import QpSolution, dense_pattern_matrices
 from balance.control.wrench_qp import WrenchQp
 from balance.exceptions import QpSolverError
 
-__all__ = ["OsqpWrenchSolver"]
+__all__ = ["OsqpDenseQp", "OsqpWrenchSolver"]
+
+_SOLVED = {"solved", "solved inaccurate"}
+_INFEASIBLE = {"primal infeasible", "primal infeasible inaccurate"}
+
+
+class OsqpDenseQp:
+    """min 1/2 x^T P x + q^T x  s.t.  A x <= b on one OSQP workspace (warm-started).
+
+    Raises:
+        QpSolverError: OSQP rejects the data.
+    """
+
+    def __init__(self, p: np.ndarray, q: np.ndarray, a: np.ndarray, b: np.ndarray, *,
+                 a_mask: np.ndarray | None = None, tolerance: float = 1e-6,
+                 max_iter: int = 4000) -> None:
+        self.shape = (p.shape[0], a.shape[0])
+        p_csc, a_csc, self._p_flat, self._a_entries = dense_pattern_matrices(p, a, a_mask)
+        self._solver = osqp.OSQP()
+        try:
+            self._solver.setup(p_csc, np.array(q, float), a_csc, np.full(a.shape[0], -np.inf),
+                               np.array(b, float), verbose=False, eps_abs=tolerance,
+                               eps_rel=tolerance, max_iter=max_iter, polishing=False,
+                               warm_starting=True)
+        except Exception as exc:
+            raise QpSolverError(f"OSQP rejected the wrench QP: {exc}", "SetupError") from exc
+        self._fresh = True
+
+    def update(self, p: np.ndarray, q: np.ndarray, a: np.ndarray, b: np.ndarray) -> None:
+        """Replace the values (same shapes); the first call after construction is a no-op."""
+        if self._fresh:
+            self._fresh = False
+            return
+        self._solver.update(Px=p.ravel()[self._p_flat], q=q, Ax=a[self._a_entries], u=b)
+
+    def solve(self) -> tuple[np.ndarray | None, str, bool, int]:
+        """Return (x or None, status, solved, iterations), warm-started from the last solve."""
+        self._fresh = False
+        result = self._solver.solve(raise_error=False)
+        status = str(result.info.status)
+        solved = status in _SOLVED
+        return (np.array(result.x) if solved else None, status, solved, int(result.info.iter))
+
+    @staticmethod
+    def is_infeasible(status: str) -> bool:
+        """Whether `status` certifies that the constraints have no solution."""
+        return status in _INFEASIBLE
 
 
 class OsqpWrenchSolver:
     """Solve a sequence of wrench QPs of one shape with one OSQP workspace (warm-started)."""
 
     def __init__(self, qp: WrenchQp, *, tolerance: float = 1e-6, max_iter: int = 4000) -> None:
-        n, m = qp.p.shape[0], qp.a.shape[0]
-        self._shape = (n, m)
-        self._p_rows, self._p_cols, p_indices, p_indptr = _dense_upper_csc(n)
-        p = sparse.csc_matrix((qp.p[self._p_rows, self._p_cols], p_indices, p_indptr),
-                              shape=(n, n))
-        a = sparse.csc_matrix((qp.a.ravel(order="F"), np.tile(np.arange(m), n),
-                               np.arange(0, m * n + 1, m)), shape=(m, n))
-        self._lower = np.full(m, -np.inf)
-        self._solver = osqp.OSQP()
-        try:
-            self._solver.setup(p, qp.q.copy(), a, self._lower, qp.b.copy(), verbose=False,
-                               eps_abs=tolerance, eps_rel=tolerance, max_iter=max_iter,
-                               polishing=False, warm_starting=True)
-        except Exception as exc:
-            raise QpSolverError(f"OSQP rejected the wrench QP: {exc}", "SetupError") from exc
-        self._fresh = True
+        self._shape = (qp.p.shape[0], qp.a.shape[0])
+        self._qp = OsqpDenseQp(qp.p, qp.q, qp.a, qp.b, tolerance=tolerance, max_iter=max_iter)
 
     def solve(self, qp: WrenchQp) -> QpSolution:
         """Update with `qp`'s values and solve (warm start from the last solution)."""
         if (qp.p.shape[0], qp.a.shape[0]) != self._shape:
             raise QpSolverError("the wrench QP changed shape; build a new solver", "ShapeChanged")
         start = time.perf_counter()
-        if not self._fresh:
-            self._solver.update(Px=qp.p[self._p_rows, self._p_cols], q=qp.q,
-                                Ax=qp.a.ravel(order="F"), u=qp.b)
-        self._fresh = False
-        result = self._solver.solve(raise_error=False)
-        status = str(result.info.status)
-        solved = status in ("solved", "solved inaccurate")
-        x = np.array(result.x) if solved else np.full(qp.p.shape[0], np.nan)
-        return QpSolution(x, status, solved, time.perf_counter() - start, int(result.info.iter))
+        self._qp.update(qp.p, qp.q, qp.a, qp.b)
+        x, status, solved, iterations = self._qp.solve()
+        return QpSolution(x if solved else np.full(qp.p.shape[0], np.nan), status, solved,
+                          time.perf_counter() - start, iterations)

@@ -66,6 +66,7 @@ class RobotModel:
         self.q_upper = np.array(model.upperPositionLimit[7:], dtype=float)
         self.q = pin.neutral(model)
         self.v = np.zeros(model.nv)
+        self._mass_matrix = np.zeros((model.nv, model.nv))
 
     def frame_id(self, name: str) -> int:
         """Return the Pinocchio id of contact frame `name` (RobotModelError if unknown)."""
@@ -82,6 +83,42 @@ class RobotModel:
         pin.updateFramePlacements(self.model, self.data)
         pin.centerOfMass(self.model, self.data, self.q, self.v, compute_subtree_coms=False)
         pin.jacobianCenterOfMass(self.model, self.data, self.q, compute_subtree_coms=False)
+
+    def update_dynamics(self, q: npt.ArrayLike, v: npt.ArrayLike) -> None:
+        """:meth:`update` plus M(q), each Pinocchio pass once (the controller's minimal set).
+
+        One forward kinematics at (q, v); joint Jacobians, frame placements, CoM position and
+        velocity and the CoM Jacobian are read from it; M(q) by the CRBA (upper triangle,
+        mirrored, so that :meth:`mass_matrix_view` is symmetric with any Pinocchio version).
+        """
+        model, data = self.model, self.data
+        self.q = np.asarray(q, dtype=float)
+        self.v = np.asarray(v, dtype=float)
+        pin.forwardKinematics(model, data, self.q, self.v)
+        pin.computeJointJacobians(model, data)
+        pin.updateFramePlacements(model, data)
+        pin.centerOfMass(model, data, pin.KinematicLevel.VELOCITY, False)
+        pin.jacobianCenterOfMass(model, data, False)
+        upper = np.triu(pin.crba(model, data, self.q))
+        upper += np.triu(upper, 1).T
+        self._mass_matrix = upper
+
+    def mass_matrix_view(self) -> np.ndarray:
+        """Return M(q) (nv, nv) of the last :meth:`update_dynamics` (not a copy; do not modify)."""
+        return self._mass_matrix
+
+    def frame_state(self, name: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Return (origin (3,) [m], frame-to-world rotation (3, 3), J_i (6, nv) world axes).
+
+        One read of the frame's placement and Jacobian at the last update (see
+        :meth:`frame_position`, :meth:`frame_rotation`, :meth:`frame_jacobian`).
+        """
+        frame_id = self._frame_ids.get(name)
+        if frame_id is None:
+            frame_id = self.frame_id(name)
+        placement = self.data.oMf[frame_id]
+        return (placement.translation, placement.rotation,
+                pin.getFrameJacobian(self.model, self.data, frame_id, _LWA))
 
     def com(self) -> np.ndarray:
         """Return the CoM x_c [m], world frame, shape (3,)."""

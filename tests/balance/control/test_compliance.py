@@ -8,6 +8,7 @@ import pinocchio as pin
 from balance.control.compliance import (
     cartesian_compliance,
     co_stiffness,
+    damping_wrench,
     rotational_potential_quaternion,
     rotational_potential_trace,
     rotational_torque,
@@ -63,3 +64,26 @@ def test_translational_wrench_and_damping() -> None:
         damping=np.diag([1.0, 2.0, 3.0, 4.0, 5.0, 6.0]))
     np.testing.assert_allclose(wrench, [-10.0, -2.0, 0.0, 0.0, 0.0, -12.0])
     assert energy == 0.5 * 100.0 * 0.01
+
+
+def test_cartesian_compliance_is_the_sum_of_its_parts() -> None:
+    """The written-out (4.10) equals (4.15) + (4.28) + (4.32) and (4.22)'s energy at random
+    poses, twists and full (non-diagonal) gains (1e-10 relative)."""
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        r_a, r_d = pin.exp3(rng.normal(size=3)), pin.exp3(rng.normal(size=3))
+        x_a, x_d, twist = rng.normal(size=3), rng.normal(size=3), rng.normal(size=6)
+        a = rng.normal(size=(3, 3))
+        k_trans = a @ a.T + np.eye(3)
+        b = rng.normal(size=(6, 6))
+        damping = b @ b.T
+        wrench, energy = cartesian_compliance(
+            position=x_a, rotation=r_a, twist=twist, position_target=x_d, rotation_target=r_d,
+            k_trans=k_trans, k_rot=K_ROT, damping=damping)
+        expected = translational_wrench(x_a, x_d, k_trans)
+        expected[3:] += rotational_torque(r_a, r_d, K_ROT)
+        expected += damping_wrench(twist, np.zeros(6), damping, rotation_a=r_a, rotation_d=r_d)
+        np.testing.assert_allclose(wrench, expected, rtol=1e-10, atol=1e-10)
+        dx = x_a - x_d
+        np.testing.assert_allclose(energy, 0.5 * dx @ k_trans @ dx
+                                   + rotational_potential_trace(r_a, r_d, K_ROT), rtol=1e-10)

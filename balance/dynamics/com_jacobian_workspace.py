@@ -1,0 +1,85 @@
+"""`ComJacobianWorkspace`: (3.20)-(3.23) for a fixed list of frames, refilled in place each step.
+
+The same quantities as :func:`balance.dynamics.com_jacobians.com_frame_jacobians` and
+:func:`~balance.dynamics.com_jacobians.com_coordinates_joint_inertia`, in preallocated arrays
+and read from one :meth:`RobotModel.update_dynamics` (no second kinematics pass), for the
+1 kHz controller. Shapes are fixed by the frame list.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from balance.dynamics.robot_model import RobotModel
+
+__all__ = ["ComJacobianWorkspace"]
+
+
+class ComJacobianWorkspace:
+    """Preallocated CoM-coordinate Jacobians of psi frames.
+
+    Attributes (valid after :meth:`update`, world axes):
+        com: x_c (3,) [m]; com_velocity: x_c_dot (3,) [m/s].
+        base_rotation: R_b (3, 3); base_angular_velocity: omega_b (3,) [rad/s].
+        positions: frame origins x_i (psi, 3) [m]; rotations: R_i (psi, 3, 3).
+        frame_jacobians: J_i (psi, 6, nv), Pinocchio's v, LOCAL_WORLD_ALIGNED.
+        joint: J' (6 psi, n) (3.22).
+        wrench_map: G = Ad^T (6, 6 psi): G F = sum_i Ad_i^T F_i, the wrench at the CoM (6.10).
+    """
+
+    def __init__(self, robot: RobotModel, frames: Sequence[str]) -> None:
+        self.robot = robot
+        self.frames = tuple(frames)
+        for name in self.frames:
+            robot.frame_id(name)  # RobotModelError for an unknown frame, now
+        psi, n, nv = len(self.frames), robot.n_joints, robot.model.nv
+        self.com = np.zeros(3)
+        self.com_velocity = np.zeros(3)
+        self.base_rotation = np.eye(3)
+        self.base_angular_velocity = np.zeros(3)
+        self.positions = np.zeros((psi, 3))
+        self.rotations = np.zeros((psi, 3, 3))
+        self.frame_jacobians = np.zeros((psi, 6, nv))
+        self.joint = np.zeros((6 * psi, n))
+        self._joint_blocks = self.joint.reshape(psi, 6, n)
+        self.wrench_map = np.zeros((6, 6 * psi))
+        for k in range(psi):
+            self.wrench_map[:, 6 * k:6 * k + 6] = np.eye(6)
+        self._t_q = np.zeros((nv, n))
+        self._t_q[6:] = np.eye(n)
+
+    def update(self) -> None:
+        """Refill every attribute from the robot's last :meth:`RobotModel.update_dynamics`."""
+        robot, data = self.robot, self.robot.data
+        self.com[:] = data.com[0]
+        self.com_velocity[:] = data.vcom[0]
+        self.base_rotation[:] = data.oMi[1].rotation
+        self.base_angular_velocity[:] = self.base_rotation @ robot.v[3:6]
+        j_bc = data.Jcom[:, 6:]
+        g = self.wrench_map
+        for k, name in enumerate(self.frames):
+            position, rotation, jacobian = robot.frame_state(name)
+            self.positions[k] = position
+            self.rotations[k] = rotation
+            self.frame_jacobians[k] = jacobian
+            # Ad_i^T's lower-left block S(x_c - x_i)^T = S(x_i - x_c) (3.21)
+            x, y, z = position - self.com
+            c = 6 * k
+            g[3, c + 1], g[3, c + 2] = -z, y
+            g[4, c], g[4, c + 2] = z, -x
+            g[5, c], g[5, c + 1] = -y, x
+        self._joint_blocks[:] = self.frame_jacobians[:, :, 6:]
+        self._joint_blocks[:, :3] -= j_bc
+        self._j_bc = j_bc
+
+    def adjoint(self) -> np.ndarray:
+        """Return Ad = G^T (6 psi, 6), Ad_i = Ad(I, x_c - x_i) (3.21) (a copy)."""
+        return self.wrench_map.T.copy()
+
+    def joint_inertia(self, mass_matrix: np.ndarray) -> np.ndarray:
+        """Return M_qq (n, n) of M_bar = T^T M T (3.20), T's joint columns (-R_b^T J_bc; 0; I)."""
+        t_q = self._t_q
+        t_q[:3] = -self.base_rotation.T @ self._j_bc
+        return t_q.T @ (mass_matrix @ t_q)
