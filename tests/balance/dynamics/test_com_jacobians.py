@@ -70,3 +70,29 @@ def test_joint_inertia_in_com_coordinates_is_symmetric_positive(robot: RobotMode
     np.testing.assert_allclose(m_qq, m_qq.T, atol=1e-12)
     assert np.linalg.eigvalsh(m_qq).min() > 0
     assert np.abs(m_qq - m[6:, 6:]).max() > 1e-3
+
+
+def test_workspace_matches_the_reference_functions(robot: RobotModel) -> None:
+    """`ComJacobianWorkspace` after one `update_dynamics` gives the same Ad, J', x_i, R_i, M and
+    M_qq as `com_frame_jacobians` / `com_coordinates_joint_inertia` after `update` (1e-12)."""
+    from balance.dynamics.com_jacobian_workspace import ComJacobianWorkspace
+
+    workspace = ComJacobianWorkspace(robot, FRAMES)
+    for seed in (1, 2):
+        q, v = _state(robot, seed)
+        robot.update_dynamics(q, v)
+        workspace.update()
+        fast_m = robot.mass_matrix_view().copy()
+        fast_mqq = workspace.joint_inertia(fast_m)
+        fast = (workspace.adjoint(), workspace.joint.copy(), workspace.positions.copy(),
+                workspace.rotations.copy(), workspace.com.copy(), workspace.com_velocity.copy())
+        robot.update(q, v)
+        jac = com_frame_jacobians(robot, FRAMES)
+        mass = robot.mass_matrix()
+        expected = (jac.adjoint, jac.joint, jac.positions, jac.rotations, robot.com(),
+                    robot.com_velocity())
+        for got, want in zip(fast, expected, strict=True):
+            np.testing.assert_allclose(got, want, atol=1e-12)
+        np.testing.assert_allclose(fast_m, mass, atol=1e-12)
+        np.testing.assert_allclose(fast_mqq, com_coordinates_joint_inertia(robot, mass),
+                                   atol=1e-10)

@@ -1,0 +1,84 @@
+"""The reduced cQP (equalities substituted, torque rows screened) solves the reference cQP.
+
+Cross-check of two formulations of (6.9)-(6.14) on the G1 at simulated states: the reference
+(`build_wrench_qp`, world axes, equalities as +- row pairs, all 2 n torque rows, Clarabel's
+robust settings) and the default reduced one (contact axes, substituted equalities, a few
+screened torque rows, fast settings).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from balance.control.mcb_controller import McbController
+from balance.control.support_reduction import SupportReduction
+from balance.exceptions import QpSolverError
+from balance.sim.harness import run
+from balance.validate import ValidationSettings, prepare_validation
+from feasibility.contacts import PointContact
+from feasibility.contacts.friction_pyramid import PyramidSpec
+from feasibility.spatial import Transform
+from tests.balance.g1_scenes import hand_on_wall_scene, lift_box_scene
+
+# Reference and reduced solutions at the same state agree to this [N, N·m]: both solvers stop at
+# a relative gap of 1e-9 on costs of ~1e5, which leaves the small-weight (Q_sup = 1e-3) part of
+# the distribution free to ~1e-3 N.
+WRENCH_ATOL = 0.01
+TORQUE_ATOL = 0.01
+
+
+def test_point_contact_reduction_keeps_only_the_normal_force() -> None:
+    """A frictionless point contact (3.44): one coordinate z = f_n, o = 0, and the fmin row
+    becomes -z <= -fmin; inconsistent equalities raise."""
+    face = PointContact("p", Transform.identity(), friction=0.0, pyramid=PyramidSpec(kind="inner", edges=4),
+                        fmin=5.0).face_matrix()
+    r = SupportReduction.from_rows(face.A, face.b, face.A_eq, face.b_eq)
+    assert r.size == 1
+    np.testing.assert_allclose(np.abs(r.basis[:, 0]), [0, 0, 1, 0, 0, 0], atol=1e-12)
+    np.testing.assert_allclose(face.A_eq @ r.basis, 0.0, atol=1e-12)
+    np.testing.assert_allclose(r.offset, 0.0, atol=1e-12)
+    f_n = r.basis[2, 0] * np.array([1.0])  # z giving f_n = +-1
+    assert np.all((r.a @ (5.0 * f_n) <= r.b + 1e-9)) and not np.all(r.a @ (4.0 * f_n) <= r.b)
+    with pytest.raises(QpSolverError, match="inconsistent"):
+        SupportReduction.from_rows(np.zeros((0, 6)), np.zeros(0), np.eye(6)[[0, 0]],
+                                   np.array([1.0, 2.0]))
+
+
+def _states(scene, seconds: float):
+    prepared = prepare_validation(scene, ValidationSettings())
+    trajectory = run(prepared.world, prepared.controller, duration=seconds, qpos_every=25)
+    return prepared.controller, trajectory.qpos
+
+
+def _twin(controller: McbController, **options) -> McbController:
+    return McbController(controller.robot, supports=controller.supports,
+                         interactions=controller.interactions, com_target=controller.com_target,
+                         base_rotation_target=controller.base_rotation_target,
+                         joint_targets=controller.joint_targets, gains=controller.gains,
+                         **options)
+
+
+@pytest.mark.parametrize("scene", [hand_on_wall_scene(), lift_box_scene()],
+                         ids=["hand-on-wall", "lift-box"])
+def test_reduced_formulation_gives_the_reference_solution(scene) -> None:
+    """At 8 simulated states the reduced and reference cQPs give the same wrenches and torques
+    (WRENCH_ATOL, TORQUE_ATOL); with one torque slot the screened solver still does (its re-solve
+    and full-row fallback). In the box scene the wrist torque rows bind (|tau| = tau_max)."""
+    controller, states = _states(scene, 0.2)
+    reference = _twin(controller, formulation="reference")
+    one_slot = _twin(controller, torque_slots=1)
+    worst = 0.0
+    for qpos in states:
+        qvel = np.zeros(qpos.shape[0] - 1)
+        ref = reference.step(qpos, qvel)
+        for fast in (controller.step(qpos, qvel), one_slot.step(qpos, qvel)):
+            assert ref.qp_solved and fast.qp_solved
+            np.testing.assert_allclose(fast.wrenches, ref.wrenches, atol=WRENCH_ATOL)
+            np.testing.assert_allclose(fast.torques, ref.torques, atol=TORQUE_ATOL)
+        jp = controller._kinematics.joint  # noqa: SLF001 - J' of the last step
+        worst = max(worst, float(np.max(np.abs(jp.T @ ref.wrenches.ravel())
+                                        / controller._tau_max)))  # noqa: SLF001
+    if scene.name == "g1-lift-box":
+        assert worst == pytest.approx(1.0, abs=1e-4)
+        assert one_slot._solver.full_solves > 0  # noqa: SLF001 - the fallback ran
