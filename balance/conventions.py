@@ -28,7 +28,7 @@ __all__ = [
 
 def quat_wxyz_to_matrix(quat_wxyz: npt.ArrayLike) -> np.ndarray:
     """Return the rotation (3, 3) of a unit quaternion (w, x, y, z) (no validation: hot path)."""
-    w, x, y, z = np.asarray(quat_wxyz, dtype=float)
+    w, x, y, z = np.asarray(quat_wxyz, dtype=float).tolist()  # Python floats: 10x faster here
     return np.array([
         [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
         [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],

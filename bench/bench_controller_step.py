@@ -2,9 +2,18 @@
 
 Stances: flat double support (2 supports), hand on a wall (2 feet + hand: 3 supports), holding
 a box (2 supports + 2 interaction hands: 4 task frames). Each runs `DURATION` s of simulated
-time with the default Clarabel QP and with the optional OSQP adapter, on the same machine in the
-same run, and prints the median and p99 of each part [ms], the real-time factor, and how far
-OSQP's wrenches are from Clarabel's on the first step (max abs difference [N, N·m]).
+time, on the same machine in the same run, with
+
+* ``clarabel``: the default, the reduced cQP (equalities substituted, torque rows screened) on
+  Clarabel with the controller's fast settings;
+* ``clarabel-ref``: the reference formulation (`build_wrench_qp`: world axes, +- equality pairs,
+  all 2 n torque rows) on Clarabel's robust settings, the controller before this change;
+* ``osqp``: the reduced cQP on the optional OSQP adapter (warm-started ADMM, 1e-6);
+
+and prints the median and p99 of each part [ms] (``qp`` = assembly + update + solve), the
+minimum step (the least-disturbed one on a shared machine), the real-time factor of the whole
+loop (controller + MuJoCo + recording), and how far each variant's wrenches are from the
+reference's on the first step (max abs difference [N, N·m]).
 Goal: controller step (dynamics + QP) median < 0.5 ms; simulation faster than real time.
 Run: .venv/bin/python bench/bench_controller_step.py
 """
@@ -27,36 +36,40 @@ from tests.balance.g1_scenes import (  # noqa: E402
 )
 
 DURATION = 1.0
+VARIANTS = (("clarabel-ref", "clarabel", "reference"), ("clarabel", "clarabel", "reduced"),
+            ("osqp", "osqp", "reduced"))
 
 
-def _run(scene, solver: str):
+def _run(scene, solver: str, formulation: str):
     prepared = prepare_validation(scene, ValidationSettings())
-    prepared.controller.qp_solver = solver
-    first = prepared.controller.step(prepared.world.data.qpos, prepared.world.data.qvel)
-    prepared.controller._solver = None  # noqa: SLF001 - rebuild inside the timed run
-    trajectory = run(prepared.world, prepared.controller, duration=DURATION)
+    controller = prepared.controller
+    controller.qp_solver = solver
+    controller.formulation = formulation
+    first = controller.step(prepared.world.data.qpos, prepared.world.data.qvel)
+    controller._solver = None  # noqa: SLF001 - rebuild inside the timed run
+    trajectory = run(prepared.world, controller, duration=DURATION)
     return trajectory, first.wrenches
 
 
 def main() -> None:
-    """Print one table row per (stance, solver)."""
-    header = (f"{'stance':<16}{'solver':<10}{'dyn med':>9}{'qp med':>9}{'step med':>10}"
-              f"{'step p99':>10}{'sim med':>9}{'RTF':>7}{'|dF| vs clarabel':>18}")
+    """Print one table row per (stance, variant)."""
+    header = (f"{'stance':<16}{'variant':<14}{'dyn med':>9}{'qp med':>9}{'step med':>10}"
+              f"{'step p99':>10}{'step min':>10}{'sim med':>9}{'RTF':>7}{'|dF| vs ref':>13}")
     print(header)
     for name, scene in (("2 feet", flat_feet_scene(0.0)), ("feet + hand", hand_on_wall_scene()),
                         ("feet + 2 hands", lift_box_scene())):
         reference = None
-        for solver in ("clarabel", "osqp"):
-            trajectory, wrenches = _run(scene, solver)
+        for label, solver, formulation in VARIANTS:
+            trajectory, wrenches = _run(scene, solver, formulation)
             t = trajectory.step_time * 1e3
             step = t[:, 0] + t[:, 1]
             if reference is None:
                 reference = wrenches
             diff = float(np.abs(wrenches - reference).max())
-            print(f"{name:<16}{solver:<10}{np.median(t[:, 0]):9.3f}{np.median(t[:, 1]):9.3f}"
-                  f"{np.median(step):10.3f}{np.percentile(step, 99):10.3f}"
+            print(f"{name:<16}{label:<14}{np.median(t[:, 0]):9.3f}{np.median(t[:, 1]):9.3f}"
+                  f"{np.median(step):10.3f}{np.percentile(step, 99):10.3f}{step.min():10.3f}"
                   f"{np.median(t[:, 2]):9.3f}{trajectory.duration / trajectory.wall_time:7.2f}"
-                  f"{diff:18.3g}")
+                  f"{diff:13.3g}", flush=True)
 
 
 if __name__ == "__main__":

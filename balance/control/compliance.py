@@ -13,6 +13,7 @@ import numpy as np
 import numpy.typing as npt
 
 __all__ = [
+    "CartesianCompliance",
     "cartesian_compliance",
     "co_stiffness",
     "damping_wrench",
@@ -72,6 +73,41 @@ def damping_wrench(twist_a: npt.ArrayLike, twist_d: npt.ArrayLike, damping: npt.
     return -np.asarray(damping, float) @ (np.asarray(twist_a, float) - v_d)
 
 
+class CartesianCompliance:
+    """(4.10) with v_D = 0 for fixed gains (co-stiffness precomputed): the 1 kHz form.
+
+    Args:
+        k_trans: K_trans (3, 3) [N/m], world axes.
+        k_rot: K_rot (3, 3) [N·m/rad], symmetric.
+        damping: D (6, 6) [N·s/m, N·m·s/rad].
+    """
+
+    def __init__(self, k_trans: npt.ArrayLike, k_rot: npt.ArrayLike,
+                 damping: npt.ArrayLike) -> None:
+        self.k_trans = np.array(k_trans, dtype=float)
+        self.k_tilde = co_stiffness(k_rot)
+        self.damping = np.array(damping, dtype=float)
+        self._trace = float(np.trace(self.k_tilde))
+
+    def evaluate(self, position: np.ndarray, rotation: np.ndarray, twist: np.ndarray,
+                 position_target: np.ndarray, rotation_target: np.ndarray
+                 ) -> tuple[np.ndarray, float]:
+        """Return (F_A (6,) [N, N·m] on frame A, world axes; V^K [J]); see the function below."""
+        dx = position - position_target
+        k_rd = self.k_tilde @ rotation_target
+        s = k_rd @ rotation.T
+        s -= rotation @ (rotation_target.T @ self.k_tilde)
+        wrench = self.damping @ twist
+        np.negative(wrench, out=wrench)
+        k_dx = self.k_trans @ dx
+        wrench[:3] -= k_dx
+        wrench[3] += s[2, 1]
+        wrench[4] += s[0, 2]
+        wrench[5] += s[1, 0]
+        energy = 0.5 * float(dx @ k_dx) - float(np.vdot(rotation, k_rd)) + self._trace
+        return wrench, energy
+
+
 def cartesian_compliance(
     *,
     position: npt.ArrayLike,
@@ -87,22 +123,9 @@ def cartesian_compliance(
 
     Used for the CoM/base compliance (6.1) (A = frame C: x_c and R_b) and the interaction
     compliances (6.3). The sum of :func:`translational_wrench`, :func:`rotational_torque` and
-    :func:`damping_wrench` with :func:`rotational_potential_trace`, written out once (it runs
-    at every control step).
+    :func:`damping_wrench` with :func:`rotational_potential_trace`, written out once
+    (:class:`CartesianCompliance`, which the controller keeps per task).
     """
-    dx = np.subtract(position, position_target, dtype=float)
-    r_a = np.asarray(rotation, float)
-    r_d = np.asarray(rotation_target, float)
-    k_rot = np.asarray(k_rot, float)
-    k_tilde = -k_rot
-    k_tilde[np.diag_indices(3)] += 0.5 * (k_rot[0, 0] + k_rot[1, 1] + k_rot[2, 2])
-    k_rd = k_tilde @ r_d
-    s = k_rd @ r_a.T - r_a @ (r_d.T @ k_tilde)
-    wrench = -(np.asarray(damping, float) @ np.asarray(twist, float))
-    k_dx = np.asarray(k_trans, float) @ dx
-    wrench[:3] -= k_dx
-    wrench[3] += s[2, 1]
-    wrench[4] += s[0, 2]
-    wrench[5] += s[1, 0]
-    energy = 0.5 * float(dx @ k_dx) - float(np.vdot(r_a, k_rd)) + float(np.trace(k_tilde))
-    return wrench, energy
+    return CartesianCompliance(k_trans, k_rot, damping).evaluate(
+        np.asarray(position, float), np.asarray(rotation, float), np.asarray(twist, float),
+        np.asarray(position_target, float), np.asarray(rotation_target, float))

@@ -29,7 +29,7 @@ from balance.control.clarabel_solver import (
     ClarabelWrenchSolver,
     QpSolution,
 )
-from balance.control.compliance import cartesian_compliance
+from balance.control.compliance import CartesianCompliance
 from balance.control.gains import McbGains
 from balance.control.null_space import null_space_torque, posture_torque
 from balance.control.reduced_wrench_qp import ReducedWrenchQp
@@ -173,12 +173,12 @@ class McbController:
         self.gains = gains
         self.gravity_wrench = np.array([0.0, 0.0, robot.mass * gravity, 0.0, 0.0, 0.0])
         self.frames = [s.frame for s in self.supports] + [t.frame for t in self.interactions]
-        self._k_trans = np.diag(gains.com_stiffness)
-        self._k_rot = np.diag(gains.base_rot_stiffness)
-        self._d_com = np.diag(gains.com_damping + gains.base_rot_damping)
-        self._k_int_t = np.diag(gains.int_stiffness[:3])
-        self._k_int_r = np.diag(gains.int_stiffness[3:])
-        self._d_int = np.diag(gains.int_damping)
+        self._com_compliance = CartesianCompliance(
+            np.diag(gains.com_stiffness), np.diag(gains.base_rot_stiffness),
+            np.diag(gains.com_damping + gains.base_rot_damping))
+        self._int_compliance = CartesianCompliance(
+            np.diag(gains.int_stiffness[:3]), np.diag(gains.int_stiffness[3:]),
+            np.diag(gains.int_damping))
         n_sup, n_int = len(self.supports), len(self.interactions)
         self._q_sup = np.tile(gains.q_sup, n_sup)
         self._q_int = np.tile(gains.q_int, n_int)
@@ -226,20 +226,16 @@ class McbController:
         twist_c = self._twist_c
         twist_c[:3] = kin.com_velocity
         twist_c[3:] = kin.base_angular_velocity
-        f_c, energy = cartesian_compliance(
-            position=kin.com, rotation=kin.base_rotation, twist=twist_c,
-            position_target=self.com_target, rotation_target=self.base_rotation_target,
-            k_trans=self._k_trans, k_rot=self._k_rot, damping=self._d_com)
+        f_c, energy = self._com_compliance.evaluate(
+            kin.com, kin.base_rotation, twist_c, self.com_target, self.base_rotation_target)
         n_sup = len(self.supports)
         f_int = self._f_int
         for k, task in enumerate(self.interactions):
             i = n_sup + k
             target = task.transform_target_to_world
-            f_i, e_i = cartesian_compliance(
-                position=kin.positions[i], rotation=kin.rotations[i],
-                twist=kin.frame_jacobians[i] @ v, position_target=target.translation,
-                rotation_target=target.rotation, k_trans=self._k_int_t, k_rot=self._k_int_r,
-                damping=self._d_int)
+            f_i, e_i = self._int_compliance.evaluate(
+                kin.positions[i], kin.rotations[i], kin.frame_jacobians[i] @ v,
+                target.translation, target.rotation)
             f_int[6 * k:6 * k + 6] = f_i + task.feedforward
             energy += e_i
         w = self.gravity_wrench + f_c

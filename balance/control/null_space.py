@@ -25,6 +25,9 @@ def null_space_torque(joint_jacobian: npt.ArrayLike, joint_inertia: npt.ArrayLik
     J'^{M+} = M_qq^-1 J'^T (J' M_qq^-1 J'^T)^-1 is the dynamically consistent pseudoinverse with
     the CoM-coordinate joint inertia M_qq (3.20); a small `regularisation` keeps the inverse
     defined near singular J'.
+
+    Raises:
+        NumericalError: M_qq is not positive definite.
     """
     jp = np.asarray(joint_jacobian, float)
     tau = np.asarray(torque, float)
@@ -36,8 +39,11 @@ def null_space_torque(joint_jacobian: npt.ArrayLike, joint_inertia: npt.ArrayLik
     rhs[:, -1] = tau
     solved, _ = lapack.dpotrs(factor, rhs, lower=False)
     lam_inv = jp @ solved[:, :-1]
-    lam_inv[np.diag_indices_from(lam_inv)] += regularisation
-    y = np.linalg.solve(lam_inv, jp @ solved[:, -1])
+    lam_inv.flat[::lam_inv.shape[0] + 1] += regularisation
+    rhs_y = jp @ solved[:, -1]
+    _, y, info = lapack.dposv(lam_inv, rhs_y, lower=False)
+    if info != 0:  # J' M^-1 J'^T + eps I not positive definite in floating point: use LU
+        y = np.linalg.solve(lam_inv, rhs_y)
     return tau - jp.T @ y
 
 

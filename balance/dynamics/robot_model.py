@@ -67,6 +67,7 @@ class RobotModel:
         self.q = pin.neutral(model)
         self.v = np.zeros(model.nv)
         self._mass_matrix = np.zeros((model.nv, model.nv))
+        self._lower = np.tril_indices(model.nv, -1)
 
     def frame_id(self, name: str) -> int:
         """Return the Pinocchio id of contact frame `name` (RobotModelError if unknown)."""
@@ -99,9 +100,9 @@ class RobotModel:
         pin.updateFramePlacements(model, data)
         pin.centerOfMass(model, data, pin.KinematicLevel.VELOCITY, False)
         pin.jacobianCenterOfMass(model, data, False)
-        upper = np.triu(pin.crba(model, data, self.q))
-        upper += np.triu(upper, 1).T
-        self._mass_matrix = upper
+        mass = self._mass_matrix
+        mass[:] = pin.crba(model, data, self.q)
+        mass[self._lower] = mass.T[self._lower]  # mirror the upper triangle
 
     def mass_matrix_view(self) -> np.ndarray:
         """Return M(q) (nv, nv) of the last :meth:`update_dynamics` (not a copy; do not modify)."""
