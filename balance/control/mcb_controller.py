@@ -197,6 +197,11 @@ class McbController:
         self._f_int = np.zeros(6 * n_int)
         self._twist_c = np.zeros(6)
 
+    @property
+    def kinematics(self) -> ComJacobianWorkspace:
+        """The frames' poses, Jacobians and the CoM at the last :meth:`step`'s state."""
+        return self._kinematics
+
     def set_com_target(self, com_target: npt.ArrayLike) -> None:
         """Move the CoM set point x_c,d [m], world frame."""
         self.com_target = np.array(com_target, dtype=float)

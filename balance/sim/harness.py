@@ -25,25 +25,35 @@ def measured_contact_wrenches(world: World, names: Sequence[str],
     World axes, about `points` (psi_sup, 3) (the support frames' origins).
     """
     model, data = world.model, world.data
-    index = {world.surface_geoms[name]: k for k, name in enumerate(names)}
     out = np.zeros((len(names), 6))
+    if data.ncon == 0:
+        return out
+    contacts = data.contact
+    geoms = np.array([world.surface_geoms[name] for name in names])
+    geom1, geom2 = contacts.geom1, contacts.geom2
+    first = geom1[:, None] == geoms[None, :]  # the surface is geom1: force on geom2 is +f
+    second = geom2[:, None] == geoms[None, :]
+    hit = first.any(axis=1) | second.any(axis=1)
+    if not hit.any():
+        return out
+    rows = np.flatnonzero(hit)
+    first, second = first[rows], second[rows]
+    sign = np.where(first.any(axis=1), 1.0, -1.0)
+    owner = (first | second).astype(float)  # (k, psi_sup): the support of each contact
     local = np.zeros(6)
-    for c in range(data.ncon):
-        contact = data.contact[c]
-        k = index.get(contact.geom1)
-        sign = 1.0  # the force on geom2 (the robot) is +frame^T f when the surface is geom1
-        if k is None:
-            k = index.get(contact.geom2)
-            sign = -1.0
-            if k is None:
-                continue
+    forces = np.empty((rows.shape[0], 3))
+    for k, c in enumerate(rows.tolist()):
         mujoco.mj_contactForce(model, data, c, local)
-        frame = contact.frame.reshape(3, 3)
-        f = sign * frame.T @ local[:3]
-        r = contact.pos - points[k]
-        out[k, :3] += f
-        out[k, 3:] += (r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2],
-                       r[0] * f[1] - r[1] * f[0])
+        forces[k] = local[:3]
+    frames = contacts.frame[rows].reshape(-1, 3, 3)
+    f = sign[:, None] * np.einsum("kij,ki->kj", frames, forces)  # frame^T f_local
+    r = contacts.pos[rows] - owner @ points
+    torque = np.empty_like(f)
+    torque[:, 0] = r[:, 1] * f[:, 2] - r[:, 2] * f[:, 1]
+    torque[:, 1] = r[:, 2] * f[:, 0] - r[:, 0] * f[:, 2]
+    torque[:, 2] = r[:, 0] * f[:, 1] - r[:, 1] * f[:, 0]
+    out[:, :3] = owner.T @ f
+    out[:, 3:] = owner.T @ torque
     return out
 
 
@@ -115,14 +125,13 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, name
         t_sim = time.perf_counter() - t0
         if not np.all(np.isfinite(data.qpos)):
             raise SimulationError(f"the simulation diverged at t = {t:.3f} s")
-        robot = controller.robot
-        positions = np.array([robot.frame_position(s.frame) for s in controller.supports])
-        rec_rot[k] = [robot.frame_rotation(s.frame) for s in controller.supports]
+        kinematics = controller.kinematics  # the robot state this step's control used
+        positions = kinematics.positions[:len(names)]
+        rec_rot[k] = kinematics.rotations[:len(names)]
         if normals is None:
-            normals = np.array([robot.frame_rotation(s.frame)[:, 2]
-                                for s in controller.supports])
+            normals = kinematics.rotations[:len(names), :, 2].copy()
         rec_t[k] = t
-        rec_com[k] = robot.com()
+        rec_com[k] = kinematics.com
         rec_target[k] = controller.com_target
         rec_pos[k] = positions
         rec_cmd[k] = out.wrenches
