@@ -47,6 +47,8 @@ class ComJacobianWorkspace:
         self.wrench_map = np.zeros((6, 6 * psi))
         for k in range(psi):
             self.wrench_map[:, 6 * k:6 * k + 6] = np.eye(6)
+        # view of G's rows 3:6 as (3, psi, 6): [a, k, b] is G[3 + a, 6 k + b]
+        self._skew_blocks = self.wrench_map[3:].reshape(3, psi, 6)
         self._t_q = np.zeros((nv, n))
         self._t_q[6:] = np.eye(n)
 
@@ -56,20 +58,17 @@ class ComJacobianWorkspace:
         self.com[:] = data.com[0]
         self.com_velocity[:] = data.vcom[0]
         self.base_rotation[:] = data.oMi[1].rotation
-        self.base_angular_velocity[:] = self.base_rotation @ robot.v[3:6]
+        np.matmul(self.base_rotation, robot.v[3:6], out=self.base_angular_velocity)
         j_bc = data.Jcom[:, 6:]
-        g = self.wrench_map
         for k, name in enumerate(self.frames):
-            position, rotation, jacobian = robot.frame_state(name)
-            self.positions[k] = position
-            self.rotations[k] = rotation
-            self.frame_jacobians[k] = jacobian
-            # Ad_i^T's lower-left block S(x_c - x_i)^T = S(x_i - x_c) (3.21)
-            x, y, z = position - self.com
-            c = 6 * k
-            g[3, c + 1], g[3, c + 2] = -z, y
-            g[4, c], g[4, c + 2] = z, -x
-            g[5, c], g[5, c + 1] = -y, x
+            self.positions[k], self.rotations[k], self.frame_jacobians[k] = \
+                robot.frame_state(name)
+        # Ad_i^T's lower-left block S(x_c - x_i)^T = S(x_i - x_c) (3.21), all frames at once
+        d = self.positions - self.com
+        g = self._skew_blocks
+        g[0, :, 1], g[0, :, 2] = -d[:, 2], d[:, 1]
+        g[1, :, 0], g[1, :, 2] = d[:, 2], -d[:, 0]
+        g[2, :, 0], g[2, :, 1] = -d[:, 1], d[:, 0]
         self._joint_blocks[:] = self.frame_jacobians[:, :, 6:]
         self._joint_blocks[:, :3] -= j_bc
         self._j_bc = j_bc

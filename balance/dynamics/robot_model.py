@@ -68,6 +68,10 @@ class RobotModel:
         self.v = np.zeros(model.nv)
         self._mass_matrix = np.zeros((model.nv, model.nv))
         self._lower = np.tril_indices(model.nv, -1)
+        # Pinocchio 3 fills only M's upper triangle, later versions all of it: check once
+        probe = model.createData()
+        upper = np.array(pin.crba(model, probe, pin.neutral(model)))
+        self._crba_symmetric = bool(np.allclose(upper, upper.T, rtol=0.0, atol=1e-12))
 
     def frame_id(self, name: str) -> int:
         """Return the Pinocchio id of contact frame `name` (RobotModelError if unknown)."""
@@ -102,7 +106,8 @@ class RobotModel:
         pin.jacobianCenterOfMass(model, data, False)
         mass = self._mass_matrix
         mass[:] = pin.crba(model, data, self.q)
-        mass[self._lower] = mass.T[self._lower]  # mirror the upper triangle
+        if not self._crba_symmetric:
+            mass[self._lower] = mass.T[self._lower]  # mirror the upper triangle
 
     def mass_matrix_view(self) -> np.ndarray:
         """Return M(q) (nv, nv) of the last :meth:`update_dynamics` (not a copy; do not modify)."""
