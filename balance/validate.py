@@ -10,6 +10,11 @@ Decisions (recorded in the report's ``notes``):
   posture puts the hands 10 cm either side of the load point; each hand is an interaction task
   (6.3) with feedforward -f/2 (Exp. 2), and in the simulator carries a body of half the load's
   mass (a vertical load) or a constant force f/2 (otherwise).
+* The controller's rectangle contacts are shrunk by ``sole_margin`` (5 mm) on every side. At
+  the sole's edge the simulated foot stands on one or two of its contact spheres (condim 3: no
+  torsional friction), so a CoP that the cQP puts on a corner leaves no yaw or tipping reserve:
+  in the hand-on-wall run (Exp. 1) the loaded foot then pivoted 35 deg about its heel sphere
+  and slid 4 cm; with the margin it moves < 1 mm.
 """
 
 from __future__ import annotations
@@ -69,6 +74,8 @@ class ValidationSettings:
         fall_distance: CoM error [m] that counts as a fall.
         timestep: simulator and control period [s] (1 kHz).
         schedule: schedule(t, controller) before each step (moving set points).
+        sole_margin: the controller's rectangle contacts are shrunk by this [m] on each side
+            (CoP kept off the sole's edge; see the module docstring).
     """
 
     duration: float = 5.0
@@ -83,6 +90,7 @@ class ValidationSettings:
     com_tolerance: float = 0.03
     fall_distance: float = 0.25
     timestep: float = 0.001
+    sole_margin: float = 0.005
     schedule: Callable[[float, McbController], None] | None = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
@@ -90,6 +98,8 @@ class ValidationSettings:
             raise InvalidInputError(f"duration must be > 0, got {self.duration}")
         if not 0.0 < self.timestep <= 0.01:
             raise InvalidInputError(f"timestep must be in (0, 0.01] s, got {self.timestep}")
+        if not 0.0 <= self.sole_margin < 0.05:
+            raise InvalidInputError(f"sole_margin must be in [0, 0.05) m, got {self.sole_margin}")
 
 
 @dataclass
@@ -213,7 +223,9 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         raise InvalidInputError(f"soft contacts {sorted(unknown)} are not contacts of the scene")
     world = build_world(scene, profile, posture.qpos, frame_of=frame_of, soft=soft,
                         attached=attached, timestep=settings.timestep)
-    supports = [SupportTask.from_contact(_effective_contact(c, profile, notes), frame_of[c.name])
+    supports = [SupportTask.from_contact(_effective_contact(c, profile, notes,
+                                                            settings.sole_margin),
+                                         frame_of[c.name])
                 for c in scene.contacts]
     gains = settings.gains or profile.gains
     controller = McbController(robot, supports=supports, interactions=interactions,
@@ -224,11 +236,12 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     return prepared
 
 
-def _effective_contact(contact, profile: RobotProfile, notes: list[str]):
+def _effective_contact(contact, profile: RobotProfile, notes: list[str], margin: float = 0.0):
     """Return the scene contact as the controller constrains it.
 
     A rectangle is intersected with the robot sole it is on (the real foot cannot push beyond
-    its collision geometry).
+    its collision geometry), then shrunk by `margin` [m] on each side where it stays wider
+    than 2 `margin`.
     """
     frame = profile.frame(contact_frame_name(contact))
     if contact.type != "rectangle" or frame.kind != "rectangle" or frame.extent_x is None:
@@ -238,6 +251,11 @@ def _effective_contact(contact, profile: RobotProfile, notes: list[str]):
     ey = (max(y0, frame.extent_y[0]), min(y1, frame.extent_y[1]))
     if (ex, ey) != ((x0, x1), (y0, y1)):
         notes.append(f"contact {contact.name!r} clipped to the robot's sole: x {ex}, y {ey} m")
+    if margin > 0.0 and ex[1] - ex[0] > 2 * margin and ey[1] - ey[0] > 2 * margin:
+        ex, ey = (ex[0] + margin, ex[1] - margin), (ey[0] + margin, ey[1] - margin)
+        notes.append(f"contact {contact.name!r}: the controller keeps its CoP {margin * 1e3:g} mm "
+                     "inside the rectangle's edges")
+    if (ex, ey) != ((x0, x1), (y0, y1)):
         contact = dataclasses.replace(contact, size=None, extent_x=ex, extent_y=ey)
     return contact_from_scene(contact)
 

@@ -102,8 +102,8 @@ class RobotModel:
         pin.forwardKinematics(model, data, self.q, self.v)
         pin.computeJointJacobians(model, data)
         pin.updateFramePlacements(model, data)
-        pin.centerOfMass(model, data, pin.KinematicLevel.VELOCITY, False)
-        pin.jacobianCenterOfMass(model, data, False)
+        pin.centerOfMass(model, data, pin.KinematicLevel.VELOCITY, compute_subtree_coms=False)
+        pin.jacobianCenterOfMass(model, data, compute_subtree_coms=False)
         mass = self._mass_matrix
         mass[:] = pin.crba(model, data, self.q)
         if not self._crba_symmetric:

@@ -59,19 +59,24 @@ def test_hand_takes_load_as_the_com_approaches_it(hand_on_wall) -> None:
 
 def test_feet_keep_their_cop_inside_and_the_com_on_target(hand_on_wall) -> None:
     """Exp. 1: every commanded foot CoP (in its sole frame) stays inside the sole rectangle
-    (0.1 mm) at all times; at both static holds the simulated CoPs lie inside the hull of the
-    foot's contact spheres (toe at y = +-3 cm, 1 mm); the static CoM error is < 1 cm at both
-    holds. (Slip is reported, not asserted: the feet creep a few cm in this run.)"""
+    shrunk by the validation's 5 mm sole margin (0.1 mm) at all times; at both static holds the
+    simulated CoPs lie inside the hull of the foot's contact spheres (toe at y = +-3 cm, 1 mm);
+    the static CoM error is < 1 cm at both holds, and the feet slip < 5 mm (without the margin
+    the loaded foot pivoted about its heel sphere and slid 4 cm). The hand slides along the
+    frictionless wall (3.44), which nothing in the model resists; that is not asserted."""
     _, report = hand_on_wall
     tr = report.trajectory
     after = tr.time > 0.2
     commanded = tr.cop_local("commanded")
     measured = tr.cop_local("measured")
+    margin = 0.005
     for k in range(2):
         loaded = after & (tr.commanded[:, k, 2] > 5.0)
         local = commanded[loaded, k]
-        assert local[:, 0].min() >= SOLE_X[0] - 1e-4 and local[:, 0].max() <= SOLE_X[1] + 1e-4
-        assert np.abs(local[:, 1]).max() <= SOLE_Y[1] + 1e-4
+        assert local[:, 0].min() >= SOLE_X[0] + margin - 1e-4
+        assert local[:, 0].max() <= SOLE_X[1] - margin + 1e-4
+        assert np.abs(local[:, 1]).max() <= SOLE_Y[1] - margin + 1e-4
+        assert report.metrics.slip[tr.support_names[k]] < 0.005
         for i in (_at(tr, 1.9), _at(tr, 4.4)):
             assert SOLE_X[0] - 1e-3 <= measured[i, k, 0] <= SOLE_X[1] + 1e-3
             assert abs(measured[i, k, 1]) <= 0.03 + 1e-3

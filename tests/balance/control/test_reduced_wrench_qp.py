@@ -31,15 +31,16 @@ TORQUE_ATOL = 0.01
 def test_point_contact_reduction_keeps_only_the_normal_force() -> None:
     """A frictionless point contact (3.44): one coordinate z = f_n, o = 0, and the fmin row
     becomes -z <= -fmin; inconsistent equalities raise."""
-    face = PointContact("p", Transform.identity(), friction=0.0, pyramid=PyramidSpec(kind="inner", edges=4),
+    pyramid = PyramidSpec(kind="inner", edges=4)
+    face = PointContact("p", Transform.identity(), friction=0.0, pyramid=pyramid,
                         fmin=5.0).face_matrix()
     r = SupportReduction.from_rows(face.A, face.b, face.A_eq, face.b_eq)
     assert r.size == 1
     np.testing.assert_allclose(np.abs(r.basis[:, 0]), [0, 0, 1, 0, 0, 0], atol=1e-12)
     np.testing.assert_allclose(face.A_eq @ r.basis, 0.0, atol=1e-12)
     np.testing.assert_allclose(r.offset, 0.0, atol=1e-12)
-    f_n = r.basis[2, 0] * np.array([1.0])  # z giving f_n = +-1
-    assert np.all((r.a @ (5.0 * f_n) <= r.b + 1e-9)) and not np.all(r.a @ (4.0 * f_n) <= r.b)
+    f_n = r.basis[2, 0] * np.array([1.0])  # the z of f_n = 1 N
+    assert np.all(r.a @ (5.0 * f_n) <= r.b + 1e-9) and not np.all(r.a @ (4.0 * f_n) <= r.b)
     with pytest.raises(QpSolverError, match="inconsistent"):
         SupportReduction.from_rows(np.zeros((0, 6)), np.zeros(0), np.eye(6)[[0, 0]],
                                    np.array([1.0, 2.0]))
