@@ -66,8 +66,9 @@ class TorqueScreenedSolver:
         a, b = self._a[k], self._b[k]
         r = qp.contact_a.shape[0]
         rows = qp.torque_map[joints]
-        # rows scaled to unit norm (the same constraints), so that Clarabel's equilibration,
-        # computed once on the first problem, fits whichever joints fill the slots later
+        # rows scaled to unit norm (the same constraints), so that the slots keep one scale
+        # whichever joints fill them (Clarabel's equilibration, where it is on, is computed
+        # once on the first problem and kept by every update)
         scale = 1.0 / np.maximum(np.sqrt(np.einsum("ij,ij->i", rows, rows)), 1e-12)
         rows *= scale[:, None]
         a[r:r + k] = -rows  # -(B x + c) <= tau_max
