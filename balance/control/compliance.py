@@ -88,6 +88,7 @@ class CartesianCompliance:
         self.k_tilde = co_stiffness(k_rot)
         self.damping = np.array(damping, dtype=float)
         self._trace = float(np.trace(self.k_tilde))
+        self._symmetric = bool(np.array_equal(self.k_tilde, self.k_tilde.T))
 
     def evaluate(self, position: np.ndarray, rotation: np.ndarray, twist: np.ndarray,
                  position_target: np.ndarray, rotation_target: np.ndarray
@@ -96,7 +97,8 @@ class CartesianCompliance:
         dx = position - position_target
         k_rd = self.k_tilde @ rotation_target
         s = k_rd @ rotation.T
-        s -= rotation @ (rotation_target.T @ self.k_tilde)
+        # R_A R_D^T K~ = (K~ R_D R_A^T)^T when K~ is symmetric
+        s -= s.T.copy() if self._symmetric else rotation @ (rotation_target.T @ self.k_tilde)
         wrench = self.damping @ twist
         np.negative(wrench, out=wrench)
         k_dx = self.k_trans @ dx

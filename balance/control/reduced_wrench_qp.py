@@ -70,6 +70,17 @@ class ReducedWrenchQp:
             self.contact_b[start:stop] = r.b
             start = stop
         self.reference = np.zeros(6 * psi)
+        # T^T Q T is constant when every support weight is isotropic within its force and its
+        # torque block (R^T q I R = q I): then it is blkdiag(N_i^T Q_i N_i, Q_int)
+        w = self.weights[:6 * n_sup].reshape(-1, 2, 3)
+        self._gram = None
+        if np.all(w == w[:, :, :1]):
+            gram = np.zeros((self.nx, self.nx))
+            for k in range(psi):
+                cols = slice(self.columns[k], self.columns[k + 1])
+                basis = self.reductions[k].basis if k < n_sup else np.eye(6)
+                gram[cols, cols] = basis.T @ (self.weights[6 * k:6 * k + 6, None] * basis)
+            self._gram = gram
         self.p = np.zeros((self.nx, self.nx))
         self.q = np.zeros(self.nx)
         self.torque_map = np.zeros((n, self.nx))
@@ -106,16 +117,16 @@ class ReducedWrenchQp:
         ref[n6:] *= -1.0
         h = wrench_map @ t
         qh = self.q_com[:, None] * h
-        wt = self.weights[:, None] * t
         np.matmul(h.T, qh, out=self.p)
-        self.p += t.T @ wt
+        self.p += self._gram if self._gram is not None else t.T @ (self.weights[:, None] * t)
         if self._has_offset:
             np.matmul(qh.T, wrench_map @ f0 - com_wrench, out=self.q)
-            self.q += wt.T @ (f0 - ref)
+            self.q += t.T @ (self.weights * (f0 - ref))
             np.matmul(joint_jacobian.T, f0, out=self.torque_offset)
         else:
-            np.matmul(qh.T, -com_wrench, out=self.q)
-            self.q -= wt.T @ ref
+            np.matmul(qh.T, com_wrench, out=self.q)
+            self.q += t.T @ (self.weights * ref)
+            np.negative(self.q, out=self.q)
         np.matmul(joint_jacobian.T, t, out=self.torque_map)
 
     def wrenches(self, x: np.ndarray) -> np.ndarray:

@@ -8,6 +8,8 @@ screened torque rows, fast settings).
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -83,3 +85,21 @@ def test_reduced_formulation_gives_the_reference_solution(scene) -> None:
     if scene.name == "g1-lift-box":
         assert worst == pytest.approx(1.0, abs=1e-4)
         assert one_slot._solver.full_solves > 0  # noqa: SLF001 - the fallback ran
+
+
+def test_anisotropic_support_weights_and_the_reference_agree() -> None:
+    """With Q_sup not isotropic within its force and torque blocks (so T^T Q T changes with the
+    foot rotations) the reduced cQP still gives the reference's wrenches (WRENCH_ATOL)."""
+    controller, states = _states(hand_on_wall_scene(), 0.1)
+    gains = dataclasses.replace(controller.gains, q_sup=(1e-3, 2e-3, 1.5e-3, 3e-3, 5e-3, 4e-3))
+    reduced = McbController(controller.robot, supports=controller.supports,
+                            com_target=controller.com_target,
+                            base_rotation_target=controller.base_rotation_target,
+                            joint_targets=controller.joint_targets, gains=gains)
+    assert reduced._reduced._gram is None  # noqa: SLF001 - the per-step path is the one tested
+    reference = _twin(reduced, formulation="reference")
+    for qpos in states:
+        qvel = np.zeros(qpos.shape[0] - 1)
+        fast, ref = reduced.step(qpos, qvel), reference.step(qpos, qvel)
+        assert fast.qp_solved and ref.qp_solved
+        np.testing.assert_allclose(fast.wrenches, ref.wrenches, atol=WRENCH_ATOL)
