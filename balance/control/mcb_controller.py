@@ -114,7 +114,8 @@ class McbStep:
         delta_c: Ad^T F - w (6,) (6.10).
         qp_status: Clarabel status; qp_solved: whether F_opt is this step's solution.
         energy: V_c^K + V_int^K [J] (6.23, potential part).
-        time_dynamics: [s]; time_qp: [s]; time_total: [s].
+        time_dynamics: kinematics, compliances, torques [s]; time_qp: the cQP's assembly,
+            update and solve [s]; time_total: [s].
     """
 
     torques: np.ndarray

@@ -56,7 +56,10 @@ class SupportReduction:
         if a_eq.shape[0] == 0:
             basis, offset = np.eye(6), np.zeros(6)
         else:
-            _, sigma, vt = np.linalg.svd(a_eq)
+            norms = np.linalg.norm(a_eq, axis=1)
+            if np.any(norms == 0.0):
+                raise QpSolverError("a support equality row is zero", "BadEqualities")
+            _, sigma, vt = np.linalg.svd(a_eq / norms[:, None])  # rows scaled: same null space
             rank = int(np.sum(sigma > rank_tol * max(sigma[0], 1e-300)))
             basis = vt[rank:].T
             offset = np.linalg.pinv(a_eq, rcond=rank_tol) @ b_eq
