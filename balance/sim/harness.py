@@ -20,9 +20,13 @@ __all__ = ["measured_contact_wrenches", "run"]
 
 def measured_contact_wrenches(world: World, names: Sequence[str],
                               points: np.ndarray) -> np.ndarray:
-    """Return the simulated wrench (psi_sup, 6) [N, N·m] each surface applies to the robot.
+    """Return the simulated wrench (psi_sup, 6) [N, N·m] the surfaces apply to each support.
 
-    World axes, about `points` (psi_sup, 3) (the support frames' origins).
+    World axes, about `points` (psi_sup, 3) (the support frames' origins). A MuJoCo contact
+    between a scene surface and the robot is credited to the support whose robot body it
+    touches (`World.contact_bodies`); only when that body carries no support, or several, to
+    the support the surface belongs to. (Surfaces extend past their contacts, so a wide foot
+    can stand partly on its neighbour's surface.)
     """
     model, data = world.model, world.data
     out = np.zeros((len(names), 6))
@@ -38,8 +42,13 @@ def measured_contact_wrenches(world: World, names: Sequence[str],
         return out
     rows = np.flatnonzero(hit)
     first, second = first[rows], second[rows]
-    sign = np.where(first.any(axis=1), 1.0, -1.0)
-    owner = (first | second).astype(float)  # (k, psi_sup): the support of each contact
+    on_geom1 = first.any(axis=1)
+    sign = np.where(on_geom1, 1.0, -1.0)
+    robot_body = model.geom_bodyid[np.where(on_geom1, geom2[rows], geom1[rows])]
+    bodies = np.array([world.contact_bodies.get(name, -1) for name in names])
+    by_body = robot_body[:, None] == bodies[None, :]
+    unique = by_body.sum(axis=1) == 1
+    owner = np.where(unique[:, None], by_body, first | second).astype(float)  # (k, psi_sup)
     local = np.zeros(6)
     forces = np.empty((rows.shape[0], 3))
     for k, c in enumerate(rows.tolist()):

@@ -64,12 +64,16 @@ class World:
         model, data: MuJoCo model and data (qpos at the posture).
         surface_geoms: contact name -> geom id of its surface.
         timestep: [s].
+        contact_bodies: contact name -> id of the robot body its frame is on (a simulated
+            contact force is credited to the contact whose body it touches, so that a foot
+            standing partly on a neighbour's surface is still counted as that foot).
     """
 
     model: mujoco.MjModel
     data: mujoco.MjData
     surface_geoms: dict[str, int] = field(default_factory=dict)
     timestep: float = 0.001
+    contact_bodies: dict[str, int] = field(default_factory=dict)
 
 
 def _surface_half_size(scene_contact) -> tuple[float, float]:
@@ -209,4 +213,5 @@ def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
     data.qvel[:] = 0.0
     mujoco.mj_forward(model, data)
     surfaces = {c.name: model.geom(f"surface:{c.name}").id for c in scene.contacts}
-    return World(model, data, surfaces, timestep)
+    bodies = {c.name: model.body(profile.frame(frame_of[c.name]).body).id for c in scene.contacts}
+    return World(model, data, surfaces, timestep, bodies)

@@ -10,6 +10,7 @@ from balance.posture.scene_posture import contact_frame_name, solve_scene_postur
 from balance.robots import builtin_profile
 from balance.sim.world_builder import POINT_SURFACE_FRICTION, AttachedMass, SoftGround, build_world
 from scenes import load_library_scene
+from scenes.scene import Scene
 from tests.balance.g1_scenes import hand_on_wall_scene
 
 
@@ -71,3 +72,28 @@ def test_robot_starts_on_its_surfaces() -> None:
         assert len(spheres) == 4
         bottoms = [data.geom_xpos[g][2] - model.geom_size[g][0] for g in spheres]
         np.testing.assert_allclose(bottoms, 0.0, atol=1e-3)
+
+
+def test_feet_on_each_others_surfaces_are_credited_by_body() -> None:
+    """Feet 0.12 m apart, CoM 3 cm towards the left foot: each sole also stands on the
+    neighbour's (padded) surface, yet each foot's simulated normal force is the one the
+    controller commanded, within 2 % of the weight (the force is credited to the body it
+    touches, not to whichever surface MuJoCo reports; crediting surfaces was 45 N off)."""
+    import dataclasses
+
+    from balance.validate import ValidationSettings, validate_scene
+    from tests.balance.g1_scenes import G1_MASS, feet
+
+    close = tuple(dataclasses.replace(c, position=(0.0, 0.06 if c.name == "left_foot" else -0.06,
+                                                   0.0)) for c in feet())
+    scene = Scene(name="g1-feet-close", contacts=close, mass=G1_MASS, com=(0.035, 0.03, 0.66),
+                  robot="g1")
+    report = validate_scene(scene, settings=ValidationSettings(duration=0.5))
+    traj = report.trajectory
+    later = traj.time > 0.2
+    normal = np.einsum("tkj,kj->tk", traj.measured[later, :, :3], traj.normals).mean(axis=0)
+    commanded = np.einsum("tkj,kj->tk", traj.commanded[later, :2, :3], traj.normals).mean(axis=0)
+    weight = G1_MASS * 9.81
+    np.testing.assert_allclose(normal, commanded, atol=0.02 * weight)
+    assert normal.sum() == pytest.approx(weight, rel=0.02)
+    assert normal[0] > normal[1] + 0.1 * weight  # the left foot carries more
