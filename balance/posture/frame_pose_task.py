@@ -16,8 +16,9 @@ class FramePoseTask(PostureTask):
     """Frame `frame` onto `transform_target_to_world`.
 
     ``mode="pose"``: e = (x_i - x_d; log(R_i R_d^T)) (6,) [m, rad], world axes.
-    ``mode="normal"``: e = (x_i - x_d; z_i x n_d) (6,), n_d the target z axis (point contacts keep
-    a free rotation about their normal).
+    ``mode="normal"``: e = (x_i - x_d; z_i - n_d) (6,), n_d the target z axis (point contacts keep
+    a free rotation about their normal). Unlike z_i x n_d, z_i - n_d vanishes only when the normals
+    agree, not when the frame is flipped (z_i = -n_d, a hand pressing with its other side).
     ``mode="position"``: e = x_i - x_d (3,) (hands holding a load).
     """
 
@@ -35,7 +36,7 @@ class FramePoseTask(PostureTask):
         if self.mode == "position":
             return position
         if self.mode == "normal":
-            rot = np.cross(current.rotation[:, 2], self.target.rotation[:, 2])
+            rot = current.rotation[:, 2] - self.target.rotation[:, 2]
         else:
             rot = pin.log3(current.rotation @ self.target.rotation.T)
         return np.concatenate([position, rot])
@@ -47,7 +48,6 @@ class FramePoseTask(PostureTask):
             return jac[:3]
         if self.mode == "normal":
             z = robot.frame_transform(self.frame).rotation[:, 2]
-            n_d = self.target.rotation[:, 2]
-            # d/dt (z x n_d) = (omega x z) x n_d = S(n_d) S(z) omega
-            jac[3:] = skew(n_d) @ skew(z) @ jac[3:]
+            # d/dt (z - n_d) = omega x z = -S(z) omega
+            jac[3:] = -skew(z) @ jac[3:]
         return jac

@@ -1,10 +1,20 @@
 """Profile of the Unitree G1 (29 joints, 33.3 kg) from the MuJoCo Menagerie (via the asset package).
 
-Soles: each foot touches the ground with four 5 mm spheres at x in {-0.05, 0.12}, y = +-0.025 (heel)
-and +-0.03 (toe), 30 mm below the ankle-roll body; the sole rectangle is the largest one inside
-their hull, x in [-0.05, 0.12], y in [-0.025, 0.025] [m], in a frame 35 mm below the ankle.
-Hands: a point 8 cm along the wrist-yaw body's x axis; z (into the robot) along the body's +y
-(right) or -y (left), so the back of the hand presses on a wall beside the robot.
+Contact frames are placed on the model's geometry (body frames of ``g1.xml``; the surface points
+are where a ray from inside the mesh leaves it, tests/balance/robots):
+
+* Soles: each foot touches the ground with four 5 mm spheres at x in {-0.05, 0.12},
+  y = +-0.025 (heel) and +-0.03 (toe), 30 mm below the ankle-roll body; the sole rectangle is the
+  largest one inside their hull, x in [-0.05, 0.12], y in [-0.025, 0.025] [m], in a frame 35 mm
+  below the ankle (the bottom of the spheres and of the ankle-roll mesh).
+* Hands (``*_hand``, ``*_wrist_yaw_link``): the back of the rubber hand, 8 cm along the
+  wrist-yaw body's x axis, where the hand's outer side is 21 mm from the body's x axis; z (into
+  the robot) along the body's +y (right) or -y (left), so the back of the hand presses on a wall
+  beside the robot.
+* Palms (``*_palm``): the inner side of the rubber hand at the same x, 6 mm from the x axis;
+  z along the body's -y (right) or +y (left).
+* Knees: the front of the shin 5 cm below the knee axis, 61 mm in front of it on the knee-link
+  mesh (whose outward normal there is the body's +x within 3 degrees); z along the body's -x.
 """
 
 from __future__ import annotations
@@ -17,6 +27,14 @@ from balance.robots.profile import ContactFrame, RobotProfile
 __all__ = ["G1_PROFILE"]
 
 _S = 0.7071067811865476
+_HAND_X = 0.08
+"""Distance [m] of the hand and palm frames along the wrist-yaw body's x axis."""
+_HAND_BACK = 0.021
+"""Distance [m] of the back of the rubber hand from the wrist-yaw x axis (mesh, at x = 0.08)."""
+_PALM = 0.006
+"""Distance [m] of the inner side (palm) of the rubber hand from that axis (mesh, x = 0.08)."""
+_KNEE_FRONT = (0.061, 0.0, -0.05)
+"""Front of the knee-link mesh [m] 5 cm below the knee axis, in the knee-link body frame."""
 
 
 def _model_path() -> Path:
@@ -32,15 +50,25 @@ def _sole(side: str) -> ContactFrame:
 
 
 def _hand(side: str, name: str) -> ContactFrame:
+    """Back of the hand: the right hand's back faces the body's -y, the left hand's +y."""
     sign = 1.0 if side == "right" else -1.0
-    return ContactFrame(name=name, body=f"{side}_wrist_yaw_link", translation=(0.08, 0.0, 0.0),
+    return ContactFrame(name=name, body=f"{side}_wrist_yaw_link",
+                        translation=(_HAND_X, -sign * _HAND_BACK, 0.0),
                         quat_wxyz=(_S, -sign * _S, 0.0, 0.0), kind="point")
 
 
+def _palm(side: str) -> ContactFrame:
+    """Inner side of the hand, facing the body's +y (right hand) or -y (left hand)."""
+    sign = 1.0 if side == "right" else -1.0
+    return ContactFrame(name=f"{side}_palm", body=f"{side}_wrist_yaw_link",
+                        translation=(_HAND_X, sign * _PALM, 0.0),
+                        quat_wxyz=(_S, sign * _S, 0.0, 0.0), kind="point")
+
+
 def _knee(side: str) -> ContactFrame:
-    # front of the shin, z (into the robot) along the body's -x
+    """Front of the shin below the knee; z (into the robot) along the body's -x."""
     return ContactFrame(name=f"{side}_knee", body=f"{side}_knee_link",
-                        translation=(0.03, 0.0, -0.05), quat_wxyz=(_S, 0.0, -_S, 0.0), kind="point")
+                        translation=_KNEE_FRONT, quat_wxyz=(_S, 0.0, -_S, 0.0), kind="point")
 
 
 def _elbow(side: str) -> ContactFrame:
@@ -64,6 +92,7 @@ G1_PROFILE = RobotProfile(
         _sole("left"), _sole("right"),
         _hand("left", "left_hand"), _hand("right", "right_hand"),
         _hand("left", "left_wrist_yaw_link"), _hand("right", "right_wrist_yaw_link"),
+        _palm("left"), _palm("right"),
         _knee("left"), _knee("right"), _elbow("left"), _elbow("right"),
     ),
     standing_posture=_STANDING,
