@@ -1,4 +1,5 @@
-# The palm rests flat on a table as a pentagon (a friction pyramid at each vertex).
+# The palm (the G1's right_palm frame, on the inner side of the hand) rests flat on a table as a
+# pentagon (a friction pyramid at each vertex).
 name: one-foot-and-hand
 description: Standing on the left foot with the right palm flat on a table.
 source: thesis 1.2 and 3.4.3 (a hand as an extra support); palm as a polygon (Caron et al. 2015)
@@ -16,7 +17,6 @@ contacts:
     model: thesis
     fmin: 20.0
   - name: right_palm
-    link: right_wrist_yaw_link
     type: polygon
     position: [0.35, -0.2, 0.75]
     vertices: [[-0.04, -0.035], [0.03, -0.04], [0.05, 0.0], [0.03, 0.04], [-0.04, 0.035]]

@@ -45,7 +45,7 @@ def _without(name: str, contacts: tuple[str, ...] = (), *, loads: bool = False):
 @pytest.mark.parametrize(("name", "removed"), [
     ("hand-on-wall", ("right_hand",)),
     ("knees-confined-space", ("left_knee", "right_knee")),
-    ("ladder-hands-on-rungs", ("left_hand", "right_hand")),
+    ("ladder-hands-on-rungs", ("left_palm", "right_palm")),
     ("one-foot-and-hand", ("right_palm",)),
 ])
 def test_the_extra_contacts_are_needed(name, removed):

@@ -78,4 +78,4 @@ def test_patch_outline_of_point_and_rectangle() -> None:
     assert hand.shape == (12, 2)
     assert np.allclose(np.linalg.norm(hand, axis=1), POINT_PATCH_RADIUS)
     foot = patch_outline(scene.contact("left_foot"))
-    assert np.allclose(foot, [[-0.08, -0.045], [0.13, -0.045], [0.13, 0.05], [-0.08, 0.05]])
+    assert np.allclose(foot, [[-0.05, -0.025], [0.12, -0.025], [0.12, 0.025], [-0.05, 0.025]])
