@@ -44,3 +44,22 @@ def test_unreachable_com_raises_with_residuals(robot: RobotModel) -> None:
     with pytest.raises(PostureUnreachable, match="com") as info:
         solve_scene_posture(scene, robot)
     assert info.value.residuals["com"] > 0.1
+
+
+def test_a_flipped_point_contact_is_off_target(robot: RobotModel) -> None:
+    """A point contact's frame with z = -n_d (the hand pressing with its other side) has the
+    orientation error 2 = ||z - n_d||, not 0 as z x n_d would give; aligned, it is 0."""
+    from balance.posture.frame_pose_task import FramePoseTask
+    from feasibility.spatial import Transform
+
+    profile = robot.profile
+    robot.update(robot.configuration(base_position=[0, 0, profile.base_height],
+                                     base_quat_wxyz=[1, 0, 0, 0],
+                                     joints=profile.standing_vector(robot.joint_names)))
+    pose = robot.frame_transform("right_hand")
+    flip = np.diag([1.0, -1.0, -1.0])  # rotation by pi about x: z -> -z
+    flipped = FramePoseTask("right_hand", Transform(pose.rotation @ flip, pose.translation),
+                            mode="normal")
+    aligned = FramePoseTask("right_hand", pose, mode="normal")
+    assert np.linalg.norm(flipped.compute_error(robot)[3:]) == pytest.approx(2.0, abs=1e-12)
+    assert np.linalg.norm(aligned.compute_error(robot)) == pytest.approx(0.0, abs=1e-12)
