@@ -48,8 +48,16 @@ def test_point_contact_reduction_keeps_only_the_normal_force() -> None:
                                    np.array([1.0, 2.0]))
 
 
+# The cross-checks compare formulations, so both solve to a tighter gap than the default 1e-9
+# (with binding wrist-torque rows the default left 1e-2 N·m between them on a foot torque).
+CROSS_CHECK_TOLERANCE = 1e-11
+
+
 def _states(scene, seconds: float):
-    prepared = prepare_validation(scene, ValidationSettings())
+    from balance.robots import builtin_profile
+
+    gains = dataclasses.replace(builtin_profile("g1").gains, qp_tolerance=CROSS_CHECK_TOLERANCE)
+    prepared = prepare_validation(scene, ValidationSettings(gains=gains))
     trajectory = run(prepared.world, prepared.controller, duration=seconds, qpos_every=25)
     return prepared.controller, trajectory.qpos
 
