@@ -42,7 +42,7 @@ from scenes.scene import Scene
 from scenes.to_stance import contact_from_scene
 
 __all__ = ["Outcome", "PreparedRun", "ValidationReport", "ValidationSettings",
-           "prepare_validation", "validate_scene"]
+           "clip_to_robot_sole", "prepare_validation", "robot_scene", "validate_scene"]
 
 DEFAULT_ROBOT = "g1"
 
@@ -236,28 +236,53 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     return prepared
 
 
+def clip_to_robot_sole(contact, profile: RobotProfile):
+    """Return the scene contact intersected with the robot sole it is on.
+
+    Only a rectangle on a rectangle frame changes; other contacts are returned as they are.
+    The real foot cannot push beyond its collision geometry, so this is the contact the robot
+    makes; the support polygon of these contacts is the one simulation can be held to.
+    """
+    frame = profile.frame(contact_frame_name(contact))
+    if contact.type != "rectangle" or frame.kind != "rectangle" or frame.extent_x is None:
+        return contact
+    (x0, x1), (y0, y1) = contact.rectangle_extent
+    ex = (max(x0, frame.extent_x[0]), min(x1, frame.extent_x[1]))
+    ey = (max(y0, frame.extent_y[0]), min(y1, frame.extent_y[1]))
+    if (ex, ey) == ((x0, x1), (y0, y1)):
+        return contact
+    return dataclasses.replace(contact, size=None, extent_x=ex, extent_y=ey)
+
+
+def robot_scene(scene: Scene, robot: str | None = None) -> Scene:
+    """Return `scene` with every sole rectangle clipped to the robot's (:func:`clip_to_robot_sole`).
+
+    `robot` is a robot name or profile file (default: the scene's, else g1).
+    """
+    profile = resolve_profile(robot or scene.robot or DEFAULT_ROBOT)
+    return dataclasses.replace(scene, contacts=tuple(clip_to_robot_sole(c, profile)
+                                                     for c in scene.contacts))
+
+
 def _effective_contact(contact, profile: RobotProfile, notes: list[str], margin: float = 0.0):
     """Return the scene contact as the controller constrains it.
 
-    A rectangle is intersected with the robot sole it is on (the real foot cannot push beyond
-    its collision geometry), then shrunk by `margin` [m] on each side where it stays wider
-    than 2 `margin`.
+    A rectangle is clipped to the robot sole it is on (:func:`clip_to_robot_sole`), then shrunk
+    by `margin` [m] on each side where it stays wider than 2 `margin`.
     """
     frame = profile.frame(contact_frame_name(contact))
     if contact.type != "rectangle" or frame.kind != "rectangle" or frame.extent_x is None:
         return contact_from_scene(contact)
-    (x0, x1), (y0, y1) = contact.rectangle_extent
-    ex = (max(x0, frame.extent_x[0]), min(x1, frame.extent_x[1]))
-    ey = (max(y0, frame.extent_y[0]), min(y1, frame.extent_y[1]))
-    if (ex, ey) != ((x0, x1), (y0, y1)):
+    clipped = clip_to_robot_sole(contact, profile)
+    ex, ey = clipped.rectangle_extent
+    if clipped is not contact:
         notes.append(f"contact {contact.name!r} clipped to the robot's sole: x {ex}, y {ey} m")
     if margin > 0.0 and ex[1] - ex[0] > 2 * margin and ey[1] - ey[0] > 2 * margin:
         ex, ey = (ex[0] + margin, ex[1] - margin), (ey[0] + margin, ey[1] - margin)
         notes.append(f"contact {contact.name!r}: the controller keeps its CoP {margin * 1e3:g} mm "
                      "inside the rectangle's edges")
-    if (ex, ey) != ((x0, x1), (y0, y1)):
-        contact = dataclasses.replace(contact, size=None, extent_x=ex, extent_y=ey)
-    return contact_from_scene(contact)
+        clipped = dataclasses.replace(contact, size=None, extent_x=ex, extent_y=ey)
+    return contact_from_scene(clipped)
 
 
 def _outcome(metrics: RunMetrics, trajectory: Trajectory, settings: ValidationSettings,
