@@ -123,7 +123,14 @@ class Stance:
             (w0 (6,), W (6, 2)): (f [N], tau [N·m]) about the world origin, world axes, and its
             derivative [N·m/m] with respect to the CoM's world x and y.
         """
-        w0 = self.required_contact_wrench(np.zeros(3))
-        columns = [self.required_contact_wrench(np.eye(3)[i]) - w0 for i in range(2)]
-        return w0, np.column_stack(columns)
+        f_gravity = self.mass * self.gravity
+        w0 = np.zeros(6)
+        w0[:3] = -f_gravity
+        if self.loads:
+            w0 -= self.load_wrench_at_origin()
+        gx, gy, gz = f_gravity.tolist()
+        b = np.zeros((6, 2))  # columns -(e_x x m g) and -(e_y x m g) in the torque rows
+        b[3:, 0] = (0.0, gz, -gy)
+        b[3:, 1] = (-gz, 0.0, gx)
+        return w0, b
 

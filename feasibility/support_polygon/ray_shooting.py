@@ -126,12 +126,19 @@ def compute(
         extras["lps"] = 1
         return SupportPolygon(PolygonKind.EMPTY, np.zeros((0, 2)), method="ray_shooting",
                               seconds=time.perf_counter() - start, extras=extras)
-    points, shots = shoot_polygon(support, tol=tolerances.margin_band, hint=hint)
+    ordered = False
+    if lp_backend == "simplex":
+        try:
+            points, shots, ordered = span.walk(), 1, True
+        except NumericalError as exc:  # round-off broke the walk: Bretl-Lall shots instead
+            extras["walk_failed"] = str(exc)
+    if not ordered:
+        points, shots = shoot_polygon(support, tol=tolerances.margin_band, hint=hint)
     extras["lps"] = shots
     if lp_backend == "simplex":
         extras["pivots"] = span.pivots
     return finish_polygon(points, tol=tolerances.margin_band, centre=centre, box=clip_box,
-                          method="ray_shooting", start=start, extras=extras)
+                          method="ray_shooting", start=start, extras=extras, ordered=ordered)
 
 
 def shoot_polygon(
@@ -199,6 +206,7 @@ def finish_polygon(
     method: str,
     start: float,
     extras: dict,
+    ordered: bool = False,
 ) -> SupportPolygon:
     """Return the :class:`SupportPolygon` of the convex hull of boundary points.
 
@@ -215,11 +223,14 @@ def finish_polygon(
         method: the method name to record.
         start: ``time.perf_counter()`` at the start of the computation.
         extras: extra information to record.
+        ordered: the points are already the ccw boundary of a convex set (repeats and
+            collinear points allowed): only the simplification runs, not the hull.
 
     Returns:
         The polygon, vertices ccw.
     """
-    hull = _convex_hull(np.asarray(points, dtype=float), tol)
+    points = np.asarray(points, dtype=float)
+    hull = _simplify(points, tol) if ordered else _convex_hull(points, tol)
     on_box = np.max(np.abs(hull - centre), axis=1) >= box - tol
     if hull.shape[0] <= 2:
         kind = PolygonKind.POINT if hull.shape[0] == 1 else PolygonKind.SEGMENT
@@ -308,6 +319,16 @@ def _convex_hull(points: np.ndarray, tol: float) -> np.ndarray:
             return chain
 
         pts = np.array(half(pts)[:-1] + half(pts[::-1])[:-1])
+    return _simplify(pts, tol, mean=points)
+
+
+def _simplify(pts: np.ndarray, tol: float, mean: np.ndarray | None = None) -> np.ndarray:
+    """Drop, from a convex ccw ring, the vertices within `tol` [m] of their neighbours' segment.
+
+    The closest such vertex goes first (a non-adjacent set per pass); 2 vertices within `tol`
+    are 1; a single vertex left is the mean of `mean` (default `pts`).
+    """
+    source = pts if mean is None else mean
     while pts.shape[0] >= 3:  # drop near-collinear vertices, a non-adjacent set per pass
         dist = _distances_to_neighbours(pts)
         candidates = np.nonzero(dist <= tol)[0]
@@ -321,7 +342,7 @@ def _convex_hull(points: np.ndarray, tol: float) -> np.ndarray:
     if pts.shape[0] == 2 and np.linalg.norm(pts[1] - pts[0]) <= tol:
         pts = pts[:1]
     if pts.shape[0] == 1:
-        return np.mean(points, axis=0, keepdims=True)
+        return np.mean(source, axis=0, keepdims=True)
     return pts
 
 

@@ -1,24 +1,29 @@
-"""The support LP of ray shooting in span form, with a small warm-started dense simplex.
+r"""The support LP of the static support polygon in span form, and its parametric walk.
 
-Ray shooting maximises d . c_xy over the CoM positions that balance. In span form every contact
-wrench is a combination of its generators (``contact.span_matrix()``, moved to the world
-origin): F_i = sum_k lambda_ik v_ik + sum_l mu_il r_il with lambda, mu >= 0 and
-sum_k lambda_ik = 1 (no vertex row when the only vertex is the origin, i.e. a cone). Balance
-w = W lambda = w0 + B c (eq. 3.26 with the required wrench of
-:meth:`~feasibility.stance.stance.Stance.required_contact_wrench_affine`) splits, with
-B = U S V^T (rank 2), into
+Every contact wrench is a combination of its generators (``contact.span_matrix()``, moved to
+world axes about the clipping-box centre p): F_i = sum_k lambda_ik v_ik + sum_l mu_il r_il with
+lambda, mu >= 0 and sum_k lambda_ik = 1 (no such convexity row for a cone). Balance
+W lambda = w0 + B c (eq. 3.26 with the required wrench of
+:meth:`~feasibility.stance.stance.Stance.required_contact_wrench_affine`) splits, with M the
+(tau_x, tau_y) rows of B (invertible: gravity has a z component), into
 
-- four equalities N^T W lambda = N^T w0 (N spans the null space of B^T: forces and tau_z), and
-- c = B^+ (W lambda - w0): the CoM is a linear function of lambda.
+- c = M^-1 (W_xy lambda - w0_xy): the CoM is a linear function T lambda + c0 of the generators;
+- four equalities (rows f and tau_z of W, minus B M^-1 times rows tau_x, tau_y) = rhs.
 
-With the square clipping box as four rows with slacks, the LP has about 4 + n_contacts + 4 rows:
-a dense revised simplex solves it in microseconds. Between shots only the objective changes, so
-the previous optimal basis stays feasible (a warm start); the basis also gives, exactly, the
-range of directions [lo, hi] for which the found point stays optimal (reduced costs linear in
-d), which ray shooting uses to confirm edges without extra LPs.
+Ray variables are measured in units of the weight m|g| (so every row is O(1) and the costs T are
+lever arms in metres); with the square clipping box as four rows with slacks the LP has
+4 + (convexity rows) + 4 rows and is solved by the dense tableau simplex of
+:mod:`~feasibility.support_polygon.dense_simplex`.
 
-Pricing is Dantzig's (most negative reduced cost), switching to Bland's rule after a run of
-degenerate pivots so that cycling cannot occur.
+Only the objective d . c depends on the direction d = (cos t, sin t), so the reduced costs of a
+basis are r(t) = cos t r_x + sin t r_y, linear in d: a basis optimal at t stays optimal up to the
+first angle where some r_j turns negative, t + s_j with s_j = atan2(r_j(t), -r_j'(t)) in [0, pi].
+:meth:`SpanLp.walk` is a parametric simplex around the polygon: from the optimum at t = 0 it
+pivots the column whose reduced cost turns negative first, one pivot per polygon vertex when
+nothing is degenerate (ties at one angle take a few more pivots, Bland's rule after a run of
+them), until the optimality ranges cover [0, 2 pi]. Consecutive bases share the support line at
+their common angle, so the outer polygon of Bretl-Lall (the support half-planes) coincides with
+the inner one (the hull of the points): the polygon is exact to the simplex's round-off.
 """
 
 from __future__ import annotations
@@ -30,13 +35,20 @@ import numpy as np
 
 from feasibility.exceptions import NumericalError
 from feasibility.stance.stance import Stance
-from feasibility.wrench import wrench_to_world_matrix
+from feasibility.support_polygon.dense_simplex import (
+    BLAND_AFTER,
+    OPTIMAL,
+    iterate,
+    leaving_row,
+    pivot,
+)
 
 __all__ = ["SpanLp", "SupportShot"]
 
-_PIVOT = 1e-11  # smallest |pivot| (rows scaled to unit max-norm)
-_OPTIMAL = 1e-10  # reduced costs above -_OPTIMAL count as optimal (costs have unit scale)
-_BLAND_AFTER = 20  # degenerate pivots in a row before Bland's rule takes over
+_ZERO_COST = 1e-11
+"""A column with |(r_x, r_y)| <= this [m per unit variable] does not move the CoM: never enters."""
+
+_TWO_PI = 2.0 * math.pi
 
 
 @dataclass(frozen=True)
@@ -67,160 +79,236 @@ class SpanLp:
         box: clipping box half-width [m].
 
     Attributes:
-        state: the feasible tableau after phase 1 (opaque), or None if no CoM balances (EMPTY).
-        pivots: total pivots so far (phase 1 included).
+        state: a feasible tableau, optimal for d = +x (opaque), or None if no CoM balances.
+        pivots: total pivots so far (phases 1 and 2 included).
     """
 
     def __init__(self, stance: Stance, *, centre: np.ndarray, box: float) -> None:
-        w0, b_mat = stance.required_contact_wrench_affine()
-        columns, convexity = [], []
-        for contact in stance.contacts:
-            span = contact.span_matrix()
-            to_world = wrench_to_world_matrix(contact.transform_contact_to_world)
-            vertices, rays = span.vertices @ to_world.T, span.rays @ to_world.T
-            lines = span.lines @ to_world.T
-            if not (vertices.shape[0] == 1 and not vertices.any()):  # not a cone: convexity row
-                convexity.append((len(columns), len(columns) + vertices.shape[0]))
-                columns.extend(vertices)
-            columns.extend(rays)
-            columns.extend(lines)
-            columns.extend(-lines)
-        wrench = np.array(columns).T  # (6, n): generators about the world origin
-        u, _, _ = np.linalg.svd(b_mat)
-        null = u[:, 2:]  # (6, 4): orthogonal to B's columns
-        pinv = np.linalg.pinv(b_mat)
-        n = wrench.shape[1]
-        self._t = np.hstack([pinv @ wrench, np.zeros((2, 4))])  # c = T x + c0
-        self._c0 = -pinv @ w0
-        a = np.zeros((4 + len(convexity) + 4, n + 4))
-        b = np.zeros(a.shape[0])
-        a[:4, :n], b[:4] = null.T @ wrench, null.T @ w0
-        for r, (lo, hi) in enumerate(convexity, start=4):
-            a[r, lo:hi], b[r] = 1.0, 1.0
-        for k, (axis, sign) in enumerate(((0, 1.0), (0, -1.0), (1, 1.0), (1, -1.0))):
-            r = a.shape[0] - 4 + k  # sign (T x + c0)_axis + slack = sign centre_axis + box
-            a[r], a[r, n + k] = sign * self._t[axis], 1.0
-            b[r] = box + sign * (centre[axis] - self._c0[axis])
-        scale = np.max(np.abs(a), axis=1)
-        keep = scale > 0
         self.pivots = 0
-        if np.any(~keep & (np.abs(b) > 1e-9 * max(1.0, float(np.max(np.abs(b)))))):
+        self._offset = (float(centre[0]), float(centre[1]))
+        built = _build(stance, self._offset, float(box))
+        if built is None:
             self.state = None  # a row 0 = b != 0: nothing balances
             return
-        a, b = a[keep] / scale[keep, None], b[keep] / scale[keep]
-        flip = b < 0
-        a[flip], b[flip] = -a[flip], -b[flip]
-        self._a, self._b = a, b
-        self._costs = -self._t  # minimise -(d . c): cost rows for d = e_x and d = e_y
-        self._feas = 1e-9 * max(1.0, float(np.max(b)))
-        slack = {a.shape[0] - 4 + k: n + k for k in range(4) if not flip[a.shape[0] - 4 + k]}
-        self.state = self._phase_one(slack)
+        t, basis, c0 = built
+        self._offset = (self._offset[0] + c0[0], self._offset[1] + c0[1])
+        self._feas = 1e-9 * max(1.0, float(np.max(t[:-3, -1])))
+        self.state = self._phase_one(t, basis)
 
     # -- public ---------------------------------------------------------------------------------
 
-    def support(self, angle: float, state: object) -> SupportShot:
-        """Maximise (cos angle, sin angle) . c_xy from a feasible tableau (a warm start)."""
-        basis, body, rhs = (np.array(part, copy=True) for part in state)
+    def support(self, angle: float, state: object = None) -> SupportShot:
+        """Maximise (cos angle, sin angle) . c_xy from a feasible tableau (a warm start).
+
+        `state` is a shot's state or None for :attr:`state`; the shot's [lo, hi] is the exact
+        range of directions for which its basis stays optimal.
+        """
+        basis, t = state if state is not None else self.state
+        basis, t = basis.copy(), t.copy()
         m = basis.shape[0]
         weights = np.array([math.cos(angle), math.sin(angle)])
-        pivots = _iterate(basis, body, rhs, lambda: weights @ body[m:m + 2], self._feas)
+        costs = t[m:m + 2, :-1]
+        pivots = iterate(t, basis, lambda: weights @ costs, self._feas)
         self.pivots += pivots
-        lo, hi = _optimal_range(angle, body[m], body[m + 1])
-        point = self._t[:, basis] @ rhs[:m] + self._c0
-        return SupportShot(point=point, lo=lo, hi=hi, state=(basis, body, rhs), pivots=pivots)
+        ahead, back = _turning_angles(angle, costs)
+        return SupportShot(point=self._point(t, m), lo=angle - back, hi=angle + ahead,
+                           state=(basis, t), pivots=pivots)
 
-    # -- phase 1 --------------------------------------------------------------------------------
+    def walk(self) -> np.ndarray:
+        """Return the polygon's support points, ccw, by the parametric simplex (module docstring).
 
-    def _phase_one(self, slack: dict[int, int]) -> tuple | None:
-        """A feasible tableau of {A x = b, x >= 0} (artificials driven out), or None.
+        Returns:
+            One point [m] (world x-y) per basis whose optimality range has positive length, in
+            the order of their directions from t = 0 to 2 pi, shape (k, 2), k >= 1.
 
-        Box rows start with their slack basic (unless flipped); the other rows get artificials.
-        The tableau holds B^-1 A, then the reduced costs of d = e_x and d = e_y.
+        Raises:
+            NumericalError: if a ratio test finds no row (unbounded despite the box) or the walk
+                does not close within its pivot limit.
         """
-        m, n = self._a.shape
-        art_rows = [r for r in range(m) if r not in slack]
-        k = len(art_rows)
-        a1 = np.hstack([self._a, np.eye(m)[:, art_rows]])
-        basis = np.array([slack.get(r, n + art_rows.index(r) if r in art_rows else 0)
-                          for r in range(m)])
-        costs = np.vstack([np.hstack([self._costs, np.zeros((2, k))]),
-                           np.r_[np.zeros(n), np.ones(k)]])
-        body, rhs = _tableau(a1, self._b, costs, basis)
-        self.pivots += _iterate(basis, body, rhs, lambda: body[m + 2], self._feas)
-        if float(np.sum(rhs[:m][basis >= n])) > self._feas * m:
+        basis, t = self.state
+        basis, t = basis.copy(), t.copy()
+        m = basis.shape[0]
+        costs = t[m:m + 2, :-1]
+        points = []
+        angle, stalled = 0.0, 0
+        limit = 50 * (t.shape[0] + t.shape[1])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            for _ in range(limit):
+                c, s = math.cos(angle), math.sin(angle)
+                value, slope = np.array([[c, s], [s, -c]]) @ costs  # r(t) and -r'(t)
+                j = int(value.argmin())
+                if value[j] < -OPTIMAL:  # round-off: not optimal here, a primal pivot first
+                    step = 0.0
+                else:
+                    steps = np.arctan2(np.maximum(value, 0.0), slope)
+                    steps[np.hypot(value, slope) <= _ZERO_COST] = np.inf
+                    if stalled >= BLAND_AFTER:  # Bland: lowest index among the first to turn
+                        j = int(np.flatnonzero(steps <= steps.min() + 1e-12)[0])
+                    else:
+                        j = int(steps.argmin())
+                    step = float(steps[j])
+                if step > 0.0:
+                    points.append((t[m, -1], t[m + 1, -1]))
+                    if angle + step >= _TWO_PI:
+                        break
+                    stalled = 0
+                else:
+                    stalled += 1
+                angle += step
+                r = leaving_row(t, basis, j, bland=stalled >= BLAND_AFTER)
+                if r < 0:
+                    raise NumericalError("support LP unbounded despite the clipping box")
+                pivot(t, basis, r, j)
+                self.pivots += 1
+            else:
+                raise NumericalError(f"support polygon walk did not close in {limit} pivots")
+        return np.array(points) + self._offset
+
+    # -- internals ------------------------------------------------------------------------------
+
+    def _point(self, t: np.ndarray, m: int) -> np.ndarray:
+        """The CoM [m] of a tableau: the cost rows' right-hand sides are T x (see _build)."""
+        return np.array([t[m, -1] + self._offset[0], t[m + 1, -1] + self._offset[1]])
+
+    def _phase_one(self, t: np.ndarray, basis: np.ndarray) -> tuple | None:
+        """(basis, tableau) feasible for A x = b, x >= 0 and optimal for d = +x, or None.
+
+        Rows without a slack start with an (unstored) artificial; the last tableau row is the
+        phase-1 cost, dropped at the end with the rows left redundant.
+        """
+        m, n = basis.shape[0], t.shape[1] - 1
+        self.pivots += iterate(t, basis, lambda: t[-1, :-1], self._feas)
+        if -float(t[-1, -1]) > self._feas * m:
             return None
         rows = np.ones(m, dtype=bool)
-        for r in range(m):
-            if basis[r] < n:
-                continue
-            entries = np.abs(body[r, :n])
+        for r in np.flatnonzero(basis >= n):  # a zero artificial left basic
+            entries = np.abs(t[r, :-1])
             entries[basis[basis < n]] = 0.0
             j = int(entries.argmax())
-            if entries[j] > 1e-9:  # pivot the (zero) artificial out
-                _pivot(basis, body, rhs, r, j)
+            if entries[j] > 1e-9:  # pivot it out (degenerate)
+                pivot(t, basis, r, j)
+                self.pivots += 1
             else:  # the row is a combination of the others: drop it
                 rows[r] = False
-        keep = np.r_[rows, True, True, False]  # drop the phase-1 cost row
-        return basis[rows], body[keep][:, :n].copy(), rhs[keep].copy()
+        t = t[np.r_[rows, True, True, False]] if not rows.all() else t[:-1]
+        basis = basis[rows]
+        m = basis.shape[0]
+        self.pivots += iterate(t, basis, lambda: t[m, :-1], self._feas)
+        return basis, t
 
 
-def _tableau(a: np.ndarray, b: np.ndarray, costs: np.ndarray,
-             basis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """[B^-1 A; costs - c_B B^-1 A] and [B^-1 b; -c_B B^-1 b] for a basis."""
-    binv = np.linalg.inv(a[:, basis])
-    body = binv @ a
-    rhs = binv @ b
-    return (np.vstack([body, costs - costs[:, basis] @ body]),
-            np.concatenate([rhs, -costs[:, basis] @ rhs]))
+def _generators(stance: Stance, centre: tuple[float, float],
+                w0: np.ndarray) -> tuple[np.ndarray, list]:
+    """[W | w0] about p = (centre, 0), world axes, per unit weight, shape (6, n + 1), convexity.
+
+    Vertex columns are wrenches divided by the weight m|g|, ray and line columns are unchanged
+    (their variables count in units of the weight); ``convexity`` lists the (start, stop)
+    columns of each contact that is not a cone. `w0` (6,) is appended as the last column.
+    """
+    inv_weight = 1.0 / stance.weight
+    px, py = centre
+    blocks, convexity, n = [], [], 0
+    for contact in stance.contacts:
+        span = contact.span_matrix()
+        pose = contact.transform_contact_to_world
+        x, y, z = pose.translation.tolist()
+        x, y = x - px, y - py
+        (a, b, c), (d, e, f), (g, h, i) = pose.rotation.tolist()
+        # wrench_to_world_matrix about p, transposed: rows act on local (f, tau) row vectors
+        to_world = np.array((
+            (a, d, g, y * g - z * d, z * a - x * g, x * d - y * a),  # R e_k and x x R e_k
+            (b, e, h, y * h - z * e, z * b - x * h, x * e - y * b),
+            (c, f, i, y * i - z * f, z * c - x * i, x * f - y * c),
+            (0.0, 0.0, 0.0, a, d, g),
+            (0.0, 0.0, 0.0, b, e, h),
+            (0.0, 0.0, 0.0, c, f, i),
+        ))
+        vertices = span.vertices
+        if vertices.shape[0] != 1 or vertices.any():  # not a cone: a convexity row
+            convexity.append((n, n + vertices.shape[0]))
+            blocks.append(vertices @ (to_world * inv_weight))
+            n += vertices.shape[0]
+        if span.rays.shape[0]:
+            blocks.append(span.rays @ to_world)
+            n += span.rays.shape[0]
+        if span.lines.shape[0]:
+            lines = span.lines @ to_world
+            blocks += [lines, -lines]
+            n += 2 * lines.shape[0]
+    blocks.append(w0[None, :])
+    return np.concatenate(blocks).T, convexity
 
 
-def _pivot(basis: np.ndarray, body: np.ndarray, rhs: np.ndarray, r: int, j: int) -> None:
-    """Make column j basic in row r: one rank-1 update of the whole tableau (in place)."""
-    column = body[:, j].copy()
-    pivot_row = body[r] / column[r]
-    pivot_rhs = rhs[r] / column[r]
-    body -= column[:, None] * pivot_row
-    rhs -= column * pivot_rhs
-    body[r], rhs[r] = pivot_row, pivot_rhs
-    basis[r] = j
+def _build(stance: Stance, centre: tuple[float, float],
+           box: float) -> tuple[np.ndarray, np.ndarray, tuple[float, float]] | None:
+    """The phase-1 tableau, its starting basis and c0 [m] (c - centre = T x + c0), or None.
+
+    Columns: the generators of :func:`_generators`, the four box slacks, the right-hand side;
+    rows: the four balance equalities, the box rows sign (T x + c0)_axis + slack = box, the
+    convexity rows, then the cost rows -T (x, y) and the phase-1 cost. Rows are scaled to unit
+    max-norm and flipped to b >= 0. None if a zero row has b != 0 (nothing balances).
+    """
+    px, py = centre
+    w0, b_mat = stance.required_contact_wrench_affine()
+    weight = stance.weight
+    f0, f1, f2, t0, t1, t2 = ((w0 + b_mat @ centre) / weight).tolist()  # the CoM at p
+    w0p = np.array((f0, f1, f2, t0 - py * f2, t1 + px * f2, t2 - px * f1 + py * f0))  # about p
+    wrench, convexity = _generators(stance, centre, w0p)
+    n = wrench.shape[1] - 1
+    (b00, b01), (b10, b11) = (b_mat[3:5] / weight).tolist()
+    det = b00 * b11 - b01 * b10
+    m00, m01, m10, m11 = b11 / det, -b01 / det, -b10 / det, b00 / det  # M^-1
+    rows = []  # each structural row of the tableau as a combination of the rows of [W | w0]
+    for b0, b1 in (b_mat[[0, 1, 2, 5]] / weight).tolist():  # equalities: rows - B M^-1 W_xy
+        k0, k1 = b0 * m00 + b1 * m10, b0 * m01 + b1 * m11
+        rows.append([0.0, 0.0, 0.0, -k0, -k1, 0.0])
+    for row, index in zip(rows, (0, 1, 2, 5), strict=True):
+        row[index] = 1.0
+    rows += [(0, 0, 0, m00, m01, 0), (0, 0, 0, -m00, -m01, 0),  # box: +-(c - centre) <= box
+             (0, 0, 0, m10, m11, 0), (0, 0, 0, -m10, -m11, 0),
+             (0, 0, 0, -m00, -m01, 0), (0, 0, 0, -m10, -m11, 0)]  # costs -T (x, y)
+    combined = np.array(rows) @ wrench  # (10, n + 1); box rhs: T x + c0 = box -> -c0 = M^-1 w0
+    m = 8 + len(convexity)
+    t = np.zeros((m + 3, n + 5))
+    t[:8, :n] = combined[:8, :n]
+    t[:8, -1] = combined[:8, -1]
+    t[4:8, -1] += box
+    t[4:8, n:n + 4] = _EYE4
+    for r, (lo, hi) in enumerate(convexity, start=8):
+        t[r, lo:hi] = 1.0
+        t[r, -1] = 1.0
+    t[m:m + 2, :n] = combined[8:, :n]
+    c0 = (float(combined[8, -1]), float(combined[9, -1]))  # the cost rows on w0: -M^-1 w0_xy
+    scale = np.abs(t[:m, :-1]).max(axis=1)
+    if scale[:4].min() == 0.0:  # an equality row 0 = b (box and convexity rows are never 0)
+        zero = np.flatnonzero(scale == 0.0)
+        rhs = np.abs(t[:m, -1])
+        if np.any(rhs[zero] > 1e-9 * max(1.0, float(rhs.max()))):
+            return None
+        t, scale, m = np.delete(t, zero, axis=0), np.delete(scale, zero), m - zero.size
+    signed = np.copysign(scale, t[:m, -1])  # scale and flip to b >= 0
+    t[:m] /= signed[:, None]
+    flipped = (signed < 0).tolist()
+    first_box = m - len(convexity) - 4
+    basis = np.arange(n + 4, n + 4 + m)  # artificials (not stored), but the unflipped slacks
+    for k in range(4):
+        if not flipped[first_box + k]:
+            basis[first_box + k] = n + k
+    t[-1] = -t[:m][basis >= n + 4].sum(axis=0)
+    return t, basis, c0
 
 
-def _iterate(basis: np.ndarray, body: np.ndarray, rhs: np.ndarray, reduced_costs,
-             feas: float) -> int:
-    """Primal simplex on a feasible tableau until `reduced_costs()` >= 0; returns the pivots."""
-    m = basis.shape[0]
-    degenerate = 0
-    limit = 50 * (m + body.shape[1])
-    for pivots in range(limit):
-        reduced = reduced_costs()
-        if degenerate < _BLAND_AFTER:
-            j = int(reduced.argmin())
-            if reduced[j] >= -_OPTIMAL:
-                return pivots
-        else:
-            improving = np.nonzero(reduced < -_OPTIMAL)[0]
-            if improving.size == 0:
-                return pivots
-            j = int(improving[0])
-        column = body[:m, j]
-        rows = np.nonzero(column > _PIVOT)[0]
-        if rows.size == 0:
-            raise NumericalError("support LP unbounded despite the clipping box")
-        ratios = np.maximum(rhs[rows], 0.0) / column[rows]
-        best = float(ratios.min())
-        ties = rows[ratios <= best + 1e-12]
-        leave = int(ties[basis[ties].argmin()])  # Bland's tie-break: lowest index leaves
-        degenerate = degenerate + 1 if best <= feas else 0
-        _pivot(basis, body, rhs, leave, j)
-    raise NumericalError(f"support LP simplex did not converge in {limit} pivots")
+_EYE4 = np.eye(4)
 
 
-def _optimal_range(angle: float, r_x: np.ndarray, r_y: np.ndarray) -> tuple[float, float]:
-    """Angles [lo, hi] around `angle` where cos t r_x + sin t r_y >= 0 for every column."""
-    active = np.hypot(r_x, r_y) > 1e-12
-    if not active.any():
-        return angle - math.pi, angle + math.pi
-    delta = (np.arctan2(r_y[active], r_x[active]) - angle + math.pi) % (2 * math.pi) - math.pi
-    hi = angle + float(delta.min()) + math.pi / 2
-    lo = angle + float(delta.max()) - math.pi / 2
-    return min(lo, angle), max(hi, angle)
+def _turning_angles(angle: float, costs: np.ndarray) -> tuple[float, float]:
+    """How far [rad] the direction can turn ccw and cw from `angle` with the basis optimal."""
+    c, s = math.cos(angle), math.sin(angle)
+    value, slope = np.array([[c, s], [s, -c]]) @ costs
+    value = np.maximum(value, 0.0)
+    moving = np.hypot(value, slope) > _ZERO_COST
+    if not moving.any():
+        return math.pi, math.pi
+    ahead = float(np.arctan2(value[moving], slope[moving]).min())
+    back = float(np.arctan2(value[moving], -slope[moving]).min())
+    return ahead, back

@@ -126,12 +126,20 @@ def test_repeated_runs_are_identical():
 
 
 def test_accuracy_follows_the_margin_band():
-    """A coarse margin band (1 cm) needs fewer LPs and stays within 1 cm of the fine polygon."""
+    """Bretl-Lall shots (linprog backend) with a coarse margin band (1 cm) need fewer LPs and
+    stay within 1 cm of the fine polygon; the simplex walk is exact whatever the band, a coarse
+    band only merges more of its vertices (still within 1 cm)."""
     stance = TILTED_SCENES["two_hands_on_walls"]()
+    coarse_band = Tolerances(margin_band=1e-2)
     fine = ray_shooting.compute(stance)
-    coarse = ray_shooting.compute(stance, tolerances=Tolerances(margin_band=1e-2))
-    assert coarse.extras["lps"] < fine.extras["lps"]
-    assert hausdorff(coarse.vertices, fine.vertices) <= 1e-2
+    shots = ray_shooting.compute(stance, lp_backend="linprog")
+    coarse_shots = ray_shooting.compute(stance, tolerances=coarse_band, lp_backend="linprog")
+    assert coarse_shots.extras["lps"] < shots.extras["lps"]
+    assert hausdorff(coarse_shots.vertices, fine.vertices) <= 1e-2
+    coarse_walk = ray_shooting.compute(stance, tolerances=coarse_band)
+    assert coarse_walk.extras["lps"] == fine.extras["lps"] == 1
+    assert coarse_walk.vertices.shape[0] < fine.vertices.shape[0]
+    assert hausdorff(coarse_walk.vertices, fine.vertices) <= 1e-2
 
 
 def test_a_smaller_clip_box_clips_the_unbounded_polygon():

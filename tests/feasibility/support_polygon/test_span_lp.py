@@ -9,7 +9,7 @@ from feasibility.lp import LpStatus, solve_lp
 from feasibility.stance.wrench_distribution import (
     build_contact_constraints,
 )
-from feasibility.support_polygon import span_lp
+from feasibility.support_polygon import dense_simplex, span_lp
 from feasibility.support_polygon.ray_shooting import clip_box_centre
 from tests.known_answers import TILTED_SCENES, four_flat_points, two_horizontal_normals
 
@@ -75,9 +75,9 @@ def test_simplex_survives_beales_cycling_example():
     b = np.array([0.0, 0.0, 1.0])
     cost = np.array([[0, 0, 0, -0.75, 20, -0.5, 6]], dtype=float)
     basis = np.array([0, 1, 2])
-    body, rhs = span_lp._tableau(a, b, cost, basis)
-    span_lp._iterate(basis, body, rhs, lambda: body[3], 1e-12)
+    t = dense_simplex.tableau(a, b, cost, basis)
+    dense_simplex.iterate(t, basis, lambda: t[3, :-1], 1e-12)
     x = np.zeros(7)
-    x[basis] = rhs[:3]
+    x[basis] = t[:3, -1]
     assert cost[0] @ x == pytest.approx(-1.25, abs=1e-12)
     np.testing.assert_allclose(x[[0, 3, 5]], [0.75, 1.0, 1.0], atol=1e-12)

@@ -1,0 +1,109 @@
+"""A small dense tableau simplex for the support LPs: one array, rank-1 pivots in place.
+
+The tableau is a single array ``T`` of shape (m + k, n + 1): m constraint rows B^-1 A, then k cost
+rows c - c_B B^-1 A (reduced costs), and the right-hand side as the last column (B^-1 b, and
+-c_B B^-1 b in the cost rows). ``basis[r]`` is the column basic in row r; an index >= n marks an
+artificial column of phase 1, which is not stored (an artificial that leaves never re-enters).
+
+Pricing is Dantzig's (most negative reduced cost), switching to Bland's rule (lowest index enters,
+ties of the ratio test leave by lowest basic index) after ``BLAND_AFTER`` degenerate pivots in a
+row, so that cycling cannot occur. The ratio test only pivots on entries above ``PIVOT``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from feasibility.exceptions import NumericalError
+
+__all__ = ["BLAND_AFTER", "OPTIMAL", "PIVOT", "iterate", "leaving_row", "pivot", "tableau"]
+
+PIVOT = 1e-11
+"""Smallest pivot entry (rows are scaled to unit max-norm)."""
+
+OPTIMAL = 1e-10
+"""Reduced costs above -OPTIMAL count as optimal (cost rows in metres per unit variable)."""
+
+BLAND_AFTER = 20
+"""Degenerate pivots in a row before Bland's rule takes over."""
+
+
+def tableau(a: np.ndarray, b: np.ndarray, costs: np.ndarray, basis: np.ndarray) -> np.ndarray:
+    """Return the tableau [B^-1 A, B^-1 b; costs - c_B B^-1 A, -c_B B^-1 b] of a basis.
+
+    Args:
+        a: constraint matrix, shape (m, n); b: right-hand side, shape (m,).
+        costs: cost rows, shape (k, n); basis: basic column of each row, shape (m,).
+    """
+    binv = np.linalg.inv(a[:, basis])
+    body = np.hstack([binv @ a, (binv @ b)[:, None]])
+    return np.vstack([body, np.hstack([costs, np.zeros((costs.shape[0], 1))])
+                      - costs[:, basis] @ body])
+
+
+def pivot(t: np.ndarray, basis: np.ndarray, r: int, j: int) -> None:
+    """Make column j basic in row r: one rank-1 update of the whole tableau, in place."""
+    row = t[r] / t[r, j]
+    t -= t[:, j, None] * row
+    t[r] = row
+    basis[r] = j
+
+
+def leaving_row(t: np.ndarray, basis: np.ndarray, j: int, *, bland: bool) -> int:
+    """Row of the ratio test min b_r / T_rj over T_rj > PIVOT (b clipped at 0), or -1 if none.
+
+    Ties leave by the lowest basic index when `bland`, else the first row. Call under
+    ``np.errstate(divide="ignore", invalid="ignore")``.
+    """
+    m = basis.shape[0]
+    column = t[:m, j]
+    ratios = np.maximum(t[:m, -1], 0.0) / column
+    ratios[column <= PIVOT] = np.inf
+    r = int(ratios.argmin())
+    best = ratios[r]
+    if best == np.inf:
+        return -1
+    if bland:
+        ties = np.flatnonzero(ratios <= best + 1e-12)
+        r = int(ties[basis[ties].argmin()])
+    return r
+
+
+def iterate(t: np.ndarray, basis: np.ndarray, reduced_costs: Callable[[], np.ndarray],
+            feas: float) -> int:
+    """Primal simplex on a feasible tableau until `reduced_costs()` >= -OPTIMAL.
+
+    Args:
+        t: the tableau (updated in place); basis: its basic columns (updated in place).
+        reduced_costs: returns the current reduced costs of the stored columns, shape (n,).
+        feas: a right-hand side entry <= feas counts as zero (a degenerate pivot).
+
+    Returns:
+        The number of pivots.
+
+    Raises:
+        NumericalError: if the LP is unbounded or the simplex does not converge.
+    """
+    degenerate = 0
+    limit = 50 * (t.shape[0] + t.shape[1])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for pivots in range(limit):
+            reduced = reduced_costs()
+            bland = degenerate >= BLAND_AFTER
+            if not bland:
+                j = int(reduced.argmin())
+                if reduced[j] >= -OPTIMAL:
+                    return pivots
+            else:
+                improving = np.flatnonzero(reduced < -OPTIMAL)
+                if improving.size == 0:
+                    return pivots
+                j = int(improving[0])
+            r = leaving_row(t, basis, j, bland=bland)
+            if r < 0:
+                raise NumericalError("support LP unbounded despite the clipping box")
+            degenerate = degenerate + 1 if t[r, -1] <= feas else 0
+            pivot(t, basis, r, j)
+    raise NumericalError(f"support LP simplex did not converge in {limit} pivots")
