@@ -231,16 +231,16 @@ def finish_polygon(
     """
     points = np.asarray(points, dtype=float)
     hull = _simplify(points, tol) if ordered else _convex_hull(points, tol)
-    on_box = np.max(np.abs(hull - centre), axis=1) >= box - tol
     if hull.shape[0] <= 2:
         kind = PolygonKind.POINT if hull.shape[0] == 1 else PolygonKind.SEGMENT
         return SupportPolygon(kind, hull, method=method, seconds=time.perf_counter() - start,
                               extras=extras)
-    nxt = np.roll(hull, -1, axis=0)
+    nxt = np.concatenate((hull[1:], hull[:1]))
     edges = nxt - hull
-    normals = np.column_stack([edges[:, 1], -edges[:, 0]]) / np.linalg.norm(edges, axis=1)[:, None]
+    normals = edges[:, ::-1] * _CW
+    normals /= np.hypot(edges[:, 0], edges[:, 1])[:, None]
     offsets = np.einsum("ij,ij->i", normals, hull)
-    unbounded = bool(np.any(on_box))
+    unbounded = float(np.abs(hull - centre).max()) >= box - tol
     if unbounded:
         box_side = np.zeros(hull.shape[0], dtype=bool)
         for axis in (0, 1):
@@ -254,6 +254,9 @@ def finish_polygon(
         method=method, seconds=time.perf_counter() - start,
         clip_box=box if unbounded else None, extras=extras,
     )
+
+
+_CW = np.array([1.0, -1.0])  # (e_x, e_y) -> (e_y, -e_x): the outward normal of a ccw edge
 
 
 # -- geometry helpers ---------------------------------------------------------------------------
@@ -348,11 +351,12 @@ def _simplify(pts: np.ndarray, tol: float, mean: np.ndarray | None = None) -> np
 
 def _distances_to_neighbours(pts: np.ndarray) -> np.ndarray:
     """Distance [m] of each vertex of a closed polygon to the segment joining its neighbours."""
-    prev, nxt = np.roll(pts, 1, axis=0), np.roll(pts, -1, axis=0)
-    edge = nxt - prev
-    length2 = np.maximum(np.einsum("ij,ij->i", edge, edge), 1e-300)
-    t = np.clip(np.einsum("ij,ij->i", pts - prev, edge) / length2, 0.0, 1.0)
-    return np.linalg.norm(pts - prev - t[:, None] * edge, axis=1)
+    prev = np.concatenate((pts[-1:], pts[:-1]))
+    edge = np.concatenate((pts[1:], pts[:1])) - prev
+    rel = pts - prev
+    t = np.einsum("ij,ij->i", rel, edge) / np.maximum(np.einsum("ij,ij->i", edge, edge), 1e-300)
+    rel -= np.minimum(np.maximum(t, 0.0), 1.0)[:, None] * edge
+    return np.sqrt(np.einsum("ij,ij->i", rel, rel))
 
 
 def _left(o: np.ndarray, a: np.ndarray, p: np.ndarray) -> float:

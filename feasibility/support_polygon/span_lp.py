@@ -38,6 +38,7 @@ from feasibility.stance.stance import Stance
 from feasibility.support_polygon.dense_simplex import (
     BLAND_AFTER,
     OPTIMAL,
+    PIVOT,
     iterate,
     leaving_row,
     pivot,
@@ -118,8 +119,9 @@ class SpanLp:
         """Return the polygon's support points, ccw, by the parametric simplex (module docstring).
 
         Returns:
-            One point [m] (world x-y) per basis whose optimality range has positive length, in
-            the order of their directions from t = 0 to 2 pi, shape (k, 2), k >= 1.
+            One point [m] (world x-y) per basis whose optimality range has positive length
+            (consecutive repeats left out), in the order of their directions from t = 0 to
+            2 pi, shape (k, 2), k >= 1.
 
         Raises:
             NumericalError: if a ratio test finds no row (unbounded despite the box) or the walk
@@ -127,42 +129,57 @@ class SpanLp:
         """
         basis, t = self.state
         basis, t = basis.copy(), t.copy()
-        m = basis.shape[0]
-        costs = t[m:m + 2, :-1]
-        points = []
-        angle, stalled = 0.0, 0
-        limit = 50 * (t.shape[0] + t.shape[1])
+        m, n = basis.shape[0], t.shape[1] - 1
+        costs, rhs = t[m:m + 2, :-1], t[:m, -1]
+        rot, pair = np.empty((2, 2)), np.empty((2, n))
+        value, slope = pair  # r(t) and -r'(t) of every column
+        steps, biased, clamped = np.empty(n), np.empty(n), np.empty(n)
+        ratios, clipped, flat = np.empty(m), np.empty(m), np.empty(m, bool)
+        points = [(math.inf, math.inf)]
+        angle, stalled, pivots, limit = 0.0, 0, 0, 50 * (m + n)
         with np.errstate(divide="ignore", invalid="ignore"):
-            for _ in range(limit):
-                c, s = math.cos(angle), math.sin(angle)
-                value, slope = np.array([[c, s], [s, -c]]) @ costs  # r(t) and -r'(t)
-                j = int(value.argmin())
-                if value[j] < -OPTIMAL:  # round-off: not optimal here, a primal pivot first
-                    step = 0.0
-                else:
-                    steps = np.arctan2(np.maximum(value, 0.0), slope)
-                    steps[np.hypot(value, slope) <= _ZERO_COST] = np.inf
-                    if stalled >= BLAND_AFTER:  # Bland: lowest index among the first to turn
-                        j = int(np.flatnonzero(steps <= steps.min() + 1e-12)[0])
-                    else:
-                        j = int(steps.argmin())
-                    step = float(steps[j])
+            while True:
+                rot[0, 0] = c = math.cos(angle)
+                rot[0, 1] = rot[1, 0] = math.sin(angle)
+                rot[1, 1] = -c
+                np.matmul(rot, costs, out=pair)
+                # s_j = atan2(r_j, -r_j'), the bias sends columns with r_j = r_j' = 0 (basic, or
+                # not moving the CoM) to pi; a column entering late by <= _ZERO_COST / |r_j|
+                # rad still gives an optimal basis: the points stay LP vertices
+                np.arctan2(np.maximum(value, 0.0, out=clamped),
+                           np.subtract(slope, _ZERO_COST, out=biased), out=steps)
+                j = int(steps.argmin())
+                if stalled >= BLAND_AFTER:  # Bland: lowest index among the first to turn
+                    j = int(np.flatnonzero(steps <= steps[j] + 1e-12)[0])
+                step = float(steps[j])
                 if step > 0.0:
-                    points.append((t[m, -1], t[m + 1, -1]))
+                    x, y = float(t[m, -1]), float(t[m + 1, -1])
+                    last = points[-1]
+                    if abs(x - last[0]) + abs(y - last[1]) > 1e-12:
+                        points.append((x, y))
                     if angle + step >= _TWO_PI:
                         break
                     stalled = 0
                 else:
                     stalled += 1
                 angle += step
-                r = leaving_row(t, basis, j, bland=stalled >= BLAND_AFTER)
-                if r < 0:
+                column = t[:m, j]  # the ratio test, inline (leaving_row)
+                np.divide(np.maximum(rhs, 0.0, out=clipped), column, out=ratios)
+                ratios[np.less_equal(column, PIVOT, out=flat)] = math.inf
+                r = int(ratios.argmin())
+                if ratios[r] == math.inf:
                     raise NumericalError("support LP unbounded despite the clipping box")
-                pivot(t, basis, r, j)
-                self.pivots += 1
-            else:
-                raise NumericalError(f"support polygon walk did not close in {limit} pivots")
-        return np.array(points) + self._offset
+                if stalled >= BLAND_AFTER:
+                    r = leaving_row(t, basis, j, bland=True)
+                row = t[r] / t[r, j]  # the pivot, inline (dense_simplex.pivot)
+                t -= t[:, j, None] * row
+                t[r] = row
+                basis[r] = j
+                pivots += 1
+                if pivots > limit:
+                    raise NumericalError(f"support polygon walk did not close in {limit} pivots")
+        self.pivots += pivots
+        return np.array(points[1:]) + self._offset
 
     # -- internals ------------------------------------------------------------------------------
 
