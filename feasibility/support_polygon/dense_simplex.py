@@ -54,13 +54,12 @@ def pivot(t: np.ndarray, basis: np.ndarray, r: int, j: int) -> None:
 def leaving_row(t: np.ndarray, basis: np.ndarray, j: int, *, bland: bool) -> int:
     """Row of the ratio test min b_r / T_rj over T_rj > PIVOT (b clipped at 0), or -1 if none.
 
-    Ties leave by the lowest basic index when `bland`, else the first row. Call under
-    ``np.errstate(divide="ignore", invalid="ignore")``.
+    Ties leave by the lowest basic index when `bland`, else the first row.
     """
     m = basis.shape[0]
     column = t[:m, j]
-    ratios = np.maximum(t[:m, -1], 0.0) / column
-    ratios[column <= PIVOT] = np.inf
+    ratios = np.full(m, np.inf)
+    np.divide(np.maximum(t[:m, -1], 0.0), column, out=ratios, where=column > PIVOT)
     r = int(ratios.argmin())
     best = ratios[r]
     if best == np.inf:
@@ -76,7 +75,8 @@ def iterate(t: np.ndarray, basis: np.ndarray, reduced_costs: Callable[[], np.nda
     """Primal simplex on a feasible tableau until `reduced_costs()` >= -OPTIMAL.
 
     Args:
-        t: the tableau (updated in place); basis: its basic columns (updated in place).
+        t: the tableau (updated in place).
+        basis: its basic columns (updated in place).
         reduced_costs: returns the current reduced costs of the stored columns, shape (n,).
         feas: a right-hand side entry <= feas counts as zero (a degenerate pivot).
 
@@ -88,22 +88,21 @@ def iterate(t: np.ndarray, basis: np.ndarray, reduced_costs: Callable[[], np.nda
     """
     degenerate = 0
     limit = 50 * (t.shape[0] + t.shape[1])
-    with np.errstate(divide="ignore", invalid="ignore"):
-        for pivots in range(limit):
-            reduced = reduced_costs()
-            bland = degenerate >= BLAND_AFTER
-            if not bland:
-                j = int(reduced.argmin())
-                if reduced[j] >= -OPTIMAL:
-                    return pivots
-            else:
-                improving = np.flatnonzero(reduced < -OPTIMAL)
-                if improving.size == 0:
-                    return pivots
-                j = int(improving[0])
-            r = leaving_row(t, basis, j, bland=bland)
-            if r < 0:
-                raise NumericalError("support LP unbounded despite the clipping box")
-            degenerate = degenerate + 1 if t[r, -1] <= feas else 0
-            pivot(t, basis, r, j)
+    for pivots in range(limit):
+        reduced = reduced_costs()
+        bland = degenerate >= BLAND_AFTER
+        if not bland:
+            j = int(reduced.argmin())
+            if reduced[j] >= -OPTIMAL:
+                return pivots
+        else:
+            improving = np.flatnonzero(reduced < -OPTIMAL)
+            if improving.size == 0:
+                return pivots
+            j = int(improving[0])
+        r = leaving_row(t, basis, j, bland=bland)
+        if r < 0:
+            raise NumericalError("support LP unbounded despite the clipping box")
+        degenerate = degenerate + 1 if t[r, -1] <= feas else 0
+        pivot(t, basis, r, j)
     raise NumericalError(f"support LP simplex did not converge in {limit} pivots")

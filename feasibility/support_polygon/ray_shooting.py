@@ -73,7 +73,11 @@ Support = Callable[[float, object], SupportShot]
 
 def clip_box_centre(stance: Stance) -> np.ndarray:
     """Return the clipping box's centre: the mean contact position's (x, y) [m], shape (2,)."""
-    return np.mean([c.position[:2] for c in stance.contacts], axis=0)
+    x = y = 0.0
+    for contact in stance.contacts:
+        px, py, _ = contact.transform_contact_to_world.translation.tolist()
+        x, y = x + px, y + py
+    return np.array((x / len(stance.contacts), y / len(stance.contacts)))
 
 
 def compute(

@@ -49,6 +49,10 @@ __all__ = ["SpanLp", "SupportShot"]
 _ZERO_COST = 1e-11
 """A column with |(r_x, r_y)| <= this [m per unit variable] does not move the CoM: never enters."""
 
+_NO_TURN = 1e-9
+"""A basis optimal over less than this [rad] is a pivot in place: its point lies within
+_NO_TURN times the edge length of the segment joining its neighbours, and is not recorded."""
+
 _TWO_PI = 2.0 * math.pi
 
 
@@ -93,7 +97,7 @@ class SpanLp:
             return
         t, basis, c0 = built
         self._offset = (self._offset[0] + c0[0], self._offset[1] + c0[1])
-        self._feas = 1e-9 * max(1.0, float(np.max(t[:-3, -1])))
+        self._feas = 1e-9 * max(1.0, float(t[:-3, -1].max()))
         self.state = self._phase_one(t, basis)
 
     # -- public ---------------------------------------------------------------------------------
@@ -134,51 +138,53 @@ class SpanLp:
         rot, pair = np.empty((2, 2)), np.empty((2, n))
         value, slope = pair  # r(t) and -r'(t) of every column
         steps, biased, clamped = np.empty(n), np.empty(n), np.empty(n)
-        ratios, clipped, flat = np.empty(m), np.empty(m), np.empty(m, bool)
+        ratios, clipped, steep = np.empty(m), np.empty(m), np.empty(m, bool)
         points = [(math.inf, math.inf)]
         angle, stalled, pivots, limit = 0.0, 0, 0, 50 * (m + n)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            while True:
-                rot[0, 0] = c = math.cos(angle)
-                rot[0, 1] = rot[1, 0] = math.sin(angle)
-                rot[1, 1] = -c
-                np.matmul(rot, costs, out=pair)
-                # s_j = atan2(r_j, -r_j'), the bias sends columns with r_j = r_j' = 0 (basic, or
-                # not moving the CoM) to pi; a column entering late by <= _ZERO_COST / |r_j|
-                # rad still gives an optimal basis: the points stay LP vertices
-                np.arctan2(np.maximum(value, 0.0, out=clamped),
-                           np.subtract(slope, _ZERO_COST, out=biased), out=steps)
-                j = int(steps.argmin())
-                if stalled >= BLAND_AFTER:  # Bland: lowest index among the first to turn
-                    j = int(np.flatnonzero(steps <= steps[j] + 1e-12)[0])
-                step = float(steps[j])
-                if step > 0.0:
-                    x, y = float(t[m, -1]), float(t[m + 1, -1])
-                    last = points[-1]
-                    if abs(x - last[0]) + abs(y - last[1]) > 1e-12:
-                        points.append((x, y))
-                    if angle + step >= _TWO_PI:
-                        break
-                    stalled = 0
-                else:
-                    stalled += 1
-                angle += step
-                column = t[:m, j]  # the ratio test, inline (leaving_row)
-                np.divide(np.maximum(rhs, 0.0, out=clipped), column, out=ratios)
-                ratios[np.less_equal(column, PIVOT, out=flat)] = math.inf
-                r = int(ratios.argmin())
-                if ratios[r] == math.inf:
-                    raise NumericalError("support LP unbounded despite the clipping box")
-                if stalled >= BLAND_AFTER:
-                    r = leaving_row(t, basis, j, bland=True)
-                row = t[r] / t[r, j]  # the pivot, inline (dense_simplex.pivot)
-                t -= t[:, j, None] * row
-                t[r] = row
-                basis[r] = j
-                pivots += 1
-                if pivots > limit:
-                    raise NumericalError(f"support polygon walk did not close in {limit} pivots")
+        while True:
+            rot[0, 0] = c = math.cos(angle)
+            rot[0, 1] = rot[1, 0] = math.sin(angle)
+            rot[1, 1] = -c
+            np.matmul(rot, costs, out=pair)
+            # s_j = atan2(r_j, -r_j'), the bias sends columns with r_j = r_j' = 0 (basic, or
+            # not moving the CoM) to pi; a column entering late by <= _ZERO_COST / |r_j|
+            # rad still gives an optimal basis: the points stay LP vertices
+            np.arctan2(np.maximum(value, 0.0, out=clamped),
+                       np.subtract(slope, _ZERO_COST, out=biased), out=steps)
+            j = int(steps.argmin())
+            if stalled >= BLAND_AFTER:  # Bland: lowest index among the first to turn
+                j = int(np.flatnonzero(steps <= steps[j] + 1e-12)[0])
+            step = float(steps[j])
+            if step > _NO_TURN:  # a basis optimal over a range: its point is a vertex
+                x, y = float(t[m, -1]), float(t[m + 1, -1])
+                last = points[-1]
+                if abs(x - last[0]) + abs(y - last[1]) > 1e-12:
+                    points.append((x, y))
+                stalled = 0
+            else:  # a pivot at the same angle: along an edge, or degenerate
+                stalled += 1
+            if angle + step >= _TWO_PI:
+                break
+            angle += step
+            column = t[:m, j]  # the ratio test, inline (leaving_row)
+            ratios.fill(math.inf)
+            np.divide(np.maximum(rhs, 0.0, out=clipped), column, out=ratios,
+                      where=np.greater(column, PIVOT, out=steep))
+            r = int(ratios.argmin())
+            if ratios[r] == math.inf:
+                raise NumericalError("support LP unbounded despite the clipping box")
+            if stalled >= BLAND_AFTER:
+                r = leaving_row(t, basis, j, bland=True)
+            row = t[r] / t[r, j]  # the pivot, inline (dense_simplex.pivot)
+            t -= t[:, j, None] * row
+            t[r] = row
+            basis[r] = j
+            pivots += 1
+            if pivots > limit:
+                raise NumericalError(f"support polygon walk did not close in {limit} pivots")
         self.pivots += pivots
+        if len(points) > 2 and sum(map(abs, np.subtract(points[-1], points[1]))) <= 1e-12:
+            points.pop()  # back at the start
         return np.array(points[1:]) + self._offset
 
     # -- internals ------------------------------------------------------------------------------
@@ -214,46 +220,54 @@ class SpanLp:
         return basis, t
 
 
-def _generators(stance: Stance, centre: tuple[float, float],
+def _generators(stance: Stance, centre: tuple[float, float], inv_weight: float,
                 w0: np.ndarray) -> tuple[np.ndarray, list]:
     """[W | w0] about p = (centre, 0), world axes, per unit weight, shape (6, n + 1), convexity.
 
-    Vertex columns are wrenches divided by the weight m|g|, ray and line columns are unchanged
-    (their variables count in units of the weight); ``convexity`` lists the (start, stop)
-    columns of each contact that is not a cone. `w0` (6,) is appended as the last column.
+    Vertex columns are wrenches times `inv_weight` (1 / (m|g|)), ray and line columns are
+    unchanged (their variables count in units of the weight); ``convexity`` lists the
+    (start, stop) columns of each contact that is not a cone. `w0` (6,) is the last column.
+    Each generator g (a row, contact frame) maps to g Ad^-T(R, x - p)^T (wrench_to_world_matrix
+    moved to p), all contacts in one batched product.
     """
-    inv_weight = 1.0 / stance.weight
     px, py = centre
-    blocks, convexity, n = [], [], 0
+    local, maps, counts, convexity, n = [], [], [], [], 0
     for contact in stance.contacts:
         span = contact.span_matrix()
         pose = contact.transform_contact_to_world
         x, y, z = pose.translation.tolist()
         x, y = x - px, y - py
         (a, b, c), (d, e, f), (g, h, i) = pose.rotation.tolist()
-        # wrench_to_world_matrix about p, transposed: rows act on local (f, tau) row vectors
-        to_world = np.array((
-            (a, d, g, y * g - z * d, z * a - x * g, x * d - y * a),  # R e_k and x x R e_k
+        to_world = (  # rows: the images of the local (f, tau) unit vectors: R e_k, x x R e_k
+            (a, d, g, y * g - z * d, z * a - x * g, x * d - y * a),
             (b, e, h, y * h - z * e, z * b - x * h, x * e - y * b),
             (c, f, i, y * i - z * f, z * c - x * i, x * f - y * c),
             (0.0, 0.0, 0.0, a, d, g),
             (0.0, 0.0, 0.0, b, e, h),
             (0.0, 0.0, 0.0, c, f, i),
-        ))
+        )
+        k = n
         vertices = span.vertices
         if vertices.shape[0] != 1 or vertices.any():  # not a cone: a convexity row
             convexity.append((n, n + vertices.shape[0]))
-            blocks.append(vertices @ (to_world * inv_weight))
+            local.append(vertices * inv_weight)
             n += vertices.shape[0]
         if span.rays.shape[0]:
-            blocks.append(span.rays @ to_world)
+            local.append(span.rays)
             n += span.rays.shape[0]
         if span.lines.shape[0]:
-            lines = span.lines @ to_world
-            blocks += [lines, -lines]
-            n += 2 * lines.shape[0]
-    blocks.append(w0[None, :])
-    return np.concatenate(blocks).T, convexity
+            local += [span.lines, -span.lines]
+            n += 2 * span.lines.shape[0]
+        maps.append(to_world)
+        counts.append(n - k)
+    local.append(w0[None, :])
+    maps.append(_IDENTITY6)
+    counts.append(1)
+    per_row = np.array(maps).repeat(counts, axis=0)  # (n + 1, 6, 6)
+    return np.matmul(np.concatenate(local)[:, None, :], per_row)[:, 0, :].T, convexity
+
+
+_IDENTITY6 = tuple(tuple(float(i == j) for j in range(6)) for i in range(6))
 
 
 def _build(stance: Stance, centre: tuple[float, float],
@@ -267,20 +281,23 @@ def _build(stance: Stance, centre: tuple[float, float],
     """
     px, py = centre
     w0, b_mat = stance.required_contact_wrench_affine()
-    weight = stance.weight
-    f0, f1, f2, t0, t1, t2 = ((w0 + b_mat @ centre) / weight).tolist()  # the CoM at p
-    w0p = np.array((f0, f1, f2, t0 - py * f2, t1 + px * f2, t2 - px * f1 + py * f0))  # about p
-    wrench, convexity = _generators(stance, centre, w0p)
+    b = b_mat.tolist()
+    inv_weight = 1.0 / abs(b[3][1])  # 1 / (m |g_z|): the unit of the variables
+    # the required wrench per unit weight with the CoM at p, then its moments about p
+    f0, f1, f2, t0, t1, t2 = ((w + row[0] * px + row[1] * py) * inv_weight
+                              for w, row in zip(w0.tolist(), b, strict=True))
+    w0p = np.array((f0, f1, f2, t0 - py * f2, t1 + px * f2, t2 - px * f1 + py * f0))
+    wrench, convexity = _generators(stance, centre, inv_weight, w0p)
     n = wrench.shape[1] - 1
-    (b00, b01), (b10, b11) = (b_mat[3:5] / weight).tolist()
-    det = b00 * b11 - b01 * b10
-    m00, m01, m10, m11 = b11 / det, -b01 / det, -b10 / det, b00 / det  # M^-1
+    (b00, b01), (b10, b11) = b[3], b[4]
+    det = (b00 * b11 - b01 * b10) * inv_weight
+    m00, m01, m10, m11 = b11 / det, -b01 / det, -b10 / det, b00 / det  # M^-1 per unit weight
     rows = []  # each structural row of the tableau as a combination of the rows of [W | w0]
-    for b0, b1 in (b_mat[[0, 1, 2, 5]] / weight).tolist():  # equalities: rows - B M^-1 W_xy
-        k0, k1 = b0 * m00 + b1 * m10, b0 * m01 + b1 * m11
-        rows.append([0.0, 0.0, 0.0, -k0, -k1, 0.0])
-    for row, index in zip(rows, (0, 1, 2, 5), strict=True):
+    for index in (0, 1, 2, 5):  # equalities: W_k - B_k M^-1 W_xy = w0_k - B_k M^-1 w0_xy
+        b0, b1 = b[index][0] * inv_weight, b[index][1] * inv_weight
+        row = [0.0, 0.0, 0.0, -(b0 * m00 + b1 * m10), -(b0 * m01 + b1 * m11), 0.0]
         row[index] = 1.0
+        rows.append(row)
     rows += [(0, 0, 0, m00, m01, 0), (0, 0, 0, -m00, -m01, 0),  # box: +-(c - centre) <= box
              (0, 0, 0, m10, m11, 0), (0, 0, 0, -m10, -m11, 0),
              (0, 0, 0, -m00, -m01, 0), (0, 0, 0, -m10, -m11, 0)]  # costs -T (x, y)
@@ -305,14 +322,15 @@ def _build(stance: Stance, centre: tuple[float, float],
         t, scale, m = np.delete(t, zero, axis=0), np.delete(scale, zero), m - zero.size
     signed = np.copysign(scale, t[:m, -1])  # scale and flip to b >= 0
     t[:m] /= signed[:, None]
-    flipped = (signed < 0).tolist()
     first_box = m - len(convexity) - 4
-    basis = np.arange(n + 4, n + 4 + m)  # artificials (not stored), but the unflipped slacks
-    for k in range(4):
-        if not flipped[first_box + k]:
+    artificial = [-1.0] * m  # the phase-1 cost: minus the rows that start with an artificial
+    basis = list(range(n + 4, n + 4 + m))  # artificials (not stored), but unflipped slacks
+    for k, negative in enumerate((signed[first_box:first_box + 4] < 0).tolist()):
+        if not negative:
             basis[first_box + k] = n + k
-    t[-1] = -t[:m][basis >= n + 4].sum(axis=0)
-    return t, basis, c0
+            artificial[first_box + k] = 0.0
+    np.matmul(artificial, t[:m], out=t[-1])
+    return t, np.array(basis), c0
 
 
 _EYE4 = np.eye(4)
