@@ -49,6 +49,9 @@ __all__ = ["SpanLp", "SupportShot"]
 _ZERO_COST = 1e-11
 """A column with |(r_x, r_y)| <= this [m per unit variable] does not move the CoM: never enters."""
 
+_LIFT = 1e-14
+"""Added to every reduced cost r_j(t) [m per unit variable] before atan2: a round-off -0 is +."""
+
 _NO_TURN = 1e-9
 """A basis optimal over less than this [rad] is a pivot in place: its point lies within
 _NO_TURN times the edge length of the segment joining its neighbours, and is not recorded."""
@@ -131,13 +134,17 @@ class SpanLp:
             NumericalError: if a ratio test finds no row (unbounded despite the box) or the walk
                 does not close within its pivot limit.
         """
-        basis, t = self.state
-        basis, t = basis.copy(), t.copy()
-        m, n = basis.shape[0], t.shape[1] - 1
-        costs, rhs = t[m:m + 2, :-1], t[:m, -1]
-        rot, pair = np.empty((2, 2)), np.empty((2, n))
-        value, slope = pair  # r(t) and -r'(t) of every column
-        steps, biased, clamped = np.empty(n), np.empty(n), np.empty(n)
+        basis, state = self.state
+        basis = basis.copy()
+        m, n = basis.shape[0], state.shape[1] - 1
+        full = np.empty((m + 3, n + 1))  # the tableau and a row of ones, never pivoted
+        full[:m + 2] = state
+        full[m + 2] = 1.0
+        t, costs, rhs = full[:m + 2], full[m:, :-1], full[:m, -1]
+        rot, pair = np.empty((2, 3)), np.empty((2, n))
+        rot[0, 2], rot[1, 2] = _LIFT, -_ZERO_COST
+        value, slope = pair  # r(t) + _LIFT and -r'(t) - _ZERO_COST of every column
+        steps = np.empty(n)
         ratios, clipped, steep = np.empty(m), np.empty(m), np.empty(m, bool)
         points = [(math.inf, math.inf)]
         angle, stalled, pivots, limit = 0.0, 0, 0, 50 * (m + n)
@@ -145,12 +152,11 @@ class SpanLp:
             rot[0, 0] = c = math.cos(angle)
             rot[0, 1] = rot[1, 0] = math.sin(angle)
             rot[1, 1] = -c
+            # s_j = atan2(r_j, -r_j'); the offsets send columns with r_j = r_j' = 0 (basic, or
+            # not moving the CoM) to about pi; a column entering late by <= 1e-11 / |r_j| rad
+            # still gives an optimal basis (the points stay LP vertices)
             np.matmul(rot, costs, out=pair)
-            # s_j = atan2(r_j, -r_j'), the bias sends columns with r_j = r_j' = 0 (basic, or
-            # not moving the CoM) to pi; a column entering late by <= _ZERO_COST / |r_j|
-            # rad still gives an optimal basis: the points stay LP vertices
-            np.arctan2(np.maximum(value, 0.0, out=clamped),
-                       np.subtract(slope, _ZERO_COST, out=biased), out=steps)
+            np.arctan2(value, slope, out=steps)
             j = int(steps.argmin())
             if stalled >= BLAND_AFTER:  # Bland: lowest index among the first to turn
                 j = int(np.flatnonzero(steps <= steps[j] + 1e-12)[0])
@@ -161,8 +167,9 @@ class SpanLp:
                 if abs(x - last[0]) + abs(y - last[1]) > 1e-12:
                     points.append((x, y))
                 stalled = 0
-            else:  # a pivot at the same angle: along an edge, or degenerate
-                stalled += 1
+            else:  # a pivot at this angle: along an edge, degenerate, or (step < 0) a column
+                stalled += 1  # turned negative by round-off: a primal pivot repairs it
+                step = max(step, 0.0)
             if angle + step >= _TWO_PI:
                 break
             angle += step
