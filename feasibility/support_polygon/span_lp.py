@@ -255,8 +255,10 @@ def _generators(stance: Stance, centre: tuple[float, float], inv_weight: float,
         )
         k = n
         vertices = span.vertices
-        if vertices.shape[0] != 1 or vertices.any():  # not a cone: a convexity row
-            convexity.append((n, n + vertices.shape[0]))
+        if contact.fmin > 0 and contact.fmax is None:  # vertices fmin g_k, rays g_k (f_z = 1)
+            convexity.append((n, n + span.rays.shape[0], contact.fmin * inv_weight))
+        elif vertices.shape[0] != 1 or vertices.any():  # not a cone: a convexity row
+            convexity.append((n, n + vertices.shape[0], 0.0))
             local.append(vertices * inv_weight)
             n += vertices.shape[0]
         if span.rays.shape[0]:
@@ -310,14 +312,17 @@ def _build(stance: Stance, centre: tuple[float, float],
              (0, 0, 0, -m00, -m01, 0), (0, 0, 0, -m10, -m11, 0)]  # costs -T (x, y)
     combined = np.array(rows) @ wrench  # (10, n + 1); box rhs: T x + c0 = box -> -c0 = M^-1 w0
     m = 8 + len(convexity)
-    t = np.zeros((m + 3, n + 5))
+    surplus = [r for r, (_, _, fmin) in enumerate(convexity, start=8) if fmin > 0]
+    t = np.zeros((m + 3, n + 5 + len(surplus)))
     t[:8, :n] = combined[:8, :n]
     t[:8, -1] = combined[:8, -1]
     t[4:8, -1] += box
     t[4:8, n:n + 4] = _EYE4
-    for r, (lo, hi) in enumerate(convexity, start=8):
+    for r, (lo, hi, fmin) in enumerate(convexity, start=8):
         t[r, lo:hi] = 1.0
-        t[r, -1] = 1.0
+        t[r, -1] = fmin if fmin > 0 else 1.0
+    for k, r in enumerate(surplus):  # sum of the normal forces - surplus = fmin
+        t[r, n + 4 + k] = -1.0
     t[m:m + 2, :n] = combined[8:, :n]
     c0 = (float(combined[8, -1]), float(combined[9, -1]))  # the cost rows on w0: -M^-1 w0_xy
     scale = np.abs(t[:m, :-1]).max(axis=1)
@@ -331,7 +336,8 @@ def _build(stance: Stance, centre: tuple[float, float],
     t[:m] /= signed[:, None]
     first_box = m - len(convexity) - 4
     artificial = [-1.0] * m  # the phase-1 cost: minus the rows that start with an artificial
-    basis = list(range(n + 4, n + 4 + m))  # artificials (not stored), but unflipped slacks
+    stored = t.shape[1] - 1
+    basis = list(range(stored, stored + m))  # artificials (not stored), but unflipped slacks
     for k, negative in enumerate((signed[first_box:first_box + 4] < 0).tolist()):
         if not negative:
             basis[first_box + k] = n + k
