@@ -49,6 +49,9 @@ __all__ = ["SpanLp", "SupportShot"]
 _ZERO_COST = 1e-11
 """A column with |(r_x, r_y)| <= this [m per unit variable] does not move the CoM: never enters."""
 
+_BIG_M = 1e2
+"""Weight of the phase-1 cost against d = +x while driving the artificials out (then phase 2)."""
+
 _LIFT = 1e-14
 """Added to every reduced cost r_j(t) [m per unit variable] before atan2: a round-off -0 is +."""
 
@@ -207,9 +210,17 @@ class SpanLp:
         phase-1 cost, dropped at the end with the rows left redundant.
         """
         m, n = basis.shape[0], t.shape[1] - 1
-        self.pivots += iterate(t, basis, lambda: t[-1, :-1], self._feas)
-        if -float(t[-1, -1]) > self._feas * m:
-            return None
+        priced = np.empty(n)
+
+        def composite() -> np.ndarray:  # _BIG_M (phase-1 cost) + (cost of d = +x)
+            np.multiply(t[-1, :-1], _BIG_M, out=priced)
+            return np.add(priced, t[m, :-1], out=priced)
+
+        self.pivots += iterate(t, basis, composite, self._feas)
+        if -float(t[-1, -1]) > self._feas * m:  # _BIG_M too small, or infeasible
+            self.pivots += iterate(t, basis, lambda: t[-1, :-1], self._feas)
+            if -float(t[-1, -1]) > self._feas * m:
+                return None
         rows = np.ones(m, dtype=bool)
         for r in np.flatnonzero(basis >= n):  # a zero artificial left basic
             entries = np.abs(t[r, :-1])
