@@ -12,6 +12,7 @@ row, so that cycling cannot occur. The ratio test only pivots on entries above `
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import numpy as np
@@ -34,8 +35,10 @@ def tableau(a: np.ndarray, b: np.ndarray, costs: np.ndarray, basis: np.ndarray) 
     """Return the tableau [B^-1 A, B^-1 b; costs - c_B B^-1 A, -c_B B^-1 b] of a basis.
 
     Args:
-        a: constraint matrix, shape (m, n); b: right-hand side, shape (m,).
-        costs: cost rows, shape (k, n); basis: basic column of each row, shape (m,).
+        a: constraint matrix, shape (m, n).
+        b: right-hand side, shape (m,).
+        costs: cost rows, shape (k, n).
+        basis: basic column of each row, shape (m,).
     """
     binv = np.linalg.inv(a[:, basis])
     body = np.hstack([binv @ a, (binv @ b)[:, None]])
@@ -54,19 +57,22 @@ def pivot(t: np.ndarray, basis: np.ndarray, r: int, j: int) -> None:
 def leaving_row(t: np.ndarray, basis: np.ndarray, j: int, *, bland: bool) -> int:
     """Row of the ratio test min b_r / T_rj over T_rj > PIVOT (b clipped at 0), or -1 if none.
 
-    Ties leave by the lowest basic index when `bland`, else the first row.
+    Ties (within 1e-12) leave by the lowest basic index when `bland`, else the first row. The
+    m entries are few: plain Python floats are cheaper here than numpy calls.
     """
     m = basis.shape[0]
-    column = t[:m, j]
-    ratios = np.full(m, np.inf)
-    np.divide(np.maximum(t[:m, -1], 0.0), column, out=ratios, where=column > PIVOT)
-    r = int(ratios.argmin())
-    best = ratios[r]
-    if best == np.inf:
-        return -1
-    if bland:
-        ties = np.flatnonzero(ratios <= best + 1e-12)
-        r = int(ties[basis[ties].argmin()])
+    column, rhs = t[:m, j].tolist(), t[:m, -1].tolist()
+    best, r = math.inf, -1
+    for i in range(m):
+        a = column[i]
+        if a > PIVOT:
+            ratio = rhs[i] / a if rhs[i] > 0.0 else 0.0
+            if ratio < best:
+                best, r = ratio, i
+    if bland and r >= 0:
+        ties = [i for i in range(m) if column[i] > PIVOT
+                and (rhs[i] / column[i] if rhs[i] > 0.0 else 0.0) <= best + 1e-12]
+        r = min(ties, key=lambda i: basis[i])
     return r
 
 

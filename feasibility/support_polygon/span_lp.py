@@ -37,8 +37,6 @@ from feasibility.exceptions import NumericalError
 from feasibility.stance.stance import Stance
 from feasibility.support_polygon.dense_simplex import (
     BLAND_AFTER,
-    OPTIMAL,
-    PIVOT,
     iterate,
     leaving_row,
     pivot,
@@ -143,12 +141,11 @@ class SpanLp:
         full = np.empty((m + 3, n + 1))  # the tableau and a row of ones, never pivoted
         full[:m + 2] = state
         full[m + 2] = 1.0
-        t, costs, rhs = full[:m + 2], full[m:, :-1], full[:m, -1]
+        t, costs = full[:m + 2], full[m:, :-1]
         rot, pair = np.empty((2, 3)), np.empty((2, n))
         rot[0, 2], rot[1, 2] = _LIFT, -_ZERO_COST
         value, slope = pair  # r(t) + _LIFT and -r'(t) - _ZERO_COST of every column
         steps = np.empty(n)
-        ratios, clipped, steep = np.empty(m), np.empty(m), np.empty(m, bool)
         points = [(math.inf, math.inf)]
         angle, stalled, pivots, limit = 0.0, 0, 0, 50 * (m + n)
         while True:
@@ -176,15 +173,9 @@ class SpanLp:
             if angle + step >= _TWO_PI:
                 break
             angle += step
-            column = t[:m, j]  # the ratio test, inline (leaving_row)
-            ratios.fill(math.inf)
-            np.divide(np.maximum(rhs, 0.0, out=clipped), column, out=ratios,
-                      where=np.greater(column, PIVOT, out=steep))
-            r = int(ratios.argmin())
-            if ratios[r] == math.inf:
+            r = leaving_row(t, basis, j, bland=stalled >= BLAND_AFTER)
+            if r < 0:
                 raise NumericalError("support LP unbounded despite the clipping box")
-            if stalled >= BLAND_AFTER:
-                r = leaving_row(t, basis, j, bland=True)
             row = t[r] / t[r, j]  # the pivot, inline (dense_simplex.pivot)
             t -= t[:, j, None] * row
             t[r] = row
