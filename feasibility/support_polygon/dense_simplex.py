@@ -13,7 +13,6 @@ row, so that cycling cannot occur. The ratio test only pivots on entries above `
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 
 import numpy as np
 
@@ -76,14 +75,13 @@ def leaving_row(t: np.ndarray, basis: np.ndarray, j: int, *, bland: bool) -> int
     return r
 
 
-def iterate(t: np.ndarray, basis: np.ndarray, reduced_costs: Callable[[], np.ndarray],
-            feas: float) -> int:
-    """Primal simplex on a feasible tableau until `reduced_costs()` >= -OPTIMAL.
+def iterate(t: np.ndarray, basis: np.ndarray, row: int, feas: float) -> int:
+    """Primal simplex on a feasible tableau until the reduced costs in `row` are >= -OPTIMAL.
 
     Args:
         t: the tableau (updated in place).
         basis: its basic columns (updated in place).
-        reduced_costs: returns the current reduced costs of the stored columns, shape (n,).
+        row: index of the cost row of t to price on (its reduced costs follow the pivots).
         feas: a right-hand side entry <= feas counts as zero (a degenerate pivot).
 
     Returns:
@@ -92,10 +90,10 @@ def iterate(t: np.ndarray, basis: np.ndarray, reduced_costs: Callable[[], np.nda
     Raises:
         NumericalError: if the LP is unbounded or the simplex does not converge.
     """
+    reduced = t[row, :-1]
     degenerate = 0
     limit = 50 * (t.shape[0] + t.shape[1])
     for pivots in range(limit):
-        reduced = reduced_costs()
         bland = degenerate >= BLAND_AFTER
         if not bland:
             j = int(reduced.argmin())
@@ -110,5 +108,8 @@ def iterate(t: np.ndarray, basis: np.ndarray, reduced_costs: Callable[[], np.nda
         if r < 0:
             raise NumericalError("support LP unbounded despite the clipping box")
         degenerate = degenerate + 1 if t[r, -1] <= feas else 0
-        pivot(t, basis, r, j)
+        pivot_row = t[r] / t[r, j]  # pivot(t, basis, r, j), inline
+        t -= t[:, j, None] * pivot_row
+        t[r] = pivot_row
+        basis[r] = j
     raise NumericalError(f"support LP simplex did not converge in {limit} pivots")

@@ -101,7 +101,7 @@ class SpanLp:
             return
         t, basis, c0 = built
         self._offset = (self._offset[0] + c0[0], self._offset[1] + c0[1])
-        self._feas = 1e-9 * max(1.0, float(t[:-3, -1].max()))
+        self._feas = 1e-9 * max(1.0, float(t[:-4, -1].max()))
         self.state = self._phase_one(t, basis)
 
     # -- public ---------------------------------------------------------------------------------
@@ -113,11 +113,12 @@ class SpanLp:
         range of directions for which its basis stays optimal.
         """
         basis, t = state if state is not None else self.state
-        basis, t = basis.copy(), t.copy()
         m = basis.shape[0]
-        weights = np.array([math.cos(angle), math.sin(angle)])
+        basis = basis.copy()
+        t = np.vstack([t, math.cos(angle) * t[m] + math.sin(angle) * t[m + 1]])  # + d's costs
         costs = t[m:m + 2, :-1]
-        pivots = iterate(t, basis, lambda: weights @ costs, self._feas)
+        pivots = iterate(t, basis, m + 2, self._feas)
+        t = t[:-1]
         self.pivots += pivots
         ahead, back = _turning_angles(angle, costs)
         return SupportShot(point=self._point(t, m), lo=angle - back, hi=angle + ahead,
@@ -201,16 +202,10 @@ class SpanLp:
         phase-1 cost, dropped at the end with the rows left redundant.
         """
         m, n = basis.shape[0], t.shape[1] - 1
-        priced = np.empty(n)
-
-        def composite() -> np.ndarray:  # _BIG_M (phase-1 cost) + (cost of d = +x)
-            np.multiply(t[-1, :-1], _BIG_M, out=priced)
-            return np.add(priced, t[m, :-1], out=priced)
-
-        self.pivots += iterate(t, basis, composite, self._feas)
-        if -float(t[-1, -1]) > self._feas * m:  # _BIG_M too small, or infeasible
-            self.pivots += iterate(t, basis, lambda: t[-1, :-1], self._feas)
-            if -float(t[-1, -1]) > self._feas * m:
+        self.pivots += iterate(t, basis, m + 3, self._feas)  # the composite row first
+        if -float(t[m + 2, -1]) > self._feas * m:  # _BIG_M too small, or infeasible
+            self.pivots += iterate(t, basis, m + 2, self._feas)
+            if -float(t[m + 2, -1]) > self._feas * m:
                 return None
         rows = np.ones(m, dtype=bool)
         for r in np.flatnonzero(basis >= n):  # a zero artificial left basic
@@ -222,10 +217,10 @@ class SpanLp:
                 self.pivots += 1
             else:  # the row is a combination of the others: drop it
                 rows[r] = False
-        t = t[np.r_[rows, True, True, False]] if not rows.all() else t[:-1]
+        t = t[np.r_[rows, True, True, False, False]] if not rows.all() else t[:-2]
         basis = basis[rows]
         m = basis.shape[0]
-        self.pivots += iterate(t, basis, lambda: t[m, :-1], self._feas)
+        self.pivots += iterate(t, basis, m, self._feas)
         return basis, t
 
 
@@ -315,7 +310,7 @@ def _build(stance: Stance, centre: tuple[float, float],
     combined = np.array(rows) @ wrench  # (10, n + 1); box rhs: T x + c0 = box -> -c0 = M^-1 w0
     m = 8 + len(convexity)
     surplus = [r for r, (_, _, fmin) in enumerate(convexity, start=8) if fmin > 0]
-    t = np.zeros((m + 3, n + 5 + len(surplus)))
+    t = np.zeros((m + 4, n + 5 + len(surplus)))
     t[:8, :n] = combined[:8, :n]
     t[:8, -1] = combined[:8, -1]
     t[4:8, -1] += box
@@ -344,7 +339,8 @@ def _build(stance: Stance, centre: tuple[float, float],
         if not negative:
             basis[first_box + k] = n + k
             artificial[first_box + k] = 0.0
-    np.matmul(artificial, t[:m], out=t[-1])
+    np.matmul(artificial, t[:m], out=t[-2])
+    np.add(t[m], _BIG_M * t[-2], out=t[-1])  # the composite row: cost of d = +x + _BIG_M phase 1
     return t, np.array(basis), c0
 
 

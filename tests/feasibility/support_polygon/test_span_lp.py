@@ -76,7 +76,7 @@ def test_simplex_survives_beales_cycling_example():
     cost = np.array([[0, 0, 0, -0.75, 20, -0.5, 6]], dtype=float)
     basis = np.array([0, 1, 2])
     t = dense_simplex.tableau(a, b, cost, basis)
-    dense_simplex.iterate(t, basis, lambda: t[3, :-1], 1e-12)
+    dense_simplex.iterate(t, basis, 3, 1e-12)
     x = np.zeros(7)
     x[basis] = t[:3, -1]
     assert cost[0] @ x == pytest.approx(-1.25, abs=1e-12)
