@@ -53,11 +53,15 @@ def pivot(t: np.ndarray, basis: np.ndarray, r: int, j: int) -> None:
     basis[r] = j
 
 
-def leaving_row(t: np.ndarray, basis: np.ndarray, j: int, *, bland: bool) -> int:
-    """Row of the ratio test min b_r / T_rj over T_rj > PIVOT (b clipped at 0), or -1 if none.
+def leaving_row(t: np.ndarray, basis: np.ndarray, j: int, *,
+                bland: bool) -> tuple[int, float, float]:
+    """The ratio test min b_r / T_rj over T_rj > PIVOT (b clipped at 0) for entering column j.
 
     Ties (within 1e-12) leave by the lowest basic index when `bland`, else the first row. The
     m entries are few: plain Python floats are cheaper here than numpy calls.
+
+    Returns:
+        (row r, pivot entry T_rj, b_r), or (-1, 0.0, 0.0) if no entry is above PIVOT.
     """
     m = basis.shape[0]
     column, rhs = t[:m, j].tolist(), t[:m, -1].tolist()
@@ -68,11 +72,13 @@ def leaving_row(t: np.ndarray, basis: np.ndarray, j: int, *, bland: bool) -> int
             ratio = rhs[i] / a if rhs[i] > 0.0 else 0.0
             if ratio < best:
                 best, r = ratio, i
-    if bland and r >= 0:
+    if r < 0:
+        return -1, 0.0, 0.0
+    if bland:
         ties = [i for i in range(m) if column[i] > PIVOT
                 and (rhs[i] / column[i] if rhs[i] > 0.0 else 0.0) <= best + 1e-12]
         r = min(ties, key=lambda i: basis[i])
-    return r
+    return r, column[r], rhs[r]
 
 
 def iterate(t: np.ndarray, basis: np.ndarray, row: int, feas: float) -> int:
@@ -104,11 +110,11 @@ def iterate(t: np.ndarray, basis: np.ndarray, row: int, feas: float) -> int:
             if improving.size == 0:
                 return pivots
             j = int(improving[0])
-        r = leaving_row(t, basis, j, bland=bland)
+        r, entry, level = leaving_row(t, basis, j, bland=bland)
         if r < 0:
             raise NumericalError("support LP unbounded despite the clipping box")
-        degenerate = degenerate + 1 if t[r, -1] <= feas else 0
-        pivot_row = t[r] / t[r, j]  # pivot(t, basis, r, j), inline
+        degenerate = degenerate + 1 if level <= feas else 0
+        pivot_row = t[r] * (1.0 / entry)  # pivot(t, basis, r, j), inline
         t -= t[:, j, None] * pivot_row
         t[r] = pivot_row
         basis[r] = j

@@ -174,10 +174,10 @@ class SpanLp:
             if angle + step >= _TWO_PI:
                 break
             angle += step
-            r = leaving_row(t, basis, j, bland=stalled >= BLAND_AFTER)
+            r, entry, _ = leaving_row(t, basis, j, bland=stalled >= BLAND_AFTER)
             if r < 0:
                 raise NumericalError("support LP unbounded despite the clipping box")
-            row = t[r] / t[r, j]  # the pivot, inline (dense_simplex.pivot)
+            row = t[r] * (1.0 / entry)  # the pivot, inline (dense_simplex.pivot)
             t -= t[:, j, None] * row
             t[r] = row
             basis[r] = j
@@ -251,10 +251,11 @@ def _generators(stance: Stance, centre: tuple[float, float], inv_weight: float,
             (0.0, 0.0, 0.0, c, f, i),
         )
         k = n
-        vertices = span.vertices
-        if contact.fmin > 0 and contact.fmax is None:  # vertices fmin g_k, rays g_k (f_z = 1)
-            convexity.append((n, n + span.rays.shape[0], contact.fmin * inv_weight))
-        elif vertices.shape[0] != 1 or vertices.any():  # not a cone: a convexity row
+        vertices, fmin = span.vertices, contact.fmin
+        if contact.fmax is None:  # a cone (fmin = 0), or vertices fmin g_k and rays g_k
+            if fmin > 0:  # f_z = sum of the ray variables >= fmin (generators have f_z = 1)
+                convexity.append((n, n + span.rays.shape[0], fmin * inv_weight))
+        else:  # the polytope conv(vertices): a convexity row
             convexity.append((n, n + vertices.shape[0], 0.0))
             local.append(vertices * inv_weight)
             n += vertices.shape[0]
