@@ -1,4 +1,4 @@
-r"""Static support polygon by Bretl-Lall incremental ray shooting (an LP projection).
+r"""Static support polygon by Bretl-Lall projection of the lifted LP (incremental ray shooting).
 
 The polygon is the projection onto the CoM's (x, y) of the lifted polytope
 
@@ -8,21 +8,29 @@ where F_i is contact i's wrench (world axes), G the contact map to the world ori
 w_0 + B c_xy the required contact wrench, affine in the CoM's horizontal position (thesis (3.52)
 with tau = r x f; loads included). This is Bretl & Lall (2008), "Testing static equilibrium for
 legged robots": maximising d . c_xy over the lifted polytope gives a support point of the
-polygon in direction d. Starting with three directions 120 degrees apart, beginning
-deterministically along +x, the inner polygon (hull of the support points) and the outer polygon
-(intersection of the support half-planes) are refined by shooting along the outward normal of
-the inner edge whose outer triangle reaches farthest, until every outer apex is within
-``tolerances.margin_band`` [m] of the inner polygon; merging vertices closer than that band
-adds at most another band, so the returned polygon is within 2 ``margin_band`` (Hausdorff) of
-the exact one. Its vertices are LP vertices: on exact polygons the tests find 1e-15 m.
+polygon in direction d; the inner polygon (hull of the support points) and the outer polygon
+(intersection of their support half-planes) bracket the exact one.
 
-The LPs (``lp_backend="simplex"``, the default) are those of :class:`SpanLp`: the span form of
-the contacts, about 8 rows, built once; between shots only the objective changes and each shot
-starts from the optimal basis of its neighbouring support point (a warm start). Each solve also
-returns the exact range of directions for which its point stays optimal; the outer polygon uses
-those support lines, so an edge whose two end points share an optimal direction is confirmed
-without a further LP. ``lp_backend="linprog"`` instead solves every shot cold on HiGHS
-(:func:`feasibility.lp.solve_lp`) in face (H) form: slower, and an independent check.
+``lp_backend="simplex"`` (the default) solves one LP, :class:`SpanLp` (the span form of the
+contacts, about 8-10 rows), and walks it around the polygon (:meth:`SpanLp.walk`, a parametric
+simplex): from the optimum for d = +x, each pivot brings in the column whose reduced cost turns
+negative first as d turns counter-clockwise, until the optimality ranges of the bases cover the
+whole circle. Consecutive support points then share a support line, so the outer polygon equals
+the inner one (the Bretl-Lall gap is zero on every edge) and the vertices are LP vertices, exact
+to the simplex's round-off (the tests find 1e-12 m against closed forms); vertices within
+``tolerances.margin_band`` [m] of their neighbours' segment are merged, so the result is within
+one ``margin_band`` (Hausdorff) of the exact polygon. If the walk fails numerically (no ratio
+row, or no closure within its pivot limit) the polygon comes from Bretl-Lall shots on the same
+LP instead (``extras["walk_failed"]`` says why), see below.
+
+Bretl-Lall shots (:func:`shoot_polygon`; ``lp_backend="linprog"``, and the simplex fallback):
+starting with three directions 120 degrees apart, beginning deterministically along +x, the
+polygon is refined by shooting along the outward normal of the inner edge whose outer triangle
+reaches farthest, until every outer apex is within ``margin_band`` of the inner polygon; merging
+adds at most another band, so that polygon is within 2 ``margin_band`` of the exact one. A shot's
+optimality range (simplex only) confirms edges without a further LP. ``linprog`` solves every
+shot cold on HiGHS (:func:`feasibility.lp.solve_lp`) in face (H) form: slower, and an
+independent check.
 
 An empty polygon is an infeasible LP. A direction in which the polygon is unbounded (force
 closure, e.g. a ceiling contact) is cut by a square clipping box of half-width ``clip_box``
@@ -91,16 +99,18 @@ def compute(
 
     Args:
         stance: contacts, mass, gravity and loads (fmax rows make the polygon mass-dependent).
-        tolerances: ``margin_band`` [m] is the accuracy goal (largest distance of the outer
-            approximation from the returned inner polygon), also used to merge vertices.
+        tolerances: ``margin_band`` [m] merges vertices within it of their neighbours'
+            segment; for Bretl-Lall shots it is also the accuracy goal (largest distance of the
+            outer approximation from the returned inner polygon).
         clip_box: half-width [m] of the clipping box around :func:`clip_box_centre`.
-        lp_backend: ``"simplex"`` (span-form LP, warm-started, with optimality ranges) or
-            ``"linprog"`` (face-form LP on HiGHS, one cold solve per shot).
+        lp_backend: ``"simplex"`` (span-form LP walked around the polygon by a parametric
+            simplex) or ``"linprog"`` (face-form LP on HiGHS, one cold solve per shot).
 
     Returns:
         A :class:`SupportPolygon` in world x-y [m], method ``"ray_shooting"``, ccw vertices;
-        ``extras`` holds ``"lps"`` (number of support LPs), ``"pivots"`` (simplex only) and
-        ``"lp_backend"``.
+        ``extras`` holds ``"lps"`` (number of support LPs: 1 for the walk), ``"pivots"``
+        (simplex only, phase 1 included), ``"lp_backend"`` and, if the walk failed and shots
+        replaced it, ``"walk_failed"`` (the reason).
 
     Raises:
         InvalidInputError: a bad option or a stance without contacts.

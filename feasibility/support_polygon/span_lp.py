@@ -2,28 +2,35 @@ r"""The support LP of the static support polygon in span form, and its parametri
 
 Every contact wrench is a combination of its generators (``contact.span_matrix()``, moved to
 world axes about the clipping-box centre p): F_i = sum_k lambda_ik v_ik + sum_l mu_il r_il with
-lambda, mu >= 0 and sum_k lambda_ik = 1 (no such convexity row for a cone). Balance
-W lambda = w0 + B c (eq. 3.26 with the required wrench of
+lambda, mu >= 0 and sum_k lambda_ik = 1 (the convexity row of a contact with fmax). A cone
+(fmin = 0, no fmax) has no such row; with fmin > 0 and no fmax the vertices are fmin r_il, so the
+contact enters as its rays alone and one row sum_l mu_il - surplus = fmin (every generator has
+f_z = 1, so the sum is f_z >= fmin): the same set with half the columns and less degeneracy.
+Balance W lambda = w0 + B c (eq. 3.26 with the required wrench of
 :meth:`~feasibility.stance.stance.Stance.required_contact_wrench_affine`) splits, with M the
 (tau_x, tau_y) rows of B (invertible: gravity has a z component), into
 
 - c = M^-1 (W_xy lambda - w0_xy): the CoM is a linear function T lambda + c0 of the generators;
 - four equalities (rows f and tau_z of W, minus B M^-1 times rows tau_x, tau_y) = rhs.
 
-Ray variables are measured in units of the weight m|g| (so every row is O(1) and the costs T are
-lever arms in metres); with the square clipping box as four rows with slacks the LP has
-4 + (convexity rows) + 4 rows and is solved by the dense tableau simplex of
-:mod:`~feasibility.support_polygon.dense_simplex`.
+Ray variables are measured in units of the weight m|g_z| (so every row is O(1) and the costs T
+are lever arms in metres); with the square clipping box as four rows with slacks the LP has
+8 + (fmin and convexity rows) rows and is solved by the dense tableau simplex of
+:mod:`~feasibility.support_polygon.dense_simplex` (phase 1 prices a big-M composite of the
+phase-1 cost and d = +x, then phase 2 finishes the optimum for d = +x).
 
 Only the objective d . c depends on the direction d = (cos t, sin t), so the reduced costs of a
 basis are r(t) = cos t r_x + sin t r_y, linear in d: a basis optimal at t stays optimal up to the
 first angle where some r_j turns negative, t + s_j with s_j = atan2(r_j(t), -r_j'(t)) in [0, pi].
 :meth:`SpanLp.walk` is a parametric simplex around the polygon: from the optimum at t = 0 it
 pivots the column whose reduced cost turns negative first, one pivot per polygon vertex when
-nothing is degenerate (ties at one angle take a few more pivots, Bland's rule after a run of
-them), until the optimality ranges cover [0, 2 pi]. Consecutive bases share the support line at
-their common angle, so the outer polygon of Bretl-Lall (the support half-planes) coincides with
-the inner one (the hull of the points): the polygon is exact to the simplex's round-off.
+nothing is degenerate (a degenerate vertex or an edge through several LP vertices takes a few
+pivots at one angle, Bland's rule after a run of them), until the optimality ranges cover
+[0, 2 pi]. Consecutive bases share the support line at their common angle, so the outer polygon
+of Bretl-Lall (the support half-planes) coincides with the inner one (the hull of the points):
+the polygon is exact to the simplex's round-off. Columns whose (r_x, r_y) are below about
+_ZERO_COST (basic ones, or ones that do not move the CoM) never enter; a column may enter up to
+_ZERO_COST / |r_j| rad late, which leaves the points LP vertices.
 """
 
 from __future__ import annotations

@@ -163,3 +163,21 @@ def test_bad_options_are_rejected(kwargs, message):
     with pytest.raises(InvalidInputError) as info:
         ray_shooting.compute(TILTED_SCENES["ridge"](), **kwargs)
     assert str(info.value) == message
+
+
+def test_a_failed_walk_falls_back_to_bretl_lall_shots(monkeypatch):
+    """If the parametric walk raises (round-off), the same polygon comes from warm-started
+    Bretl-Lall shots on the same span LP, and extras say so."""
+    stance = TILTED_SCENES["knee_foot_hand"]()
+    walked = ray_shooting.compute(stance)
+
+    def broken(self):
+        raise NumericalError("support polygon walk did not close in 3 pivots")
+
+    monkeypatch.setattr(ray_shooting.SpanLp, "walk", broken)
+    shot = ray_shooting.compute(stance)
+    assert "walk_failed" not in walked.extras and walked.extras["lps"] == 1
+    assert shot.extras["walk_failed"] == "support polygon walk did not close in 3 pivots"
+    assert shot.extras["lps"] > 3
+    assert shot.kind is walked.kind
+    assert hausdorff(shot.vertices, walked.vertices) <= 1e-9

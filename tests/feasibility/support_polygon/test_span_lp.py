@@ -11,7 +11,13 @@ from feasibility.stance.wrench_distribution import (
 )
 from feasibility.support_polygon import dense_simplex, span_lp
 from feasibility.support_polygon.ray_shooting import clip_box_centre
-from tests.known_answers import TILTED_SCENES, four_flat_points, two_horizontal_normals
+from tests.known_answers import (
+    KNOWN_POLYGONS,
+    TILTED_SCENES,
+    four_flat_points,
+    hausdorff,
+    two_horizontal_normals,
+)
 
 
 def face_support_value(stance, d: np.ndarray, box: float = 10.0) -> float:
@@ -81,3 +87,27 @@ def test_simplex_survives_beales_cycling_example():
     x[basis] = t[:3, -1]
     assert cost[0] @ x == pytest.approx(-1.25, abs=1e-12)
     np.testing.assert_allclose(x[[0, 3, 5]], [0.75, 1.0, 1.0], atol=1e-12)
+
+
+@pytest.mark.parametrize("scene", ["four_flat_points", "flat_feet", "flat_feet_fmin",
+                                   "fmax_octagon", "asymmetric_foot"])
+def test_walk_gives_one_point_per_vertex(scene):
+    """The parametric walk visits each vertex of a known polygon once, ccw, and nothing else."""
+    stance, expected = KNOWN_POLYGONS[scene]()
+    lp = span_lp.SpanLp(stance, centre=clip_box_centre(stance), box=10.0)
+    points = lp.walk()
+    assert points.shape == expected.vertices.shape
+    assert hausdorff(points, expected.vertices) <= 1e-12
+    edges = np.roll(points, -1, axis=0) - points
+    turns = edges[:, 0] * np.roll(edges, -1, axis=0)[:, 1] - edges[:, 1] * np.roll(edges, -1,
+                                                                                   axis=0)[:, 0]
+    assert np.all(turns > 0)  # strictly convex, counter-clockwise
+
+
+def test_walk_of_a_single_point_and_of_a_segment():
+    """One contact point: the walk stays at it; two points: it goes back and forth once."""
+    for scene in ("single_point", "two_points"):
+        stance, expected = KNOWN_POLYGONS[scene]()
+        points = span_lp.SpanLp(stance, centre=clip_box_centre(stance), box=10.0).walk()
+        assert hausdorff(points, expected.vertices) <= 1e-12
+        assert points.shape[0] <= 2
