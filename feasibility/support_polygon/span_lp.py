@@ -163,7 +163,7 @@ class SpanLp:
             # s_j = atan2(r_j, -r_j'); the offsets send columns with r_j = r_j' = 0 (basic, or
             # not moving the CoM) to about pi; a column entering late by <= 1e-11 / |r_j| rad
             # still gives an optimal basis (the points stay LP vertices)
-            np.matmul(rot, costs, out=pair)
+            np.dot(rot, costs, out=pair)
             np.arctan2(value, slope, out=steps)
             j = int(steps.argmin())
             if stalled >= BLAND_AFTER:  # Bland: lowest index among the first to turn
