@@ -205,8 +205,11 @@ class SpanLp:
     def _phase_one(self, t: np.ndarray, basis: np.ndarray) -> tuple | None:
         """(basis, tableau) feasible for A x = b, x >= 0 and optimal for d = +x, or None.
 
-        Rows without a slack start with an (unstored) artificial; the last tableau row is the
-        phase-1 cost, dropped at the end with the rows left redundant.
+        Rows without a slack start with an (unstored) artificial. The last two tableau rows are
+        the phase-1 cost and the composite (cost of d = +x) + _BIG_M (phase-1 cost): the
+        composite is priced first, so that phase 1 ends close to the optimum for +x; if
+        artificials are left (_BIG_M too small) the phase-1 cost alone finishes. Both rows, and
+        rows left redundant, are dropped before phase 2.
         """
         m, n = basis.shape[0], t.shape[1] - 1
         self.pivots += iterate(t, basis, m + 3, self._feas)  # the composite row first
@@ -235,9 +238,11 @@ def _generators(stance: Stance, centre: tuple[float, float], inv_weight: float,
                 w0: np.ndarray) -> tuple[np.ndarray, list]:
     """[W | w0] about p = (centre, 0), world axes, per unit weight, shape (6, n + 1), convexity.
 
-    Vertex columns are wrenches times `inv_weight` (1 / (m|g|)), ray and line columns are
-    unchanged (their variables count in units of the weight); ``convexity`` lists the
-    (start, stop) columns of each contact that is not a cone. `w0` (6,) is the last column.
+    Vertex columns are wrenches times `inv_weight` (1 / (m|g_z|)), ray and line columns are
+    unchanged (their variables count in units of the weight); ``convexity`` lists, for each
+    contact that is not a cone, (start, stop, fmin): its vertex columns with fmin = 0 (a
+    convexity row, sum = 1) or, with fmin > 0 and no fmax, its ray columns and fmin per unit
+    weight (a normal-force row, sum >= fmin). `w0` (6,) is the last column.
     Each generator g (a row, contact frame) maps to g Ad^-T(R, x - p)^T (wrench_to_world_matrix
     moved to p), all contacts in one batched product.
     """
