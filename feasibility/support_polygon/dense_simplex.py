@@ -57,8 +57,9 @@ def leaving_row(t: np.ndarray, basis: np.ndarray, j: int, *,
                 bland: bool) -> tuple[int, float, float]:
     """The ratio test min b_r / T_rj over T_rj > PIVOT (b clipped at 0) for entering column j.
 
-    Ties (within 1e-12) leave by the lowest basic index when `bland`, else the first row. The
-    m entries are few: plain Python floats are cheaper here than numpy calls.
+    Ties (within 1e-12) leave by the lowest basic index when `bland`, else by the largest
+    pivot entry (the stabler pivot; on the degenerate vertices of the support LPs it also takes
+    fewer pivots). The m entries are few: plain Python floats are cheaper than numpy calls.
 
     Returns:
         (row r, pivot entry T_rj, b_r), or (-1, 0.0, 0.0) if no entry is above PIVOT.
@@ -70,7 +71,7 @@ def leaving_row(t: np.ndarray, basis: np.ndarray, j: int, *,
         a = column[i]
         if a > PIVOT:
             ratio = rhs[i] / a if rhs[i] > 0.0 else 0.0
-            if ratio < best:
+            if ratio < best - 1e-12 or (ratio <= best + 1e-12 and a > column[r]):
                 best, r = ratio, i
     if r < 0:
         return -1, 0.0, 0.0
