@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from scipy.linalg.blas import dger
 
 from feasibility.exceptions import NumericalError
 
@@ -45,10 +46,17 @@ def tableau(a: np.ndarray, b: np.ndarray, costs: np.ndarray, basis: np.ndarray) 
                       - costs[:, basis] @ body])
 
 
-def pivot(t: np.ndarray, basis: np.ndarray, r: int, j: int) -> None:
-    """Make column j basic in row r: one rank-1 update of the whole tableau, in place."""
-    row = t[r] / t[r, j]
-    t -= t[:, j, None] * row
+def pivot(t: np.ndarray, basis: np.ndarray, r: int, j: int, entry: float | None = None) -> None:
+    """Make column j basic in row r: one rank-1 update of the whole tableau, in place.
+
+    `entry` is T_rj if the caller has it. The update runs as BLAS dger on the Fortran-ordered
+    view t.T of a C-ordered tableau (one call instead of three numpy ones); should BLAS hand
+    back a copy instead (a tableau that is not C-contiguous), numpy does it.
+    """
+    row = t[r] * (1.0 / (t[r, j] if entry is None else entry))
+    view = t.T
+    if dger(-1.0, row, t[:, j].copy(), a=view, overwrite_a=True) is not view:
+        t -= t[:, j, None] * row  # dger worked on a copy: t is unchanged so far
     t[r] = row
     basis[r] = j
 
@@ -115,8 +123,5 @@ def iterate(t: np.ndarray, basis: np.ndarray, row: int, feas: float) -> int:
         if r < 0:
             raise NumericalError("support LP unbounded despite the clipping box")
         degenerate = degenerate + 1 if level <= feas else 0
-        pivot_row = t[r] * (1.0 / entry)  # pivot(t, basis, r, j), inline
-        t -= t[:, j, None] * pivot_row
-        t[r] = pivot_row
-        basis[r] = j
+        pivot(t, basis, r, j, entry)
     raise NumericalError(f"support LP simplex did not converge in {limit} pivots")

@@ -184,10 +184,7 @@ class SpanLp:
             r, entry, _ = leaving_row(t, basis, j, bland=stalled >= BLAND_AFTER)
             if r < 0:
                 raise NumericalError("support LP unbounded despite the clipping box")
-            row = t[r] * (1.0 / entry)  # the pivot, inline (dense_simplex.pivot)
-            t -= t[:, j, None] * row
-            t[r] = row
-            basis[r] = j
+            pivot(t, basis, r, j, entry)
             pivots += 1
             if pivots > limit:
                 raise NumericalError(f"support polygon walk did not close in {limit} pivots")

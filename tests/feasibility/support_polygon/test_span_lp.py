@@ -111,3 +111,22 @@ def test_walk_of_a_single_point_and_of_a_segment():
         points = span_lp.SpanLp(stance, centre=clip_box_centre(stance), box=10.0).walk()
         assert hausdorff(points, expected.vertices) <= 1e-12
         assert points.shape[0] <= 2
+
+
+def test_pivot_is_the_same_in_place_and_on_a_strided_tableau():
+    """BLAS updates a C-ordered tableau in place; a strided one takes the numpy path: same
+    result, equal to the pivot written out (row r / T_rj, others minus T_ij times it)."""
+    rng = np.random.default_rng(5)
+    start = rng.normal(size=(5, 7))
+    expected = start - np.outer(start[:, 2], start[1] / start[1, 2])
+    expected[1] = start[1] / start[1, 2]
+    contiguous = start.copy()
+    wide = np.zeros((5, 9))
+    wide[:, :7] = start
+    strided = wide[:, :7]  # rows 9 apart: not C-contiguous
+    for t in (contiguous, strided):
+        basis = np.arange(5)
+        dense_simplex.pivot(t, basis, 1, 2)
+        np.testing.assert_allclose(t, expected, atol=1e-14)
+        assert basis[1] == 2
+    assert not wide[:, 7:].any()
