@@ -292,8 +292,9 @@ def _build(stance: Stance, centre: tuple[float, float],
 
     Columns: the generators of :func:`_generators`, the four box slacks, the right-hand side;
     rows: the four balance equalities, the box rows sign (T x + c0)_axis + slack = box, the
-    convexity rows, then the cost rows -T (x, y) and the phase-1 cost. Rows are scaled to unit
-    max-norm and flipped to b >= 0. None if a zero row has b != 0 (nothing balances).
+    fmin and convexity rows, then the cost rows -T (x, y), the phase-1 cost and the composite
+    (cost of d = +x) + _BIG_M (phase-1 cost). Rows are scaled to unit max-norm and flipped to
+    b >= 0. None if a zero row has b != 0 (nothing balances).
     """
     px, py = centre
     w0, b_mat = stance.required_contact_wrench_affine()
