@@ -1,4 +1,4 @@
-r"""Static support polygon by Bretl-Lall incremental ray shooting (an LP projection).
+r"""Static support polygon by Bretl-Lall projection of the lifted LP (incremental ray shooting).
 
 The polygon is the projection onto the CoM's (x, y) of the lifted polytope
 
@@ -8,21 +8,29 @@ where F_i is contact i's wrench (world axes), G the contact map to the world ori
 w_0 + B c_xy the required contact wrench, affine in the CoM's horizontal position (thesis (3.52)
 with tau = r x f; loads included). This is Bretl & Lall (2008), "Testing static equilibrium for
 legged robots": maximising d . c_xy over the lifted polytope gives a support point of the
-polygon in direction d. Starting with three directions 120 degrees apart, beginning
-deterministically along +x, the inner polygon (hull of the support points) and the outer polygon
-(intersection of the support half-planes) are refined by shooting along the outward normal of
-the inner edge whose outer triangle reaches farthest, until every outer apex is within
-``tolerances.margin_band`` [m] of the inner polygon; merging vertices closer than that band
-adds at most another band, so the returned polygon is within 2 ``margin_band`` (Hausdorff) of
-the exact one. Its vertices are LP vertices: on exact polygons the tests find 1e-15 m.
+polygon in direction d; the inner polygon (hull of the support points) and the outer polygon
+(intersection of their support half-planes) bracket the exact one.
 
-The LPs (``lp_backend="simplex"``, the default) are those of :class:`SpanLp`: the span form of
-the contacts, about 8 rows, built once; between shots only the objective changes and each shot
-starts from the optimal basis of its neighbouring support point (a warm start). Each solve also
-returns the exact range of directions for which its point stays optimal; the outer polygon uses
-those support lines, so an edge whose two end points share an optimal direction is confirmed
-without a further LP. ``lp_backend="linprog"`` instead solves every shot cold on HiGHS
-(:func:`feasibility.lp.solve_lp`) in face (H) form: slower, and an independent check.
+``lp_backend="simplex"`` (the default) solves one LP, :class:`SpanLp` (the span form of the
+contacts, about 8-10 rows), and walks it around the polygon (:meth:`SpanLp.walk`, a parametric
+simplex): from the optimum for d = +x, each pivot brings in the column whose reduced cost turns
+negative first as d turns counter-clockwise, until the optimality ranges of the bases cover the
+whole circle. Consecutive support points then share a support line, so the outer polygon equals
+the inner one (the Bretl-Lall gap is zero on every edge) and the vertices are LP vertices, exact
+to the simplex's round-off (the tests find 1e-12 m against closed forms); vertices within
+``tolerances.margin_band`` [m] of their neighbours' segment are merged, so the result is within
+one ``margin_band`` (Hausdorff) of the exact polygon. If the walk fails numerically (no ratio
+row, or no closure within its pivot limit) the polygon comes from Bretl-Lall shots on the same
+LP instead (``extras["walk_failed"]`` says why), see below.
+
+Bretl-Lall shots (:func:`shoot_polygon`; ``lp_backend="linprog"``, and the simplex fallback):
+starting with three directions 120 degrees apart, beginning deterministically along +x, the
+polygon is refined by shooting along the outward normal of the inner edge whose outer triangle
+reaches farthest, until every outer apex is within ``margin_band`` of the inner polygon; merging
+adds at most another band, so that polygon is within 2 ``margin_band`` of the exact one. A shot's
+optimality range (simplex only) confirms edges without a further LP. ``linprog`` solves every
+shot cold on HiGHS (:func:`feasibility.lp.solve_lp`) in face (H) form: slower, and an
+independent check.
 
 An empty polygon is an infeasible LP. A direction in which the polygon is unbounded (force
 closure, e.g. a ceiling contact) is cut by a square clipping box of half-width ``clip_box``
@@ -73,7 +81,11 @@ Support = Callable[[float, object], SupportShot]
 
 def clip_box_centre(stance: Stance) -> np.ndarray:
     """Return the clipping box's centre: the mean contact position's (x, y) [m], shape (2,)."""
-    return np.mean([c.position[:2] for c in stance.contacts], axis=0)
+    x = y = 0.0
+    for contact in stance.contacts:
+        px, py, _ = contact.transform_contact_to_world.translation.tolist()
+        x, y = x + px, y + py
+    return np.array((x / len(stance.contacts), y / len(stance.contacts)))
 
 
 def compute(
@@ -87,16 +99,18 @@ def compute(
 
     Args:
         stance: contacts, mass, gravity and loads (fmax rows make the polygon mass-dependent).
-        tolerances: ``margin_band`` [m] is the accuracy goal (largest distance of the outer
-            approximation from the returned inner polygon), also used to merge vertices.
+        tolerances: ``margin_band`` [m] merges vertices within it of their neighbours'
+            segment; for Bretl-Lall shots it is also the accuracy goal (largest distance of the
+            outer approximation from the returned inner polygon).
         clip_box: half-width [m] of the clipping box around :func:`clip_box_centre`.
-        lp_backend: ``"simplex"`` (span-form LP, warm-started, with optimality ranges) or
-            ``"linprog"`` (face-form LP on HiGHS, one cold solve per shot).
+        lp_backend: ``"simplex"`` (span-form LP walked around the polygon by a parametric
+            simplex) or ``"linprog"`` (face-form LP on HiGHS, one cold solve per shot).
 
     Returns:
         A :class:`SupportPolygon` in world x-y [m], method ``"ray_shooting"``, ccw vertices;
-        ``extras`` holds ``"lps"`` (number of support LPs), ``"pivots"`` (simplex only) and
-        ``"lp_backend"``.
+        ``extras`` holds ``"lps"`` (number of support LPs: 1 for the walk), ``"pivots"``
+        (simplex only, phase 1 included), ``"lp_backend"`` and, if the walk failed and shots
+        replaced it, ``"walk_failed"`` (the reason).
 
     Raises:
         InvalidInputError: a bad option or a stance without contacts.
@@ -126,12 +140,19 @@ def compute(
         extras["lps"] = 1
         return SupportPolygon(PolygonKind.EMPTY, np.zeros((0, 2)), method="ray_shooting",
                               seconds=time.perf_counter() - start, extras=extras)
-    points, shots = shoot_polygon(support, tol=tolerances.margin_band, hint=hint)
+    ordered = False
+    if lp_backend == "simplex":
+        try:
+            points, shots, ordered = span.walk(), 1, True
+        except NumericalError as exc:  # round-off broke the walk: Bretl-Lall shots instead
+            extras["walk_failed"] = str(exc)
+    if not ordered:
+        points, shots = shoot_polygon(support, tol=tolerances.margin_band, hint=hint)
     extras["lps"] = shots
     if lp_backend == "simplex":
         extras["pivots"] = span.pivots
     return finish_polygon(points, tol=tolerances.margin_band, centre=centre, box=clip_box,
-                          method="ray_shooting", start=start, extras=extras)
+                          method="ray_shooting", start=start, extras=extras, ordered=ordered)
 
 
 def shoot_polygon(
@@ -199,6 +220,7 @@ def finish_polygon(
     method: str,
     start: float,
     extras: dict,
+    ordered: bool = False,
 ) -> SupportPolygon:
     """Return the :class:`SupportPolygon` of the convex hull of boundary points.
 
@@ -215,21 +237,24 @@ def finish_polygon(
         method: the method name to record.
         start: ``time.perf_counter()`` at the start of the computation.
         extras: extra information to record.
+        ordered: the points are already the ccw boundary of a convex set (repeats and
+            collinear points allowed): only the simplification runs, not the hull.
 
     Returns:
         The polygon, vertices ccw.
     """
-    hull = _convex_hull(np.asarray(points, dtype=float), tol)
-    on_box = np.max(np.abs(hull - centre), axis=1) >= box - tol
+    points = np.asarray(points, dtype=float)
+    hull = _simplify(points, tol) if ordered else _convex_hull(points, tol)
     if hull.shape[0] <= 2:
         kind = PolygonKind.POINT if hull.shape[0] == 1 else PolygonKind.SEGMENT
         return SupportPolygon(kind, hull, method=method, seconds=time.perf_counter() - start,
                               extras=extras)
-    nxt = np.roll(hull, -1, axis=0)
+    nxt = np.concatenate((hull[1:], hull[:1]))
     edges = nxt - hull
-    normals = np.column_stack([edges[:, 1], -edges[:, 0]]) / np.linalg.norm(edges, axis=1)[:, None]
+    normals = edges[:, ::-1] * _CW
+    normals /= np.hypot(edges[:, 0], edges[:, 1])[:, None]
     offsets = np.einsum("ij,ij->i", normals, hull)
-    unbounded = bool(np.any(on_box))
+    unbounded = float(np.abs(hull - centre).max()) >= box - tol
     if unbounded:
         box_side = np.zeros(hull.shape[0], dtype=bool)
         for axis in (0, 1):
@@ -243,6 +268,9 @@ def finish_polygon(
         method=method, seconds=time.perf_counter() - start,
         clip_box=box if unbounded else None, extras=extras,
     )
+
+
+_CW = np.array([1.0, -1.0])  # (e_x, e_y) -> (e_y, -e_x): the outward normal of a ccw edge
 
 
 # -- geometry helpers ---------------------------------------------------------------------------
@@ -308,6 +336,16 @@ def _convex_hull(points: np.ndarray, tol: float) -> np.ndarray:
             return chain
 
         pts = np.array(half(pts)[:-1] + half(pts[::-1])[:-1])
+    return _simplify(pts, tol, mean=points)
+
+
+def _simplify(pts: np.ndarray, tol: float, mean: np.ndarray | None = None) -> np.ndarray:
+    """Drop, from a convex ccw ring, the vertices within `tol` [m] of their neighbours' segment.
+
+    The closest such vertex goes first (a non-adjacent set per pass); 2 vertices within `tol`
+    are 1; a single vertex left is the mean of `mean` (default `pts`).
+    """
+    source = pts if mean is None else mean
     while pts.shape[0] >= 3:  # drop near-collinear vertices, a non-adjacent set per pass
         dist = _distances_to_neighbours(pts)
         candidates = np.nonzero(dist <= tol)[0]
@@ -321,17 +359,18 @@ def _convex_hull(points: np.ndarray, tol: float) -> np.ndarray:
     if pts.shape[0] == 2 and np.linalg.norm(pts[1] - pts[0]) <= tol:
         pts = pts[:1]
     if pts.shape[0] == 1:
-        return np.mean(points, axis=0, keepdims=True)
+        return np.mean(source, axis=0, keepdims=True)
     return pts
 
 
 def _distances_to_neighbours(pts: np.ndarray) -> np.ndarray:
     """Distance [m] of each vertex of a closed polygon to the segment joining its neighbours."""
-    prev, nxt = np.roll(pts, 1, axis=0), np.roll(pts, -1, axis=0)
-    edge = nxt - prev
-    length2 = np.maximum(np.einsum("ij,ij->i", edge, edge), 1e-300)
-    t = np.clip(np.einsum("ij,ij->i", pts - prev, edge) / length2, 0.0, 1.0)
-    return np.linalg.norm(pts - prev - t[:, None] * edge, axis=1)
+    prev = np.concatenate((pts[-1:], pts[:-1]))
+    edge = np.concatenate((pts[1:], pts[:1])) - prev
+    rel = pts - prev
+    t = np.einsum("ij,ij->i", rel, edge) / np.maximum(np.einsum("ij,ij->i", edge, edge), 1e-300)
+    rel -= np.minimum(np.maximum(t, 0.0), 1.0)[:, None] * edge
+    return np.sqrt(np.einsum("ij,ij->i", rel, rel))
 
 
 def _left(o: np.ndarray, a: np.ndarray, p: np.ndarray) -> float:
