@@ -24,9 +24,15 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
-import scipy.sparse
 
 from feasibility.exceptions import NumericalError
+from feasibility.polyhedra.dd_adjacency import (
+    adjacent_pairs,
+    mark_row,
+    unpack_zero_sets,
+    word_count,
+)
+from feasibility.polyhedra.null_vectors import certify_rays
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 
 __all__ = [
@@ -37,18 +43,8 @@ __all__ = [
     "orthonormal_range",
 ]
 
-_PAIR_CHUNK = 4096  # candidate pairs tested at once
 _MAX_ZERO = 1e-8  # a ray whose zero band exceeds this cannot certify any incidence
-_DENSE_GRAM = 200_000  # common-row masks up to this many entries use a dense product
-_DIRECT_COMBINATORIAL = 2_000_000  # pairs x rays x rows up to which the exact test runs alone
 _EPS = float(np.finfo(float).eps)
-# Third-smallest eigenvalue of a common-row Gram matrix (rows at unit norm), relative to its
-# largest: above _RANK_POSITIVE (a relative singular value > 1e-4) the rank is certainly
-# dim - 2. Gram eigenvalues cannot certify a rank deficiency (their error is ~1e-16 |S|), so
-# the other pairs go to an SVD of the rows, which can (thresholds on sigma / sigma_max).
-_RANK_POSITIVE = 1e-8
-_SVD_POSITIVE = 1e-10
-_SVD_ZERO = 1e-13
 
 
 @dataclass(frozen=True)
@@ -110,15 +106,15 @@ def _unit_rows(matrix: np.ndarray, rel_tol: float) -> tuple[np.ndarray, np.ndarr
     return out, keep
 
 
-def _classify(values: np.ndarray, errors: np.ndarray, tol: Tolerances, row: int) -> np.ndarray:
-    """Return the sign (-1, 0, +1) of each scaled inner product, refusing ambiguous ones.
+def _check_signs(magnitude: np.ndarray, errors: np.ndarray, tol: Tolerances, row: int
+                 ) -> np.ndarray:
+    """Return which scaled inner products |s| are incidences, refusing ambiguous ones.
 
     A ray with a forward error estimate e (from :func:`_refine`) has zero band
     z = max(tol.zero, 4 e) and ambiguity band a = max(tol.ambiguous, 10 z): |s| <= z is an
     incidence, |s| >= a a strict sign, anything in between raises. A ray so ill-determined that
     z exceeds ``_MAX_ZERO`` cannot resolve any |s| < a and raises too.
     """
-    magnitude = np.abs(values)
     zero = np.maximum(tol.zero, 4.0 * errors)
     band = np.maximum(tol.ambiguous, 10.0 * zero)
     ambiguous = (magnitude < band) & ((magnitude > zero) | (zero > _MAX_ZERO))
@@ -130,122 +126,23 @@ def _classify(values: np.ndarray, errors: np.ndarray, tol: Tolerances, row: int)
             f"({zero[k]:.0e}, {band[k]:.0e}); the input is nearly degenerate: round or perturb "
             "it, or change Tolerances"
         )
-    signs = np.zeros(values.shape, dtype=np.int8)
-    signs[values > zero] = 1
-    signs[values < -zero] = -1
-    return signs
+    return magnitude <= zero
 
 
-def _refine(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray, dim: int
-            ) -> tuple[np.ndarray, np.ndarray]:
-    """Recompute rays as the null vectors of their incident rows, with forward error estimates.
+def _incidences(values: np.ndarray, errors: np.ndarray, tol: Tolerances, label: int
+                ) -> np.ndarray:
+    """Sign test of every ray on the row being inserted; return the indices of incident rays.
 
-    Each extreme ray spans null(W_Z) for its zero set Z (rank dim - 1). The SVD gives that
-    vector to working precision and its smallest nonzero singular value sigma; the estimate
-    of the ray's error is 8 eps sqrt(|Z|) / (sigma / sigma_max). Rows are stacked with zero
-    padding so that one batched SVD serves all rays.
+    ``values`` (the scaled inner products) is updated in place: incidences become exactly 0.
+    Only rays inside their own ambiguity band (|s| < max(tol.ambiguous, 40 e)) need the full
+    test of :func:`_check_signs`; the others have a certified strict sign.
     """
-    n = rays.shape[0]
-    if n == 0 or dim == 1:  # in one dimension the ray is +-1 itself: nothing to refine
-        return rays, np.zeros(n)
-    sizes = zero_sets.sum(axis=1)
-    stack = np.zeros((n, int(sizes.max()), dim))
-    ray_idx, row_idx = np.nonzero(zero_sets)
-    slot = np.arange(ray_idx.size) - np.repeat(np.cumsum(sizes) - sizes, sizes)
-    stack[ray_idx, slot] = work[row_idx]
-    _, sigma, vt = np.linalg.svd(stack, full_matrices=True)
-    null = vt[:, -1, :]
-    null *= np.sign(np.einsum("ij,ij->i", null, rays))[:, None]
-    top = np.maximum(sigma[:, 0], 1e-300)
-    relative = sigma[:, dim - 2] / top if dim >= 2 else np.ones(n)
-    errors = 8.0 * np.finfo(float).eps * np.sqrt(sizes) / np.maximum(relative, 1e-300)
-    return null, errors
-
-
-def _overlap_counts(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """|a_i & b_j| for boolean rows, by one BLAS product (exact in float64 up to 2^53).
-
-    A non-finite entry (seen once from a BLAS kernel on this kind of machine) falls back to an
-    integer product, so a count is never wrong.
-    """
-    counts = a.astype(np.float64) @ b.T.astype(np.float64)
-    if not np.all(np.isfinite(counts)):
-        counts = (a.astype(np.int32) @ b.T.astype(np.int32)).astype(np.float64)
-    return counts
-
-
-def _adjacent_pairs(
-    zero_sets: np.ndarray, pos: np.ndarray, neg: np.ndarray, dim: int, outer: np.ndarray,
-    work: np.ndarray,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Return the (pos, neg) ray index pairs that are adjacent.
-
-    Candidates must share at least dim - 2 zero rows. Each candidate is then decided by the
-    algebraic test, rank of its common rows = dim - 2, from the eigenvalues of the Gram matrix
-    sum_{j in common} w_j w_j^T (``outer`` holds the flattened w_j w_j^T). Candidates whose third
-    smallest eigenvalue is neither clearly zero nor clearly positive fall back to the exact
-    combinatorial test (no third ray's zero set contains the common set).
-    """
-    zp = zero_sets[pos]
-    zn = zero_sets[neg]
-    counts = _overlap_counts(zp, zn)  # |Z(p) & Z(n)| for every pair
-    ip, jn = np.nonzero(counts >= dim - 2)
-    if ip.size == 0 or dim <= 2:
-        return pos[ip], neg[jn]
-    if ip.size * zero_sets.size <= _DIRECT_COMBINATORIAL:  # small: the exact test is cheapest
-        keep = _no_third_ray_contains(zp[ip] & zn[jn], zero_sets)
-        return pos[ip[keep]], neg[jn[keep]]
-    keep = np.zeros(ip.size, dtype=bool)
-    unsure_idx: list[np.ndarray] = []
-    for start in range(0, ip.size, _PAIR_CHUNK):
-        sl = slice(start, start + _PAIR_CHUNK)
-        common = zp[ip[sl]] & zn[jn[sl]]
-        if common.size <= _DENSE_GRAM:
-            gram = (common.astype(float) @ outer).reshape(-1, dim, dim)
-        else:
-            gram = (scipy.sparse.csr_matrix(common, dtype=float) @ outer).reshape(-1, dim, dim)
-        eig = np.linalg.eigvalsh(gram)
-        level = eig[:, 2] / np.maximum(1.0, eig[:, -1])  # rank >= dim - 2 iff eig[2] > 0
-        keep[sl] = level > _RANK_POSITIVE  # certified: eigenvalue error is ~1e-16 |S|
-        unsure = np.flatnonzero(level <= _RANK_POSITIVE) + start
-        if unsure.size:
-            unsure_idx.append(unsure)
-    if unsure_idx:
-        idx = np.concatenate(unsure_idx)
-        keep[idx] = _rank_by_svd(zp[ip[idx]] & zn[jn[idx]], work, dim, zero_sets)
-    return pos[ip[keep]], neg[jn[keep]]
-
-
-def _no_third_ray_contains(common: np.ndarray, zero_sets: np.ndarray) -> np.ndarray:
-    """The exact combinatorial test: only the pair's own two rays contain the common set."""
-    containing = _overlap_counts(common, zero_sets) >= common.sum(axis=1)[:, None] - 0.5
-    return containing.sum(axis=1) == 2
-
-
-def _rank_by_svd(common: np.ndarray, work: np.ndarray, dim: int, zero_sets: np.ndarray
-                 ) -> np.ndarray:
-    """Adjacency of pairs the Gram test could not certify: SVD of the common rows themselves.
-
-    Singular values carry an absolute error of ~1e-16, so sigma_{dim-2} / sigma_1 above
-    _SVD_POSITIVE certifies rank dim - 2 (adjacent) and below _SVD_ZERO certifies rank < dim - 2
-    (not adjacent). The rare pairs in between get the exact combinatorial test.
-    """
-    result = np.zeros(common.shape[0], dtype=bool)
-    for start in range(0, common.shape[0], _PAIR_CHUNK):
-        block = common[start : start + _PAIR_CHUNK]
-        sizes = block.sum(axis=1)
-        stack = np.zeros((block.shape[0], max(int(sizes.max()), dim), dim))
-        pair_idx, row_idx = np.nonzero(block)
-        slot = np.arange(pair_idx.size) - np.repeat(np.cumsum(sizes) - sizes, sizes)
-        stack[pair_idx, slot] = work[row_idx]
-        sigma = np.linalg.svd(stack, compute_uv=False)
-        level = sigma[:, dim - 3] / np.maximum(sigma[:, 0], 1e-300)
-        adjacent = level > _SVD_POSITIVE
-        unclear = np.flatnonzero((level >= _SVD_ZERO) & ~adjacent)
-        if unclear.size:
-            adjacent[unclear] = _no_third_ray_contains(block[unclear], zero_sets)
-        result[start : start + block.shape[0]] = adjacent
-    return result
+    near = np.flatnonzero(np.abs(values) < np.maximum(tol.ambiguous, 40.0 * errors))
+    if near.size == 0:
+        return near
+    zeros = near[_check_signs(np.abs(values[near]), errors[near], tol, label)]
+    values[zeros] = 0.0
+    return zeros
 
 
 def _insertion_order(work: np.ndarray, start: np.ndarray) -> np.ndarray:
@@ -298,43 +195,35 @@ def _double_description(work: np.ndarray, dim: int, labels: np.ndarray, tol: Tol
     outer = np.einsum("ij,ik->ijk", work, work).reshape(n_work, dim * dim)
     rays = np.linalg.inv(work[:dim]).T  # row j satisfies work[:dim] @ ray_j = e_j
     rays /= np.linalg.norm(rays, axis=1, keepdims=True)
-    zero_sets = np.zeros((dim, n_work), dtype=bool)
-    zero_sets[:, :dim] = ~np.eye(dim, dtype=bool)
-    rays, errors = _refine(rays, zero_sets[:, :dim], work[:dim], dim)
+    start_zero = ~np.eye(dim, dtype=bool)
+    rays, errors = certify_rays(rays, start_zero, work[:dim], outer[:dim])
+    words = np.zeros((dim, word_count(n_work)), dtype=np.uint64)
+    for j in range(dim):
+        mark_row(words, np.flatnonzero(start_zero[:, j]), j)
     for i in range(dim, n_work):
         values = rays @ work[i]
-        signs = _classify(values, errors, tol, int(labels[i]))
-        pos = np.flatnonzero(signs > 0)
-        neg = np.flatnonzero(signs < 0)
-        zero_sets[:, i] = signs == 0
+        zeros = _incidences(values, errors, tol, int(labels[i]))
+        mark_row(words, zeros, i)
+        neg = np.flatnonzero(values < 0.0)
         if neg.size == 0:
             continue
-        if pos.size:  # only the rows inserted so far enter the adjacency test
-            ip, jn = _adjacent_pairs(zero_sets[:, : i + 1], pos, neg, dim, outer[: i + 1],
-                                     work[: i + 1])
+        pos = np.flatnonzero(values > 0.0)
+        ip, jn, common = adjacent_pairs(words, pos, neg, dim, work[: i + 1], outer[: i + 1])
+        keep = values >= 0.0
+        if ip.size:
+            new_rays = values[ip, None] * rays[jn] - values[jn, None] * rays[ip]
+            new_rays /= np.linalg.norm(new_rays, axis=1, keepdims=True)
+            mark_row(common, slice(None), i)
+            new_rays, new_errors = certify_rays(
+                new_rays, unpack_zero_sets(common, i + 1), work[: i + 1], outer[: i + 1])
+            rays = np.concatenate([rays[keep], new_rays])
+            errors = np.concatenate([errors[keep], new_errors])
+            words = np.concatenate([words[keep], common])
         else:
-            ip = jn = np.zeros(0, dtype=int)
-        new_rays = values[ip, None] * rays[jn] - values[jn, None] * rays[ip]
-        norms = np.linalg.norm(new_rays, axis=1)
-        new_rays /= norms[:, None]
-        new_zero = zero_sets[ip] & zero_sets[jn]
-        new_zero[:, i] = True
-        # Forward error of r = a r- - b r+ (unit parents with errors e, a and b computed to
-        # e + eps): (|a| e + |b| e + 2 (e + eps)) / |r|. Rays whose bound would widen the zero
-        # band beyond tol.zero are recomputed from their incident rows.
-        parent = np.maximum(errors[ip], errors[jn]) + 4 * _EPS
-        new_errors = (np.abs(values[ip]) + np.abs(values[jn]) + 2.0) * parent / norms
-        loose = np.flatnonzero(4.0 * new_errors > tol.zero)  # would widen the zero band
-        if loose.size:
-            new_rays[loose], new_errors[loose] = _refine(
-                new_rays[loose], new_zero[loose, : i + 1], work[: i + 1], dim)
-        survivors = signs >= 0
-        rays = np.vstack([rays[survivors], new_rays])
-        errors = np.concatenate([errors[survivors], new_errors])
-        zero_sets = np.vstack([zero_sets[survivors], new_zero])
+            rays, errors, words = rays[keep], errors[keep], words[keep]
         if rays.shape[0] == 0:
             break
-    return rays, zero_sets
+    return rays, unpack_zero_sets(words, n_work)
 
 
 def cone_generators(

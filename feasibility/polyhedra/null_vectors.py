@@ -1,0 +1,121 @@
+"""Extreme rays as null vectors of their zero sets, with forward error bounds (private).
+
+An extreme ray r of the double description is the unit null vector v of W = work[Z], the rows
+it lies on (rank dim - 1). Every sign test s = w . r (w a unit row) is then off by at most
+|r - v|, which these functions bound from above:
+
+- :func:`certify_rays`, a posteriori and cheap (a Gram matrix and a 6 x 6 inverse per ray):
+  with H = W^T W + |Z| r r^T, interlacing for a rank-one update gives lambda_min(H) <=
+  lambda_2(W^T W) = sigma_{dim-1}(W)^2 and lambda_min(H) >= 1 / ||H^-1||_F, so
+  sigma = ||H^-1||_F^(-1/2) is a lower bound on sigma_{dim-1}(W) (for any unit r). Then
+  sin angle(r, v) <= ||W r|| / sigma_{dim-1}, and |r - v| <= 2 (||W r|| + dim eps sqrt|Z|) / sigma,
+  the second term covering the rounding of the computed residual. A ray whose residual is above
+  its rounding level first takes Newton steps r <- r - H^-1 W^T W r on the bordered system.
+- :func:`svd_null_vectors`, the fallback for numerically singular H: the null vector from an SVD,
+  with error 8 eps sqrt|Z| / (sigma_{dim-1} / sigma_1).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["certify_rays", "svd_null_vectors"]
+
+_EPS = float(np.finfo(float).eps)
+_NEWTON_STEPS = 4  # at most; each squares the relative residual of an isolated null vector
+_SLACK = 4.0  # a residual within this factor of its rounding level takes no Newton step
+
+
+def svd_null_vectors(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray
+                     ) -> tuple[np.ndarray, np.ndarray]:
+    """Recompute rays as the null vectors of their incident rows, with forward error estimates.
+
+    The SVD gives null(W_Z) to working precision and its smallest nonzero singular value sigma;
+    the estimate of the ray's error is 8 eps sqrt(|Z|) / (sigma / sigma_max). Rows are stacked
+    with zero padding (to at least dim rows) so that one batched thin SVD serves all rays.
+    Returns the rays (unit norm, oriented as `rays`) and the estimates.
+    """
+    n, dim = rays.shape
+    if n == 0 or dim == 1:  # in one dimension the ray is +-1 itself: nothing to refine
+        return rays, np.zeros(n)
+    sizes = zero_sets.sum(axis=1)
+    stack = np.zeros((n, max(int(sizes.max()), dim), dim))
+    ray_idx, row_idx = np.nonzero(zero_sets)
+    slot = np.arange(ray_idx.size) - np.repeat(np.cumsum(sizes) - sizes, sizes)
+    stack[ray_idx, slot] = work[row_idx]
+    _, sigma, vt = np.linalg.svd(stack, full_matrices=False)
+    null = vt[:, -1, :]
+    null *= np.where(np.einsum("ij,ij->i", null, rays) < 0, -1.0, 1.0)[:, None]
+    relative = sigma[:, dim - 2] / np.maximum(sigma[:, 0], 1e-300)
+    return null, 8.0 * _EPS * np.sqrt(sizes) / np.maximum(relative, 1e-300)
+
+
+def _residuals(rays: np.ndarray, mask: np.ndarray, work: np.ndarray
+               ) -> tuple[np.ndarray, np.ndarray]:
+    """||W_Z r|| and W_Z^T W_Z r for each ray (mask: float 0/1 zero sets, shape (k, m))."""
+    rho = (rays @ work.T) * mask
+    return np.sqrt(np.einsum("ij,ij->i", rho, rho)), rho @ work
+
+
+def _bordered_inverse(gram: np.ndarray, rays: np.ndarray, sizes: np.ndarray
+                      ) -> tuple[np.ndarray, np.ndarray]:
+    """H^-1 for H = gram + |Z| r r^T, and the lower bound sigma on sigma_{dim-1}(W_Z).
+
+    sigma is 0 where H is numerically singular. The bound allows for the rounding of H
+    (2 dim |Z| eps) and of its inverse (relative 4 dim eps cond(H)).
+    """
+    dim = rays.shape[1]
+    h = gram + sizes[:, None, None] * (rays[:, :, None] * rays[:, None, :])
+    try:
+        inv = np.linalg.inv(h)
+    except np.linalg.LinAlgError:
+        return np.zeros_like(h), np.zeros(h.shape[0])
+    inv_norm = np.sqrt(np.einsum("kij,kij->k", inv, inv))
+    h_norm = np.sqrt(np.einsum("kij,kij->k", h, h))
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        lam = (1.0 - 4.0 * dim * _EPS * h_norm * inv_norm) / inv_norm
+        lam -= 2.0 * dim * (sizes + 1.0) * _EPS
+    lam = np.where(np.isfinite(lam) & (lam > 0), lam, 0.0)
+    return inv, np.sqrt(lam)
+
+
+def certify_rays(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray, outer: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """Return the rays, moved onto null(W_Z) where needed, and their forward error bounds.
+
+    Args:
+        rays: unit rays, shape (k, dim).
+        zero_sets: boolean zero sets over the rows of `work`, shape (k, m).
+        work: unit rows, shape (m, dim).
+        outer: their flattened outer products w w^T, shape (m, dim * dim).
+
+    Returns:
+        Unit rays (k, dim) and bounds e (k,) on |r - v| (see the module docstring). Rays whose
+        bordered matrix is numerically singular get the SVD null vector and estimate.
+    """
+    k, dim = rays.shape
+    if k == 0 or dim == 1:
+        return rays, np.zeros(k)
+    mask = zero_sets.astype(float)
+    sizes = mask.sum(axis=1)
+    gram = (mask @ outer).reshape(k, dim, dim)
+    rounding = 1.01 * dim * _EPS * np.sqrt(sizes)
+    rays = rays.copy()
+    residual, grad = _residuals(rays, mask, work)
+    inv, sigma = _bordered_inverse(gram, rays, sizes)
+    todo = np.flatnonzero((residual > _SLACK * rounding) & (sigma > 0))
+    for _ in range(_NEWTON_STEPS):
+        if todo.size == 0:
+            break
+        step = rays[todo] - np.einsum("kij,kj->ki", inv[todo], grad[todo])
+        rays[todo] = step / np.linalg.norm(step, axis=1, keepdims=True)
+        residual[todo], grad[todo] = _residuals(rays[todo], mask[todo], work)
+        inv[todo], sigma[todo] = _bordered_inverse(gram[todo], rays[todo], sizes[todo])
+        todo = todo[(residual[todo] > _SLACK * rounding[todo]) & (sigma[todo] > 0)]
+    with np.errstate(divide="ignore"):
+        errors = 2.0 * (residual + rounding) / sigma
+    singular = np.flatnonzero(~(sigma > 0))
+    if singular.size:
+        rays[singular], errors[singular] = svd_null_vectors(
+            rays[singular], zero_sets[singular], work)
+    return rays, errors
