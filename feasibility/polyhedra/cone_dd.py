@@ -44,6 +44,7 @@ __all__ = [
 ]
 
 _MAX_ZERO = 1e-8  # a ray whose zero band exceeds this cannot certify any incidence
+_SMALL_PRODUCT = 1 << 17  # multiply-adds per matrix product kept below OpenBLAS's threading
 _EPS = float(np.finfo(float).eps)
 
 
@@ -71,7 +72,8 @@ def null_space(matrix: np.ndarray, rel_tol: float) -> np.ndarray:
     n = matrix.shape[1]
     if matrix.shape[0] == 0:
         return np.eye(n)
-    _, sigma, vt = np.linalg.svd(matrix, full_matrices=True)
+    # vt is n x n either way; a tall matrix needs no left singular vectors beyond the first n
+    _, sigma, vt = np.linalg.svd(matrix, full_matrices=matrix.shape[0] < n)
     threshold = rel_tol * max(1.0, float(sigma[0]) if sigma.size else 0.0)
     rank = int(np.sum(sigma > threshold))
     return vt[rank:].T.copy()
@@ -162,9 +164,13 @@ def _insertion_order(work: np.ndarray, start: np.ndarray) -> np.ndarray:
     low = height <= 1e-3 * max(float(np.abs(height).max()), 1e-300)
     if np.all(low):
         return rest
-    section = work[rest[~low]] / height[~low, None]
-    directions = np.random.default_rng(0).normal(size=(work.shape[1], min(4 * rest.size, 4096)))
-    winners = np.argmax(section @ directions, axis=0)
+    section_t = (work[rest[~low]] / height[~low, None]).T
+    directions = np.random.default_rng(0).normal(size=(work.shape[1], min(4 * rest.size, 4096))).T
+    winners = np.empty(directions.shape[0], dtype=np.intp)
+    block = max(1, _SMALL_PRODUCT // section_t.size)  # products that BLAS runs on one thread
+    for start in range(0, directions.shape[0], block):
+        scores = directions[start : start + block] @ section_t
+        winners[start : start + block] = np.argmax(scores, axis=1)
     _, first = np.unique(winners, return_index=True)
     likely = rest[~low][winners[np.sort(first)]]
     ordered = np.concatenate([rest[low], likely])

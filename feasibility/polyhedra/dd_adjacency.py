@@ -49,56 +49,55 @@ def unpack_zero_sets(words: np.ndarray, n_rows: int) -> np.ndarray:
     return np.unpackbits(octets, axis=1, count=n_rows, bitorder="little").astype(bool)
 
 
-def _meeting(words: np.ndarray, others: np.ndarray, need: int) -> np.ndarray:
-    """Indices of the rows of `words` that share >= need bits with the union of `others`.
+_SHIFTS = np.arange(64, dtype=np.uint64)
 
-    A necessary condition, cheap to test, for sharing >= need bits with one of `others`.
-    """
-    union = np.bitwise_or.reduce(others, axis=0)
-    counts = np.bitwise_count(words & union)
-    if counts.shape[1] > 1:
-        counts = counts.sum(axis=1, dtype=np.int32)
-    else:
-        counts = counts[:, 0]
-    return np.flatnonzero(counts >= need)
+
+def _count(words: np.ndarray) -> np.ndarray:
+    """Set bits along the last axis of a word array."""
+    counts = np.bitwise_count(words)
+    return counts[..., 0] if counts.shape[-1] == 1 else counts.sum(axis=-1, dtype=np.int32)
+
+
+def _columns(union: np.ndarray) -> np.ndarray:
+    """Positions of the set bits of one packed zero set (w,), ascending."""
+    octets = np.ascontiguousarray(union, dtype="<u8").view(np.uint8)
+    return np.flatnonzero(np.unpackbits(octets, bitorder="little"))
+
+
+def _compress(words: np.ndarray, columns: np.ndarray) -> np.ndarray:
+    """Zero sets restricted to the rows `columns` and repacked: bit k is row columns[k]."""
+    bits = (words[:, columns >> 6] >> (columns & 63).astype(np.uint64)) & np.uint64(1)
+    n_out = word_count(columns.size)
+    if n_out > 1:
+        padded = np.zeros((words.shape[0], 64 * n_out), dtype=np.uint64)
+        padded[:, : columns.size] = bits
+        return (padded.reshape(-1, n_out, 64) << _SHIFTS).sum(axis=2, dtype=np.uint64)
+    return (bits << _SHIFTS[: columns.size]).sum(axis=1, dtype=np.uint64)[:, None]
 
 
 def _candidates(zp: np.ndarray, zn: np.ndarray, need: int) -> tuple[np.ndarray, np.ndarray]:
-    """Index pairs (i, j) with |zp_i & zn_j| >= need, in row-major order (one word at a time)."""
-    n_neg, n_words = zn.shape
-    step = max(1, _BLOCK // max(1, n_neg))
-    ip_parts, jn_parts = [], []
+    """Index pairs (i, j) with |zp_i & zn_j| >= need, in row-major order."""
+    if zn.shape[1] == 1:
+        return np.nonzero(np.bitwise_count(zp[:, 0, None] & zn[None, :, 0]) >= need)
+    step = max(1, _BLOCK // max(1, zn.size))
+    ip_parts, jn_parts = [np.zeros(0, dtype=np.intp)], [np.zeros(0, dtype=np.intp)]
     for start in range(0, zp.shape[0], step):
-        block = zp[start : start + step]
-        counts = np.bitwise_count(block[:, 0, None] & zn[None, :, 0])
-        if n_words > 3:  # more than 255 rows: count in uint16
-            counts = counts.astype(np.uint16)
-        for k in range(1, n_words):
-            counts += np.bitwise_count(block[:, k, None] & zn[None, :, k])
-        ip, jn = np.nonzero(counts >= need)
+        ip, jn = np.nonzero(_count(zp[start : start + step, None, :] & zn[None, :, :]) >= need)
         ip_parts.append(ip + start)
         jn_parts.append(jn)
-    if len(ip_parts) == 1:
-        return ip_parts[0], jn_parts[0]
-    empty = np.zeros(0, dtype=np.intp)
-    return np.concatenate([empty, *ip_parts]), np.concatenate([empty, *jn_parts])
+    return np.concatenate(ip_parts), np.concatenate(jn_parts)
 
 
-def _no_third_ray_contains(common: np.ndarray, words: np.ndarray, need: int) -> np.ndarray:
-    """The exact combinatorial test: only the pair's own two rays contain the common set.
-
-    Every common set has >= need rows, so only rays meeting their union in >= need rows can
-    contain one of them.
-    """
-    words = words[_meeting(words, common, need)]
-    n_rays, n_words = words.shape
-    step = max(1, _BLOCK // max(1, n_rays))
+def _no_third_ray_contains(common: np.ndarray, words: np.ndarray) -> np.ndarray:
+    """The exact combinatorial test: only the pair's own two rays contain the common set."""
+    if words.shape[1] == 1:
+        block = common[:, 0, None]
+        return np.count_nonzero((words[None, :, 0] & block) == block, axis=1) == 2
+    step = max(1, _BLOCK // max(1, words.size))
     out = np.empty(common.shape[0], dtype=bool)
     for start in range(0, common.shape[0], step):
-        block = common[start : start + step]
-        inside = (words[None, :, 0] & block[:, 0, None]) == block[:, 0, None]
-        for k in range(1, n_words):
-            inside &= (words[None, :, k] & block[:, k, None]) == block[:, k, None]
+        block = common[start : start + step, None, :]
+        inside = ((words[None, :, :] & block) == block).all(axis=-1)
         out[start : start + step] = np.count_nonzero(inside, axis=1) == 2
     return out
 
@@ -107,6 +106,10 @@ def adjacent_pairs(words: np.ndarray, pos: np.ndarray, neg: np.ndarray, dim: int
                    work: np.ndarray, outer: np.ndarray
                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Return the adjacent (pos, neg) ray pairs of the current cone and their common zero sets.
+
+    Every common set Z(r+) & Z(r-) lies in the union U of the zero sets of the rays r-, so all
+    zero sets are first restricted to U and repacked (U is small: the rays cut off by one row
+    share most of their rows), and only rays with >= dim - 2 zero rows in U take part.
 
     Args:
         words: packed zero sets of all current rays over the inserted rows, shape (r, w).
@@ -123,26 +126,33 @@ def adjacent_pairs(words: np.ndarray, pos: np.ndarray, neg: np.ndarray, dim: int
     if dim <= 2:  # every pair is adjacent (a pointed cone of dim <= 2 has <= 2 extreme rays)
         ip, jn = np.nonzero(np.ones((pos.size, neg.size), dtype=bool))
         return pos[ip], neg[jn], words[pos[ip]] & words[neg[jn]]
-    zn = words[neg]
-    pos = pos[_meeting(words[pos], zn, dim - 2)]
-    zp = words[pos]
-    ip, jn = _candidates(zp, zn, dim - 2)
-    common = zp[ip] & zn[jn]
+    need = dim - 2
+    columns = _columns(np.bitwise_or.reduce(words[neg], axis=0))
+    compact = _compress(words, columns)
+    enough = _count(compact) >= need
+    pos = pos[enough[pos]]
+    ip, jn = _candidates(compact[pos], compact[neg], need)
     if ip.size == 0:
-        return pos[ip], neg[jn], common
-    if ip.size * words.size <= _DIRECT_COMBINATORIAL:
-        keep = _no_third_ray_contains(common, words, dim - 2)
-    else:
-        keep = _algebraic_test(common, words, work, outer, dim)
-    return pos[ip[keep]], neg[jn[keep]], common[keep]
+        return pos[ip], neg[jn], words[:0]
+    pos, neg = pos[ip], neg[jn]
+    others = compact[enough]
+    if ip.size * others.size <= _DIRECT_COMBINATORIAL:
+        keep = _no_third_ray_contains(compact[pos] & compact[neg], others)
+        pos, neg = pos[keep], neg[keep]
+        return pos, neg, words[pos] & words[neg]
+    common = words[pos] & words[neg]
+    keep = _algebraic_test(common, others, compact[pos] & compact[neg], work, outer, dim)
+    return pos[keep], neg[keep], common[keep]
 
 
-def _algebraic_test(common: np.ndarray, words: np.ndarray, work: np.ndarray, outer: np.ndarray,
-                    dim: int) -> np.ndarray:
+def _algebraic_test(common: np.ndarray, others: np.ndarray, compact: np.ndarray,
+                    work: np.ndarray, outer: np.ndarray, dim: int) -> np.ndarray:
     """Adjacency by rank: eigenvalues of the common rows' Gram matrix, then an SVD of the rows.
 
     The Gram matrix sum_{j in common} w_j w_j^T certifies rank dim - 2 when its third-smallest
-    eigenvalue is clearly positive; the other pairs go to :func:`_rank_by_svd`.
+    eigenvalue is clearly positive; the other pairs go to :func:`_rank_by_svd`. ``common``
+    holds the pairs' common zero sets over all rows, ``compact`` the same restricted as
+    ``others`` (the zero sets of the rays that may contain them) for the combinatorial test.
     """
     n_rows = work.shape[0]
     keep = np.zeros(common.shape[0], dtype=bool)
@@ -162,12 +172,12 @@ def _algebraic_test(common: np.ndarray, words: np.ndarray, work: np.ndarray, out
             unsure_idx.append(unsure)
     if unsure_idx:
         idx = np.concatenate(unsure_idx)
-        keep[idx] = _rank_by_svd(common[idx], words, work, dim)
+        keep[idx] = _rank_by_svd(common[idx], others, compact[idx], work, dim)
     return keep
 
 
-def _rank_by_svd(common: np.ndarray, words: np.ndarray, work: np.ndarray, dim: int
-                 ) -> np.ndarray:
+def _rank_by_svd(common: np.ndarray, others: np.ndarray, compact: np.ndarray, work: np.ndarray,
+                 dim: int) -> np.ndarray:
     """Adjacency of pairs the Gram test could not certify: SVD of the common rows themselves.
 
     Singular values carry an absolute error of ~1e-16, so sigma_{dim-2} / sigma_1 above
@@ -189,6 +199,6 @@ def _rank_by_svd(common: np.ndarray, words: np.ndarray, work: np.ndarray, dim: i
         adjacent = level > _SVD_POSITIVE
         unclear = np.flatnonzero((level >= _SVD_ZERO) & ~adjacent)
         if unclear.size:
-            adjacent[unclear] = _no_third_ray_contains(common[start + unclear], words, dim - 2)
+            adjacent[unclear] = _no_third_ray_contains(compact[start + unclear], others)
         result[start : start + block.shape[0]] = adjacent
     return result

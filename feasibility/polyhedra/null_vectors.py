@@ -50,19 +50,18 @@ def svd_null_vectors(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray
     return null, 8.0 * _EPS * np.sqrt(sizes) / np.maximum(relative, 1e-300)
 
 
-def _residuals(rays: np.ndarray, mask: np.ndarray, work: np.ndarray
-               ) -> tuple[np.ndarray, np.ndarray]:
-    """||W_Z r|| and W_Z^T W_Z r for each ray (mask: float 0/1 zero sets, shape (k, m))."""
-    rho = (rays @ work.T) * mask
-    return np.sqrt(np.einsum("ij,ij->i", rho, rho)), rho @ work
+def _residuals(rays: np.ndarray, mask: np.ndarray, work: np.ndarray) -> np.ndarray:
+    """W_Z r for each ray, as a (k, m) array that is zero off the zero set (mask: float 0/1)."""
+    return (rays @ work.T) * mask
 
 
-def _bordered_inverse(gram: np.ndarray, rays: np.ndarray, sizes: np.ndarray
-                      ) -> tuple[np.ndarray, np.ndarray]:
+def _sigma_lower(gram: np.ndarray, rays: np.ndarray, sizes: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray]:
     """H^-1 for H = gram + |Z| r r^T, and the lower bound sigma on sigma_{dim-1}(W_Z).
 
-    sigma is 0 where H is numerically singular. The bound allows for the rounding of H
-    (2 dim |Z| eps) and of its inverse (relative 4 dim eps cond(H)).
+    lambda_min(H) >= 1 / ||H^-1||_F, less the rounding of H (||dH|| <= 2 dim |Z| eps) and of
+    the computed inverse (relative 4 dim eps cond(H), with ||H||_F <= 2 |Z|): 10 dim (|Z| + 1)
+    eps in all. sigma is 0 where that leaves nothing (H numerically singular).
     """
     dim = rays.shape[1]
     h = gram + sizes[:, None, None] * (rays[:, :, None] * rays[:, None, :])
@@ -70,13 +69,8 @@ def _bordered_inverse(gram: np.ndarray, rays: np.ndarray, sizes: np.ndarray
         inv = np.linalg.inv(h)
     except np.linalg.LinAlgError:
         return np.zeros_like(h), np.zeros(h.shape[0])
-    inv_norm = np.sqrt(np.einsum("kij,kij->k", inv, inv))
-    h_norm = np.sqrt(np.einsum("kij,kij->k", h, h))
-    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        lam = (1.0 - 4.0 * dim * _EPS * h_norm * inv_norm) / inv_norm
-        lam -= 2.0 * dim * (sizes + 1.0) * _EPS
-    lam = np.where(np.isfinite(lam) & (lam > 0), lam, 0.0)
-    return inv, np.sqrt(lam)
+    lam = 1.0 / np.sqrt(np.einsum("kij,kij->k", inv, inv)) - 10.0 * dim * (sizes + 1.0) * _EPS
+    return inv, np.sqrt(np.maximum(lam, 0.0))
 
 
 def certify_rays(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray, outer: np.ndarray
@@ -100,22 +94,25 @@ def certify_rays(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray, oute
     sizes = mask.sum(axis=1)
     gram = (mask @ outer).reshape(k, dim, dim)
     rounding = 1.01 * dim * _EPS * np.sqrt(sizes)
-    rays = rays.copy()
-    residual, grad = _residuals(rays, mask, work)
-    inv, sigma = _bordered_inverse(gram, rays, sizes)
+    rho = _residuals(rays, mask, work)
+    residual = np.sqrt(np.einsum("ij,ij->i", rho, rho))
+    inv, sigma = _sigma_lower(gram, rays, sizes)
     todo = np.flatnonzero((residual > _SLACK * rounding) & (sigma > 0))
+    if todo.size:
+        rays = rays.copy()
     for _ in range(_NEWTON_STEPS):
         if todo.size == 0:
             break
-        step = rays[todo] - np.einsum("kij,kj->ki", inv[todo], grad[todo])
+        step = rays[todo] - np.einsum("kij,kj->ki", inv[todo], rho[todo] @ work)
         rays[todo] = step / np.linalg.norm(step, axis=1, keepdims=True)
-        residual[todo], grad[todo] = _residuals(rays[todo], mask[todo], work)
-        inv[todo], sigma[todo] = _bordered_inverse(gram[todo], rays[todo], sizes[todo])
+        rho[todo] = _residuals(rays[todo], mask[todo], work)
+        residual[todo] = np.sqrt(np.einsum("ij,ij->i", rho[todo], rho[todo]))
+        inv[todo], sigma[todo] = _sigma_lower(gram[todo], rays[todo], sizes[todo])
         todo = todo[(residual[todo] > _SLACK * rounding[todo]) & (sigma[todo] > 0)]
-    with np.errstate(divide="ignore"):
-        errors = 2.0 * (residual + rounding) / sigma
-    singular = np.flatnonzero(~(sigma > 0))
-    if singular.size:
-        rays[singular], errors[singular] = svd_null_vectors(
-            rays[singular], zero_sets[singular], work)
+    singular = sigma <= 0.0
+    errors = 2.0 * (residual + rounding) / np.where(singular, 1.0, sigma)
+    if np.any(singular):
+        idx = np.flatnonzero(singular)
+        rays = rays.copy()
+        rays[idx], errors[idx] = svd_null_vectors(rays[idx], zero_sets[idx], work)
     return rays, errors
