@@ -131,20 +131,9 @@ def _check_signs(magnitude: np.ndarray, errors: np.ndarray, tol: Tolerances, row
     return magnitude <= zero
 
 
-def _incidences(values: np.ndarray, errors: np.ndarray, tol: Tolerances, label: int
-                ) -> np.ndarray:
-    """Sign test of every ray on the row being inserted; return the indices of incident rays.
-
-    ``values`` (the scaled inner products) is updated in place: incidences become exactly 0.
-    Only rays inside their own ambiguity band (|s| < max(tol.ambiguous, 40 e)) need the full
-    test of :func:`_check_signs`; the others have a certified strict sign.
-    """
-    near = np.flatnonzero(np.abs(values) < np.maximum(tol.ambiguous, 40.0 * errors))
-    if near.size == 0:
-        return near
-    zeros = near[_check_signs(np.abs(values[near]), errors[near], tol, label)]
-    values[zeros] = 0.0
-    return zeros
+def _near(values: np.ndarray, errors: np.ndarray, tol: Tolerances) -> np.ndarray:
+    """Indices of the rays whose sign is not certified strict: |s| < max(tol.ambiguous, 40 e)."""
+    return np.flatnonzero(np.abs(values) < np.maximum(tol.ambiguous, 40.0 * errors))
 
 
 def _insertion_order(work: np.ndarray, start: np.ndarray) -> np.ndarray:
@@ -206,29 +195,45 @@ def _double_description(work: np.ndarray, dim: int, labels: np.ndarray, tol: Tol
     words = np.zeros((dim, word_count(n_work)), dtype=np.uint64)
     for j in range(dim):
         mark_row(words, np.flatnonzero(start_zero[:, j]), j)
+    # Rays [0, certified) carry a posteriori bounds (certify_rays); the rays after them were
+    # derived since and carry a priori bounds until a sign test needs better (see below).
+    certified = dim
     for i in range(dim, n_work):
         values = rays @ work[i]
-        zeros = _incidences(values, errors, tol, int(labels[i]))
-        mark_row(words, zeros, i)
+        near = _near(values, errors, tol)
+        if near.size and near[-1] >= certified:  # a derived ray is near: certify all of them
+            rays[certified:], errors[certified:] = certify_rays(
+                rays[certified:], unpack_zero_sets(words[certified:], i), work[:i], outer[:i])
+            values[certified:] = rays[certified:] @ work[i]
+            certified = rays.shape[0]
+            near = _near(values, errors, tol)
+        if near.size:
+            zeros = near[_check_signs(np.abs(values[near]), errors[near], tol, int(labels[i]))]
+            values[zeros] = 0.0
+            mark_row(words, zeros, i)
         neg = np.flatnonzero(values < 0.0)
         if neg.size == 0:
             continue
         pos = np.flatnonzero(values > 0.0)
         ip, jn, common = adjacent_pairs(words, pos, neg, dim, work[: i + 1], outer[: i + 1])
         keep = values >= 0.0
-        if ip.size:
-            new_rays = values[ip, None] * rays[jn] - values[jn, None] * rays[ip]
-            new_rays /= np.linalg.norm(new_rays, axis=1, keepdims=True)
-            mark_row(common, slice(None), i)
-            new_rays, new_errors = certify_rays(
-                new_rays, unpack_zero_sets(common, i + 1), work[: i + 1], outer[: i + 1])
-            rays = np.concatenate([rays[keep], new_rays])
-            errors = np.concatenate([errors[keep], new_errors])
-            words = np.concatenate([words[keep], common])
-        else:
-            rays, errors, words = rays[keep], errors[keep], words[keep]
+        certified = int(np.count_nonzero(keep[:certified]))
+        a, b = values[ip], values[jn]  # a > 0 > b
+        new_rays = a[:, None] * rays[jn] - b[:, None] * rays[ip]
+        norms = np.sqrt(np.einsum("ij,ij->i", new_rays, new_rays))
+        new_rays /= norms[:, None]
+        mark_row(common, slice(None), i)
+        # A priori forward error of r = a r- - b r+ (unit parents with errors e, a and b
+        # computed to e + eps): (|a| e + |b| e + 2 (e + eps)) / |r|.
+        new_errors = (a - b + 2.0) * (np.maximum(errors[ip], errors[jn]) + 4.0 * _EPS) / norms
+        rays = np.concatenate([rays[keep], new_rays])
+        errors = np.concatenate([errors[keep], new_errors])
+        words = np.concatenate([words[keep], common])
         if rays.shape[0] == 0:
             break
+    if certified < rays.shape[0]:  # the output rays to working precision
+        rays[certified:], errors[certified:] = certify_rays(
+            rays[certified:], unpack_zero_sets(words[certified:], n_work), work, outer)
     return rays, unpack_zero_sets(words, n_work)
 
 

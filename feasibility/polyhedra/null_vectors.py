@@ -50,9 +50,11 @@ def svd_null_vectors(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray
     return null, 8.0 * _EPS * np.sqrt(sizes) / np.maximum(relative, 1e-300)
 
 
-def _residuals(rays: np.ndarray, mask: np.ndarray, work: np.ndarray) -> np.ndarray:
-    """W_Z r for each ray, as a (k, m) array that is zero off the zero set (mask: float 0/1)."""
-    return (rays @ work.T) * mask
+def _residuals(rays: np.ndarray, ray_idx: np.ndarray, rows: np.ndarray, k: int
+               ) -> tuple[np.ndarray, np.ndarray]:
+    """Entries w_j . r of W_Z r for each (ray, row) incidence, and ||W_Z r|| for each ray."""
+    rho = np.einsum("ij,ij->i", rays[ray_idx], rows)
+    return rho, np.sqrt(np.bincount(ray_idx, weights=rho * rho, minlength=k))
 
 
 def _sigma_lower(gram: np.ndarray, rays: np.ndarray, sizes: np.ndarray
@@ -77,9 +79,13 @@ def certify_rays(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray, oute
                  ) -> tuple[np.ndarray, np.ndarray]:
     """Return the rays, moved onto null(W_Z) where needed, and their forward error bounds.
 
+    Sums run over the incidences (ray, row) only, so the cost is proportional to the sizes
+    of the zero sets, not to the number of rows.
+
     Args:
         rays: unit rays, shape (k, dim).
-        zero_sets: boolean zero sets over the rows of `work`, shape (k, m).
+        zero_sets: boolean zero sets over the rows of `work`, shape (k, m); every ray lies on
+            at least one row.
         work: unit rows, shape (m, dim).
         outer: their flattened outer products w w^T, shape (m, dim * dim).
 
@@ -90,29 +96,28 @@ def certify_rays(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray, oute
     k, dim = rays.shape
     if k == 0 or dim == 1:
         return rays, np.zeros(k)
-    mask = zero_sets.astype(float)
-    sizes = mask.sum(axis=1)
-    gram = (mask @ outer).reshape(k, dim, dim)
+    ray_idx, row_idx = np.nonzero(zero_sets)  # ray-major
+    rows = work[row_idx]
+    sizes = np.bincount(ray_idx, minlength=k).astype(float)
+    starts = np.cumsum(sizes, dtype=np.intp) - sizes.astype(np.intp)
+    gram = np.add.reduceat(outer[row_idx], starts, axis=0).reshape(k, dim, dim)
     rounding = 1.01 * dim * _EPS * np.sqrt(sizes)
-    rho = _residuals(rays, mask, work)
-    residual = np.sqrt(np.einsum("ij,ij->i", rho, rho))
+    rays = rays.copy()
+    rho, residual = _residuals(rays, ray_idx, rows, k)
     inv, sigma = _sigma_lower(gram, rays, sizes)
     todo = np.flatnonzero((residual > _SLACK * rounding) & (sigma > 0))
-    if todo.size:
-        rays = rays.copy()
     for _ in range(_NEWTON_STEPS):
         if todo.size == 0:
             break
-        step = rays[todo] - np.einsum("kij,kj->ki", inv[todo], rho[todo] @ work)
+        grad = np.add.reduceat(rho[:, None] * rows, starts, axis=0)  # W_Z^T W_Z r
+        step = rays[todo] - np.einsum("kij,kj->ki", inv[todo], grad[todo])
         rays[todo] = step / np.linalg.norm(step, axis=1, keepdims=True)
-        rho[todo] = _residuals(rays[todo], mask[todo], work)
-        residual[todo] = np.sqrt(np.einsum("ij,ij->i", rho[todo], rho[todo]))
+        rho, residual = _residuals(rays, ray_idx, rows, k)
         inv[todo], sigma[todo] = _sigma_lower(gram[todo], rays[todo], sizes[todo])
         todo = todo[(residual[todo] > _SLACK * rounding[todo]) & (sigma[todo] > 0)]
     singular = sigma <= 0.0
     errors = 2.0 * (residual + rounding) / np.where(singular, 1.0, sigma)
     if np.any(singular):
         idx = np.flatnonzero(singular)
-        rays = rays.copy()
         rays[idx], errors[idx] = svd_null_vectors(rays[idx], zero_sets[idx], work)
     return rays, errors
