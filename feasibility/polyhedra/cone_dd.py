@@ -214,8 +214,7 @@ def _double_description(work: np.ndarray, dim: int, labels: np.ndarray, tol: Tol
         neg = np.flatnonzero(values < 0.0)
         if neg.size == 0:
             continue
-        pos = np.flatnonzero(values > 0.0)
-        ip, jn, common = adjacent_pairs(words, pos, neg, dim, work[: i + 1], outer[: i + 1])
+        ip, jn, common = adjacent_pairs(words, values, neg, dim, work[: i + 1], outer[: i + 1])
         keep = values >= 0.0
         certified = int(np.count_nonzero(keep[:certified]))
         a, b = values[ip], values[jn]  # a > 0 > b

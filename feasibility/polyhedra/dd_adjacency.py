@@ -92,29 +92,29 @@ def _no_third_ray_contains(common: np.ndarray, words: np.ndarray) -> np.ndarray:
     """The exact combinatorial test: only the pair's own two rays contain the common set."""
     if words.shape[1] == 1:
         block = common[:, 0, None]
-        return np.count_nonzero((words[None, :, 0] & block) == block, axis=1) == 2
+        return np.add.reduce((words[None, :, 0] & block) == block, axis=1, dtype=np.intp) == 2
     step = max(1, _BLOCK // max(1, words.size))
     out = np.empty(common.shape[0], dtype=bool)
     for start in range(0, common.shape[0], step):
         block = common[start : start + step, None, :]
         inside = ((words[None, :, :] & block) == block).all(axis=-1)
-        out[start : start + step] = np.count_nonzero(inside, axis=1) == 2
+        out[start : start + step] = np.add.reduce(inside, axis=1, dtype=np.intp) == 2
     return out
 
 
-def adjacent_pairs(words: np.ndarray, pos: np.ndarray, neg: np.ndarray, dim: int,
+def adjacent_pairs(words: np.ndarray, values: np.ndarray, neg: np.ndarray, dim: int,
                    work: np.ndarray, outer: np.ndarray
                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Return the adjacent (pos, neg) ray pairs of the current cone and their common zero sets.
+    """Return the adjacent (r+, r-) ray pairs of the current cone and their common zero sets.
 
-    Every common set Z(r+) & Z(r-) lies in the union U of the zero sets of the rays r-, so all
-    zero sets are first restricted to U and repacked (U is small: the rays cut off by one row
-    share most of their rows), and only rays with >= dim - 2 zero rows in U take part.
+    Every common set Z(r+) & Z(r-) lies in the union U of the zero sets of the rays r-, so
+    only rays with >= dim - 2 zero rows in U take part, and their zero sets are restricted to
+    U and repacked (U is small: the rays cut off by one row share most of their rows).
 
     Args:
         words: packed zero sets of all current rays over the inserted rows, shape (r, w).
-        pos: indices of the rays strictly inside the new half-space.
-        neg: indices of the rays strictly outside it.
+        values: the rays' scaled products with the new row (> 0 inside, < 0 cut off, 0 on it).
+        neg: indices of the rays cut off (values < 0), not empty.
         dim: dimension of the cone.
         work: the inserted rows (unit norm), in insertion order, shape (k, dim).
         outer: their flattened outer products w_j w_j^T, shape (k, dim * dim).
@@ -124,24 +124,25 @@ def adjacent_pairs(words: np.ndarray, pos: np.ndarray, neg: np.ndarray, dim: int
         zero set Z(r+) & Z(r-) of each pair.
     """
     if dim <= 2:  # every pair is adjacent (a pointed cone of dim <= 2 has <= 2 extreme rays)
+        pos = np.flatnonzero(values > 0.0)
         ip, jn = np.nonzero(np.ones((pos.size, neg.size), dtype=bool))
         return pos[ip], neg[jn], words[pos[ip]] & words[neg[jn]]
     need = dim - 2
-    columns = _columns(np.bitwise_or.reduce(words[neg], axis=0))
-    compact = _compress(words, columns)
-    enough = _count(compact) >= need
-    pos = pos[enough[pos]]
-    ip, jn = _candidates(compact[pos], compact[neg], need)
-    if ip.size == 0:
-        return pos[ip], neg[jn], words[:0]
-    pos, neg = pos[ip], neg[jn]
-    others = compact[enough]
-    if ip.size * others.size <= _DIRECT_COMBINATORIAL:
-        keep = _no_third_ray_contains(compact[pos] & compact[neg], others)
-        pos, neg = pos[keep], neg[keep]
+    union = np.bitwise_or.reduce(words[neg], axis=0)
+    taking = np.flatnonzero(_count(words & union) >= need)  # includes every r-
+    compact = _compress(words[taking], _columns(union))
+    side = values[taking]
+    pos_c = np.flatnonzero(side > 0.0)
+    neg_c = np.flatnonzero(side < 0.0)
+    ip, jn = _candidates(compact[pos_c], compact[neg_c], need)
+    pos_c, neg_c = pos_c[ip], neg_c[jn]
+    if ip.size == 0 or ip.size * compact.size <= _DIRECT_COMBINATORIAL:
+        keep = _no_third_ray_contains(compact[pos_c] & compact[neg_c], compact)
+        pos, neg = taking[pos_c[keep]], taking[neg_c[keep]]
         return pos, neg, words[pos] & words[neg]
+    pos, neg = taking[pos_c], taking[neg_c]
     common = words[pos] & words[neg]
-    keep = _algebraic_test(common, others, compact[pos] & compact[neg], work, outer, dim)
+    keep = _algebraic_test(common, compact, compact[pos_c] & compact[neg_c], work, outer, dim)
     return pos[keep], neg[keep], common[keep]
 
 
