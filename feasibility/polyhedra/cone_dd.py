@@ -8,14 +8,20 @@ Numerics (thesis-ch3.md section 11; the thesis gives no tolerances, A12):
 
 - every row of M and E and every ray is kept at unit Euclidean norm, so the sign test ``s = m . r``
   compares dimensionless numbers;
-- ``|s| <= tol.zero`` is an incidence (r lies on the hyperplane of m); ``|s| >= tol.ambiguous``
-  is a strict sign; anything in between raises :class:`NumericalError` instead of guessing, so
-  a near-degenerate input never silently loses a ray;
+- every ray carries a forward error bound e; with z = max(tol.zero, 4 e), ``|s| <= z`` is an
+  incidence (r lies on the hyperplane of m), ``|s| >= max(tol.ambiguous, 10 z)`` a strict sign,
+  and anything in between raises :class:`NumericalError` instead of guessing, so a
+  near-degenerate input never silently loses a ray;
+- a new ray r = a r- - b r+ gets the a priori bound ((|a| + |b|) e + 2 (e + eps)) / |r| from its
+  parents; as soon as a sign test cannot be decided with it, every ray derived since the last
+  time is certified a posteriori from its zero set (:mod:`feasibility.polyhedra.null_vectors`),
+  which also gives the output rays to working precision;
 - incidence sets of new rays are inherited combinatorially (Z(new) = Z(r+) & Z(r-) + {row}),
-  which is exact, rather than recomputed from rounded values;
-- adjacency (Fukuda & Prodon 1996, Props. 7-8): r+ and r- must share at least dim - 2 zero rows;
-  the algebraic test (those rows have rank dim - 2) decides, and where its rank is numerically
-  unclear the combinatorial test (no third ray's zero set contains the common set) does.
+  which is exact, rather than recomputed from rounded values; they are packed bitsets;
+- adjacency (Fukuda & Prodon 1996, Props. 7-8, :mod:`feasibility.polyhedra.dd_adjacency`): r+
+  and r- must share at least dim - 2 zero rows and no third ray's zero set may contain the common
+  set (exact on the exact zero sets); very large candidate sets use the algebraic test (rank
+  dim - 2) instead, falling back to the combinatorial one where the rank is numerically unclear.
 """
 
 from __future__ import annotations
@@ -108,32 +114,34 @@ def _unit_rows(matrix: np.ndarray, rel_tol: float) -> tuple[np.ndarray, np.ndarr
     return out, keep
 
 
-def _check_signs(magnitude: np.ndarray, errors: np.ndarray, tol: Tolerances, row: int
-                 ) -> np.ndarray:
-    """Return which scaled inner products |s| are incidences, refusing ambiguous ones.
+def _near(values: np.ndarray, errors: np.ndarray, tol: Tolerances) -> np.ndarray:
+    """Indices of the rays inside their ambiguity band max(tol.ambiguous, 10 z) (see below)."""
+    floor = max(tol.ambiguous, 10.0 * tol.zero)
+    return np.flatnonzero(np.abs(values) < np.maximum(floor, 40.0 * errors))
 
-    A ray with a forward error estimate e (from :func:`_refine`) has zero band
-    z = max(tol.zero, 4 e) and ambiguity band a = max(tol.ambiguous, 10 z): |s| <= z is an
-    incidence, |s| >= a a strict sign, anything in between raises. A ray so ill-determined that
-    z exceeds ``_MAX_ZERO`` cannot resolve any |s| < a and raises too.
+
+def _incident(values: np.ndarray, near: np.ndarray, errors: np.ndarray, tol: Tolerances,
+              row: int) -> None:
+    """Certify that the `near` rays lie on the row and set their values to exactly 0.
+
+    A ray with a forward error bound e has zero band z = max(tol.zero, 4 e) and ambiguity
+    band a = max(tol.ambiguous, 10 z): |s| <= z is an incidence, |s| >= a a strict sign,
+    anything in between raises. A ray so ill-determined that z exceeds ``_MAX_ZERO`` cannot
+    resolve any |s| < a and raises too. The `near` rays are those with |s| < a.
     """
-    zero = np.maximum(tol.zero, 4.0 * errors)
-    band = np.maximum(tol.ambiguous, 10.0 * zero)
-    ambiguous = (magnitude < band) & ((magnitude > zero) | (zero > _MAX_ZERO))
+    magnitude = np.abs(values[near])
+    zero = np.maximum(tol.zero, 4.0 * errors[near])
+    ambiguous = (magnitude > zero) | (zero > _MAX_ZERO)
     if np.any(ambiguous):
         k = int(np.flatnonzero(ambiguous)[np.argmin(magnitude[ambiguous])])
+        band = max(tol.ambiguous, 10.0 * zero[k])
         raise NumericalError(
             f"double description: input row {row} passes within {magnitude[k]:.1e} (relative) "
             f"of a vertex or ray known only to {zero[k]:.0e}, inside the ambiguity band "
-            f"({zero[k]:.0e}, {band[k]:.0e}); the input is nearly degenerate: round or perturb "
+            f"({zero[k]:.0e}, {band:.0e}); the input is nearly degenerate: round or perturb "
             "it, or change Tolerances"
         )
-    return magnitude <= zero
-
-
-def _near(values: np.ndarray, errors: np.ndarray, tol: Tolerances) -> np.ndarray:
-    """Indices of the rays whose sign is not certified strict: |s| < max(tol.ambiguous, 40 e)."""
-    return np.flatnonzero(np.abs(values) < np.maximum(tol.ambiguous, 40.0 * errors))
+    values[near] = 0.0
 
 
 def _insertion_order(work: np.ndarray, start: np.ndarray) -> np.ndarray:
@@ -208,9 +216,8 @@ def _double_description(work: np.ndarray, dim: int, labels: np.ndarray, tol: Tol
             certified = rays.shape[0]
             near = _near(values, errors, tol)
         if near.size:
-            zeros = near[_check_signs(np.abs(values[near]), errors[near], tol, int(labels[i]))]
-            values[zeros] = 0.0
-            mark_row(words, zeros, i)
+            _incident(values, near, errors, tol, int(labels[i]))
+            mark_row(words, near, i)
         neg = np.flatnonzero(values < 0.0)
         if neg.size == 0:
             continue

@@ -129,7 +129,12 @@ def adjacent_pairs(words: np.ndarray, values: np.ndarray, neg: np.ndarray, dim: 
         return pos[ip], neg[jn], words[pos[ip]] & words[neg[jn]]
     need = dim - 2
     union = np.bitwise_or.reduce(words[neg], axis=0)
-    taking = np.flatnonzero(_count(words & union) >= need)  # includes every r-
+    live = np.flatnonzero(union)  # the words that hold a row of U
+    if live.size == 1:
+        inside = np.bitwise_count(words[:, live[0]] & union[live[0]])
+    else:
+        inside = _count(words[:, live] & union[live])
+    taking = np.flatnonzero(inside >= need)  # includes every r-
     compact = _compress(words[taking], _columns(union))
     side = values[taking]
     pos_c = np.flatnonzero(side > 0.0)

@@ -9,8 +9,9 @@ it lies on (rank dim - 1). Every sign test s = w . r (w a unit row) is then off 
   lambda_2(W^T W) = sigma_{dim-1}(W)^2 and lambda_min(H) >= 1 / ||H^-1||_F, so
   sigma = ||H^-1||_F^(-1/2) is a lower bound on sigma_{dim-1}(W) (for any unit r). Then
   sin angle(r, v) <= ||W r|| / sigma_{dim-1}, and |r - v| <= 2 (||W r|| + dim eps sqrt|Z|) / sigma,
-  the second term covering the rounding of the computed residual. A ray whose residual is above
-  its rounding level first takes Newton steps r <- r - H^-1 W^T W r on the bordered system.
+  the second term covering the rounding of the computed residual; sigma itself allows for the
+  rounding of H and of its inverse (10 dim (|Z| + 1) eps). A ray whose residual is above its
+  rounding level first takes Newton steps r <- r - H^-1 W^T W r on the bordered system.
 - :func:`svd_null_vectors`, the fallback for numerically singular H: the null vector from an SVD,
   with error 8 eps sqrt|Z| / (sigma_{dim-1} / sigma_1).
 """
