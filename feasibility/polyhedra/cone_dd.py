@@ -114,10 +114,14 @@ def _unit_rows(matrix: np.ndarray, rel_tol: float) -> tuple[np.ndarray, np.ndarr
     return out, keep
 
 
+def _band(errors: np.ndarray, tol: Tolerances) -> np.ndarray:
+    """Ambiguity band max(tol.ambiguous, 10 z), z = max(tol.zero, 4 e), of rays with errors e."""
+    return np.maximum(max(tol.ambiguous, 10.0 * tol.zero), 40.0 * errors)
+
+
 def _near(values: np.ndarray, errors: np.ndarray, tol: Tolerances) -> np.ndarray:
-    """Indices of the rays inside their ambiguity band max(tol.ambiguous, 10 z) (see below)."""
-    floor = max(tol.ambiguous, 10.0 * tol.zero)
-    return np.flatnonzero(np.abs(values) < np.maximum(floor, 40.0 * errors))
+    """Indices of the rays inside their ambiguity band (see :func:`_incident`)."""
+    return (np.abs(values) < _band(errors, tol)).nonzero()[0]
 
 
 def _incident(values: np.ndarray, near: np.ndarray, errors: np.ndarray, tol: Tolerances,
@@ -132,7 +136,7 @@ def _incident(values: np.ndarray, near: np.ndarray, errors: np.ndarray, tol: Tol
     magnitude = np.abs(values[near])
     zero = np.maximum(tol.zero, 4.0 * errors[near])
     ambiguous = (magnitude > zero) | (zero > _MAX_ZERO)
-    if np.any(ambiguous):
+    if ambiguous.any():
         k = int(np.flatnonzero(ambiguous)[np.argmin(magnitude[ambiguous])])
         band = max(tol.ambiguous, 10.0 * zero[k])
         raise NumericalError(
@@ -209,16 +213,18 @@ def _double_description(work: np.ndarray, dim: int, labels: np.ndarray, tol: Tol
     for i in range(dim, n_work):
         values = rays @ work[i]
         near = _near(values, errors, tol)
-        if near.size and near[-1] >= certified:  # a derived ray is near: certify all of them
-            rays[certified:], errors[certified:] = certify_rays(
-                rays[certified:], unpack_zero_sets(words[certified:], i), work[:i], outer[:i])
-            values[certified:] = rays[certified:] @ work[i]
+        if near.size and near[-1] >= certified:  # a derived ray is near: certify them all
+            # except those certainly cut off by this row (they are dropped below)
+            todo = certified + (values[certified:] > -_band(errors[certified:], tol)).nonzero()[0]
+            rays[todo], errors[todo] = certify_rays(
+                rays[todo], unpack_zero_sets(words[todo], i), work[:i], outer[:i])
+            values[todo] = rays[todo] @ work[i]
             certified = rays.shape[0]
             near = _near(values, errors, tol)
         if near.size:
             _incident(values, near, errors, tol, int(labels[i]))
             mark_row(words, near, i)
-        neg = np.flatnonzero(values < 0.0)
+        neg = (values < 0.0).nonzero()[0]
         if neg.size == 0:
             continue
         ip, jn, common = adjacent_pairs(words, values, neg, dim, work[: i + 1], outer[: i + 1])

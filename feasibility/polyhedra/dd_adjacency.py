@@ -61,7 +61,7 @@ def _count(words: np.ndarray) -> np.ndarray:
 def _columns(union: np.ndarray) -> np.ndarray:
     """Positions of the set bits of one packed zero set (w,), ascending."""
     octets = np.ascontiguousarray(union, dtype="<u8").view(np.uint8)
-    return np.flatnonzero(np.unpackbits(octets, bitorder="little"))
+    return np.unpackbits(octets, bitorder="little").nonzero()[0]
 
 
 def _compress(words: np.ndarray, columns: np.ndarray) -> np.ndarray:
@@ -78,7 +78,7 @@ def _compress(words: np.ndarray, columns: np.ndarray) -> np.ndarray:
 def _candidates(zp: np.ndarray, zn: np.ndarray, need: int) -> tuple[np.ndarray, np.ndarray]:
     """Index pairs (i, j) with |zp_i & zn_j| >= need, in row-major order."""
     if zn.shape[1] == 1:
-        return np.nonzero(np.bitwise_count(zp[:, 0, None] & zn[None, :, 0]) >= need)
+        return (np.bitwise_count(zp[:, 0, None] & zn[None, :, 0]) >= need).nonzero()
     step = max(1, _BLOCK // max(1, zn.size))
     ip_parts, jn_parts = [np.zeros(0, dtype=np.intp)], [np.zeros(0, dtype=np.intp)]
     for start in range(0, zp.shape[0], step):
@@ -129,16 +129,19 @@ def adjacent_pairs(words: np.ndarray, values: np.ndarray, neg: np.ndarray, dim: 
         return pos[ip], neg[jn], words[pos[ip]] & words[neg[jn]]
     need = dim - 2
     union = np.bitwise_or.reduce(words[neg], axis=0)
-    live = np.flatnonzero(union)  # the words that hold a row of U
+    live = union.nonzero()[0]  # the words that hold a row of U
     if live.size == 1:
         inside = np.bitwise_count(words[:, live[0]] & union[live[0]])
     else:
         inside = _count(words[:, live] & union[live])
-    taking = np.flatnonzero(inside >= need)  # includes every r-
-    compact = _compress(words[taking], _columns(union))
+    taking = (inside >= need).nonzero()[0]  # includes every r-
+    if live.size == 1:  # U already lies in one word
+        compact = words[taking, live[0], None] & union[live[0]]
+    else:
+        compact = _compress(words[taking], _columns(union))
     side = values[taking]
-    pos_c = np.flatnonzero(side > 0.0)
-    neg_c = np.flatnonzero(side < 0.0)
+    pos_c = (side > 0.0).nonzero()[0]
+    neg_c = (side < 0.0).nonzero()[0]
     ip, jn = _candidates(compact[pos_c], compact[neg_c], need)
     pos_c, neg_c = pos_c[ip], neg_c[jn]
     if ip.size == 0 or ip.size * compact.size <= _DIRECT_COMBINATORIAL:

@@ -97,7 +97,7 @@ def certify_rays(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray, oute
     k, dim = rays.shape
     if k == 0 or dim == 1:
         return rays, np.zeros(k)
-    ray_idx, row_idx = np.nonzero(zero_sets)  # ray-major
+    ray_idx, row_idx = zero_sets.nonzero()  # ray-major
     rows = work[row_idx]
     sizes = np.bincount(ray_idx, minlength=k).astype(float)
     starts = np.cumsum(sizes, dtype=np.intp) - sizes.astype(np.intp)
@@ -106,7 +106,7 @@ def certify_rays(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray, oute
     rays = rays.copy()
     rho, residual = _residuals(rays, ray_idx, rows, k)
     inv, sigma = _sigma_lower(gram, rays, sizes)
-    todo = np.flatnonzero((residual > _SLACK * rounding) & (sigma > 0))
+    todo = ((residual > _SLACK * rounding) & (sigma > 0)).nonzero()[0]
     for _ in range(_NEWTON_STEPS):
         if todo.size == 0:
             break
@@ -118,7 +118,7 @@ def certify_rays(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray, oute
         todo = todo[(residual[todo] > _SLACK * rounding[todo]) & (sigma[todo] > 0)]
     singular = sigma <= 0.0
     errors = 2.0 * (residual + rounding) / np.where(singular, 1.0, sigma)
-    if np.any(singular):
-        idx = np.flatnonzero(singular)
+    if singular.any():
+        idx = singular.nonzero()[0]
         rays[idx], errors[idx] = svd_null_vectors(rays[idx], zero_sets[idx], work)
     return rays, errors
