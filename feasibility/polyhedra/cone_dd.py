@@ -217,8 +217,9 @@ def _double_description(work: np.ndarray, dim: int, labels: np.ndarray, tol: Tol
             # except those certainly cut off by this row (they are dropped below)
             todo = certified + (values[certified:] > -_band(errors[certified:], tol)).nonzero()[0]
             rays[todo], errors[todo] = certify_rays(
-                rays[todo], unpack_zero_sets(words[todo], i), work[:i], outer[:i])
-            values[todo] = rays[todo] @ work[i]
+                rays.take(todo, axis=0), unpack_zero_sets(words.take(todo, axis=0), i),
+                work[:i], outer[:i])
+            values[todo] = rays.take(todo, axis=0) @ work[i]
             certified = rays.shape[0]
             near = _near(values, errors, tol)
         if near.size:
@@ -231,16 +232,16 @@ def _double_description(work: np.ndarray, dim: int, labels: np.ndarray, tol: Tol
         keep = values >= 0.0
         certified = int(np.count_nonzero(keep[:certified]))
         a, b = values[ip], values[jn]  # a > 0 > b
-        new_rays = a[:, None] * rays[jn] - b[:, None] * rays[ip]
+        new_rays = a[:, None] * rays.take(jn, axis=0) - b[:, None] * rays.take(ip, axis=0)
         norms = np.sqrt(np.einsum("ij,ij->i", new_rays, new_rays))
         new_rays /= norms[:, None]
         mark_row(common, slice(None), i)
         # A priori forward error of r = a r- - b r+ (unit parents with errors e, a and b
         # computed to e + eps): (|a| e + |b| e + 2 (e + eps)) / |r|.
         new_errors = (a - b + 2.0) * (np.maximum(errors[ip], errors[jn]) + 4.0 * _EPS) / norms
-        rays = np.concatenate([rays[keep], new_rays])
-        errors = np.concatenate([errors[keep], new_errors])
-        words = np.concatenate([words[keep], common])
+        rays = np.concatenate([rays.compress(keep, axis=0), new_rays])
+        errors = np.concatenate([errors.compress(keep), new_errors])
+        words = np.concatenate([words.compress(keep, axis=0), common])
         if rays.shape[0] == 0:
             break
     if certified < rays.shape[0]:  # the output rays to working precision

@@ -66,7 +66,7 @@ def _columns(union: np.ndarray) -> np.ndarray:
 
 def _compress(words: np.ndarray, columns: np.ndarray) -> np.ndarray:
     """Zero sets restricted to the rows `columns` and repacked: bit k is row columns[k]."""
-    bits = (words[:, columns >> 6] >> (columns & 63).astype(np.uint64)) & np.uint64(1)
+    bits = (words.take(columns >> 6, axis=1) >> (columns & 63).astype(np.uint64)) & np.uint64(1)
     n_out = word_count(columns.size)
     if n_out > 1:
         padded = np.zeros((words.shape[0], 64 * n_out), dtype=np.uint64)
@@ -128,26 +128,27 @@ def adjacent_pairs(words: np.ndarray, values: np.ndarray, neg: np.ndarray, dim: 
         ip, jn = np.nonzero(np.ones((pos.size, neg.size), dtype=bool))
         return pos[ip], neg[jn], words[pos[ip]] & words[neg[jn]]
     need = dim - 2
-    union = np.bitwise_or.reduce(words[neg], axis=0)
+    union = np.bitwise_or.reduce(words.take(neg, axis=0), axis=0)
     live = union.nonzero()[0]  # the words that hold a row of U
     if live.size == 1:
         inside = np.bitwise_count(words[:, live[0]] & union[live[0]])
     else:
-        inside = _count(words[:, live] & union[live])
+        inside = _count(words.take(live, axis=1) & union.take(live))
     taking = (inside >= need).nonzero()[0]  # includes every r-
     if live.size == 1:  # U already lies in one word
-        compact = words[taking, live[0], None] & union[live[0]]
+        compact = words[:, live[0]].take(taking)[:, None] & union[live[0]]
     else:
-        compact = _compress(words[taking], _columns(union))
+        compact = _compress(words.take(taking, axis=0), _columns(union))
     side = values[taking]
     pos_c = (side > 0.0).nonzero()[0]
     neg_c = (side < 0.0).nonzero()[0]
-    ip, jn = _candidates(compact[pos_c], compact[neg_c], need)
+    ip, jn = _candidates(compact.take(pos_c, axis=0), compact.take(neg_c, axis=0), need)
     pos_c, neg_c = pos_c[ip], neg_c[jn]
     if ip.size == 0 or ip.size * compact.size <= _DIRECT_COMBINATORIAL:
-        keep = _no_third_ray_contains(compact[pos_c] & compact[neg_c], compact)
+        common = compact.take(pos_c, axis=0) & compact.take(neg_c, axis=0)
+        keep = _no_third_ray_contains(common, compact)
         pos, neg = taking[pos_c[keep]], taking[neg_c[keep]]
-        return pos, neg, words[pos] & words[neg]
+        return pos, neg, words.take(pos, axis=0) & words.take(neg, axis=0)
     pos, neg = taking[pos_c], taking[neg_c]
     common = words[pos] & words[neg]
     keep = _algebraic_test(common, compact, compact[pos_c] & compact[neg_c], work, outer, dim)

@@ -54,7 +54,7 @@ def svd_null_vectors(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray
 def _residuals(rays: np.ndarray, ray_idx: np.ndarray, rows: np.ndarray, k: int
                ) -> tuple[np.ndarray, np.ndarray]:
     """Entries w_j . r of W_Z r for each (ray, row) incidence, and ||W_Z r|| for each ray."""
-    rho = np.einsum("ij,ij->i", rays[ray_idx], rows)
+    rho = np.einsum("ij,ij->i", rays.take(ray_idx, axis=0), rows)
     return rho, np.sqrt(np.bincount(ray_idx, weights=rho * rho, minlength=k))
 
 
@@ -98,10 +98,10 @@ def certify_rays(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray, oute
     if k == 0 or dim == 1:
         return rays, np.zeros(k)
     ray_idx, row_idx = zero_sets.nonzero()  # ray-major
-    rows = work[row_idx]
+    rows = work.take(row_idx, axis=0)
     sizes = np.bincount(ray_idx, minlength=k).astype(float)
     starts = np.cumsum(sizes, dtype=np.intp) - sizes.astype(np.intp)
-    gram = np.add.reduceat(outer[row_idx], starts, axis=0).reshape(k, dim, dim)
+    gram = np.add.reduceat(outer.take(row_idx, axis=0), starts, axis=0).reshape(k, dim, dim)
     rounding = 1.01 * dim * _EPS * np.sqrt(sizes)
     rays = rays.copy()
     rho, residual = _residuals(rays, ray_idx, rows, k)
