@@ -8,7 +8,8 @@ Adjacency (Fukuda & Prodon 1996, Props. 7-8): r+ and r- are adjacent in the curr
 they share at least dim - 2 zero rows and either
 
 - combinatorially: no third ray's zero set contains Z(r+) & Z(r-) (exact on the exact zero
-  sets; it costs pairs x rays x words word operations), or
+  sets; it costs pairs x rays x words word operations, on zero sets repacked onto the rows
+  that can matter, see :func:`adjacent_pairs`), or
 - algebraically: the common rows have rank dim - 2 (used when the combinatorial test would be
   large; the rank is certified by eigenvalue / singular value gaps, and pairs whose rank is
   numerically unclear go back to the combinatorial test).
@@ -50,6 +51,7 @@ def unpack_zero_sets(words: np.ndarray, n_rows: int) -> np.ndarray:
 
 
 _SHIFTS = np.arange(64, dtype=np.uint64)
+_POWERS = np.left_shift(np.uint64(1), _SHIFTS)
 
 
 def _count(words: np.ndarray) -> np.ndarray:
@@ -72,14 +74,14 @@ def _compress(words: np.ndarray, columns: np.ndarray) -> np.ndarray:
         padded = np.zeros((words.shape[0], 64 * n_out), dtype=np.uint64)
         padded[:, : columns.size] = bits
         return (padded.reshape(-1, n_out, 64) << _SHIFTS).sum(axis=2, dtype=np.uint64)
-    return (bits << _SHIFTS[: columns.size]).sum(axis=1, dtype=np.uint64)[:, None]
+    return (bits @ _POWERS[: columns.size])[:, None]  # distinct powers of two: an exact OR
 
 
 def _candidates(zp: np.ndarray, zn: np.ndarray, need: int) -> tuple[np.ndarray, np.ndarray]:
     """Index pairs (i, j) with |zp_i & zn_j| >= need, in row-major order."""
-    if zn.shape[1] == 1:
-        return (np.bitwise_count(zp[:, 0, None] & zn[None, :, 0]) >= need).nonzero()
     step = max(1, _BLOCK // max(1, zn.size))
+    if zn.shape[1] == 1 and zp.shape[0] <= step:  # the common case: one word, one block
+        return (np.bitwise_count(zp[:, 0, None] & zn[None, :, 0]) >= need).nonzero()
     ip_parts, jn_parts = [np.zeros(0, dtype=np.intp)], [np.zeros(0, dtype=np.intp)]
     for start in range(0, zp.shape[0], step):
         ip, jn = np.nonzero(_count(zp[start : start + step, None, :] & zn[None, :, :]) >= need)
@@ -90,10 +92,10 @@ def _candidates(zp: np.ndarray, zn: np.ndarray, need: int) -> tuple[np.ndarray, 
 
 def _no_third_ray_contains(common: np.ndarray, words: np.ndarray) -> np.ndarray:
     """The exact combinatorial test: only the pair's own two rays contain the common set."""
-    if words.shape[1] == 1:
+    step = max(1, _BLOCK // max(1, words.size))
+    if words.shape[1] == 1 and common.shape[0] <= step:  # the common case
         block = common[:, 0, None]
         return np.add.reduce((words[None, :, 0] & block) == block, axis=1, dtype=np.intp) == 2
-    step = max(1, _BLOCK // max(1, words.size))
     out = np.empty(common.shape[0], dtype=bool)
     for start in range(0, common.shape[0], step):
         block = common[start : start + step, None, :]

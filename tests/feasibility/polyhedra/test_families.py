@@ -112,3 +112,39 @@ def test_empty_whole_space_and_point() -> None:
     point = v_to_h(VPolyhedron([[1.0, 2.0, 3.0]]))
     assert (point.n_inequalities, point.n_equalities) == (0, 3)
     np.testing.assert_allclose(np.linalg.solve(point.A_eq, point.b_eq), [1, 2, 3], atol=1e-12)
+
+
+
+def _two_foot_wrench_cone() -> np.ndarray:
+    """The 32 scaled rays of the wrench cone of two tilted rectangular feet (degenerate)."""
+    from feasibility.contacts import PyramidSpec, RectangleContact
+    from feasibility.spatial import ReferenceFrame, Transform
+    from feasibility.stance.stance import Stance
+    from feasibility.stance.wrench_set import wrench_coordinates
+
+    feet = [RectangleContact(name, Transform.from_rpy(translation=xyz, rpy=rpy),
+                             pyramid=PyramidSpec(kind="inner", edges=4), friction=0.7,
+                             extent_x=(-0.08, 0.13), extent_y=(-0.045, 0.05))
+            for name, xyz, rpy in (("left", (0.0, 0.11, 0.0), (0.0, 0.0, 0.1)),
+                                   ("right", (0.08, -0.12, 0.02), (0.05, -0.1, -0.2)))]
+    stance = Stance(feet, mass=60.0)
+    m = wrench_coordinates(stance).matrix
+    return np.vstack([c.wrench_cone(ReferenceFrame.WORLD).v.rays @ m.T for c in feet])
+
+
+def test_algebraic_adjacency_agrees_with_the_combinatorial_test(monkeypatch) -> None:
+    """With every adjacency decided by rank (the path of very large candidate sets), the
+    degenerate two-foot wrench cone converts to the same 170 facets and 32 extreme rays as
+    with the exact combinatorial test (here many candidate pairs are not adjacent)."""
+    from feasibility.polyhedra import dd_adjacency
+
+    cone = VPolyhedron.cone(_two_foot_wrench_cone())
+    h = v_to_h(cone)
+    v = h_to_v(h)
+    assert (h.n_inequalities, v.rays.shape[0]) == (170, 32)
+    monkeypatch.setattr(dd_adjacency, "_DIRECT_COMBINATORIAL", 0)
+    h_rank = v_to_h(cone)
+    v_rank = h_to_v(h)
+    assert (h_rank.n_inequalities, v_rank.rays.shape[0]) == (170, 32)
+    assert (h_rank.A @ h.A.T).max(axis=1).min() > 1 - 1e-9  # the same unit facet rows
+    assert (v_rank.rays @ v.rays.T).max(axis=1).min() > 1 - 1e-9  # the same unit rays
