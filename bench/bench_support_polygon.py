@@ -2,8 +2,9 @@
 
 Every method starts from the same Stance and ends with polygon vertices:
 
-- ours "ray_shooting" (span-form simplex, warm-started; the default) and "ray_shooting/linprog"
-  (face form, one cold HiGHS LP per shot);
+- ours "ray_shooting" (the default: the flat-ground closed form where it applies, else the
+  span-form LP walked around the polygon by a parametric simplex), "ray_shooting/no-closed" (the
+  walk even on flat ground) and "ray_shooting/linprog" (face form, one cold HiGHS LP per shot);
 - ours "slice" (the lead's wrench-set slice, Fig. 3.11 + (3.52)-(3.56)), when registered;
 - pypoman.projection.project_polytope(..., method="bretl", init_angle=0) on the lifted LP
   {A_ub x <= b_ub, A_eq x = b_eq} with x = (F, c_xy), built from the stance by our
@@ -110,6 +111,7 @@ def run(*, repeat: int = 7) -> tuple[list[dict], list[str]]:
     notes = [skip] if skip else [f"pypoman LP solver: {peers.pypoman_lp_solver()}"]
     methods = {
         "ray_shooting": lambda s: ray_shooting.compute(s).vertices,
+        "ray_shooting/no-closed": lambda s: ray_shooting.compute(s, closed_form=False).vertices,
         "ray_shooting/linprog": lambda s: ray_shooting.compute(s, lp_backend="linprog").vertices,
     }
     slice_compute = _slice()

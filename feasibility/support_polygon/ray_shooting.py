@@ -53,6 +53,7 @@ from feasibility.stance.stance import Stance
 from feasibility.stance.wrench_distribution import (
     build_contact_constraints,
 )
+from feasibility.support_polygon.flat_ground import flat_ground_points
 from feasibility.support_polygon.span_lp import SpanLp, SupportShot
 from feasibility.support_polygon.support_polygon import (
     CLIP_BOX_HALF_WIDTH,
@@ -94,8 +95,13 @@ def compute(
     tolerances: Tolerances = DEFAULT_TOLERANCES,
     clip_box: float = CLIP_BOX_HALF_WIDTH,
     lp_backend: Literal["simplex", "linprog"] = "simplex",
+    closed_form: bool = True,
 ) -> SupportPolygon:
     """Return the static support polygon by Bretl-Lall ray shooting (thesis Def. 3.5).
+
+    Contacts on one horizontal plane without fmin, fmax or loads take the exact closed form of
+    :mod:`feasibility.support_polygon.flat_ground` (the hull of the contact areas) unless
+    `closed_form` is False.
 
     Args:
         stance: contacts, mass, gravity and loads (fmax rows make the polygon mass-dependent).
@@ -105,12 +111,14 @@ def compute(
         clip_box: half-width [m] of the clipping box around :func:`clip_box_centre`.
         lp_backend: ``"simplex"`` (span-form LP walked around the polygon by a parametric
             simplex) or ``"linprog"`` (face-form LP on HiGHS, one cold solve per shot).
+        closed_form: use the flat-ground closed form where it applies.
 
     Returns:
         A :class:`SupportPolygon` in world x-y [m], method ``"ray_shooting"``, ccw vertices;
         ``extras`` holds ``"lps"`` (number of support LPs: 1 for the walk), ``"pivots"``
         (simplex only, phase 1 included), ``"lp_backend"`` and, if the walk failed and shots
-        replaced it, ``"walk_failed"`` (the reason).
+        replaced it, ``"walk_failed"`` (the reason); ``"path"`` is ``"flat_ground"`` when the
+        closed form gave the polygon (then ``"lps"`` is 0), else ``"lp"``.
 
     Raises:
         InvalidInputError: a bad option or a stance without contacts.
@@ -127,6 +135,11 @@ def compute(
     if not stance.contacts:
         raise InvalidInputError("stance must have at least one contact, got none")
     centre = clip_box_centre(stance)
+    flat = flat_ground_points(stance) if closed_form else None
+    if flat is not None:
+        return finish_polygon(flat, tol=tolerances.margin_band, centre=centre, box=clip_box,
+                              method="ray_shooting", start=start,
+                              extras={"lp_backend": lp_backend, "path": "flat_ground", "lps": 0})
     if lp_backend == "simplex":
         span = SpanLp(stance, centre=centre, box=clip_box)
         hint: object = span.state
@@ -135,7 +148,7 @@ def compute(
         face = _FaceLp(stance, centre=centre, box=clip_box)
         hint = face.feasible()
         support = face.support
-    extras: dict = {"lp_backend": lp_backend}
+    extras: dict = {"lp_backend": lp_backend, "path": "lp"}
     if hint is None:
         extras["lps"] = 1
         return SupportPolygon(PolygonKind.EMPTY, np.zeros((0, 2)), method="ray_shooting",

@@ -1,0 +1,51 @@
+"""Closed-form support polygon of contacts on one horizontal plane (thesis Sec. 3.6, Fig. 3.10).
+
+When every contact lies in the same horizontal plane with its normal along +z, fmin = 0, no
+fmax and no external loads, the static polygon is the convex hull of the contact areas. Proof
+sketch: gravity has no horizontal component, so the horizontal contact forces sum to zero; about
+any point of the plane their moments then have no horizontal part, and (3.52) leaves
+c_xy = sum_i f_zi p_i / sum_i f_zi with p_i the CoP of contact i, which ranges over its area
+(rectangle, polygon or point) for any f_zi >= 0. Friction does not enter. Contacts at different
+heights, tilted, with fmin > 0 (the polygon shrinks, thesis-ch3 notes section 8), fmax (it depends
+on the mass) or loads fall outside this case and go to the LP methods.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from feasibility.stance.stance import Stance
+
+__all__ = ["FLAT_TOLERANCE", "flat_ground_points"]
+
+FLAT_TOLERANCE = 1e-12
+"""Largest |n_x|, |n_y| of a contact normal and height spread [m] (relative to the contact
+spread, at least 1 m) for the closed form to apply."""
+
+
+def flat_ground_points(stance: Stance) -> np.ndarray | None:
+    """Return the world x-y [m] of every contact's area corners, shape (k, 2), or None.
+
+    None when the closed form does not apply; otherwise the convex hull of the points is the
+    static support polygon.
+    """
+    if stance.loads:
+        return None
+    corners, heights = [], []
+    for contact in stance.contacts:
+        if contact.fmin != 0.0 or contact.fmax is not None:
+            return None
+        transform = contact.transform_contact_to_world
+        if max(abs(transform.rotation[0, 2]), abs(transform.rotation[1, 2])) > FLAT_TOLERANCE:
+            return None
+        if transform.rotation[2, 2] <= 0.0:
+            return None
+        world = transform.apply(contact.force_points())
+        corners.append(world[:, :2])
+        heights.append(world[:, 2])
+    points = np.concatenate(corners)
+    z = np.concatenate(heights)
+    scale = max(1.0, float(np.ptp(points, axis=0).max()))
+    if float(np.ptp(z)) > FLAT_TOLERANCE * scale:
+        return None
+    return points
