@@ -337,18 +337,20 @@ def _convex_hull(points: np.ndarray, tol: float) -> np.ndarray:
     turn), then the vertex closest to the segment joining its neighbours is removed while that
     distance is <= tol; 1 vertex left is a point, 2 a segment.
     """
-    pts = np.unique(np.asarray(points, dtype=float), axis=0)  # lexicographic order
+    # lexicographic order without repeats, in plain floats (a few scalar products per point)
+    xy = sorted(set(map(tuple, np.asarray(points, dtype=float).tolist())))
+    pts = np.array(xy, dtype=float).reshape(-1, 2)
     if pts.shape[0] > 2:
 
-        def half(seq: np.ndarray) -> list[np.ndarray]:
-            chain: list[np.ndarray] = []
+        def half(seq: list[tuple[float, ...]]) -> list[tuple[float, ...]]:
+            chain: list[tuple[float, ...]] = []
             for p in seq:
                 while len(chain) >= 2 and _left(chain[-2], chain[-1], p) <= 0:
                     chain.pop()
                 chain.append(p)
             return chain
 
-        pts = np.array(half(pts)[:-1] + half(pts[::-1])[:-1])
+        pts = np.array(half(xy)[:-1] + half(xy[::-1])[:-1])
     return _simplify(pts, tol, mean=points)
 
 
@@ -386,9 +388,9 @@ def _distances_to_neighbours(pts: np.ndarray) -> np.ndarray:
     return np.sqrt(np.einsum("ij,ij->i", rel, rel))
 
 
-def _left(o: np.ndarray, a: np.ndarray, p: np.ndarray) -> float:
-    """(a - o) x (p - o): > 0 when o -> a -> p turns left."""
-    return float((a - o)[0] * (p - o)[1] - (a - o)[1] * (p - o)[0])
+def _left(o, a, p) -> float:
+    """(a - o) x (p - o) for 2-D points (sequences of 2 floats): > 0 when o -> a -> p turns left."""
+    return (a[0] - o[0]) * (p[1] - o[1]) - (a[1] - o[1]) * (p[0] - o[0])
 
 
 # -- the face-form support LP (lp_backend="linprog") --------------------------------------------
