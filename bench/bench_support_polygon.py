@@ -11,8 +11,8 @@ Every method starts from the same Stance and ends with polygon vertices:
   build_contact_constraints (the building is inside pypoman's timing, as it is inside ours);
 - the LP oracle polygon (feasibility.support_polygon.lp_oracle) is the accuracy reference.
 
-Times are the minimum over repeats, each method measured interleaved with the others so that
-the machine's load hits all alike. Accuracy: Hausdorff distance [m] to the oracle polygon
+Times are the minimum over repeats, each method measured interleaved with the others (the
+order rotating from round to round) so that the machine's load and cold caches hit all alike. Accuracy: Hausdorff distance [m] to the oracle polygon
 (whose own accuracy is about 2e-6 m) and the relative area difference.
 Run: .venv/bin/python bench/bench_support_polygon.py
 """
@@ -126,8 +126,11 @@ def run(*, repeat: int = 7) -> tuple[list[dict], list[str]]:
         t_ref = time.perf_counter() - start
         best = {name: np.inf for name in methods}
         result: dict[str, object] = {}
-        for _ in range(repeat):  # interleaved: every method once per round
-            for name, fn in methods.items():
+        names = list(methods)
+        for round_ in range(repeat):  # interleaved, the order rotating: every method once per
+            # round and each in turn first (the method after a peer runs on cold caches)
+            for name in names[round_ % len(names):] + names[:round_ % len(names)]:
+                fn = methods[name]
                 if isinstance(result.get(name), str):
                     continue
                 start = time.perf_counter()
