@@ -12,7 +12,9 @@ Every method starts from the same Stance and ends with polygon vertices:
 - the LP oracle polygon (feasibility.support_polygon.lp_oracle) is the accuracy reference.
 
 Times are the minimum over repeats, each method measured interleaved with the others (the
-order rotating from round to round) so that the machine's load and cold caches hit all alike. Accuracy: Hausdorff distance [m] to the oracle polygon
+order rotating from round to round) so that the machine's load and cold caches hit all alike;
+after its first call a method runs a burst of up to 20 calls per round (as many as fit in
+20 ms), the same rule for ours and the peer. Accuracy: Hausdorff distance [m] to the oracle polygon
 (whose own accuracy is about 2e-6 m) and the relative area difference.
 Run: .venv/bin/python bench/bench_support_polygon.py
 """
@@ -133,13 +135,17 @@ def run(*, repeat: int = 7) -> tuple[list[dict], list[str]]:
                 fn = methods[name]
                 if isinstance(result.get(name), str):
                     continue
-                start = time.perf_counter()
+                # a burst of calls per round for fast methods (the same rule for every
+                # method): sub-millisecond times vary by 2x between single calls
+                burst = 1 if best[name] == np.inf else max(1, min(20, int(0.02 / best[name])))
                 try:
-                    vertices = fn(stance)
+                    for _ in range(burst):
+                        start = time.perf_counter()
+                        vertices = fn(stance)
+                        best[name] = min(best[name], time.perf_counter() - start)
                 except StancelabError as exc:
                     result[name] = f"{type(exc).__name__}: {exc}"
                     continue
-                best[name] = min(best[name], time.perf_counter() - start)
                 result[name] = vertices
         for name in methods:
             row = {"scene": scene, "method": name, "seconds": best[name]}
