@@ -39,3 +39,21 @@ def require_robot(name: str) -> None:
     hint = extra_missing(name)
     if hint:
         pytest.skip(hint)
+
+
+def assert_holds_double_support(report, weight: float, *, before: float) -> None:
+    """A two-foot validation `report` passed: feet on their targets (1 mm), CoM back within 1 cm,
+    slip < 5 mm, no QP failure, and each foot carried half of `weight` [N] (2 %) before time
+    `before` [s] (e.g. a push)."""
+    import numpy as np
+
+    from balance.validate import Outcome
+
+    assert report.outcome is Outcome.PASSED, report.notes
+    for name in ("contact:left_foot", "contact:right_foot"):
+        assert report.posture_residuals[name] < 1e-3
+    m = report.metrics
+    assert m.com_error_final < 0.01 and m.slip_max < 0.005 and m.qp_failures == 0
+    traj = report.trajectory
+    normal = np.einsum("tkj,kj->tk", traj.measured[traj.time < before, :, :3], traj.normals)
+    np.testing.assert_allclose(normal.mean(axis=0), [weight / 2, weight / 2], rtol=0.02)

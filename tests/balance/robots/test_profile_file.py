@@ -11,9 +11,10 @@ import pytest
 from balance.robots import resolve_profile
 from balance.robots.profile_file import ProfileFileError, load_profile_file
 from balance.sim.pushes import Push
-from balance.validate import Outcome, ValidationSettings, validate_scene
+from balance.validate import ValidationSettings, validate_scene
 from scenes import load_scene
 from scenes.robot_registry import read_robot_model, resolve_robot
+from tests.balance.robot_params import assert_holds_double_support
 
 REPO = Path(__file__).resolve().parents[3]
 T1_PROFILE = REPO / "docs" / "examples" / "booster_t1.profile.yaml"
@@ -56,15 +57,7 @@ def test_t1_profile_balances_in_double_support_with_a_push(tmp_path: Path) -> No
     report = validate_scene(scene, settings=ValidationSettings(robot=str(T1_PROFILE),
                                                                duration=1.5, pushes=(push,)))
     assert report.robot == "booster_t1"
-    assert report.outcome is Outcome.PASSED, report.notes
-    for name in ("contact:left_foot", "contact:right_foot"):
-        assert report.posture_residuals[name] < 1e-3
-    m = report.metrics
-    assert m.com_error_final < 0.01 and m.slip_max < 0.005 and m.qp_failures == 0
-    traj = report.trajectory
-    weight = scene.mass * 9.81
-    normal = np.einsum("tkj,kj->tk", traj.measured[traj.time < 0.5, :, :3], traj.normals)
-    np.testing.assert_allclose(normal.mean(axis=0), [weight / 2, weight / 2], rtol=0.02)
+    assert_holds_double_support(report, scene.mass * 9.81, before=0.5)
 
 
 _GOOD = T1_PROFILE.read_text()

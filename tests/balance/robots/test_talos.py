@@ -19,7 +19,7 @@ from balance.validate import Outcome, ValidationSettings, validate_scene
 from scenes.load import load_scene
 from scenes.robot_registry import resolve_robot
 from scenes.scene import DEFAULT_PYRAMID, Scene, SceneContact
-from tests.balance.robot_params import require_robot
+from tests.balance.robot_params import assert_holds_double_support, require_robot
 from tests.conftest import REPO
 
 
@@ -89,16 +89,16 @@ def test_talos_holds_flat_double_support_with_a_push(talos) -> None:
     report = validate_scene(scene, settings=ValidationSettings(robot="talos", duration=2.0,
                                                                pushes=(push,)))
     assert report.robot == "talos"
-    assert report.outcome is Outcome.PASSED, report.notes
-    for name in ("contact:left_foot", "contact:right_foot"):
-        assert report.posture_residuals[name] < 1e-3
-    m = report.metrics
-    assert m.com_error_final < 0.01 and m.slip_max < 0.005 and m.qp_failures == 0
-    traj = report.trajectory
-    weight = robot.mass * 9.81
-    before_push = traj.time < 0.5
-    normal = np.einsum("tkj,kj->tk", traj.measured[before_push, :, :3], traj.normals)
-    np.testing.assert_allclose(normal.mean(axis=0), [weight / 2, weight / 2], rtol=0.02)
+    assert_holds_double_support(report, robot.mass * 9.81, before=0.5)
+
+
+def _mesh_vertices(model, g: int) -> np.ndarray:
+    """Vertices [m] of mesh geom `g` in its body's frame, shape (k, 3)."""
+    mesh = model.geom_dataid[g]
+    start, count = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
+    rotation = np.zeros(9)
+    mujoco.mju_quat2Mat(rotation, model.geom_quat[g])
+    return model.geom_pos[g] + model.mesh_vert[start:start + count] @ rotation.reshape(3, 3).T
 
 
 def test_hand_point_is_the_end_of_the_gripper(talos) -> None:
@@ -112,13 +112,7 @@ def test_hand_point_is_the_end_of_the_gripper(talos) -> None:
         for g in range(model.ngeom):
             if model.geom_bodyid[g] != body or model.geom_type[g] != mujoco.mjtGeom.mjGEOM_MESH:
                 continue
-            mesh = model.geom_dataid[g]
-            start, count = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
-            rotation = np.zeros(9)
-            mujoco.mju_quat2Mat(rotation, model.geom_quat[g])
-            vertices = model.geom_pos[g] + model.mesh_vert[start:start + count] @ (
-                rotation.reshape(3, 3).T)
-            lowest.append(vertices[:, 2].min())
+            lowest.append(_mesh_vertices(model, g)[:, 2].min())
         assert frame.translation[2] == pytest.approx(min(lowest), abs=5e-4)
 
 
@@ -131,13 +125,7 @@ def test_knee_point_is_the_front_of_the_knee_mesh(talos) -> None:
         meshes = [g for g in range(model.ngeom) if model.geom_bodyid[g] == body
                   and model.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH]
         assert len(meshes) == 1
-        g = meshes[0]
-        mesh = model.geom_dataid[g]
-        start, count = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
-        rotation = np.zeros(9)
-        mujoco.mju_quat2Mat(rotation, model.geom_quat[g])
-        vertices = model.geom_pos[g] + model.mesh_vert[start:start + count] @ (
-            rotation.reshape(3, 3).T)
+        vertices = _mesh_vertices(model, meshes[0])
         near = vertices[np.abs(vertices[:, 2] - frame.translation[2]) < 0.015]
         assert frame.translation[0] == pytest.approx(near[:, 0].max(), abs=1e-3)
 
