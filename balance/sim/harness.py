@@ -49,11 +49,7 @@ def measured_contact_wrenches(world: World, names: Sequence[str],
     by_body = robot_body[:, None] == bodies[None, :]
     unique = by_body.sum(axis=1) == 1
     owner = np.where(unique[:, None], by_body, first | second).astype(float)  # (k, psi_sup)
-    local = np.zeros(6)
-    forces = np.empty((rows.shape[0], 3))
-    for k, c in enumerate(rows.tolist()):
-        mujoco.mj_contactForce(model, data, c, local)
-        forces[k] = local[:3]
+    forces = contact_forces_local(model, data, rows)
     frames = contacts.frame[rows].reshape(-1, 3, 3)
     f = sign[:, None] * np.einsum("kij,ki->kj", frames, forces)  # frame^T f_local
     r = contacts.pos[rows] - owner @ points
@@ -64,6 +60,32 @@ def measured_contact_wrenches(world: World, names: Sequence[str],
     out[:, :3] = owner.T @ f
     out[:, 3:] = owner.T @ torque
     return out
+
+
+def contact_forces_local(model: mujoco.MjModel, data: mujoco.MjData,
+                         rows: np.ndarray) -> np.ndarray:
+    """Return the forces (k, 3) [N] of MuJoCo contacts `rows` in their contact frames.
+
+    (normal, tangent 1, tangent 2), as ``mj_contactForce`` gives them. With elliptic cones (the
+    worlds Stancelab builds) these are the contacts' constraint forces themselves, read from
+    ``efc_force`` in one array expression; pyramidal cones go through ``mj_contactForce``.
+    """
+    forces = np.zeros((rows.shape[0], 3))
+    if model.opt.cone != mujoco.mjtCone.mjCONE_ELLIPTIC:
+        local = np.zeros(6)
+        for k, c in enumerate(rows.tolist()):
+            mujoco.mj_contactForce(model, data, c, local)
+            forces[k] = local[:3]
+        return forces
+    address = data.contact.efc_address[rows]
+    dim = data.contact.dim[rows]
+    active = address >= 0  # excluded contacts carry no force
+    forces[active, 0] = data.efc_force[address[active]]
+    frictional = active & (dim >= 3)
+    tangential = address[frictional]
+    forces[frictional, 1] = data.efc_force[tangential + 1]
+    forces[frictional, 2] = data.efc_force[tangential + 2]
+    return forces
 
 
 def run(world: World, controller: McbController, *, duration: float,

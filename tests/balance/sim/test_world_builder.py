@@ -97,3 +97,27 @@ def test_feet_on_each_others_surfaces_are_credited_by_body() -> None:
     np.testing.assert_allclose(normal, commanded, atol=0.02 * weight)
     assert normal.sum() == pytest.approx(weight, rel=0.02)
     assert normal[0] > normal[1] + 0.1 * weight  # the left foot carries more
+
+
+def test_contact_forces_from_efc_equal_mj_contact_force() -> None:
+    """The vectorised contact-frame forces equal MuJoCo's mj_contactForce on every contact of
+    a hand-on-wall run (the wall made frictionless: condim 1; feet: condim 3), to 1e-12 N."""
+    import mujoco
+
+    from balance.sim.harness import contact_forces_local, run
+    from balance.validate import ValidationSettings, prepare_validation
+
+    prepared = prepare_validation(hand_on_wall_scene(), ValidationSettings())
+    world = prepared.world
+    model, data = world.model, world.data
+    model.geom_condim[world.surface_geoms["right_hand"]] = 1
+    run(world, prepared.controller, duration=0.05)
+    assert data.ncon > 4 and set(data.contact.dim.tolist()) == {1, 3}
+    rows = np.arange(data.ncon)
+    expected = np.zeros((data.ncon, 3))
+    local = np.zeros(6)
+    for c in rows:
+        mujoco.mj_contactForce(model, data, c, local)
+        expected[c] = local[:3]
+    np.testing.assert_allclose(contact_forces_local(model, data, rows), expected, atol=1e-12)
+    assert np.abs(expected[:, 0]).sum() > 100.0  # the robot stands on them
