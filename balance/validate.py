@@ -236,6 +236,14 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     return prepared
 
 
+def _sole_frame(contact, profile: RobotProfile):
+    """The robot's rectangle frame under a rectangle scene contact, or None."""
+    frame = profile.frame(contact_frame_name(contact))
+    if contact.type != "rectangle" or frame.kind != "rectangle" or frame.extent_x is None:
+        return None
+    return frame
+
+
 def clip_to_robot_sole(contact, profile: RobotProfile):
     """Return the scene contact intersected with the robot sole it is on.
 
@@ -243,8 +251,8 @@ def clip_to_robot_sole(contact, profile: RobotProfile):
     The real foot cannot push beyond its collision geometry, so this is the contact the robot
     makes; the support polygon of these contacts is the one simulation can be held to.
     """
-    frame = profile.frame(contact_frame_name(contact))
-    if contact.type != "rectangle" or frame.kind != "rectangle" or frame.extent_x is None:
+    frame = _sole_frame(contact, profile)
+    if frame is None:
         return contact
     (x0, x1), (y0, y1) = contact.rectangle_extent
     ex = (max(x0, frame.extent_x[0]), min(x1, frame.extent_x[1]))
@@ -270,8 +278,7 @@ def _effective_contact(contact, profile: RobotProfile, notes: list[str], margin:
     A rectangle is clipped to the robot sole it is on (:func:`clip_to_robot_sole`), then shrunk
     by `margin` [m] on each side where it stays wider than 2 `margin`.
     """
-    frame = profile.frame(contact_frame_name(contact))
-    if contact.type != "rectangle" or frame.kind != "rectangle" or frame.extent_x is None:
+    if _sole_frame(contact, profile) is None:
         return contact_from_scene(contact)
     clipped = clip_to_robot_sole(contact, profile)
     ex, ey = clipped.rectangle_extent

@@ -18,22 +18,23 @@ from balance.sim.world_builder import World
 __all__ = ["measured_contact_wrenches", "run"]
 
 
-def measured_contact_wrenches(world: World, names: Sequence[str],
+def measured_contact_wrenches(world: World, support_ids: tuple[np.ndarray, np.ndarray],
                               points: np.ndarray) -> np.ndarray:
     """Return the simulated wrench (psi_sup, 6) [N, N·m] the surfaces apply to each support.
 
-    World axes, about `points` (psi_sup, 3) (the support frames' origins). A MuJoCo contact
+    `support_ids` is ``world.support_ids(names)`` (computed once per run). World axes, about
+    `points` (psi_sup, 3) (the support frames' origins). A MuJoCo contact
     between a scene surface and the robot is credited to the support whose robot body it
     touches (`World.contact_bodies`); only when that body carries no support, or several, to
     the support the surface belongs to. (Surfaces extend past their contacts, so a wide foot
     can stand partly on its neighbour's surface.)
     """
     model, data = world.model, world.data
-    out = np.zeros((len(names), 6))
+    geoms, bodies = support_ids
+    out = np.zeros((geoms.shape[0], 6))
     if data.ncon == 0:
         return out
     contacts = data.contact
-    geoms = np.array([world.surface_geoms[name] for name in names])
     geom1, geom2 = contacts.geom1, contacts.geom2
     first = geom1[:, None] == geoms[None, :]  # the surface is geom1: force on geom2 is +f
     second = geom2[:, None] == geoms[None, :]
@@ -45,7 +46,6 @@ def measured_contact_wrenches(world: World, names: Sequence[str],
     on_geom1 = first.any(axis=1)
     sign = np.where(on_geom1, 1.0, -1.0)
     robot_body = model.geom_bodyid[np.where(on_geom1, geom2[rows], geom1[rows])]
-    bodies = np.array([world.contact_bodies.get(name, -1) for name in names])
     by_body = robot_body[:, None] == bodies[None, :]
     unique = by_body.sum(axis=1) == 1
     owner = np.where(unique[:, None], by_body, first | second).astype(float)  # (k, psi_sup)
@@ -140,6 +140,7 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, name
     (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, rec_meas, rec_tau, rec_ok,
      rec_status, rec_time, rec_qpos) = records
     model, data = world.model, world.data
+    support_ids = world.support_ids(names)
     normals = None
     for k in range(steps):
         t = data.time
@@ -166,7 +167,7 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, name
         rec_target[k] = controller.com_target
         rec_pos[k] = positions
         rec_cmd[k] = out.wrenches
-        rec_meas[k] = measured_contact_wrenches(world, names, positions)
+        rec_meas[k] = measured_contact_wrenches(world, support_ids, positions)
         rec_tau[k] = out.torques
         rec_ok[k] = out.qp_solved
         rec_status.append(out.qp_status)

@@ -75,6 +75,11 @@ class World:
     timestep: float = 0.001
     contact_bodies: dict[str, int] = field(default_factory=dict)
 
+    def support_ids(self, names: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
+        """Return the surface geom ids and robot body ids (-1: unknown) of contacts `names`."""
+        return (np.array([self.surface_geoms[name] for name in names], dtype=int),
+                np.array([self.contact_bodies.get(name, -1) for name in names], dtype=int))
+
 
 def _surface_half_size(scene_contact) -> tuple[float, float]:
     outline = scene_contact.outline_in_contact_frame()
