@@ -6,6 +6,9 @@ scaled as in feasibility.stance.wrench_set (wrench_coordinates). Timed on identi
 
 - V->H: feasibility.polyhedra.v_to_h vs cdd (GENERATOR matrix -> copy_inequalities);
 - H->V: feasibility.polyhedra.h_to_v on our facets vs cdd (INEQUALITY matrix -> copy_generators);
+  ours with its default method "auto" (the LP-grown cone of cone_rays_by_lp from 20 rows per
+  dimension, i.e. at 2-4 contacts here; else the double description), and the double
+  description alone (method="dd") for comparison;
 - ours also: the whole pipeline build_stance_wrench_set (Minkowski sum + facets, Fig. 3.11).
 
 Accuracy: facet counts (ours vs cdd), extreme-ray counts (ours vs cdd vs a reference: the input
@@ -98,6 +101,9 @@ def run(*, repeat: int = 5) -> list[dict]:
         try:
             t_vh, h = timed(lambda cone=cone: v_to_h(cone), repeat)
             t_hv, v = timed(lambda h=h: h_to_v(h), repeat)
+            t_hv_dd, v_dd = timed(lambda h=h: h_to_v(h, method="dd"), repeat)
+            if v_dd.rays.shape != v.rays.shape:
+                raise AssertionError("H->V: method dd and auto disagree on the ray count")
             t_pipe, _ = timed(lambda n=n: build_stance_wrench_set(cwc_stance(n)),
                               max(1, repeat // 2))
         except StancelabError as exc:  # report, do not hide, a failure of our conversion
@@ -106,6 +112,7 @@ def run(*, repeat: int = 5) -> list[dict]:
             continue
         row.update({"facets": h.n_inequalities, "equalities": h.n_equalities,
                     "rays": v.rays.shape[0], "ours V->H": t_vh, "ours H->V": t_hv,
+                    "ours H->V dd": t_hv_dd,
                     "pipeline": t_pipe})
         if cdd is not None:
             t_cvh, (a_cdd, a_eq_cdd) = timed(lambda rays=rays: cdd_v_to_h(cdd, rays), repeat)
@@ -124,9 +131,10 @@ def report(rows: list[dict]) -> str:
     nan = float("nan")
     head = (f"{'contacts':>8} {'gens':>5} {'facets ours/cdd':>16} {'rays ours/cdd/ref':>18} "
             f"{'V->H ours':>10} {'cdd':>7} {'ratio':>6} {'H->V ours':>10} {'cdd':>7} "
-            f"{'ratio':>6} {'pipeline':>9} {'cdd ray viol.':>13}")
+            f"{'ratio':>6} {'DD only':>8} {'ratio':>6} {'pipeline':>9} {'cdd ray viol.':>13}")
     lines = ["Contact wrench cone conversion (median of repeats; times in ms; ratio = ours / cdd;"
-             " ref = LP count of extreme generators)", head]
+             " ref = LP count of extreme generators; H->V ours = default method, DD only ="
+             " method 'dd')", head]
     for r in rows:
         if "error" in r:
             lines.append(f"{r['contacts']:>8} {r['generators']:>5}  ours FAILED: {r['error']}")
@@ -140,6 +148,8 @@ def report(rows: list[dict]) -> str:
             f"{r['ours V->H'] / r['cdd V->H'] if cdd else nan:>6.2f} "
             f"{1e3 * r['ours H->V']:>10.2f} {1e3 * r.get('cdd H->V', nan):>7.2f} "
             f"{r['ours H->V'] / r['cdd H->V'] if cdd else nan:>6.2f} "
+            f"{1e3 * r['ours H->V dd']:>8.2f} "
+            f"{r['ours H->V dd'] / r['cdd H->V'] if cdd else nan:>6.2f} "
             f"{1e3 * r['pipeline']:>9.2f} {r.get('cdd ray violation', nan):>13.1e}")
     return "\n".join(lines)
 

@@ -14,8 +14,8 @@ import numpy as np
 
 from feasibility.exceptions import InvalidInputError
 from feasibility.lp import LpStatus, solve_lp
-from feasibility.polyhedra.cone_dd import matrix_rank
 from feasibility.polyhedra.h_polyhedron import HPolyhedron
+from feasibility.polyhedra.subspaces import matrix_rank
 from feasibility.polyhedra.v_polyhedron import VPolyhedron
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 

@@ -4,24 +4,10 @@ Given K = {y in R^n : M y >= 0, E y = 0}, compute its lineality space and the ex
 pointed part (orthogonal to the lineality space). This is the one numerical kernel behind both
 H -> V and V -> H (by polarity); see :mod:`feasibility.polyhedra.double_description`.
 
-Numerics (thesis-ch3.md section 11; the thesis gives no tolerances, A12):
-
-- every row of M and E and every ray is kept at unit Euclidean norm, so the sign test ``s = m . r``
-  compares dimensionless numbers;
-- every ray carries a forward error bound e; with z = max(tol.zero, 4 e), ``|s| <= z`` is an
-  incidence (r lies on the hyperplane of m), ``|s| >= max(tol.ambiguous, 10 z)`` a strict sign,
-  and anything in between raises :class:`NumericalError` instead of guessing, so a
-  near-degenerate input never silently loses a ray;
-- a new ray r = a r- - b r+ gets the a priori bound ((|a| + |b|) e + 2 (e + eps)) / |r| from its
-  parents; as soon as a sign test cannot be decided with it, every ray derived since the last
-  time is certified a posteriori from its zero set (:mod:`feasibility.polyhedra.null_vectors`),
-  which also gives the output rays to working precision;
-- incidence sets of new rays are inherited combinatorially (Z(new) = Z(r+) & Z(r-) + {row}),
-  which is exact, rather than recomputed from rounded values; they are packed bitsets;
-- adjacency (Fukuda & Prodon 1996, Props. 7-8, :mod:`feasibility.polyhedra.dd_adjacency`): r+
-  and r- must share at least dim - 2 zero rows and no third ray's zero set may contain the common
-  set (exact on the exact zero sets); very large candidate sets use the algebraic test (rank
-  dim - 2) instead, falling back to the combinatorial one where the rank is numerically unclear.
+Each row insertion (sign tests, tolerances, certification, adjacency) is
+:class:`~feasibility.polyhedra.dd_row_insertion.RowInsertion`. When rows far outnumber rays,
+:mod:`feasibility.polyhedra.cone_rays_by_lp` finds the rays by LP and runs the double
+description on their polar only (``method="lp"`` / ``"auto"`` of :func:`cone_generators`).
 """
 
 from __future__ import annotations
@@ -31,27 +17,24 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-from feasibility.exceptions import NumericalError
-from feasibility.polyhedra.dd_adjacency import (
-    adjacent_pairs,
-    mark_row,
-    unpack_zero_sets,
-    word_count,
-)
-from feasibility.polyhedra.null_vectors import certify_rays
+from feasibility.exceptions import InvalidInputError, NumericalError
+from feasibility.polyhedra.cone_rays_by_lp import LpRaysAbandoned, rays_by_lp
+from feasibility.polyhedra.dd_row_insertion import RowInsertion
+from feasibility.polyhedra.subspaces import matrix_rank, null_space, orthonormal_range
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 
 __all__ = [
     "ConeGenerators",
+    "RowInsertion",
     "cone_generators",
     "matrix_rank",
     "null_space",
     "orthonormal_range",
 ]
 
-_MAX_ZERO = 1e-8  # a ray whose zero band exceeds this cannot certify any incidence
 _SMALL_PRODUCT = 1 << 17  # multiply-adds per matrix product kept below OpenBLAS's threading
-_EPS = float(np.finfo(float).eps)
+_LP_ROWS_PER_DIM = 20  # "auto": rows per dimension from which the LP-grown method is tried
+_METHODS = ("dd", "lp", "auto")
 
 
 @dataclass(frozen=True)
@@ -70,40 +53,6 @@ class ConeGenerators:
     incidence: np.ndarray
 
 
-def null_space(matrix: np.ndarray, rel_tol: float) -> np.ndarray:
-    """Return an orthonormal basis of null(matrix) as columns, shape (n, n - rank).
-
-    The rank counts singular values above ``rel_tol * max(1, sigma_max)``.
-    """
-    n = matrix.shape[1]
-    if matrix.shape[0] == 0:
-        return np.eye(n)
-    # vt is n x n either way; a tall matrix needs no left singular vectors beyond the first n
-    _, sigma, vt = np.linalg.svd(matrix, full_matrices=matrix.shape[0] < n)
-    threshold = rel_tol * max(1.0, float(sigma[0]) if sigma.size else 0.0)
-    rank = int(np.sum(sigma > threshold))
-    return vt[rank:].T.copy()
-
-
-def matrix_rank(rows: np.ndarray, rel_tol: float) -> int:
-    """Numerical rank: singular values above ``rel_tol * max(1, sigma_max)``."""
-    if rows.shape[0] == 0:
-        return 0
-    sigma = np.linalg.svd(rows, compute_uv=False)
-    return int(np.sum(sigma > rel_tol * max(1.0, float(sigma[0]))))
-
-
-def orthonormal_range(matrix: np.ndarray, rel_tol: float) -> np.ndarray:
-    """Return an orthonormal basis of the row space of `matrix` as columns, shape (n, rank)."""
-    n = matrix.shape[1]
-    if matrix.shape[0] == 0:
-        return np.zeros((n, 0))
-    _, sigma, vt = np.linalg.svd(matrix, full_matrices=False)
-    threshold = rel_tol * max(1.0, float(sigma[0]) if sigma.size else 0.0)
-    rank = int(np.sum(sigma > threshold))
-    return vt[:rank].T.copy()
-
-
 def _unit_rows(matrix: np.ndarray, rel_tol: float) -> tuple[np.ndarray, np.ndarray]:
     """Scale rows to unit norm; return the rows and a mask of the rows that were not ~zero."""
     norms = np.linalg.norm(matrix, axis=1)
@@ -112,40 +61,6 @@ def _unit_rows(matrix: np.ndarray, rel_tol: float) -> tuple[np.ndarray, np.ndarr
     out = np.zeros_like(matrix)
     out[keep] = matrix[keep] / norms[keep, None]
     return out, keep
-
-
-def _band(errors: np.ndarray, tol: Tolerances) -> np.ndarray:
-    """Ambiguity band max(tol.ambiguous, 10 z), z = max(tol.zero, 4 e), of rays with errors e."""
-    return np.maximum(max(tol.ambiguous, 10.0 * tol.zero), 40.0 * errors)
-
-
-def _near(values: np.ndarray, errors: np.ndarray, tol: Tolerances) -> np.ndarray:
-    """Indices of the rays inside their ambiguity band (see :func:`_incident`)."""
-    return (np.abs(values) < _band(errors, tol)).nonzero()[0]
-
-
-def _incident(values: np.ndarray, near: np.ndarray, errors: np.ndarray, tol: Tolerances,
-              row: int) -> None:
-    """Certify that the `near` rays lie on the row and set their values to exactly 0.
-
-    A ray with a forward error bound e has zero band z = max(tol.zero, 4 e) and ambiguity
-    band a = max(tol.ambiguous, 10 z): |s| <= z is an incidence, |s| >= a a strict sign,
-    anything in between raises. A ray so ill-determined that z exceeds ``_MAX_ZERO`` cannot
-    resolve any |s| < a and raises too. The `near` rays are those with |s| < a.
-    """
-    magnitude = np.abs(values[near])
-    zero = np.maximum(tol.zero, 4.0 * errors[near])
-    ambiguous = (magnitude > zero) | (zero > _MAX_ZERO)
-    if ambiguous.any():
-        k = int(np.flatnonzero(ambiguous)[np.argmin(magnitude[ambiguous])])
-        band = max(tol.ambiguous, 10.0 * zero[k])
-        raise NumericalError(
-            f"double description: input row {row} passes within {magnitude[k]:.1e} (relative) "
-            f"of a vertex or ray known only to {zero[k]:.0e}, inside the ambiguity band "
-            f"({zero[k]:.0e}, {band:.0e}); the input is nearly degenerate: round or perturb "
-            "it, or change Tolerances"
-        )
-    values[near] = 0.0
 
 
 def _insertion_order(work: np.ndarray, start: np.ndarray) -> np.ndarray:
@@ -198,56 +113,15 @@ def _double_description(work: np.ndarray, dim: int, labels: np.ndarray, tol: Tol
         The extreme rays of {u : work @ u >= 0} (unit norm, shape (r, dim)) and their zero
         sets over the rows of `work`, shape (r, m). `labels` name the rows in error messages.
     """
-    n_work = work.shape[0]
-    outer = np.einsum("ij,ik->ijk", work, work).reshape(n_work, dim * dim)
-    rays = np.linalg.inv(work[:dim]).T  # row j satisfies work[:dim] @ ray_j = e_j
-    rays /= np.linalg.norm(rays, axis=1, keepdims=True)
-    start_zero = ~np.eye(dim, dtype=bool)
-    rays, errors = certify_rays(rays, start_zero, work[:dim], outer[:dim])
-    words = np.zeros((dim, word_count(n_work)), dtype=np.uint64)
-    for j in range(dim):
-        mark_row(words, np.flatnonzero(start_zero[:, j]), j)
-    # Rays [0, certified) carry a posteriori bounds (certify_rays); the rays after them were
-    # derived since and carry a priori bounds until a sign test needs better (see below).
-    certified = dim
-    for i in range(dim, n_work):
-        values = rays @ work[i]
-        near = _near(values, errors, tol)
-        if near.size and near[-1] >= certified:  # a derived ray is near: certify them all
-            # except those certainly cut off by this row (they are dropped below)
-            todo = certified + (values[certified:] > -_band(errors[certified:], tol)).nonzero()[0]
-            rays[todo], errors[todo] = certify_rays(
-                rays.take(todo, axis=0), unpack_zero_sets(words.take(todo, axis=0), i),
-                work[:i], outer[:i])
-            values[todo] = rays.take(todo, axis=0) @ work[i]
-            certified = rays.shape[0]
-            near = _near(values, errors, tol)
-        if near.size:
-            _incident(values, near, errors, tol, int(labels[i]))
-            mark_row(words, near, i)
-        neg = (values < 0.0).nonzero()[0]
-        if neg.size == 0:
-            continue
-        ip, jn, common = adjacent_pairs(words, values, neg, dim, work[: i + 1], outer[: i + 1])
-        keep = values >= 0.0
-        certified = int(np.count_nonzero(keep[:certified]))
-        a, b = values[ip], values[jn]  # a > 0 > b
-        new_rays = a[:, None] * rays.take(jn, axis=0) - b[:, None] * rays.take(ip, axis=0)
-        norms = np.sqrt(np.einsum("ij,ij->i", new_rays, new_rays))
-        new_rays /= norms[:, None]
-        mark_row(common, slice(None), i)
-        # A priori forward error of r = a r- - b r+ (unit parents with errors e, a and b
-        # computed to e + eps): (|a| e + |b| e + 2 (e + eps)) / |r|.
-        new_errors = (a - b + 2.0) * (np.maximum(errors[ip], errors[jn]) + 4.0 * _EPS) / norms
-        rays = np.concatenate([rays.compress(keep, axis=0), new_rays])
-        errors = np.concatenate([errors.compress(keep), new_errors])
-        words = np.concatenate([words.compress(keep, axis=0), common])
-        if rays.shape[0] == 0:
+    state = RowInsertion(work[:dim], tol, capacity=work.shape[0], labels=labels)
+    for i in range(dim, work.shape[0]):
+        state.insert(work[i])
+        if state.rays.shape[0] == 0:
             break
-    if certified < rays.shape[0]:  # the output rays to working precision
-        rays[certified:], errors[certified:] = certify_rays(
-            rays[certified:], unpack_zero_sets(words[certified:], n_work), work, outer)
-    return rays, unpack_zero_sets(words, n_work)
+    state.certify()
+    zero_sets = np.zeros((state.rays.shape[0], work.shape[0]), dtype=bool)
+    zero_sets[:, : state.n_rows] = state.zero_sets()
+    return state.rays, zero_sets
 
 
 def cone_generators(
@@ -255,6 +129,7 @@ def cone_generators(
     equalities: np.ndarray | None = None,
     *,
     tolerances: Tolerances = DEFAULT_TOLERANCES,
+    method: str = "dd",
 ) -> ConeGenerators:
     """Lineality and extreme rays of K = {y : rows @ y >= 0, equalities @ y = 0}.
 
@@ -262,6 +137,12 @@ def cone_generators(
         rows: inequality rows M, shape (m, n); callers scale columns beforehand.
         equalities: equality rows E, shape (k, n), or None.
         tolerances: zero / ambiguity / rank thresholds (see the module docstring).
+        method: ``"dd"``, the double description; ``"lp"``, the LP-grown inner cone certified
+            by the double description of its polar (:mod:`~feasibility.polyhedra.cone_rays_by_lp`,
+            for many rows and few rays), falling back to ``"dd"`` where it cannot certify a
+            step; ``"auto"``, ``"lp"`` when the pointed part has at least
+            ``_LP_ROWS_PER_DIM`` rows per dimension (dimension >= 3), else ``"dd"``. All give
+            the same rays.
 
     Returns:
         The extreme rays of the pointed part of K (unit norm, orthogonal to the lineality) and an
@@ -271,6 +152,9 @@ def cone_generators(
     Raises:
         NumericalError: when a sign test is ambiguous or the input is numerically singular.
     """
+    if method not in _METHODS:
+        raise InvalidInputError(f"cone_generators: method must be one of {_METHODS}, got "
+                                f"{method!r}")
     tol = tolerances
     m_rows, n = rows.shape
     eq = np.zeros((0, n)) if equalities is None else np.asarray(equalities, dtype=float)
@@ -295,9 +179,20 @@ def cone_generators(
         )
 
     work, _ = _unit_rows(reduced_unit @ complement_z, tol.rank)  # rows in u coordinates
-    start = _initial_basis(work, dim, tol.rank)
-    order = np.concatenate([start, _insertion_order(work, start)])
-    rays, zero_sets = _double_description(work[order], dim, row_ids[order], tol)
+    rays = None
+    if method == "lp" or (method == "auto" and dim >= 3
+                          and work.shape[0] >= _LP_ROWS_PER_DIM * dim):
+        try:
+            # "auto" gives up once the output is no longer small against the input
+            limit = work.shape[0] * 64 if method == "lp" else max(2 * dim, work.shape[0] // 3)
+            rays, zero_sets = rays_by_lp(work, tol, max_rays=limit)
+            order = np.arange(work.shape[0])
+        except LpRaysAbandoned:
+            rays = None
+    if rays is None:
+        start = _initial_basis(work, dim, tol.rank)
+        order = np.concatenate([start, _insertion_order(work, start)])
+        rays, zero_sets = _double_description(work[order], dim, row_ids[order], tol)
 
     rays_y = rays @ complement_z.T @ basis_eq.T
     if rays_y.size:

@@ -21,8 +21,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from feasibility.polyhedra.cone_dd import cone_generators, orthonormal_range
+from feasibility.polyhedra.cone_dd import cone_generators
 from feasibility.polyhedra.h_polyhedron import HPolyhedron
+from feasibility.polyhedra.subspaces import orthonormal_range
 from feasibility.polyhedra.v_polyhedron import VPolyhedron
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 
@@ -43,8 +44,17 @@ def _column_scale(*blocks: np.ndarray) -> np.ndarray:
     return np.maximum(scale, _MIN_COLUMN_SCALE * top)
 
 
-def h_to_v(h: HPolyhedron, *, tolerances: Tolerances = DEFAULT_TOLERANCES) -> VPolyhedron:
+def h_to_v(h: HPolyhedron, *, tolerances: Tolerances = DEFAULT_TOLERANCES,
+           method: str = "auto") -> VPolyhedron:
     """Convert an H-polyhedron to its minimal V-representation.
+
+    Args:
+        h: the polyhedron.
+        tolerances: numerical thresholds.
+        method: ``"dd"`` (double description), ``"lp"`` (LP-grown inner cone certified by the
+            double description of its polar, for many rows and few vertices) or ``"auto"``
+            (``"lp"`` from 20 rows per dimension); see
+            :func:`~feasibility.polyhedra.cone_dd.cone_generators`. The result is the same.
 
     Returns:
         The vertices (minimal-face representatives orthogonal to the lineality space), extreme
@@ -60,7 +70,7 @@ def h_to_v(h: HPolyhedron, *, tolerances: Tolerances = DEFAULT_TOLERANCES) -> VP
     a = h.A / x_scale
     a_eq = h.A_eq / x_scale
     if h.is_homogeneous:  # a cone: no homogenising coordinate needed
-        cone = cone_generators(-a, a_eq, tolerances=tolerances)
+        cone = cone_generators(-a, a_eq, tolerances=tolerances, method=method)
         rays = cone.rays / x_scale
         lines = cone.lines / x_scale
         return VPolyhedron(np.zeros((1, d)), _unit(_off_lines(rays, lines, tolerances)),
@@ -70,7 +80,7 @@ def h_to_v(h: HPolyhedron, *, tolerances: Tolerances = DEFAULT_TOLERANCES) -> VP
     t_scale = t_scale if t_scale > _MIN_COLUMN_SCALE else 1.0
     rows = np.vstack([np.hstack([h.b[:, None] / t_scale, -a]), np.eye(1, d + 1)])
     eqs = np.hstack([h.b_eq[:, None] / t_scale, -a_eq])
-    gens = cone_generators(rows, eqs, tolerances=tolerances)
+    gens = cone_generators(rows, eqs, tolerances=tolerances, method=method)
 
     tol = tolerances
     t = gens.rays[:, 0]

@@ -13,9 +13,9 @@ from collections.abc import Sequence
 import numpy as np
 
 from feasibility.exceptions import PolyhedronError
-from feasibility.polyhedra.cone_dd import matrix_rank, null_space, orthonormal_range
 from feasibility.polyhedra.double_description import v_to_h
 from feasibility.polyhedra.h_polyhedron import HPolyhedron
+from feasibility.polyhedra.subspaces import matrix_rank, null_space, orthonormal_range
 from feasibility.polyhedra.v_polyhedron import VPolyhedron
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 

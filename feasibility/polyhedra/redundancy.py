@@ -10,8 +10,8 @@ from __future__ import annotations
 import numpy as np
 
 from feasibility.lp import LpStatus, solve_lp
-from feasibility.polyhedra.cone_dd import orthonormal_range
 from feasibility.polyhedra.h_polyhedron import HPolyhedron
+from feasibility.polyhedra.subspaces import orthonormal_range
 from feasibility.polyhedra.v_polyhedron import VPolyhedron
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 

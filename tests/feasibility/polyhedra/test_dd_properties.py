@@ -59,9 +59,13 @@ def _cluster_count(points: np.ndarray, radius: float) -> int:
     return len({find(i) for i in range(n)})
 
 
-@given(perturbed_polytope())
-def test_perturbed_polytopes_right_or_loud(problem: tuple[np.ndarray, np.ndarray]) -> None:
+@given(perturbed_polytope(), st.sampled_from(["dd", "lp"]))
+def test_perturbed_polytopes_right_or_loud(problem: tuple[np.ndarray, np.ndarray],
+                                           method: str) -> None:
     """h_to_v finds every exact vertex (to 1e-8 relative) or raises NumericalError.
+
+    Both methods: the double description, and the LP-grown cone (which hands over to the
+    double description where it cannot certify a step).
 
     Exact vertices closer than the float resolution of the input (a perturbation of 1e-15
     splits a degenerate vertex into points 1e-15 apart) may come out as one vertex; any two
@@ -71,7 +75,7 @@ def test_perturbed_polytopes_right_or_loud(problem: tuple[np.ndarray, np.ndarray
     expected = exact_polytope_vertices(a, b)
     scale = max(1.0, float(np.abs(expected).max()))
     try:
-        v = h_to_v(HPolyhedron(a, b))
+        v = h_to_v(HPolyhedron(a, b), method=method)
     except NumericalError:
         return
     assert v.rays.shape[0] == 0 and v.lines.shape[0] == 0
