@@ -34,6 +34,9 @@ __all__ = [
 
 _SMALL_PRODUCT = 1 << 17  # multiply-adds per matrix product kept below OpenBLAS's threading
 _LP_ROWS_PER_DIM = 20  # "auto": rows per dimension from which the LP-grown method is tried
+# "auto", from this dimension of the pointed part: below it (3-D polytopes and less) a polytope
+# with m facets has about 2 m vertices or more, and the LP method's one LP per vertex loses
+_LP_MIN_DIM = 5
 _METHODS = ("dd", "lp", "auto")
 
 
@@ -141,8 +144,8 @@ def cone_generators(
             by the double description of its polar (:mod:`~feasibility.polyhedra.cone_rays_by_lp`,
             for many rows and few rays), falling back to ``"dd"`` where it cannot certify a
             step; ``"auto"``, ``"lp"`` when the pointed part has at least
-            ``_LP_ROWS_PER_DIM`` rows per dimension (dimension >= 3), else ``"dd"``. All give
-            the same rays.
+            ``_LP_ROWS_PER_DIM`` rows per dimension and dimension >= ``_LP_MIN_DIM``, else
+            ``"dd"``. All give the same rays.
 
     Returns:
         The extreme rays of the pointed part of K (unit norm, orthogonal to the lineality) and an
@@ -180,7 +183,7 @@ def cone_generators(
 
     work, _ = _unit_rows(reduced_unit @ complement_z, tol.rank)  # rows in u coordinates
     rays = None
-    if method == "lp" or (method == "auto" and dim >= 3
+    if method == "lp" or (method == "auto" and dim >= _LP_MIN_DIM
                           and work.shape[0] >= _LP_ROWS_PER_DIM * dim):
         try:
             # "auto" gives up once the output is no longer small against the input

@@ -246,16 +246,25 @@ class _FoundRays:
 
 
 def _first_vertex(work: np.ndarray, s: np.ndarray) -> np.ndarray:
-    """A basis of some vertex of the section (one HiGHS LP for a feasible point, then a walk)."""
-    d = work.shape[1]
+    """A basis of some vertex of the section: the deepest point by one HiGHS LP, then a walk.
+
+    The LP maximises the smallest slack t (w . u >= t for every row, s . u = 1, t <= 1); its
+    optimum is interior when K is full-dimensional, so HiGHS's feasibility tolerance cannot
+    make rows look tight, and :func:`_vertex_basis` walks from there to a vertex by exact steps.
+    """
+    m, d = work.shape
+    cost = np.zeros(d + 1)
+    cost[-1] = -1.0
     try:
-        res = solve_lp(np.zeros(d), A_ub=-work, b_ub=np.zeros(work.shape[0]), A_eq=s[None],
-                       b_eq=np.ones(1))
+        res = solve_lp(cost, A_ub=np.hstack([-work, np.ones((m, 1))]), b_ub=np.zeros(m),
+                       A_eq=np.append(s, 0.0)[None], b_eq=np.ones(1),
+                       bounds=[(None, None)] * d + [(None, 1.0)])
     except SolverError as exc:
         raise LpRaysAbandoned(f"section LP failed: {exc}") from exc
-    if res.status is not LpStatus.OPTIMAL or res.x is None:
-        raise LpRaysAbandoned("section LP found no point (K may be {0})")
-    return _vertex_basis(work, s, res.x)
+    if res.status is not LpStatus.OPTIMAL or res.x is None or res.x[-1] <= _GAP:
+        raise LpRaysAbandoned("the section has no interior point (K is {0} or not full-"
+                              "dimensional)")
+    return _vertex_basis(work, s, res.x[:-1])
 
 
 def rays_by_lp(work: np.ndarray, tol: Tolerances, *, max_rays: int) -> tuple[np.ndarray,

@@ -53,7 +53,7 @@ def h_to_v(h: HPolyhedron, *, tolerances: Tolerances = DEFAULT_TOLERANCES,
         tolerances: numerical thresholds.
         method: ``"dd"`` (double description), ``"lp"`` (LP-grown inner cone certified by the
             double description of its polar, for many rows and few vertices) or ``"auto"``
-            (``"lp"`` from 20 rows per dimension); see
+            (``"lp"`` from 20 rows per dimension in 5 dimensions or more, homogenised); see
             :func:`~feasibility.polyhedra.cone_dd.cone_generators`. The result is the same.
 
     Returns:
