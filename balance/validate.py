@@ -127,6 +127,7 @@ class ValidationReport:
         posture_residuals: task -> residual of the initial posture.
         notes: decisions taken for this scene (scaling, held loads).
         trajectory: the recorded run.
+        model: the MuJoCo model that ran it (robot, surfaces, held loads), for rendering.
     """
 
     scene: str
@@ -137,6 +138,7 @@ class ValidationReport:
     posture_residuals: Mapping[str, float]
     notes: tuple[str, ...]
     trajectory: Trajectory = field(repr=False, compare=False)
+    model: object | None = field(default=None, repr=False, compare=False)
 
     @property
     def passed(self) -> bool:
@@ -335,7 +337,8 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     outcome = _outcome(metrics, trajectory, settings, notes)
     fmin = {c.name: c.fmin for c in scene.contacts}
     return ValidationReport(scene.name, prepared.profile.name, outcome, metrics, fmin,
-                            dict(prepared.posture_residuals), tuple(notes), trajectory)
+                            dict(prepared.posture_residuals), tuple(notes), trajectory,
+                            prepared.world.model)
 
 
 def with_settings(settings: ValidationSettings, **changes: object) -> ValidationSettings:

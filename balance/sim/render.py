@@ -58,14 +58,17 @@ def render_video(scene, report, path: Path, settings: VideoSettings = VideoSetti
 
     from balance.validate import ValidationSettings, prepare_validation
 
-    prepared = prepare_validation(scene, ValidationSettings(robot=robot or report.robot))
-    model, data = prepared.world.model, prepared.world.data
+    model = report.model
+    if model is None:  # a report without its model: build the world again (posture included)
+        model = prepare_validation(scene, ValidationSettings(robot=robot or report.robot)
+                                   ).world.model
+    data = mujoco.MjData(model)
     try:
         renderer = mujoco.Renderer(model, height=settings.height, width=settings.width)
     except Exception as exc:  # no GL context
         raise RenderUnavailable(f"cannot create an OpenGL context ({exc})") from exc
     trajectory = report.trajectory
-    sample_dt = trajectory.qpos_every * prepared.world.timestep
+    sample_dt = trajectory.qpos_every * model.opt.timestep
     shown = frame_times(len(trajectory.qpos), sample_dt, settings.fps)
     camera = mujoco.MjvCamera()
     camera.distance, camera.azimuth = settings.distance, settings.azimuth
