@@ -77,42 +77,50 @@ class ClarabelOptions:
         return settings
 
 
-def _dense_upper_csc(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    rows = np.concatenate([np.arange(j + 1) for j in range(n)])
-    cols = np.concatenate([np.full(j + 1, j) for j in range(n)])
-    indptr = np.concatenate([[0], np.cumsum(np.arange(1, n + 1))])
-    return rows, cols, rows.astype(np.int64), indptr.astype(np.int64)
+def _masked_csc(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Return (rows, cols, indptr) of `mask`'s entries in CSC order (by column, then row)."""
+    cols, rows = np.nonzero(mask.T)
+    indptr = np.concatenate([[0], np.cumsum(mask.sum(axis=0))]).astype(np.int64)
+    return rows, cols, indptr
 
 
-def dense_pattern_matrices(p: np.ndarray, a: np.ndarray, a_mask: np.ndarray | None = None
+def dense_pattern_matrices(p: np.ndarray, a: np.ndarray, a_mask: np.ndarray | None = None,
+                           p_mask: np.ndarray | None = None
                            ) -> tuple[sparse.csc_matrix, sparse.csc_matrix,
                                       np.ndarray, tuple[np.ndarray, np.ndarray]]:
     """Return triu(P) and A as CSC with fixed patterns, and where their data come from.
 
-    P's pattern is its whole upper triangle; A's is `a_mask` (every entry when None), entries
-    outside it being zero in every problem of the sequence. Returns (P, A, flat indices of P's
-    data in ``p.ravel()``, (rows, cols) of A's data in `a`), each in CSC order.
+    P's pattern is the upper triangle of `p_mask` (the whole upper triangle when None), A's is
+    `a_mask` (every entry when None), entries outside them being zero in every problem of the
+    sequence. Returns (P, A, flat indices of P's data in ``p.ravel()``, (rows, cols) of A's data
+    in `a`), each in CSC order.
     """
     n, m = p.shape[0], a.shape[0]
-    rows, cols, p_indices, p_indptr = _dense_upper_csc(n)
+    upper = np.triu(np.ones((n, n), dtype=bool) if p_mask is None
+                    else np.asarray(p_mask, dtype=bool))
+    rows, cols, p_indptr = _masked_csc(upper)
     flat = rows * n + cols
-    p_csc = sparse.csc_matrix((p.ravel()[flat], p_indices, p_indptr), shape=(n, n))
+    p_csc = sparse.csc_matrix((p.ravel()[flat], rows.astype(np.int64), p_indptr), shape=(n, n))
     mask = np.ones((m, n), dtype=bool) if a_mask is None else np.asarray(a_mask, dtype=bool)
-    a_cols, a_rows = np.nonzero(mask.T)  # column-major: sorted by column, then row
-    indptr = np.concatenate([[0], np.cumsum(mask.sum(axis=0))]).astype(np.int64)
+    a_rows, a_cols, indptr = _masked_csc(mask)
     a_csc = sparse.csc_matrix((a[a_rows, a_cols], a_rows.astype(np.int64), indptr),
                               shape=(m, n))
     return p_csc, a_csc, flat, (a_rows, a_cols)
 
 
 class ClarabelDenseQp:
-    """min 1/2 x^T P x + q^T x  s.t.  A x <= b, on one Clarabel solver of fixed shape.
+    """min 1/2 x^T P x + q^T x  s.t.  A_eq x = b_eq, A x <= b, on one Clarabel solver.
+
+    The shape and the sparsity patterns are fixed.
 
     Args:
-        p, q, a, b: the first problem (dense; P symmetric). Its values set Clarabel's
-            equilibration, which later updates keep.
+        p, q, a, b: the first problem (dense; P symmetric); the first `n_eq` rows of (a, b) are
+            the equalities (A_eq, b_eq). Its values set Clarabel's equilibration, which later
+            updates keep.
         a_mask: A's structural nonzeros (m, n) bool (default: all); entries outside it must
             stay zero in every update.
+        p_mask: P's structural nonzeros (n, n) bool, symmetric (default: all), likewise.
+        n_eq: number of equality rows (Clarabel's zero cone).
         options: Clarabel's settings (default: :class:`ClarabelOptions`, the robust ones).
 
     Raises:
@@ -120,29 +128,35 @@ class ClarabelDenseQp:
     """
 
     def __init__(self, p: np.ndarray, q: np.ndarray, a: np.ndarray, b: np.ndarray, *,
-                 a_mask: np.ndarray | None = None, options: ClarabelOptions | None = None
-                 ) -> None:
+                 a_mask: np.ndarray | None = None, options: ClarabelOptions | None = None,
+                 p_mask: np.ndarray | None = None, n_eq: int = 0) -> None:
         self.shape = (p.shape[0], a.shape[0])
-        p_csc, a_csc, self._p_flat, self._a_entries = dense_pattern_matrices(p, a, a_mask)
+        p_csc, a_csc, self._p_flat, self._a_entries = dense_pattern_matrices(p, a, a_mask,
+                                                                             p_mask)
         settings = (options or ClarabelOptions()).settings()
+        cones = [clarabel.ZeroConeT(n_eq)] if n_eq else []
+        cones.append(clarabel.NonnegativeConeT(a.shape[0] - n_eq))
         try:
             self._solver = clarabel.DefaultSolver(p_csc, np.array(q, float), a_csc,
-                                                  np.array(b, float),
-                                                  [clarabel.NonnegativeConeT(a.shape[0])],
-                                                  settings)
+                                                  np.array(b, float), cones, settings)
         except BaseException as exc:  # Rust panics surface as BaseException subclasses
             raise QpSolverError(f"Clarabel rejected the wrench QP: {exc}", "SetupError") from exc
         self._fresh = True
 
-    def update(self, p: np.ndarray, q: np.ndarray, a: np.ndarray, b: np.ndarray) -> None:
-        """Replace the values (same shapes); the first call after construction is a no-op."""
+    def update(self, p: np.ndarray | None, q: np.ndarray, a: np.ndarray, b: np.ndarray
+               ) -> None:
+        """Replace the values (same shapes; `p` None: P unchanged).
+
+        The first call after construction is a no-op.
+        """
         if self._fresh:
             self._fresh = False
             return
-        # Python lists: clarabel's bindings read them ~5 times faster than numpy arrays
+        # Python lists: clarabel's bindings read them ~2 times faster than numpy arrays
         try:
-            self._solver.update(P=p.ravel()[self._p_flat].tolist(), q=q.tolist(),
-                                A=a[self._a_entries].tolist(), b=b.tolist())
+            if p is not None:
+                self._solver.update(P=p.ravel()[self._p_flat].tolist())
+            self._solver.update(q=q.tolist(), A=a[self._a_entries].tolist(), b=b.tolist())
         except BaseException as exc:
             raise QpSolverError(f"Clarabel update failed: {exc}", "UpdateError") from exc
 

@@ -150,6 +150,9 @@ class McbController:
         clarabel_options: Clarabel's settings for the reduced cQP (its tolerance is
             ``gains.qp_tolerance``); the full-row fallback and the reference formulation use
             Clarabel's robust defaults (equilibration, iterative refinement).
+        lifted: the reduced cQP in its lifted form (CoM residual as 6 variables and equality
+            rows, block-diagonal P; see :mod:`balance.control.reduced_wrench_qp`); default:
+            when it has more than 18 variables, where it solves faster. The same solution.
     """
 
     #: The reduced cQP's Clarabel settings: its rows are unit-scaled and its variables in
@@ -164,7 +167,8 @@ class McbController:
                  gains: McbGains, gravity: float = 9.81,
                  qp_solver: Literal["clarabel", "osqp"] = "clarabel",
                  formulation: Literal["reduced", "reference"] = "reduced",
-                 torque_slots: int = 4, clarabel_options: ClarabelOptions | None = None) -> None:
+                 torque_slots: int = 4, clarabel_options: ClarabelOptions | None = None,
+                 lifted: bool | None = None) -> None:
         self.robot = robot
         self.supports = tuple(supports)
         self.interactions = list(interactions)
@@ -191,7 +195,7 @@ class McbController:
         self._kinematics = ComJacobianWorkspace(robot, self.frames)
         self._reduced = ReducedWrenchQp([s.reduction() for s in self.supports], n_int,
                                         q_com=gains.q_com, q_sup=self._q_sup, q_int=self._q_int,
-                                        torque_limits=self._tau_max)
+                                        torque_limits=self._tau_max, lifted=lifted)
         self._stacked_rows = [s.stacked_rows() for s in self.supports]
         self._solver: TorqueScreenedSolver | ClarabelWrenchSolver | None = None
         self._last = np.zeros(6 * (n_sup + n_int))
@@ -287,11 +291,11 @@ class McbController:
         fast = dataclasses.replace(self.clarabel_options, tolerance=self.gains.qp_tolerance)
         robust = ClarabelOptions(tolerance=self.gains.qp_tolerance)
 
-        def screened(p, q, a, b, *, a_mask):
-            return ClarabelDenseQp(p, q, a, b, a_mask=a_mask, options=fast)
+        def screened(p, q, a, b, **pattern):
+            return ClarabelDenseQp(p, q, a, b, options=fast, **pattern)
 
-        def full(p, q, a, b, *, a_mask):
-            return ClarabelDenseQp(p, q, a, b, a_mask=a_mask, options=robust)
+        def full(p, q, a, b, **pattern):
+            return ClarabelDenseQp(p, q, a, b, options=robust, **pattern)
 
         return TorqueScreenedSolver(self._reduced, screened, full_factory=full,
                                     slots=self.torque_slots)

@@ -26,18 +26,25 @@ _INFEASIBLE = {"primal infeasible", "primal infeasible inaccurate"}
 class OsqpDenseQp:
     """min 1/2 x^T P x + q^T x  s.t.  A x <= b on one OSQP workspace (warm-started).
 
+    The first `n_eq` rows of (a, b) are equalities (lower bound = upper bound).
+
     Raises:
         QpSolverError: OSQP rejects the data.
     """
 
     def __init__(self, p: np.ndarray, q: np.ndarray, a: np.ndarray, b: np.ndarray, *,
                  a_mask: np.ndarray | None = None, tolerance: float = 1e-6,
-                 max_iter: int = 4000) -> None:
+                 max_iter: int = 4000, p_mask: np.ndarray | None = None,
+                 n_eq: int = 0) -> None:
         self.shape = (p.shape[0], a.shape[0])
-        p_csc, a_csc, self._p_flat, self._a_entries = dense_pattern_matrices(p, a, a_mask)
+        p_csc, a_csc, self._p_flat, self._a_entries = dense_pattern_matrices(p, a, a_mask,
+                                                                             p_mask)
         self._solver = osqp.OSQP()
+        self._n_eq = n_eq
+        self._lower = np.full(a.shape[0], -np.inf)
+        self._lower[:n_eq] = b[:n_eq]
         try:
-            self._solver.setup(p_csc, np.array(q, float), a_csc, np.full(a.shape[0], -np.inf),
+            self._solver.setup(p_csc, np.array(q, float), a_csc, self._lower.copy(),
                                np.array(b, float), verbose=False, eps_abs=tolerance,
                                eps_rel=tolerance, max_iter=max_iter, polishing=False,
                                warm_starting=True)
@@ -45,12 +52,22 @@ class OsqpDenseQp:
             raise QpSolverError(f"OSQP rejected the wrench QP: {exc}", "SetupError") from exc
         self._fresh = True
 
-    def update(self, p: np.ndarray, q: np.ndarray, a: np.ndarray, b: np.ndarray) -> None:
-        """Replace the values (same shapes); the first call after construction is a no-op."""
+    def update(self, p: np.ndarray | None, q: np.ndarray, a: np.ndarray, b: np.ndarray
+               ) -> None:
+        """Replace the values (same shapes; `p` None: P unchanged).
+
+        The first call after construction is a no-op.
+        """
         if self._fresh:
             self._fresh = False
             return
-        self._solver.update(Px=p.ravel()[self._p_flat], q=q, Ax=a[self._a_entries], u=b)
+        if p is not None:
+            self._solver.update(Px=p.ravel()[self._p_flat])
+        if self._n_eq:
+            self._lower[:self._n_eq] = b[:self._n_eq]
+            self._solver.update(q=q, Ax=a[self._a_entries], l=self._lower, u=b)
+        else:
+            self._solver.update(q=q, Ax=a[self._a_entries], u=b)
 
     def solve(self) -> tuple[np.ndarray | None, str, bool, int]:
         """Return (x or None, status, solved, iterations), warm-started from the last solve."""

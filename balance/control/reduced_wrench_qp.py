@@ -1,4 +1,4 @@
-"""`ReducedWrenchQp`: the cQP (6.9)-(6.14) in reduced variables, refilled in place each step.
+"""`ReducedWrenchQp`: the cQP (6.9)-(6.14) on reduced variables, refilled in place each step.
 
 The same problem as :func:`balance.control.wrench_qp.build_wrench_qp`, written on
 x = (z_1, ..., z_psi_sup, F_int) with each support wrench in its own contact axes and its
@@ -13,6 +13,18 @@ R^_i = blkdiag(R_i, R_i) (contact to world). Then, with G = Ad^T and H = G T,
     -tau_max <= -J'^T F = -(B x + c) <= tau_max,  B = J'^T T, c = J'^T F0             (6.14)
 
 with Q = blkdiag(Q_sup, Q_int) and F_ref = (F_sup^def; -F_int^cpl).
+
+Lifted form (``lifted=True``, the default for more than 18 variables): H^T Q_c H couples every
+variable, so P is dense. With y = Q_c^(1/2) H x (6 extra variables, 6 equality rows) the same
+cost is
+
+    1/2 y^T y + y^T Q_c^(1/2) (G F0 - w) + 1/2 x^T T^T Q T x + x^T T^T Q (F0 - F_ref),
+    Q_c^(1/2) H x - y = 0,
+
+whose P = blkdiag(T^T Q T, I) is block diagonal (constant for isotropic support weights): the
+interior-point KKT systems factor with less fill (the G1 holding a box: 24 variables, Clarabel
+~150 -> ~120 us). The minimiser's x is the same; with two feet (12 variables) or two feet and a
+point contact (13) the dense form is the faster one (bench/bench_controller_step.py).
 """
 
 from __future__ import annotations
@@ -26,71 +38,133 @@ from balance.control.support_reduction import SupportReduction
 
 __all__ = ["ReducedWrenchQp"]
 
+#: Above this many reduced variables the lifted form is the default (measured on the G1: 12
+#: and 13 variables solve faster dense, 24 lifted).
+LIFT_ABOVE = 18
+
 
 class ReducedWrenchQp:
     """Preallocated data of the reduced cQP; :meth:`update` refills it from one step's state.
 
+    Variables: x (nx,) then, when `lifted`, y (6,); n_vars = nx (+ 6).
+
     Attributes (after :meth:`update`):
-        p: (nx, nx) symmetric; q: (nx,).
-        contact_a: (r, nx) block diagonal, constant; contact_b: (r,), constant.
-        torque_map: B (n, nx); torque_offset: c (n,), so tau = -(B x + c) [N·m].
+        p: (n_vars, n_vars) symmetric; q: (n_vars,). p_constant: P never changes; p_mask: its
+            structural nonzeros (block diagonal when lifted).
+        eq_a: (n_eq, n_vars), eq_b: (n_eq,): equality rows eq_a x = eq_b (n_eq = 6 when
+            lifted, else 0); eq_mask: eq_a's structural nonzeros.
+        contact_a: (r, n_vars) block diagonal, constant; contact_b: (r,), constant.
+        torque_map: B (n, n_vars); torque_offset: c (n,), so tau = -(B x + c) [N·m].
         transform: T (6 psi, nx); offset: F0 (6 psi,) [N, N·m], world axes.
         torque_limits: tau_max (n,) [N·m].
     """
 
     def __init__(self, reductions: Sequence[SupportReduction], n_interaction: int, *,
                  q_com: npt.ArrayLike, q_sup: npt.ArrayLike, q_int: npt.ArrayLike,
-                 torque_limits: npt.ArrayLike) -> None:
+                 torque_limits: npt.ArrayLike, lifted: bool | None = None) -> None:
         self.reductions = tuple(reductions)
         n_sup = len(self.reductions)
         sizes = [r.size for r in self.reductions] + [6] * n_interaction
         self.columns = np.concatenate([[0], np.cumsum(sizes)]).astype(int)
-        self.nx = int(self.columns[-1])
+        self.nx = nx = int(self.columns[-1])
+        self.lifted = nx > LIFT_ABOVE if lifted is None else bool(lifted)
+        self.n_vars = nv = nx + 6 if self.lifted else nx
         psi = n_sup + n_interaction
         self.n_support = n_sup
         self.q_com = np.asarray(q_com, float).copy()
         self.weights = np.concatenate([np.asarray(q_sup, float), np.asarray(q_int, float)])
         if self.weights.shape != (6 * psi,) or self.q_com.shape != (6,):
             raise ValueError("q_com must have 6 entries, q_sup and q_int 6 per task")
+        self._sqrt_q_com = np.sqrt(self.q_com)
         self.torque_limits = np.asarray(torque_limits, float).copy()
         n = self.torque_limits.shape[0]
-        self.transform = np.zeros((6 * psi, self.nx))
+        self.transform = np.zeros((6 * psi, nx))
         for k in range(n_interaction):
             c = self.columns[n_sup + k]
             self.transform[6 * (n_sup + k):6 * (n_sup + k) + 6, c:c + 6] = np.eye(6)
         self.offset = np.zeros(6 * psi)
         self._has_offset = any(np.any(r.offset != 0.0) for r in self.reductions)
+        self.contact_a, self.contact_b = self._contact_rows()
+        self.reference = np.zeros(6 * psi)
+        self._gram = self._constant_gram()
+        self.p = np.zeros((nv, nv))
+        self.q = np.zeros(nv)
+        self.p_constant = self.lifted and self._gram is not None
+        self.p_mask = np.ones((nv, nv), dtype=bool)
+        self.eq_a = np.zeros((6 if self.lifted else 0, nv))
+        self.eq_b = np.zeros(self.eq_a.shape[0])
+        self.eq_mask = np.zeros(self.eq_a.shape, dtype=bool)
+        if self.lifted:
+            self._lift()
+        self._h = np.zeros((6, nx))
+        self.torque_map = np.zeros((n, nv))
+        self.torque_offset = np.zeros(n)
+
+    def _contact_rows(self) -> tuple[np.ndarray, np.ndarray]:
+        """Return the constant contact rows (r, n_vars), block diagonal, and their (r,) b."""
         rows = sum(r.a.shape[0] for r in self.reductions)
-        self.contact_a = np.zeros((rows, self.nx))
-        self.contact_b = np.zeros(rows)
+        a, b = np.zeros((rows, self.n_vars)), np.zeros(rows)
         start = 0
         for k, r in enumerate(self.reductions):
             stop = start + r.a.shape[0]
-            self.contact_a[start:stop, self.columns[k]:self.columns[k + 1]] = r.a
-            self.contact_b[start:stop] = r.b
+            a[start:stop, self.columns[k]:self.columns[k + 1]] = r.a
+            b[start:stop] = r.b
             start = stop
-        self.reference = np.zeros(6 * psi)
-        # T^T Q T is constant when every support weight is isotropic within its force and its
-        # torque block (R^T q I R = q I): then it is blkdiag(N_i^T Q_i N_i, Q_int)
-        w = self.weights[:6 * n_sup].reshape(-1, 2, 3)
-        self._gram = None
-        if np.all(w == w[:, :, :1]):
-            gram = np.zeros((self.nx, self.nx))
-            for k in range(psi):
-                cols = slice(self.columns[k], self.columns[k + 1])
-                basis = self.reductions[k].basis if k < n_sup else np.eye(6)
-                gram[cols, cols] = basis.T @ (self.weights[6 * k:6 * k + 6, None] * basis)
-            self._gram = gram
-        self.p = np.zeros((self.nx, self.nx))
-        self.q = np.zeros(self.nx)
-        self.torque_map = np.zeros((n, self.nx))
-        self.torque_offset = np.zeros(n)
+        return a, b
+
+    def _constant_gram(self) -> np.ndarray | None:
+        """Return T^T Q T (nx, nx) when it is constant, else None.
+
+        It is constant when every support weight is isotropic within its force and its torque
+        block (R^T q I R = q I): then it is blkdiag(N_i^T Q_i N_i, Q_int).
+        """
+        w = self.weights[:6 * self.n_support].reshape(-1, 2, 3)
+        if not np.all(w == w[:, :, :1]):
+            return None
+        gram = np.zeros((self.nx, self.nx))
+        for k in range(len(self.columns) - 1):
+            cols = slice(self.columns[k], self.columns[k + 1])
+            basis = self.reductions[k].basis if k < self.n_support else np.eye(6)
+            gram[cols, cols] = basis.T @ (self.weights[6 * k:6 * k + 6, None] * basis)
+        return gram
+
+    def _lift(self) -> None:
+        """Set the lifted form's constant parts: P = blkdiag(T_i^T Q_i T_i, I), the -I of y."""
+        nx = self.nx
+        self.p_mask[:] = False
+        for k in range(len(self.columns) - 1):
+            cols = slice(self.columns[k], self.columns[k + 1])
+            self.p_mask[cols, cols] = True
+        self.p_mask[nx:, nx:] = np.eye(6, dtype=bool)
+        self.p[nx:, nx:] = np.eye(6)
+        if self._gram is not None:
+            self.p[:nx, :nx] = self._gram
+        self.eq_a[:, nx:] = -np.eye(6)
+        self.eq_mask[:, :nx] = self._h_pattern()
+        self.eq_mask[:, nx:] = np.eye(6, dtype=bool)
+
+    def _h_pattern(self) -> np.ndarray:
+        """H = G T's structural nonzeros (6, nx): G's force rows hold only identities."""
+        g = np.zeros((6, self.transform.shape[0]), dtype=bool)
+        for k in range(self.transform.shape[0] // 6):
+            g[:, 6 * k:6 * k + 6] = True
+            g[:3, 6 * k + 3:6 * k + 6] = False
+        t = np.zeros(self.transform.shape, dtype=bool)
+        for k in range(len(self.columns) - 1):
+            cols = slice(self.columns[k], self.columns[k + 1])
+            if k < self.n_support:
+                basis = self.reductions[k].basis != 0.0
+                t[6 * k:6 * k + 3, cols] = basis[:3].any(axis=0)  # R N_f: rotations mix rows
+                t[6 * k + 3:6 * k + 6, cols] = basis[3:].any(axis=0)
+            else:
+                t[6 * k:6 * k + 6, cols] = True
+        return (g.astype(float) @ t.astype(float)) != 0.0
 
     def update(self, *, wrench_map: np.ndarray, joint_jacobian: np.ndarray,
                support_rotations: np.ndarray, com_wrench: np.ndarray,
                interaction_wrench: np.ndarray, support_default: np.ndarray | None = None
                ) -> None:
-        """Refill P, q, B, c for one step.
+        """Refill P, q (and the equality rows), B, c for one step.
 
         Args:
             wrench_map: G = Ad^T (6, 6 psi), world axes (3.21).
@@ -100,7 +174,7 @@ class ReducedWrenchQp:
             interaction_wrench: F_int^cpl (6 psi_int,).
             support_default: F_sup^def (6 psi_sup,), world axes (default 0).
         """
-        t, f0 = self.transform, self.offset
+        t, f0, nx = self.transform, self.offset, self.nx
         for k, r in enumerate(self.reductions):
             rot = support_rotations[k]
             rows, cols = 6 * k, slice(self.columns[k], self.columns[k + 1])
@@ -115,20 +189,28 @@ class ReducedWrenchQp:
             ref[:n6] = support_default
         ref[n6:] = interaction_wrench
         ref[n6:] *= -1.0
-        h = wrench_map @ t
-        qh = self.q_com[:, None] * h
-        np.matmul(h.T, qh, out=self.p)
-        self.p += self._gram if self._gram is not None else t.T @ (self.weights[:, None] * t)
-        if self._has_offset:
-            np.matmul(qh.T, wrench_map @ f0 - com_wrench, out=self.q)
-            self.q += t.T @ (self.weights * (f0 - ref))
-            np.matmul(joint_jacobian.T, f0, out=self.torque_offset)
+        h = np.matmul(wrench_map, t, out=self._h)
+        q_x, q_y = self.q[:nx], self.q[nx:]
+        # the CoM residual's linear part: G F0 - w
+        residual = wrench_map @ f0 - com_wrench if self._has_offset else -com_wrench
+        if self.lifted:
+            np.multiply(h, self._sqrt_q_com[:, None], out=self.eq_a[:, :nx])
+            np.multiply(residual, self._sqrt_q_com, out=q_y)
+            if self._gram is None:
+                self.p[:nx, :nx] = t.T @ (self.weights[:, None] * t)
         else:
-            np.matmul(qh.T, com_wrench, out=self.q)
-            self.q += t.T @ (self.weights * ref)
-            np.negative(self.q, out=self.q)
-        np.matmul(joint_jacobian.T, t, out=self.torque_map)
+            qh = self.q_com[:, None] * h
+            np.matmul(h.T, qh, out=self.p)
+            self.p += self._gram if self._gram is not None else t.T @ (self.weights[:, None] * t)
+        # T^T Q (F0 - F_ref) (+ H^T Q_c (G F0 - w) in the dense form)
+        diff = f0 - ref if self._has_offset else -ref
+        np.matmul(t.T, self.weights * diff, out=q_x)
+        if not self.lifted:
+            q_x += qh.T @ residual
+        if self._has_offset:
+            np.matmul(joint_jacobian.T, f0, out=self.torque_offset)
+        np.matmul(joint_jacobian.T, t, out=self.torque_map[:, :nx])
 
     def wrenches(self, x: np.ndarray) -> np.ndarray:
         """Return F = T x + F0 (6 psi,) [N, N·m], world axes about each task frame."""
-        return self.transform @ x + self.offset
+        return self.transform @ x[:self.nx] + self.offset

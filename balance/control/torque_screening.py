@@ -31,8 +31,9 @@ class TorqueScreenedSolver:
 
     Args:
         qp: the reduced cQP workspace (refilled by the caller before each :meth:`solve`).
-        factory: builds the screened QP's solver from (P, q, A, b, a_mask=...)
-            (``ClarabelDenseQp`` or ``OsqpDenseQp`` with their settings bound).
+        factory: builds the screened QP's solver from (P, q, A, b, a_mask=..., p_mask=...,
+            n_eq=...), the first n_eq rows of A being equalities (``ClarabelDenseQp`` or
+            ``OsqpDenseQp`` with their settings bound).
         full_factory: the same for the fallback with all torque rows (default: `factory`).
         slots: joints whose torque rows the screened QP holds (all joints when >= n).
         check_tolerance: torque excess [N·m] above tau_max that counts as a violation.
@@ -48,15 +49,21 @@ class TorqueScreenedSolver:
         self._factories.setdefault(self.slots, factory)
         self.check_tolerance = float(check_tolerance)
         self._joints = np.argsort(qp.torque_limits)[:self.slots]  # weakest joints first
-        r = qp.contact_a.shape[0]
-        self._a = {k: np.zeros((r + 2 * k, qp.nx)) for k in {self.slots, n}}
+        # rows: the equalities (lifted form), the contact rows, then 2 k torque rows
+        e, r = qp.eq_a.shape[0], qp.contact_a.shape[0]
+        self._head = e + r
+        self._a = {k: np.zeros((e + r + 2 * k, qp.n_vars)) for k in {self.slots, n}}
         # contact rows are constant (contact axes): their zeros are structural
-        self._mask = {k: np.vstack([qp.contact_a != 0.0, np.ones((2 * k, qp.nx), dtype=bool)])
+        torque_mask = np.zeros((1, qp.n_vars), dtype=bool)
+        torque_mask[:, :qp.nx] = True  # the lifted form's y is in no torque row
+        self._mask = {k: np.vstack([qp.eq_mask, qp.contact_a != 0.0,
+                                    np.repeat(torque_mask, 2 * k, axis=0)])
                       for k in self._a}
-        self._b = {k: np.zeros(r + 2 * k) for k in {self.slots, n}}
+        self._b = {k: np.zeros(e + r + 2 * k) for k in {self.slots, n}}
         for k in self._a:
-            self._a[k][:r] = qp.contact_a
-            self._b[k][:r] = qp.contact_b
+            self._a[k][e:e + r] = qp.contact_a
+            self._b[k][:e] = qp.eq_b
+            self._b[k][e:e + r] = qp.contact_b
         self._solvers: dict[int, object] = {}
         self.full_solves = 0
         self.rounds = 0
@@ -64,28 +71,31 @@ class TorqueScreenedSolver:
     def _fill(self, joints: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         qp, k = self.qp, joints.shape[0]
         a, b = self._a[k], self._b[k]
-        r = qp.contact_a.shape[0]
+        e, r = qp.eq_a.shape[0], self._head
+        if e:
+            a[:e] = qp.eq_a
         rows = qp.torque_map[joints]
         # rows scaled to unit norm (the same constraints), so that the slots keep one scale
         # whichever joints fill them (Clarabel's equilibration, where it is on, is computed
         # once on the first problem and kept by every update)
         scale = 1.0 / np.maximum(np.sqrt(np.einsum("ij,ij->i", rows, rows)), 1e-12)
         rows *= scale[:, None]
-        a[r:r + k] = -rows  # -(B x + c) <= tau_max
+        np.negative(rows, out=a[r:r + k])  # -(B x + c) <= tau_max
         a[r + k:] = rows  # B x + c <= tau_max
         limits, offset = qp.torque_limits[joints] * scale, qp.torque_offset[joints] * scale
-        b[r:r + k] = limits + offset
-        b[r + k:] = limits - offset
+        np.add(limits, offset, out=b[r:r + k])
+        np.subtract(limits, offset, out=b[r + k:])
         return a, b
 
     def _solve_with(self, joints: np.ndarray):
         a, b = self._fill(joints)
         solver = self._solvers.get(joints.shape[0])
         if solver is None:
-            solver = self._factories[joints.shape[0]](self.qp.p, self.qp.q, a, b,
-                                                      a_mask=self._mask[joints.shape[0]])
+            solver = self._factories[joints.shape[0]](
+                self.qp.p, self.qp.q, a, b, a_mask=self._mask[joints.shape[0]],
+                p_mask=self.qp.p_mask, n_eq=self.qp.eq_a.shape[0])
             self._solvers[joints.shape[0]] = solver
-        solver.update(self.qp.p, self.qp.q, a, b)
+        solver.update(None if self.qp.p_constant else self.qp.p, self.qp.q, a, b)
         return solver.solve(), solver
 
     def solve(self) -> QpSolution:
@@ -127,5 +137,5 @@ class TorqueScreenedSolver:
                 else np.arange(n)
             self._joints = top
         elapsed = time.perf_counter() - start
-        return QpSolution(x if solved else np.full(qp.nx, np.nan), status, solved, elapsed,
+        return QpSolution(x if solved else np.full(qp.n_vars, np.nan), status, solved, elapsed,
                           iterations)

@@ -75,15 +75,21 @@ def _twin(controller: McbController, **options) -> McbController:
 def test_reduced_formulation_gives_the_reference_solution(scene) -> None:
     """At 8 simulated states the reduced and reference cQPs give the same wrenches and torques
     (WRENCH_ATOL, TORQUE_ATOL); with one torque slot the screened solver still does (its re-solve
-    and full-row fallback). In the box scene the wrist torque rows bind (|tau| = tau_max)."""
+    and full-row fallback), and so does the other form of the reduced cQP (lifted where the
+    default is dense, dense where it is lifted). In the box scene the wrist torque rows bind
+    (|tau| = tau_max)."""
     controller, states = _states(scene, 0.2)
     reference = _twin(controller, formulation="reference")
     one_slot = _twin(controller, torque_slots=1)
+    lifted = controller._reduced.lifted  # noqa: SLF001
+    assert lifted == (scene.name == "g1-lift-box")  # 24 variables lifted, 13 dense
+    other_form = _twin(controller, lifted=not lifted)
     worst = 0.0
     for qpos in states:
         qvel = np.zeros(qpos.shape[0] - 1)
         ref = reference.step(qpos, qvel)
-        for fast in (controller.step(qpos, qvel), one_slot.step(qpos, qvel)):
+        for fast in (controller.step(qpos, qvel), one_slot.step(qpos, qvel),
+                     other_form.step(qpos, qvel)):
             assert ref.qp_solved and fast.qp_solved
             np.testing.assert_allclose(fast.wrenches, ref.wrenches, atol=WRENCH_ATOL)
             np.testing.assert_allclose(fast.torques, ref.torques, atol=TORQUE_ATOL)
