@@ -9,6 +9,10 @@ relaxation and is feasible), so the result is the full cQP's to the solvers' tol
 more joints than slots bind, or the screened solve fails without proving infeasibility, the step
 falls back to a second solver with all 2 n rows (its own, robust, settings). The next step's
 slots are the joints with the largest |tau_j| / tau_max,j.
+
+Each held joint's two rows are written with one slack s_j = B_j x / |B_j| (an equality row)
+and two bounds on s_j alone: the same constraints, with one dense row per joint instead of two
+(the KKT systems factor with less fill: the G1 holding a box, Clarabel ~125 -> ~105 us).
 """
 
 from __future__ import annotations
@@ -24,6 +28,61 @@ from balance.control.reduced_wrench_qp import ReducedWrenchQp
 __all__ = ["TorqueScreenedSolver"]
 
 DenseQpFactory = Callable[..., object]
+
+
+class _ScreenedQp:
+    """Buffers of the screened QP with k torque slots, on (x (n_vars,), s (k,)).
+
+    Rows: the cQP's equalities (e), the slack rows B_j x / |B_j| - s_j = 0 (k), the contact
+    rows (r), then -s_j <= (tau_max,j + c_j) / |B_j| (k) and s_j <= (tau_max,j - c_j) / |B_j|
+    (k). The first e + k rows are equalities.
+    """
+
+    def __init__(self, qp: ReducedWrenchQp, k: int) -> None:
+        nv, e, r = qp.n_vars, qp.eq_a.shape[0], qp.contact_a.shape[0]
+        self.k, self.n_eq, self.n = k, e + k, nv + k
+        self.p = np.zeros((self.n, self.n))
+        self.p[:nv, :nv] = qp.p
+        self.p_mask = np.zeros((self.n, self.n), dtype=bool)
+        self.p_mask[:nv, :nv] = qp.p_mask
+        self.q = np.zeros(self.n)
+        self.a = np.zeros((e + 2 * k + r + k, self.n))
+        self.mask = np.zeros(self.a.shape, dtype=bool)
+        self.b = np.zeros(self.a.shape[0])
+        self.a[:e, :nv], self.mask[:e, :nv] = qp.eq_a, qp.eq_mask
+        slack = np.eye(k)
+        self.a[e:e + k, nv:] = -slack
+        self.mask[e:e + k, :qp.nx] = True  # the lifted form's y is in no torque row
+        self.mask[e:e + k, nv:] = slack != 0.0
+        self._contact = slice(e + k, e + k + r)
+        self.a[self._contact, :nv] = qp.contact_a
+        self.mask[self._contact, :nv] = qp.contact_a != 0.0  # constant: zeros are structural
+        self.b[self._contact] = qp.contact_b
+        self.a[e + k + r:e + 2 * k + r, nv:] = -slack
+        self.a[e + 2 * k + r:, nv:] = slack
+        self.mask[e + k + r:, nv:] = np.vstack([slack, slack]) != 0.0
+        self._slack_rows = slice(e, e + k)
+        self._lower = slice(e + k + r, e + 2 * k + r)
+        self._upper = slice(e + 2 * k + r, None)
+        self._e, self._nv = e, nv
+
+    def fill(self, qp: ReducedWrenchQp, joints: np.ndarray) -> None:
+        """Write this step's P, q, equalities and the torque rows of `joints`."""
+        nv, e = self._nv, self._e
+        if not qp.p_constant:
+            self.p[:nv, :nv] = qp.p
+        self.q[:nv] = qp.q
+        if e:
+            self.a[:e, :nv] = qp.eq_a
+        rows = qp.torque_map[joints]
+        # rows scaled to unit norm (the same constraints), so that the slots keep one scale
+        # whichever joints fill them (Clarabel's equilibration, where it is on, is computed
+        # once on the first problem and kept by every update)
+        scale = 1.0 / np.maximum(np.sqrt(np.einsum("ij,ij->i", rows, rows)), 1e-12)
+        np.multiply(rows, scale[:, None], out=self.a[self._slack_rows, :nv])
+        limits, offset = qp.torque_limits[joints] * scale, qp.torque_offset[joints] * scale
+        np.add(limits, offset, out=self.b[self._lower])  # -(B x + c) <= tau_max
+        np.subtract(limits, offset, out=self.b[self._upper])  # B x + c <= tau_max
 
 
 class TorqueScreenedSolver:
@@ -49,54 +108,25 @@ class TorqueScreenedSolver:
         self._factories.setdefault(self.slots, factory)
         self.check_tolerance = float(check_tolerance)
         self._joints = np.argsort(qp.torque_limits)[:self.slots]  # weakest joints first
-        # rows: the equalities (lifted form), the contact rows, then 2 k torque rows
-        e, r = qp.eq_a.shape[0], qp.contact_a.shape[0]
-        self._head = e + r
-        self._a = {k: np.zeros((e + r + 2 * k, qp.n_vars)) for k in {self.slots, n}}
-        # contact rows are constant (contact axes): their zeros are structural
-        torque_mask = np.zeros((1, qp.n_vars), dtype=bool)
-        torque_mask[:, :qp.nx] = True  # the lifted form's y is in no torque row
-        self._mask = {k: np.vstack([qp.eq_mask, qp.contact_a != 0.0,
-                                    np.repeat(torque_mask, 2 * k, axis=0)])
-                      for k in self._a}
-        self._b = {k: np.zeros(e + r + 2 * k) for k in {self.slots, n}}
-        for k in self._a:
-            self._a[k][e:e + r] = qp.contact_a
-            self._b[k][:e] = qp.eq_b
-            self._b[k][e:e + r] = qp.contact_b
+        self._qps = {k: _ScreenedQp(qp, k) for k in {self.slots, n}}
         self._solvers: dict[int, object] = {}
         self.full_solves = 0
         self.rounds = 0
 
-    def _fill(self, joints: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        qp, k = self.qp, joints.shape[0]
-        a, b = self._a[k], self._b[k]
-        e, r = qp.eq_a.shape[0], self._head
-        if e:
-            a[:e] = qp.eq_a
-        rows = qp.torque_map[joints]
-        # rows scaled to unit norm (the same constraints), so that the slots keep one scale
-        # whichever joints fill them (Clarabel's equilibration, where it is on, is computed
-        # once on the first problem and kept by every update)
-        scale = 1.0 / np.maximum(np.sqrt(np.einsum("ij,ij->i", rows, rows)), 1e-12)
-        rows *= scale[:, None]
-        np.negative(rows, out=a[r:r + k])  # -(B x + c) <= tau_max
-        a[r + k:] = rows  # B x + c <= tau_max
-        limits, offset = qp.torque_limits[joints] * scale, qp.torque_offset[joints] * scale
-        np.add(limits, offset, out=b[r:r + k])
-        np.subtract(limits, offset, out=b[r + k:])
-        return a, b
-
     def _solve_with(self, joints: np.ndarray):
-        a, b = self._fill(joints)
-        solver = self._solvers.get(joints.shape[0])
+        k = joints.shape[0]
+        screened = self._qps[k]
+        screened.fill(self.qp, joints)
+        solver = self._solvers.get(k)
         if solver is None:
-            solver = self._factories[joints.shape[0]](
-                self.qp.p, self.qp.q, a, b, a_mask=self._mask[joints.shape[0]],
-                p_mask=self.qp.p_mask, n_eq=self.qp.eq_a.shape[0])
-            self._solvers[joints.shape[0]] = solver
-        solver.update(None if self.qp.p_constant else self.qp.p, self.qp.q, a, b)
-        return solver.solve(), solver
+            solver = self._factories[k](screened.p, screened.q, screened.a, screened.b,
+                                        a_mask=screened.mask, p_mask=screened.p_mask,
+                                        n_eq=screened.n_eq)
+            self._solvers[k] = solver
+        solver.update(None if self.qp.p_constant else screened.p, screened.q, screened.a,
+                      screened.b)
+        x, status, solved, its = solver.solve()
+        return (x[:self.qp.n_vars] if solved else x, status, solved, its), solver
 
     def solve(self) -> QpSolution:
         """Solve the workspace's current cQP; x is the reduced solution (never raises)."""
