@@ -16,6 +16,7 @@ import numpy.typing as npt
 
 __all__ = [
     "mujoco_to_pinocchio_q",
+    "mujoco_to_pinocchio_state",
     "mujoco_to_pinocchio_v",
     "pinocchio_to_mujoco_qpos",
     "pinocchio_to_mujoco_qvel",
@@ -85,3 +86,21 @@ def pinocchio_to_mujoco_qvel(q: npt.ArrayLike, v: npt.ArrayLike) -> np.ndarray:
     rotation = quat_wxyz_to_matrix(quat_xyzw_to_wxyz(q[3:7]))
     qvel[:3] = rotation @ qvel[:3]
     return qvel
+
+
+def mujoco_to_pinocchio_state(qpos: np.ndarray, qvel: np.ndarray, q_out: np.ndarray,
+                              v_out: np.ndarray) -> None:
+    """Write Pinocchio's (q, v) of MuJoCo's (qpos, qvel) into `q_out`, `v_out` (in place).
+
+    The same as :func:`mujoco_to_pinocchio_q` and :func:`mujoco_to_pinocchio_v` (the 1 kHz
+    form: no allocations, the base rotation R^T v applied in Python floats).
+    """
+    q_out[:] = qpos
+    q_out[3:6] = qpos[4:7]
+    w, x, y, z = qpos[3:7].tolist()
+    q_out[6] = w
+    v_out[:] = qvel
+    a, b, c = qvel[:3].tolist()
+    v_out[:3] = ((1 - 2 * (y * y + z * z)) * a + 2 * (x * y + w * z) * b + 2 * (x * z - w * y) * c,
+                 2 * (x * y - w * z) * a + (1 - 2 * (x * x + z * z)) * b + 2 * (y * z + w * x) * c,
+                 2 * (x * z + w * y) * a + 2 * (y * z - w * x) * b + (1 - 2 * (x * x + y * y)) * c)

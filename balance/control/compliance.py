@@ -9,11 +9,14 @@ All wrenches are (f [N]; tau [N·m]) acting on frame A, world axes, about A's or
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 import numpy.typing as npt
 
 __all__ = [
     "CartesianCompliance",
+    "StackedCompliances",
     "cartesian_compliance",
     "co_stiffness",
     "damping_wrench",
@@ -109,6 +112,71 @@ class CartesianCompliance:
         energy = 0.5 * float(dx @ k_dx) - float(np.vdot(rotation, k_rd)) + self._trace
         return wrench, energy
 
+
+
+class StackedCompliances:
+    """Several :class:`CartesianCompliance` evaluated in one pass: (4.10) on stacked arrays.
+
+    The controller's CoM/base compliance and its interaction compliances, one set of numpy
+    calls for all of them.
+
+    Args:
+        compliances: m compliances (each with its own gains).
+    """
+
+    #: flat indices of S[2, 1], S[0, 2], S[1, 0] and of their transposes in a row-major 3x3
+    _VEE = np.array([[7, 2, 3], [5, 6, 1]])
+
+    def __init__(self, compliances: Sequence[CartesianCompliance]) -> None:
+        self.k_trans = np.stack([c.k_trans for c in compliances])
+        self.k_tilde = np.stack([c.k_tilde for c in compliances])
+        self.damping = np.stack([c.damping for c in compliances])
+        self._trace = float(sum(c._trace for c in compliances))  # noqa: SLF001 - same family
+        self._symmetric = all(c._symmetric for c in compliances)  # noqa: SLF001
+        # diagonal gains (the controller's) act elementwise
+        self._k_diag = self._diagonal(self.k_trans)
+        self._d_diag = self._diagonal(self.damping)
+        self.wrenches = np.zeros((len(compliances), 6))
+
+    @staticmethod
+    def _diagonal(gains: np.ndarray) -> np.ndarray | None:
+        diag = np.diagonal(gains, axis1=1, axis2=2).copy()
+        full = np.zeros_like(gains)
+        np.einsum("kii->ki", full)[:] = diag
+        return diag if np.array_equal(full, gains) else None
+
+    def evaluate(self, positions: np.ndarray, rotations: np.ndarray, twists: np.ndarray,
+                 position_targets: np.ndarray, rotation_targets: np.ndarray
+                 ) -> tuple[np.ndarray, float]:
+        """Return (F_A (m, 6) [N, N·m], world axes, each on its frame A; sum of V^K [J]).
+
+        Inputs stacked: positions (m, 3), rotations (m, 3, 3), twists (m, 6), targets (m, 3)
+        and (m, 3, 3). The returned array is reused by the next call.
+        """
+        m = positions.shape[0]
+        dx = positions - position_targets
+        k_rd = self.k_tilde @ rotation_targets
+        s = k_rd @ rotations.transpose(0, 2, 1)  # K~ R_D R_A^T
+        wrench = self.wrenches
+        if self._d_diag is not None:
+            np.multiply(self._d_diag, twists, out=wrench)
+        else:
+            np.matmul(self.damping, twists[:, :, None], out=wrench[:, :, None])
+        np.negative(wrench, out=wrench)
+        if self._k_diag is not None:
+            k_dx = self._k_diag * dx
+        else:
+            k_dx = (self.k_trans @ dx[:, :, None])[:, :, 0]
+        wrench[:, :3] -= k_dx
+        if self._symmetric:  # R_A R_D^T K~ = (K~ R_D R_A^T)^T: vee(S - S^T)
+            vee = s.reshape(m, 9)[:, self._VEE]
+            wrench[:, 3:] += vee[:, 0]
+            wrench[:, 3:] -= vee[:, 1]
+        else:
+            s -= rotations @ (rotation_targets.transpose(0, 2, 1) @ self.k_tilde)
+            wrench[:, 3:] += s.reshape(m, 9)[:, self._VEE[0]]
+        energy = 0.5 * float(np.vdot(dx, k_dx)) - float(np.vdot(rotations, k_rd)) + self._trace
+        return wrench, energy
 
 def cartesian_compliance(
     *,

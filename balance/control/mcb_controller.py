@@ -29,14 +29,14 @@ from balance.control.clarabel_solver import (
     ClarabelWrenchSolver,
     QpSolution,
 )
-from balance.control.compliance import CartesianCompliance
+from balance.control.compliance import CartesianCompliance, StackedCompliances
 from balance.control.gains import McbGains
-from balance.control.null_space import null_space_torque, posture_torque
+from balance.control.null_space import NullSpaceTorque
 from balance.control.reduced_wrench_qp import ReducedWrenchQp
 from balance.control.support_reduction import SupportReduction
 from balance.control.torque_screening import TorqueScreenedSolver
 from balance.control.wrench_qp import build_wrench_qp
-from balance.conventions import mujoco_to_pinocchio_q, mujoco_to_pinocchio_v
+from balance.conventions import mujoco_to_pinocchio_state
 from balance.dynamics.com_jacobian_workspace import ComJacobianWorkspace
 from balance.dynamics.robot_model import RobotModel
 from feasibility.contacts import Contact
@@ -178,13 +178,22 @@ class McbController:
         self.gains = gains
         self.gravity_wrench = np.array([0.0, 0.0, robot.mass * gravity, 0.0, 0.0, 0.0])
         self.frames = [s.frame for s in self.supports] + [t.frame for t in self.interactions]
-        self._com_compliance = CartesianCompliance(
+        com_compliance = CartesianCompliance(
             np.diag(gains.com_stiffness), np.diag(gains.base_rot_stiffness),
             np.diag(gains.com_damping + gains.base_rot_damping))
-        self._int_compliance = CartesianCompliance(
+        int_compliance = CartesianCompliance(
             np.diag(gains.int_stiffness[:3]), np.diag(gains.int_stiffness[3:]),
             np.diag(gains.int_damping))
         n_sup, n_int = len(self.supports), len(self.interactions)
+        # row 0: the CoM/base compliance (6.1); rows 1..: the interaction compliances (6.3)
+        self._compliances = StackedCompliances([com_compliance] + [int_compliance] * n_int)
+        self._c_positions = np.zeros((1 + n_int, 3))
+        self._c_rotations = np.zeros((1 + n_int, 3, 3))
+        self._c_twists = np.zeros((1 + n_int, 6))
+        self._c_position_targets = np.zeros((1 + n_int, 3))
+        self._c_rotation_targets = np.zeros((1 + n_int, 3, 3))
+        self._feedforward = np.zeros((n_int, 6))
+        self._refresh_interaction_targets()
         self._q_sup = np.tile(gains.q_sup, n_sup)
         self._q_int = np.tile(gains.q_int, n_int)
         self._tau_max = gains.torque_limit_fraction * robot.torque_limits
@@ -200,7 +209,9 @@ class McbController:
         self._solver: TorqueScreenedSolver | ClarabelWrenchSolver | None = None
         self._last = np.zeros(6 * (n_sup + n_int))
         self._f_int = np.zeros(6 * n_int)
-        self._twist_c = np.zeros(6)
+        self._q = np.zeros(robot.model.nq)
+        self._v = np.zeros(robot.model.nv)
+        self._null_space = NullSpaceTorque(6 * (n_sup + n_int), robot.n_joints)
 
     @property
     def kinematics(self) -> ComJacobianWorkspace:
@@ -218,8 +229,17 @@ class McbController:
                 self.interactions[k] = InteractionTask(task.name, task.frame,
                                                        transform_target_to_world,
                                                        task.feedforward)
+                self._refresh_interaction_targets()
                 return
         raise KeyError(f"no interaction task {name!r}")
+
+    def _refresh_interaction_targets(self) -> None:
+        """Copy the interaction set points and feedforwards into the stacked arrays."""
+        for k, task in enumerate(self.interactions):
+            target = task.transform_target_to_world
+            self._c_position_targets[1 + k] = target.translation
+            self._c_rotation_targets[1 + k] = target.rotation
+            self._feedforward[k] = task.feedforward
 
     def step(self, qpos: npt.ArrayLike, qvel: npt.ArrayLike) -> McbStep:
         """Return the torques for MuJoCo state (qpos, qvel) (free joint first, see conventions).
@@ -229,26 +249,26 @@ class McbController:
         """
         start = time.perf_counter()
         robot, kin = self.robot, self._kinematics
-        q = mujoco_to_pinocchio_q(qpos)
-        v = mujoco_to_pinocchio_v(qpos, qvel)
+        q, v = self._q, self._v
+        mujoco_to_pinocchio_state(qpos, qvel, q, v)
         robot.update_dynamics(q, v)
         kin.update()
-        twist_c = self._twist_c
-        twist_c[:3] = kin.com_velocity
-        twist_c[3:] = kin.base_angular_velocity
-        f_c, energy = self._com_compliance.evaluate(
-            kin.com, kin.base_rotation, twist_c, self.com_target, self.base_rotation_target)
         n_sup = len(self.supports)
-        f_int = self._f_int
-        for k, task in enumerate(self.interactions):
-            i = n_sup + k
-            target = task.transform_target_to_world
-            f_i, e_i = self._int_compliance.evaluate(
-                kin.positions[i], kin.rotations[i], kin.frame_jacobians[i] @ v,
-                target.translation, target.rotation)
-            f_int[6 * k:6 * k + 6] = f_i + task.feedforward
-            energy += e_i
-        w = self.gravity_wrench + f_c
+        positions, rotations, twists = self._c_positions, self._c_rotations, self._c_twists
+        positions[0] = kin.com
+        rotations[0] = kin.base_rotation
+        twists[0, :3] = kin.com_velocity
+        twists[0, 3:] = kin.base_angular_velocity
+        if self.interactions:
+            positions[1:] = kin.positions[n_sup:]
+            rotations[1:] = kin.rotations[n_sup:]
+            np.matmul(kin.frame_jacobians[n_sup:], v, out=twists[1:])
+        self._c_position_targets[0] = self.com_target
+        self._c_rotation_targets[0] = self.base_rotation_target
+        compliance, energy = self._compliances.evaluate(
+            positions, rotations, twists, self._c_position_targets, self._c_rotation_targets)
+        np.add(compliance[1:], self._feedforward, out=self._f_int.reshape(-1, 6))
+        w = self.gravity_wrench + compliance[0]
         t_qp = time.perf_counter()
         if self.formulation == "reference":
             solution, wrenches = self._distribute_reference(w)
@@ -259,14 +279,16 @@ class McbController:
         wrenches = self._last
         t1 = time.perf_counter()
         t_qp = t1 - t_qp
-        tau = -(kin.joint.T @ wrenches)
-        tau_pose = posture_torque(q[7:], v[6:], self.joint_targets,
-                                  stiffness=self.gains.posture_stiffness,
-                                  damping=self.gains.posture_damping)
+        gains = self.gains
+        tau_pose = q[7:] - self.joint_targets
+        tau_pose *= -gains.posture_stiffness
+        tau_pose -= gains.posture_damping * v[6:]  # (6.33)
         m_qq = kin.joint_inertia(robot.mass_matrix_view())
-        tau += null_space_torque(kin.joint, m_qq, tau_pose)
+        tau = self._null_space(kin.joint, m_qq, tau_pose)
+        tau -= kin.joint.T @ wrenches  # -J'^T F_opt (6.17)
         limits = robot.torque_limits
-        np.clip(tau, -limits, limits, out=tau)
+        np.minimum(tau, limits, out=tau)
+        np.maximum(tau, -limits, out=tau)
         end = time.perf_counter()
         return McbStep(tau, wrenches.reshape(-1, 6).copy(), w,
                        kin.wrench_map @ wrenches - w, solution.status, solution.solved,

@@ -8,7 +8,7 @@ from scipy.linalg import lapack
 
 from feasibility.exceptions import NumericalError
 
-__all__ = ["null_space_projector", "null_space_torque", "posture_torque"]
+__all__ = ["NullSpaceTorque", "null_space_projector", "null_space_torque", "posture_torque"]
 
 
 def posture_torque(q: npt.ArrayLike, q_dot: npt.ArrayLike, q_desired: npt.ArrayLike, *,
@@ -18,33 +18,66 @@ def posture_torque(q: npt.ArrayLike, q_dot: npt.ArrayLike, q_desired: npt.ArrayL
             - damping * np.asarray(q_dot, float))
 
 
+class NullSpaceTorque:
+    """N_null tau (6.31)-(6.32) for a fixed shape of J' (m, n), with preallocated buffers.
+
+    N_null tau = tau - J'^T y, (J' M_qq^-1 J'^T + eps I) y = J' M_qq^-1 tau: with M_qq = U^T U
+    (Cholesky) and W = U^-T [J'^T, tau] (one triangular solve), W^T W holds both
+    J' M^-1 J'^T and J' M^-1 tau; a second Cholesky solves for y.
+
+    Args:
+        n_rows: m, the rows of J'; n_joints: n.
+        regularisation: eps, keeps the inverse defined near singular J'.
+    """
+
+    def __init__(self, n_rows: int, n_joints: int, *, regularisation: float = 1e-8) -> None:
+        self.regularisation = float(regularisation)
+        self._m = n_rows
+        self._rhs = np.empty((n_joints, n_rows + 1), order="F")
+        self._gram = np.empty((n_rows + 1, n_rows + 1))
+
+    def __call__(self, joint_jacobian: np.ndarray, joint_inertia: np.ndarray,
+                 torque: np.ndarray) -> np.ndarray:
+        """Return N_null tau (n,) [N·m] (a new array); `joint_inertia` is not modified.
+
+        Raises:
+            NumericalError: M_qq is not positive definite.
+        """
+        m = self._m
+        factor, info = lapack.dpotrf(joint_inertia, lower=False, clean=False)
+        if info != 0:
+            raise NumericalError("the joint inertia M_qq is not positive definite "
+                                 "(Cholesky failed)")
+        rhs = self._rhs
+        rhs[:, :m] = joint_jacobian.T
+        rhs[:, m] = torque
+        w, _ = lapack.dtrtrs(factor, rhs, lower=False, trans=1, overwrite_b=True)
+        gram = np.matmul(w.T, w, out=self._gram)
+        lam_inv = gram[:m, :m].copy()
+        lam_inv.ravel()[::m + 1] += self.regularisation
+        rhs_y = gram[:m, m]
+        _, y, info = lapack.dposv(lam_inv, rhs_y, lower=False, overwrite_a=True)
+        if info != 0:  # J' M^-1 J'^T + eps I not positive definite in floating point: use LU
+            lam_inv = gram[:m, :m].copy()
+            lam_inv.ravel()[::m + 1] += self.regularisation
+            y = np.linalg.solve(lam_inv, rhs_y)
+        return torque - joint_jacobian.T @ y
+
+
 def null_space_torque(joint_jacobian: npt.ArrayLike, joint_inertia: npt.ArrayLike,
                       torque: npt.ArrayLike, *, regularisation: float = 1e-8) -> np.ndarray:
     """Return N_null tau (n,) [N·m], N_null = I - J'^T (J'^{M+})^T (6.31)-(6.32).
 
     J'^{M+} = M_qq^-1 J'^T (J' M_qq^-1 J'^T)^-1 is the dynamically consistent pseudoinverse with
     the CoM-coordinate joint inertia M_qq (3.20); a small `regularisation` keeps the inverse
-    defined near singular J'.
+    defined near singular J'. (:class:`NullSpaceTorque` is the controller's preallocated form.)
 
     Raises:
         NumericalError: M_qq is not positive definite.
     """
     jp = np.asarray(joint_jacobian, float)
-    tau = np.asarray(torque, float)
-    factor, info = lapack.dpotrf(np.asarray(joint_inertia, float), lower=False, clean=False)
-    if info != 0:
-        raise NumericalError("the joint inertia M_qq is not positive definite (Cholesky failed)")
-    rhs = np.empty((jp.shape[1], jp.shape[0] + 1))
-    rhs[:, :-1] = jp.T
-    rhs[:, -1] = tau
-    solved, _ = lapack.dpotrs(factor, rhs, lower=False)
-    lam_inv = jp @ solved[:, :-1]
-    lam_inv.flat[::lam_inv.shape[0] + 1] += regularisation
-    rhs_y = jp @ solved[:, -1]
-    _, y, info = lapack.dposv(lam_inv, rhs_y, lower=False)
-    if info != 0:  # J' M^-1 J'^T + eps I not positive definite in floating point: use LU
-        y = np.linalg.solve(lam_inv, rhs_y)
-    return tau - jp.T @ y
+    return NullSpaceTorque(jp.shape[0], jp.shape[1], regularisation=regularisation)(
+        jp, np.asarray(joint_inertia, float), np.asarray(torque, float))
 
 
 def null_space_projector(joint_jacobian: npt.ArrayLike, joint_inertia: npt.ArrayLike, *,
@@ -54,4 +87,3 @@ def null_space_projector(joint_jacobian: npt.ArrayLike, joint_inertia: npt.Array
     return np.column_stack([null_space_torque(joint_jacobian, joint_inertia, e,
                                               regularisation=regularisation)
                             for e in np.eye(n)])
-

@@ -32,8 +32,8 @@ class ComJacobianWorkspace:
     def __init__(self, robot: RobotModel, frames: Sequence[str]) -> None:
         self.robot = robot
         self.frames = tuple(frames)
-        for name in self.frames:
-            robot.frame_id(name)  # RobotModelError for an unknown frame, now
+        # RobotModelError for an unknown frame, now
+        self._frame_ids = tuple(robot.frame_id(name) for name in self.frames)
         psi, n, nv = len(self.frames), robot.n_joints, robot.model.nv
         self.com = np.zeros(3)
         self.com_velocity = np.zeros(3)
@@ -47,8 +47,13 @@ class ComJacobianWorkspace:
         self.wrench_map = np.zeros((6, 6 * psi))
         for k in range(psi):
             self.wrench_map[:, 6 * k:6 * k + 6] = np.eye(6)
-        # view of G's rows 3:6 as (3, psi, 6): [a, k, b] is G[3 + a, 6 k + b]
-        self._skew_blocks = self.wrench_map[3:].reshape(3, psi, 6)
+        # view of G's rows 3:6 as (3, psi, 6): [a, k, b] is G[3 + a, 6 k + b]; its [:, :, :3]
+        # holds S(x_i - x_c) (3.21), linear in d = x_i - x_c: S(d) = (d @ _SKEW) as (3, 3)
+        self._skew_blocks = self.wrench_map[3:].reshape(3, psi, 6)[:, :, :3]
+        self._skew = np.zeros((3, 9))
+        for a, b, c, sign in ((0, 1, 2, -1.0), (0, 2, 1, 1.0), (1, 0, 2, 1.0), (1, 2, 0, -1.0),
+                              (2, 0, 1, -1.0), (2, 1, 0, 1.0)):
+            self._skew[c, 3 * a + b] = sign  # S(d)[a, b] = sign d_c
         self._t_q = np.zeros((nv, n))
         self._t_q[6:] = np.eye(n)
 
@@ -60,15 +65,10 @@ class ComJacobianWorkspace:
         self.base_rotation[:] = data.oMi[1].rotation
         np.matmul(self.base_rotation, robot.v[3:6], out=self.base_angular_velocity)
         j_bc = data.Jcom[:, 6:]
-        for k, name in enumerate(self.frames):
-            self.positions[k], self.rotations[k], self.frame_jacobians[k] = \
-                robot.frame_state(name)
+        robot.read_frames(self._frame_ids, self.positions, self.rotations, self.frame_jacobians)
         # Ad_i^T's lower-left block S(x_c - x_i)^T = S(x_i - x_c) (3.21), all frames at once
         d = self.positions - self.com
-        g = self._skew_blocks
-        g[0, :, 1], g[0, :, 2] = -d[:, 2], d[:, 1]
-        g[1, :, 0], g[1, :, 2] = d[:, 2], -d[:, 0]
-        g[2, :, 0], g[2, :, 1] = -d[:, 1], d[:, 0]
+        self._skew_blocks[:] = (d @ self._skew).reshape(-1, 3, 3).transpose(1, 0, 2)
         self._joint_blocks[:] = self.frame_jacobians[:, :, 6:]
         self._joint_blocks[:, :3] -= j_bc
         self._j_bc = j_bc

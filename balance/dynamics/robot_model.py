@@ -8,6 +8,8 @@ placements) is read only here.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
@@ -134,6 +136,22 @@ class RobotModel:
         placement = self.data.oMf[frame_id]
         return (placement.translation, placement.rotation,
                 pin.getFrameJacobian(self.model, self.data, frame_id, _LWA))
+
+    def read_frames(self, frame_ids: Sequence[int], positions: np.ndarray, rotations: np.ndarray,
+                    jacobians: np.ndarray) -> None:
+        """Write the placements and Jacobians of frames `frame_ids` (from :meth:`frame_id`).
+
+        Into positions (psi, 3) [m], rotations (psi, 3, 3) (frame to world) and jacobians
+        (psi, 6, nv) (LOCAL_WORLD_ALIGNED), at the last update: :meth:`frame_state` for all of
+        them in one loop.
+        """
+        model, data = self.model, self.data
+        placements = data.oMf
+        for k, frame_id in enumerate(frame_ids):
+            placement = placements[frame_id]
+            positions[k] = placement.translation
+            rotations[k] = placement.rotation
+            jacobians[k] = pin.getFrameJacobian(model, data, frame_id, _LWA)
 
     def com(self) -> np.ndarray:
         """Return the CoM x_c [m], world frame, shape (3,)."""
