@@ -128,15 +128,19 @@ class StackedCompliances:
     _VEE = np.array([[7, 2, 3], [5, 6, 1]])
 
     def __init__(self, compliances: Sequence[CartesianCompliance]) -> None:
+        m = len(compliances)
         self.k_trans = np.stack([c.k_trans for c in compliances])
         self.k_tilde = np.stack([c.k_tilde for c in compliances])
         self.damping = np.stack([c.damping for c in compliances])
         self._trace = float(sum(c._trace for c in compliances))  # noqa: SLF001 - same family
         self._symmetric = all(c._symmetric for c in compliances)  # noqa: SLF001
         # diagonal gains (the controller's) act elementwise
-        self._k_diag = self._diagonal(self.k_trans)
-        self._d_diag = self._diagonal(self.damping)
-        self.wrenches = np.zeros((len(compliances), 6))
+        k_diag, d_diag = self._diagonal(self.k_trans), self._diagonal(self.damping)
+        self._neg_k_diag = None if k_diag is None else -k_diag
+        self._d_diag = d_diag
+        # vee(S) and vee(S^T) of the stacked (m, 3, 3) S, as flat indices
+        self._vee = (9 * np.arange(m)[:, None] + self._VEE[:, None, :]).reshape(2, m, 3)
+        self.wrenches = np.zeros((m, 6))
 
     @staticmethod
     def _diagonal(gains: np.ndarray) -> np.ndarray | None:
@@ -153,29 +157,27 @@ class StackedCompliances:
         Inputs stacked: positions (m, 3), rotations (m, 3, 3), twists (m, 6), targets (m, 3)
         and (m, 3, 3). The returned array is reused by the next call.
         """
-        m = positions.shape[0]
+        wrench = self.wrenches
+        force, torque = wrench[:, :3], wrench[:, 3:]
         dx = positions - position_targets
+        if self._neg_k_diag is not None:
+            np.multiply(self._neg_k_diag, dx, out=force)
+        else:
+            np.matmul(self.k_trans, dx[:, :, None], out=force[:, :, None])
+            np.negative(force, out=force)
+        energy = -0.5 * float(np.vdot(dx, force))  # 1/2 dx^T K dx
         k_rd = self.k_tilde @ rotation_targets
         s = k_rd @ rotations.transpose(0, 2, 1)  # K~ R_D R_A^T
-        wrench = self.wrenches
-        if self._d_diag is not None:
-            np.multiply(self._d_diag, twists, out=wrench)
-        else:
-            np.matmul(self.damping, twists[:, :, None], out=wrench[:, :, None])
-        np.negative(wrench, out=wrench)
-        if self._k_diag is not None:
-            k_dx = self._k_diag * dx
-        else:
-            k_dx = (self.k_trans @ dx[:, :, None])[:, :, 0]
-        wrench[:, :3] -= k_dx
         if self._symmetric:  # R_A R_D^T K~ = (K~ R_D R_A^T)^T: vee(S - S^T)
-            vee = s.reshape(m, 9)[:, self._VEE]
-            wrench[:, 3:] += vee[:, 0]
-            wrench[:, 3:] -= vee[:, 1]
+            np.subtract(s.take(self._vee[0]), s.take(self._vee[1]), out=torque)
         else:
             s -= rotations @ (rotation_targets.transpose(0, 2, 1) @ self.k_tilde)
-            wrench[:, 3:] += s.reshape(m, 9)[:, self._VEE[0]]
-        energy = 0.5 * float(np.vdot(dx, k_dx)) - float(np.vdot(rotations, k_rd)) + self._trace
+            torque[:] = s.take(self._vee[0])
+        if self._d_diag is not None:
+            wrench -= self._d_diag * twists
+        else:
+            wrench -= (self.damping @ twists[:, :, None])[:, :, 0]
+        energy += self._trace - float(np.vdot(rotations, k_rd))
         return wrench, energy
 
 def cartesian_compliance(

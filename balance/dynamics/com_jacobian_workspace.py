@@ -23,7 +23,8 @@ class ComJacobianWorkspace:
     Attributes (valid after :meth:`update`, world axes):
         com: x_c (3,) [m]; com_velocity: x_c_dot (3,) [m/s].
         base_rotation: R_b (3, 3); base_angular_velocity: omega_b (3,) [rad/s].
-        positions: frame origins x_i (psi, 3) [m]; rotations: R_i (psi, 3, 3).
+        positions: frame origins x_i (psi, 3) [m]; rotations: R_i (psi, 3, 3) (views of one
+            array of homogeneous transforms).
         frame_jacobians: J_i (psi, 6, nv), Pinocchio's v, LOCAL_WORLD_ALIGNED.
         joint: J' (6 psi, n) (3.22).
         wrench_map: G = Ad^T (6, 6 psi): G F = sum_i Ad_i^T F_i, the wrench at the CoM (6.10).
@@ -39,8 +40,9 @@ class ComJacobianWorkspace:
         self.com_velocity = np.zeros(3)
         self.base_rotation = np.eye(3)
         self.base_angular_velocity = np.zeros(3)
-        self.positions = np.zeros((psi, 3))
-        self.rotations = np.zeros((psi, 3, 3))
+        self._poses = np.zeros((psi, 4, 4))  # homogeneous transforms; views below
+        self.positions = self._poses[:, :3, 3]
+        self.rotations = self._poses[:, :3, :3]
         self.frame_jacobians = np.zeros((psi, 6, nv))
         self.joint = np.zeros((6 * psi, n))
         self._joint_blocks = self.joint.reshape(psi, 6, n)
@@ -61,11 +63,11 @@ class ComJacobianWorkspace:
         """Refill every attribute from the robot's last :meth:`RobotModel.update_dynamics`."""
         robot, data = self.robot, self.robot.data
         self.com[:] = data.com[0]
-        self.com_velocity[:] = data.vcom[0]
+        np.matmul(data.Jcom, robot.v, out=self.com_velocity)
         self.base_rotation[:] = data.oMi[1].rotation
         np.matmul(self.base_rotation, robot.v[3:6], out=self.base_angular_velocity)
         j_bc = data.Jcom[:, 6:]
-        robot.read_frames(self._frame_ids, self.positions, self.rotations, self.frame_jacobians)
+        robot.read_frames(self._frame_ids, self._poses, self.frame_jacobians)
         # Ad_i^T's lower-left block S(x_c - x_i)^T = S(x_i - x_c) (3.21), all frames at once
         d = self.positions - self.com
         self._skew_blocks[:] = (d @ self._skew).reshape(-1, 3, 3).transpose(1, 0, 2)

@@ -101,24 +101,23 @@ class RobotModel:
         pin.jacobianCenterOfMass(self.model, self.data, self.q, compute_subtree_coms=False)
 
     def update_dynamics(self, q: npt.ArrayLike, v: npt.ArrayLike) -> None:
-        """:meth:`update` plus M(q), each Pinocchio pass once (the controller's minimal set).
+        """Kinematics and M(q) at (q, v), each Pinocchio pass once (the controller's minimal set).
 
-        One forward kinematics at (q, v); joint Jacobians, frame placements, CoM position and
-        velocity and the CoM Jacobian are read from it; M(q) by the CRBA (upper triangle,
-        mirrored, so that :meth:`mass_matrix_view` is symmetric with any Pinocchio version).
+        One forward kinematics at (q, v); the CoM Jacobian pass also fills the joint Jacobians
+        and the CoM position; frame placements; M(q) by the CRBA (upper triangle mirrored where
+        Pinocchio leaves it, so that :meth:`mass_matrix_view` is symmetric with any version).
+        Unlike :meth:`update` it leaves the CoM velocity to the caller (J_com v).
         """
         model, data = self.model, self.data
         self.q = np.asarray(q, dtype=float)
         self.v = np.asarray(v, dtype=float)
         pin.forwardKinematics(model, data, self.q, self.v)
-        pin.computeJointJacobians(model, data)
-        pin.updateFramePlacements(model, data)
-        pin.centerOfMass(model, data, pin.KinematicLevel.VELOCITY, compute_subtree_coms=False)
         pin.jacobianCenterOfMass(model, data, compute_subtree_coms=False)
-        mass = self._mass_matrix
-        mass[:] = pin.crba(model, data, self.q)
+        pin.updateFramePlacements(model, data)
+        mass = pin.crba(model, data, self.q)  # a new array each call
         if not self._crba_symmetric:
             mass[self._lower] = mass.T[self._lower]  # mirror the upper triangle
+        self._mass_matrix = mass
 
     def mass_matrix_view(self) -> np.ndarray:
         """Return M(q) (nv, nv) of the last :meth:`update_dynamics` (not a copy; do not modify)."""
@@ -137,20 +136,18 @@ class RobotModel:
         return (placement.translation, placement.rotation,
                 pin.getFrameJacobian(self.model, self.data, frame_id, _LWA))
 
-    def read_frames(self, frame_ids: Sequence[int], positions: np.ndarray, rotations: np.ndarray,
+    def read_frames(self, frame_ids: Sequence[int], poses: np.ndarray,
                     jacobians: np.ndarray) -> None:
         """Write the placements and Jacobians of frames `frame_ids` (from :meth:`frame_id`).
 
-        Into positions (psi, 3) [m], rotations (psi, 3, 3) (frame to world) and jacobians
+        Into poses (psi, 4, 4) (homogeneous frame-to-world transforms, [m]) and jacobians
         (psi, 6, nv) (LOCAL_WORLD_ALIGNED), at the last update: :meth:`frame_state` for all of
         them in one loop.
         """
         model, data = self.model, self.data
         placements = data.oMf
         for k, frame_id in enumerate(frame_ids):
-            placement = placements[frame_id]
-            positions[k] = placement.translation
-            rotations[k] = placement.rotation
+            poses[k] = placements[frame_id].homogeneous
             jacobians[k] = pin.getFrameJacobian(model, data, frame_id, _LWA)
 
     def com(self) -> np.ndarray:

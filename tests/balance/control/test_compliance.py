@@ -6,6 +6,8 @@ import numpy as np
 import pinocchio as pin
 
 from balance.control.compliance import (
+    CartesianCompliance,
+    StackedCompliances,
     cartesian_compliance,
     co_stiffness,
     damping_wrench,
@@ -87,3 +89,24 @@ def test_cartesian_compliance_is_the_sum_of_its_parts() -> None:
         dx = x_a - x_d
         np.testing.assert_allclose(energy, 0.5 * dx @ k_trans @ dx
                                    + rotational_potential_trace(r_a, r_d, K_ROT), rtol=1e-10)
+
+
+def test_stacked_compliances_equal_one_at_a_time() -> None:
+    """`StackedCompliances` gives each task's (4.10) wrench and the sum of the energies of
+    `CartesianCompliance` one at a time (1e-10): diagonal gains (the controller's elementwise
+    path) and full ones, one task and three."""
+    rng = np.random.default_rng(11)
+    diagonal = CartesianCompliance(np.diag([1500.0, 1500.0, 2000.0]),
+                                   np.diag([300.0, 300.0, 150.0]),
+                                   np.diag([250.0, 250.0, 300.0, 30.0, 30.0, 15.0]))
+    b = rng.normal(size=(6, 6))
+    full = CartesianCompliance(np.diag([1.0, 2.0, 3.0]) + 0.1, K_ROT, b @ b.T)
+    for group in ([diagonal], [diagonal, diagonal, diagonal], [diagonal, full, full]):
+        m = len(group)
+        stacked = StackedCompliances(group)
+        poses = [(rng.normal(size=3), pin.exp3(rng.normal(size=3)), rng.normal(size=6),
+                  rng.normal(size=3), pin.exp3(rng.normal(size=3))) for _ in range(m)]
+        wrenches, energy = stacked.evaluate(*(np.array([p[i] for p in poses]) for i in range(5)))
+        one = [c.evaluate(*p) for c, p in zip(group, poses, strict=True)]
+        np.testing.assert_allclose(wrenches, [w for w, _ in one], rtol=1e-10, atol=1e-10)
+        np.testing.assert_allclose(energy, sum(e for _, e in one), rtol=1e-10)
