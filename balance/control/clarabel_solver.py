@@ -131,8 +131,9 @@ class ClarabelDenseQp:
                  a_mask: np.ndarray | None = None, options: ClarabelOptions | None = None,
                  p_mask: np.ndarray | None = None, n_eq: int = 0) -> None:
         self.shape = (p.shape[0], a.shape[0])
-        p_csc, a_csc, self._p_flat, self._a_entries = dense_pattern_matrices(p, a, a_mask,
-                                                                             p_mask)
+        p_csc, a_csc, self._p_flat, (a_rows, a_cols) = dense_pattern_matrices(p, a, a_mask,
+                                                                               p_mask)
+        self._a_flat = a_rows * a.shape[1] + a_cols  # A's data as a.take(_a_flat), C order
         settings = (options or ClarabelOptions()).settings()
         cones = [clarabel.ZeroConeT(n_eq)] if n_eq else []
         cones.append(clarabel.NonnegativeConeT(a.shape[0] - n_eq))
@@ -155,8 +156,8 @@ class ClarabelDenseQp:
         # Python lists: clarabel's bindings read them ~2 times faster than numpy arrays
         try:
             if p is not None:
-                self._solver.update(P=p.ravel()[self._p_flat].tolist())
-            self._solver.update(q=q.tolist(), A=a[self._a_entries].tolist(), b=b.tolist())
+                self._solver.update(P=p.take(self._p_flat).tolist())
+            self._solver.update(q=q.tolist(), A=a.take(self._a_flat).tolist(), b=b.tolist())
         except BaseException as exc:
             raise QpSolverError(f"Clarabel update failed: {exc}", "UpdateError") from exc
 

@@ -57,6 +57,7 @@ class ReducedWrenchQp:
         torque_map: B (n, n_vars); torque_offset: c (n,), so tau = -(B x + c) [N·m].
         transform: T (6 psi, nx); offset: F0 (6 psi,) [N, N·m], world axes.
         torque_limits: tau_max (n,) [N·m].
+        has_offset: some support has F0 != 0 (else c = 0 and F = T x).
     """
 
     def __init__(self, reductions: Sequence[SupportReduction], n_interaction: int, *,
@@ -83,7 +84,7 @@ class ReducedWrenchQp:
             c = self.columns[n_sup + k]
             self.transform[6 * (n_sup + k):6 * (n_sup + k) + 6, c:c + 6] = np.eye(6)
         self.offset = np.zeros(6 * psi)
-        self._has_offset = any(np.any(r.offset != 0.0) for r in self.reductions)
+        self.has_offset = any(np.any(r.offset != 0.0) for r in self.reductions)
         self.contact_a, self.contact_b = self._contact_rows()
         self.reference = np.zeros(6 * psi)
         self._gram = self._constant_gram()
@@ -97,8 +98,32 @@ class ReducedWrenchQp:
         if self.lifted:
             self._lift()
         self._h = np.zeros((6, nx))
+        self._t_blocks, self._looped = self._rotation_blocks()
+        self._int_cols = slice(int(self.columns[n_sup]), nx)
+        self._int_weights = self.weights[6 * n_sup:]
+        self._neg_sqrt_q_com = -self._sqrt_q_com
+        self._sqrt_q_com_col = self._sqrt_q_com[:, None]
+        self._scaled_map = np.zeros((6, 6 * psi))
         self.torque_map = np.zeros((n, nv))
         self.torque_offset = np.zeros(n)
+
+    def _rotation_blocks(self) -> tuple[np.ndarray | None, tuple[int, ...]]:
+        """Return a view of T's R_i blocks, and the supports written one by one.
+
+        The view (j, 2, 3, 3) covers the first j supports without equalities (N_i = I, so
+        T_i = blkdiag(R_i, R_i)); the others are written each step from their bases.
+        """
+        j = 0
+        while j < self.n_support and self.reductions[j].size == 6 and np.array_equal(
+                self.reductions[j].basis, np.eye(6)) and not np.any(self.reductions[j].offset):
+            j += 1
+        rows, cols = self.transform.strides
+        view = None
+        if j:
+            view = np.lib.stride_tricks.as_strided(
+                self.transform, shape=(j, 2, 3, 3),
+                strides=(6 * (rows + cols), 3 * (rows + cols), rows, cols), writeable=True)
+        return view, tuple(range(j, self.n_support))
 
     def _contact_rows(self) -> tuple[np.ndarray, np.ndarray]:
         """Return the constant contact rows (r, n_vars), block diagonal, and their (r,) b."""
@@ -175,42 +200,51 @@ class ReducedWrenchQp:
             support_default: F_sup^def (6 psi_sup,), world axes (default 0).
         """
         t, f0, nx = self.transform, self.offset, self.nx
-        for k, r in enumerate(self.reductions):
-            rot = support_rotations[k]
+        if self._t_blocks is not None:  # T_i = blkdiag(R_i, R_i), all such supports at once
+            self._t_blocks[:] = support_rotations[:self._t_blocks.shape[0], None]
+        for k in self._looped:
+            r, rot = self.reductions[k], support_rotations[k]
             rows, cols = 6 * k, slice(self.columns[k], self.columns[k + 1])
             t[rows:rows + 3, cols] = rot @ r.basis[:3]
             t[rows + 3:rows + 6, cols] = rot @ r.basis[3:]
-            if self._has_offset:
+            if self.has_offset:
                 f0[rows:rows + 3] = rot @ r.offset[:3]
                 f0[rows + 3:rows + 6] = rot @ r.offset[3:]
-        n6 = 6 * self.n_support
-        ref = self.reference
-        if support_default is not None:
-            ref[:n6] = support_default
-        ref[n6:] = interaction_wrench
-        ref[n6:] *= -1.0
-        h = np.matmul(wrench_map, t, out=self._h)
+        if self._gram is None:
+            t_q_t = t.T @ (self.weights[:, None] * t)
         q_x, q_y = self.q[:nx], self.q[nx:]
-        # the CoM residual's linear part: G F0 - w
-        residual = wrench_map @ f0 - com_wrench if self._has_offset else -com_wrench
-        if self.lifted:
-            np.multiply(h, self._sqrt_q_com[:, None], out=self.eq_a[:, :nx])
-            np.multiply(residual, self._sqrt_q_com, out=q_y)
-            if self._gram is None:
-                self.p[:nx, :nx] = t.T @ (self.weights[:, None] * t)
+        plain = support_default is None and not self.has_offset
+        if plain:  # T^T Q (F0 - F_ref) = (0; Q_int F_int^cpl): T's interaction block is I
+            q_x[:self._int_cols.start] = 0.0
+            np.multiply(self._int_weights, interaction_wrench, out=q_x[self._int_cols])
         else:
+            n6, ref = 6 * self.n_support, self.reference
+            ref[:n6] = 0.0 if support_default is None else support_default
+            np.negative(interaction_wrench, out=ref[n6:])
+            np.matmul(t.T, self.weights * (f0 - ref), out=q_x)
+        # the CoM residual's linear part: G F0 - w
+        residual = wrench_map @ f0 - com_wrench if self.has_offset else None
+        if self.lifted:  # Q_c^(1/2) H = (Q_c^(1/2) G) T; q_y = Q_c^(1/2) (G F0 - w)
+            np.multiply(self._sqrt_q_com_col, wrench_map, out=self._scaled_map)
+            np.matmul(self._scaled_map, t, out=self.eq_a[:, :nx])
+            if residual is None:
+                np.multiply(self._neg_sqrt_q_com, com_wrench, out=q_y)
+            else:
+                np.multiply(self._sqrt_q_com, residual, out=q_y)
+            if self._gram is None:
+                self.p[:nx, :nx] = t_q_t
+        else:  # P = H^T Q_c H + T^T Q T, q += H^T Q_c (G F0 - w)
+            h = np.matmul(wrench_map, t, out=self._h)
             qh = self.q_com[:, None] * h
             np.matmul(h.T, qh, out=self.p)
-            self.p += self._gram if self._gram is not None else t.T @ (self.weights[:, None] * t)
-        # T^T Q (F0 - F_ref) (+ H^T Q_c (G F0 - w) in the dense form)
-        diff = f0 - ref if self._has_offset else -ref
-        np.matmul(t.T, self.weights * diff, out=q_x)
-        if not self.lifted:
-            q_x += qh.T @ residual
-        if self._has_offset:
+            self.p += self._gram if self._gram is not None else t_q_t
+            q_x -= qh.T @ com_wrench if residual is None else -(qh.T @ residual)
+        if self.has_offset:
             np.matmul(joint_jacobian.T, f0, out=self.torque_offset)
         np.matmul(joint_jacobian.T, t, out=self.torque_map[:, :nx])
 
     def wrenches(self, x: np.ndarray) -> np.ndarray:
         """Return F = T x + F0 (6 psi,) [N, N·m], world axes about each task frame."""
-        return self.transform @ x[:self.nx] + self.offset
+        if self.has_offset:
+            return self.transform @ x[:self.nx] + self.offset
+        return self.transform @ x[:self.nx]

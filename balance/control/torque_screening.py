@@ -78,11 +78,18 @@ class _ScreenedQp:
         # rows scaled to unit norm (the same constraints), so that the slots keep one scale
         # whichever joints fill them (Clarabel's equilibration, where it is on, is computed
         # once on the first problem and kept by every update)
-        scale = 1.0 / np.maximum(np.sqrt(np.einsum("ij,ij->i", rows, rows)), 1e-12)
+        scale = np.einsum("ij,ij->i", rows, rows)
+        np.maximum(scale, 1e-24, out=scale)
+        np.power(scale, -0.5, out=scale)
         np.multiply(rows, scale[:, None], out=self.a[self._slack_rows, :nv])
-        limits, offset = qp.torque_limits[joints] * scale, qp.torque_offset[joints] * scale
-        np.add(limits, offset, out=self.b[self._lower])  # -(B x + c) <= tau_max
-        np.subtract(limits, offset, out=self.b[self._upper])  # B x + c <= tau_max
+        lower, upper = self.b[self._lower], self.b[self._upper]
+        np.multiply(qp.torque_limits[joints], scale, out=lower)
+        if qp.has_offset:
+            offset = qp.torque_offset[joints] * scale
+            np.subtract(lower, offset, out=upper)  # B x + c <= tau_max
+            lower += offset  # -(B x + c) <= tau_max
+        else:
+            upper[:] = lower
 
 
 class TorqueScreenedSolver:
@@ -109,6 +116,9 @@ class TorqueScreenedSolver:
         self.check_tolerance = float(check_tolerance)
         self._joints = np.argsort(qp.torque_limits)[:self.slots]  # weakest joints first
         self._qps = {k: _ScreenedQp(qp, k) for k in {self.slots, n}}
+        self._violation = qp.torque_limits + self.check_tolerance
+        self._inverse_limits = 1.0 / qp.torque_limits
+        self._none = np.zeros(0, dtype=int)
         self._solvers: dict[int, object] = {}
         self.full_solves = 0
         self.rounds = 0
@@ -135,7 +145,7 @@ class TorqueScreenedSolver:
         n = qp.torque_limits.shape[0]
         limits = qp.torque_limits
         joints = self._joints
-        kept = np.zeros(0, dtype=int)
+        kept = self._none
         iterations = 0
         while True:
             self.rounds += 1
@@ -148,11 +158,15 @@ class TorqueScreenedSolver:
                 joints = np.arange(n)
                 self.full_solves += 1
                 continue
-            ratio = np.abs(qp.torque_map @ x + qp.torque_offset) / limits
-            excess = (ratio - 1.0) * limits > self.check_tolerance
+            tau = qp.torque_map @ x  # |tau_j| = |B x + c|
+            if qp.has_offset:
+                tau += qp.torque_offset
+            np.abs(tau, out=tau)
+            excess = tau > self._violation
             excess[joints] = False
             if not excess.any():
                 break
+            ratio = tau / limits
             kept = np.union1d(kept, np.union1d(np.flatnonzero(excess),
                                                joints[ratio[joints] >= 1.0 - 1e-6]))
             if kept.shape[0] > self.slots:
@@ -162,10 +176,12 @@ class TorqueScreenedSolver:
             order = np.argsort(-ratio)
             rest = order[~np.isin(order, kept)]
             joints = np.concatenate([kept, rest[:self.slots - kept.shape[0]]])
-        if solved:
-            top = np.argpartition(-ratio, self.slots - 1)[:self.slots] if self.slots < n \
-                else np.arange(n)
-            self._joints = top
+        if solved:  # the next slots: the joints with the largest |tau_j| / tau_max,j
+            if self.slots < n:
+                np.multiply(tau, self._inverse_limits, out=tau)
+                self._joints = np.argpartition(tau, n - self.slots)[n - self.slots:]
+            else:
+                self._joints = np.arange(n)
         elapsed = time.perf_counter() - start
         return QpSolution(x if solved else np.full(qp.n_vars, np.nan), status, solved, elapsed,
                           iterations)
