@@ -212,6 +212,7 @@ class McbController:
         self._q = np.zeros(robot.model.nq)
         self._v = np.zeros(robot.model.nv)
         self._null_space = NullSpaceTorque(6 * (n_sup + n_int), robot.n_joints)
+        self._neg_torque_limits = -robot.torque_limits
 
     @property
     def kinematics(self) -> ComJacobianWorkspace:
@@ -286,9 +287,8 @@ class McbController:
         m_qq = kin.joint_inertia(robot.mass_matrix_view())
         tau = self._null_space(kin.joint, m_qq, tau_pose)
         tau -= kin.joint.T @ wrenches  # -J'^T F_opt (6.17)
-        limits = robot.torque_limits
-        np.minimum(tau, limits, out=tau)
-        np.maximum(tau, -limits, out=tau)
+        np.minimum(tau, robot.torque_limits, out=tau)
+        np.maximum(tau, self._neg_torque_limits, out=tau)
         end = time.perf_counter()
         return McbStep(tau, wrenches.reshape(-1, 6).copy(), w,
                        kin.wrench_map @ wrenches - w, solution.status, solution.solved,

@@ -53,13 +53,10 @@ class NullSpaceTorque:
         rhs[:, m] = torque
         w, _ = lapack.dtrtrs(factor, rhs, lower=False, trans=1, overwrite_b=True)
         gram = np.matmul(w.T, w, out=self._gram)
-        lam_inv = gram[:m, :m].copy()
-        lam_inv.ravel()[::m + 1] += self.regularisation
-        rhs_y = gram[:m, m]
-        _, y, info = lapack.dposv(lam_inv, rhs_y, lower=False, overwrite_a=True)
+        gram.ravel()[::m + 2] += self.regularisation  # + eps I (also on the unused corner)
+        lam_inv, rhs_y = gram[:m, :m], gram[:m, m]
+        _, y, info = lapack.dposv(lam_inv, rhs_y, lower=False)
         if info != 0:  # J' M^-1 J'^T + eps I not positive definite in floating point: use LU
-            lam_inv = gram[:m, :m].copy()
-            lam_inv.ravel()[::m + 1] += self.regularisation
             y = np.linalg.solve(lam_inv, rhs_y)
         return torque - joint_jacobian.T @ y
 

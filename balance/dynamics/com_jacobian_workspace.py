@@ -82,5 +82,6 @@ class ComJacobianWorkspace:
     def joint_inertia(self, mass_matrix: np.ndarray) -> np.ndarray:
         """Return M_qq (n, n) of M_bar = T^T M T (3.20), T's joint columns (-R_b^T J_bc; 0; I)."""
         t_q = self._t_q
-        t_q[:3] = -self.base_rotation.T @ self._j_bc
+        np.matmul(self.base_rotation.T, self._j_bc, out=t_q[:3])
+        np.negative(t_q[:3], out=t_q[:3])
         return t_q.T @ (mass_matrix @ t_q)
