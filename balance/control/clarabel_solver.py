@@ -155,9 +155,11 @@ class ClarabelDenseQp:
             return
         # Python lists: clarabel's bindings read them ~2 times faster than numpy arrays
         try:
-            if p is not None:
-                self._solver.update(P=p.take(self._p_flat).tolist())
-            self._solver.update(q=q.tolist(), A=a.take(self._a_flat).tolist(), b=b.tolist())
+            if p is None:
+                self._solver.update(q=q.tolist(), A=a.take(self._a_flat).tolist(), b=b.tolist())
+            else:
+                self._solver.update(P=p.take(self._p_flat).tolist(), q=q.tolist(),
+                                    A=a.take(self._a_flat).tolist(), b=b.tolist())
         except BaseException as exc:
             raise QpSolverError(f"Clarabel update failed: {exc}", "UpdateError") from exc
 
