@@ -11,81 +11,29 @@ import numpy as np
 from balance.control.mcb_controller import McbController
 from balance.exceptions import SimulationError
 from balance.sim.blas_threads import single_threaded_blas
+from balance.sim.contact_log import ContactLog, contact_forces_local, support_wrenches
 from balance.sim.pushes import Push
 from balance.sim.trajectory import Trajectory
 from balance.sim.world_builder import World
 
-__all__ = ["measured_contact_wrenches", "run"]
+__all__ = ["contact_forces_local", "measured_contact_wrenches", "run"]
 
 
 def measured_contact_wrenches(world: World, support_ids: tuple[np.ndarray, np.ndarray],
                               points: np.ndarray) -> np.ndarray:
-    """Return the simulated wrench (psi_sup, 6) [N, N·m] the surfaces apply to each support.
+    """Return the simulated wrench (psi_sup, 6) [N, N·m] the surfaces apply to each support now.
 
     `support_ids` is ``world.support_ids(names)`` (computed once per run). World axes, about
-    `points` (psi_sup, 3) (the support frames' origins). A MuJoCo contact
-    between a scene surface and the robot is credited to the support whose robot body it
-    touches (`World.contact_bodies`); only when that body carries no support, or several, to
-    the support the surface belongs to. (Surfaces extend past their contacts, so a wide foot
-    can stand partly on its neighbour's surface.)
+    `points` (psi_sup, 3) (the support frames' origins); crediting rules in
+    :mod:`balance.sim.contact_log` (:class:`ContactLog` does this for a whole run at once).
     """
     model, data = world.model, world.data
-    geoms, bodies = support_ids
-    out = np.zeros((geoms.shape[0], 6))
-    if data.ncon == 0:
-        return out
+    n = data.ncon
     contacts = data.contact
-    geom1, geom2 = contacts.geom1, contacts.geom2
-    first = geom1[:, None] == geoms[None, :]  # the surface is geom1: force on geom2 is +f
-    second = geom2[:, None] == geoms[None, :]
-    hit = first.any(axis=1) | second.any(axis=1)
-    if not hit.any():
-        return out
-    rows = np.flatnonzero(hit)
-    first, second = first[rows], second[rows]
-    on_geom1 = first.any(axis=1)
-    sign = np.where(on_geom1, 1.0, -1.0)
-    robot_body = model.geom_bodyid[np.where(on_geom1, geom2[rows], geom1[rows])]
-    by_body = robot_body[:, None] == bodies[None, :]
-    unique = by_body.sum(axis=1) == 1
-    owner = np.where(unique[:, None], by_body, first | second).astype(float)  # (k, psi_sup)
-    forces = contact_forces_local(model, data, rows)
-    frames = contacts.frame[rows].reshape(-1, 3, 3)
-    f = sign[:, None] * np.einsum("kij,ki->kj", frames, forces)  # frame^T f_local
-    r = contacts.pos[rows] - owner @ points
-    torque = np.empty_like(f)
-    torque[:, 0] = r[:, 1] * f[:, 2] - r[:, 2] * f[:, 1]
-    torque[:, 1] = r[:, 2] * f[:, 0] - r[:, 0] * f[:, 2]
-    torque[:, 2] = r[:, 0] * f[:, 1] - r[:, 1] * f[:, 0]
-    out[:, :3] = owner.T @ f
-    out[:, 3:] = owner.T @ torque
-    return out
-
-
-def contact_forces_local(model: mujoco.MjModel, data: mujoco.MjData,
-                         rows: np.ndarray) -> np.ndarray:
-    """Return the forces (k, 3) [N] of MuJoCo contacts `rows` in their contact frames.
-
-    (normal, tangent 1, tangent 2), as ``mj_contactForce`` gives them. With elliptic cones (the
-    worlds Stancelab builds) these are the contacts' constraint forces themselves, read from
-    ``efc_force`` in one array expression; pyramidal cones go through ``mj_contactForce``.
-    """
-    forces = np.zeros((rows.shape[0], 3))
-    if model.opt.cone != mujoco.mjtCone.mjCONE_ELLIPTIC:
-        local = np.zeros(6)
-        for k, c in enumerate(rows.tolist()):
-            mujoco.mj_contactForce(model, data, c, local)
-            forces[k] = local[:3]
-        return forces
-    address = data.contact.efc_address[rows]
-    dim = data.contact.dim[rows]
-    active = address >= 0  # excluded contacts carry no force
-    forces[active, 0] = data.efc_force[address[active]]
-    frictional = active & (dim >= 3)
-    tangential = address[frictional]
-    forces[frictional, 1] = data.efc_force[tangential + 1]
-    forces[frictional, 2] = data.efc_force[tangential + 2]
-    return forces
+    rows = {"step": np.zeros(n, dtype=int), "geom1": contacts.geom1, "geom2": contacts.geom2,
+            "frame": contacts.frame, "pos": contacts.pos,
+            "force": contact_forces_local(model, data, np.arange(n))}
+    return support_wrenches(model, support_ids, rows, np.asarray(points, float)[None])[0]
 
 
 def run(world: World, controller: McbController, *, duration: float,
@@ -117,7 +65,7 @@ def run(world: World, controller: McbController, *, duration: float,
     rec_pos = np.zeros((steps, len(names), 3))
     rec_rot = np.zeros((steps, len(names), 3, 3))
     rec_cmd = np.zeros((steps, psi, 6))
-    rec_meas = np.zeros((steps, len(names), 6))
+    log = ContactLog(model)
     rec_tau = np.zeros((steps, n))
     rec_ok = np.zeros(steps, dtype=bool)
     rec_status: list[str] = []
@@ -127,8 +75,9 @@ def run(world: World, controller: McbController, *, duration: float,
     start_wall = time.perf_counter()
     with single_threaded_blas():
         normals = _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, names,
-                        (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, rec_meas, rec_tau,
+                        (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, log, rec_tau,
                          rec_ok, rec_status, rec_time, rec_qpos))
+    rec_meas = log.wrenches(world.support_ids(names), rec_pos)  # every step's, at once
     wall = time.perf_counter() - start_wall
     return Trajectory(rec_t, rec_com, rec_target, names, rec_pos, rec_rot, rec_cmd, rec_meas,
                       normals if normals is not None else np.zeros((len(names), 3)), rec_tau,
@@ -137,10 +86,9 @@ def run(world: World, controller: McbController, *, duration: float,
 
 
 def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, names, records):
-    (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, rec_meas, rec_tau, rec_ok,
+    (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, log, rec_tau, rec_ok,
      rec_status, rec_time, rec_qpos) = records
     model, data = world.model, world.data
-    support_ids = world.support_ids(names)
     normals = None
     for k in range(steps):
         t = data.time
@@ -167,7 +115,7 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, name
         rec_target[k] = controller.com_target
         rec_pos[k] = positions
         rec_cmd[k] = out.wrenches
-        rec_meas[k] = measured_contact_wrenches(world, support_ids, positions)
+        log.record(k, data)  # measured wrenches: after the run (ContactLog)
         rec_tau[k] = out.torques
         rec_ok[k] = out.qp_solved
         rec_status.append(out.qp_status)
