@@ -22,9 +22,10 @@ cost is
     Q_c^(1/2) H x - y = 0,
 
 whose P = blkdiag(T^T Q T, I) is block diagonal (constant for isotropic support weights): the
-interior-point KKT systems factor with less fill (the G1 holding a box: 24 variables, Clarabel
-~150 -> ~120 us). The minimiser's x is the same; with two feet (12 variables) or two feet and a
-point contact (13) the dense form is the faster one (bench/bench_controller_step.py).
+interior-point KKT systems factor with less fill (the G1 holding a box: 24 variables, one
+Clarabel solve ~150 -> ~120 us). The minimiser's x is the same; with two feet (12 variables) or
+two feet and a point contact (13) the dense form is the faster one (measured: lifted 74 vs 66 us
+and 87 vs 80 us).
 """
 
 from __future__ import annotations

@@ -12,7 +12,8 @@ slots are the joints with the largest |tau_j| / tau_max,j.
 
 Each held joint's two rows are written with one slack s_j = B_j x / |B_j| (an equality row)
 and two bounds on s_j alone: the same constraints, with one dense row per joint instead of two
-(the KKT systems factor with less fill: the G1 holding a box, Clarabel ~125 -> ~105 us).
+(the KKT systems factor with less fill: the G1 holding a box, one Clarabel solve ~125 -> ~105
+us, feet only ~70 -> ~66 us).
 """
 
 from __future__ import annotations
