@@ -224,7 +224,11 @@ class McbController:
         self.com_target = np.array(com_target, dtype=float)
 
     def set_interaction_target(self, name: str, transform_target_to_world: Transform) -> None:
-        """Move the set point of interaction task `name`."""
+        """Move the set point of interaction task `name`.
+
+        The way to change an interaction task: the controller keeps the set points and
+        feedforwards in stacked arrays, refreshed here (not from `interactions` at each step).
+        """
         for k, task in enumerate(self.interactions):
             if task.name == name:
                 self.interactions[k] = InteractionTask(task.name, task.frame,
