@@ -209,6 +209,7 @@ class McbController:
         self._solver: TorqueScreenedSolver | ClarabelWrenchSolver | None = None
         self._last = np.zeros(6 * (n_sup + n_int))
         self._f_int = np.zeros(6 * n_int)
+        self._f_int_rows = self._f_int.reshape(-1, 6)  # a view
         self._q = np.zeros(robot.model.nq)
         self._v = np.zeros(robot.model.nv)
         self._null_space = NullSpaceTorque(6 * (n_sup + n_int), robot.n_joints)
@@ -272,7 +273,7 @@ class McbController:
         self._c_rotation_targets[0] = self.base_rotation_target
         compliance, energy = self._compliances.evaluate(
             positions, rotations, twists, self._c_position_targets, self._c_rotation_targets)
-        np.add(compliance[1:], self._feedforward, out=self._f_int.reshape(-1, 6))
+        np.add(compliance[1:], self._feedforward, out=self._f_int_rows)
         w = self.gravity_wrench + compliance[0]
         t_qp = time.perf_counter()
         if self.formulation == "reference":

@@ -103,15 +103,16 @@ class RobotModel:
     def update_dynamics(self, q: npt.ArrayLike, v: npt.ArrayLike) -> None:
         """Kinematics and M(q) at (q, v), each Pinocchio pass once (the controller's minimal set).
 
-        One forward kinematics at (q, v); the CoM Jacobian pass also fills the joint Jacobians
-        and the CoM position; frame placements; M(q) by the CRBA (upper triangle mirrored where
-        Pinocchio leaves it, so that :meth:`mass_matrix_view` is symmetric with any version).
-        Unlike :meth:`update` it leaves the CoM velocity to the caller (J_com v).
+        One position-level forward kinematics at q; the CoM Jacobian pass also fills the joint
+        Jacobians and the CoM position; frame placements; M(q) by the CRBA (upper triangle
+        mirrored where Pinocchio leaves it, so that :meth:`mass_matrix_view` is symmetric with
+        any version). Unlike :meth:`update` it computes no velocities: the caller forms them
+        from the Jacobians and `v` (CoM velocity J_com v, frame twists J_i v).
         """
         model, data = self.model, self.data
         self.q = np.asarray(q, dtype=float)
         self.v = np.asarray(v, dtype=float)
-        pin.forwardKinematics(model, data, self.q, self.v)
+        pin.forwardKinematics(model, data, self.q)
         pin.jacobianCenterOfMass(model, data, compute_subtree_coms=False)
         pin.updateFramePlacements(model, data)
         mass = pin.crba(model, data, self.q)  # a new array each call
