@@ -9,11 +9,14 @@ All wrenches are (f [N]; tau [N·m]) acting on frame A, world axes, about A's or
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 import numpy.typing as npt
 
 __all__ = [
     "CartesianCompliance",
+    "StackedCompliances",
     "cartesian_compliance",
     "co_stiffness",
     "damping_wrench",
@@ -109,6 +112,73 @@ class CartesianCompliance:
         energy = 0.5 * float(dx @ k_dx) - float(np.vdot(rotation, k_rd)) + self._trace
         return wrench, energy
 
+
+
+class StackedCompliances:
+    """Several :class:`CartesianCompliance` evaluated in one pass: (4.10) on stacked arrays.
+
+    The controller's CoM/base compliance and its interaction compliances, one set of numpy
+    calls for all of them.
+
+    Args:
+        compliances: m compliances (each with its own gains).
+    """
+
+    #: flat indices of S[2, 1], S[0, 2], S[1, 0] and of their transposes in a row-major 3x3
+    _VEE = np.array([[7, 2, 3], [5, 6, 1]])
+
+    def __init__(self, compliances: Sequence[CartesianCompliance]) -> None:
+        m = len(compliances)
+        self.k_trans = np.stack([c.k_trans for c in compliances])
+        self.k_tilde = np.stack([c.k_tilde for c in compliances])
+        self.damping = np.stack([c.damping for c in compliances])
+        self._trace = float(sum(c._trace for c in compliances))  # noqa: SLF001 - same family
+        self._symmetric = all(c._symmetric for c in compliances)  # noqa: SLF001
+        # diagonal gains (the controller's) act elementwise
+        k_diag, d_diag = self._diagonal(self.k_trans), self._diagonal(self.damping)
+        self._neg_k_diag = None if k_diag is None else -k_diag
+        self._d_diag = d_diag
+        # vee(S) and vee(S^T) of the stacked (m, 3, 3) S, as flat indices
+        self._vee = (9 * np.arange(m)[:, None] + self._VEE[:, None, :]).reshape(2, m, 3)
+        self.wrenches = np.zeros((m, 6))
+
+    @staticmethod
+    def _diagonal(gains: np.ndarray) -> np.ndarray | None:
+        diag = np.diagonal(gains, axis1=1, axis2=2).copy()
+        full = np.zeros_like(gains)
+        np.einsum("kii->ki", full)[:] = diag
+        return diag if np.array_equal(full, gains) else None
+
+    def evaluate(self, positions: np.ndarray, rotations: np.ndarray, twists: np.ndarray,
+                 position_targets: np.ndarray, rotation_targets: np.ndarray
+                 ) -> tuple[np.ndarray, float]:
+        """Return (F_A (m, 6) [N, N·m], world axes, each on its frame A; sum of V^K [J]).
+
+        Inputs stacked: positions (m, 3), rotations (m, 3, 3), twists (m, 6), targets (m, 3)
+        and (m, 3, 3). The returned array is reused by the next call.
+        """
+        wrench = self.wrenches
+        force, torque = wrench[:, :3], wrench[:, 3:]
+        dx = positions - position_targets
+        if self._neg_k_diag is not None:
+            np.multiply(self._neg_k_diag, dx, out=force)
+        else:
+            np.matmul(self.k_trans, dx[:, :, None], out=force[:, :, None])
+            np.negative(force, out=force)
+        energy = -0.5 * float(np.vdot(dx, force))  # 1/2 dx^T K dx
+        k_rd = self.k_tilde @ rotation_targets
+        s = k_rd @ rotations.transpose(0, 2, 1)  # K~ R_D R_A^T
+        if self._symmetric:  # R_A R_D^T K~ = (K~ R_D R_A^T)^T: vee(S - S^T)
+            np.subtract(s.take(self._vee[0]), s.take(self._vee[1]), out=torque)
+        else:
+            s -= rotations @ (rotation_targets.transpose(0, 2, 1) @ self.k_tilde)
+            torque[:] = s.take(self._vee[0])
+        if self._d_diag is not None:
+            wrench -= self._d_diag * twists
+        else:
+            wrench -= (self.damping @ twists[:, :, None])[:, :, 0]
+        energy += self._trace - float(np.vdot(rotations, k_rd))
+        return wrench, energy
 
 def cartesian_compliance(
     *,

@@ -9,6 +9,11 @@ relaxation and is feasible), so the result is the full cQP's to the solvers' tol
 more joints than slots bind, or the screened solve fails without proving infeasibility, the step
 falls back to a second solver with all 2 n rows (its own, robust, settings). The next step's
 slots are the joints with the largest |tau_j| / tau_max,j.
+
+Each held joint's two rows are written with one slack s_j = B_j x / |B_j| (an equality row)
+and two bounds on s_j alone: the same constraints, with one dense row per joint instead of two
+(the KKT systems factor with less fill: the G1 holding a box, one Clarabel solve ~125 -> ~105
+us, feet only ~70 -> ~66 us).
 """
 
 from __future__ import annotations
@@ -26,13 +31,76 @@ __all__ = ["TorqueScreenedSolver"]
 DenseQpFactory = Callable[..., object]
 
 
+class _ScreenedQp:
+    """Buffers of the screened QP with k torque slots, on (x (n_vars,), s (k,)).
+
+    Rows: the cQP's equalities (e), the slack rows B_j x / |B_j| - s_j = 0 (k), the contact
+    rows (r), then -s_j <= (tau_max,j + c_j) / |B_j| (k) and s_j <= (tau_max,j - c_j) / |B_j|
+    (k). The first e + k rows are equalities.
+    """
+
+    def __init__(self, qp: ReducedWrenchQp, k: int) -> None:
+        nv, e, r = qp.n_vars, qp.eq_a.shape[0], qp.contact_a.shape[0]
+        self.k, self.n_eq, self.n = k, e + k, nv + k
+        self.p = np.zeros((self.n, self.n))
+        self.p[:nv, :nv] = qp.p
+        self.p_mask = np.zeros((self.n, self.n), dtype=bool)
+        self.p_mask[:nv, :nv] = qp.p_mask
+        self.q = np.zeros(self.n)
+        self.a = np.zeros((e + 2 * k + r + k, self.n))
+        self.mask = np.zeros(self.a.shape, dtype=bool)
+        self.b = np.zeros(self.a.shape[0])
+        self.a[:e, :nv], self.mask[:e, :nv] = qp.eq_a, qp.eq_mask
+        slack = np.eye(k)
+        self.a[e:e + k, nv:] = -slack
+        self.mask[e:e + k, :qp.nx] = True  # the lifted form's y is in no torque row
+        self.mask[e:e + k, nv:] = slack != 0.0
+        self._contact = slice(e + k, e + k + r)
+        self.a[self._contact, :nv] = qp.contact_a
+        self.mask[self._contact, :nv] = qp.contact_a != 0.0  # constant: zeros are structural
+        self.b[self._contact] = qp.contact_b
+        self.a[e + k + r:e + 2 * k + r, nv:] = -slack
+        self.a[e + 2 * k + r:, nv:] = slack
+        self.mask[e + k + r:, nv:] = np.vstack([slack, slack]) != 0.0
+        self._slack_rows = slice(e, e + k)
+        self._lower = slice(e + k + r, e + 2 * k + r)
+        self._upper = slice(e + 2 * k + r, None)
+        self._e, self._nv = e, nv
+
+    def fill(self, qp: ReducedWrenchQp, joints: np.ndarray) -> None:
+        """Write this step's P, q, equalities and the torque rows of `joints`."""
+        nv, e = self._nv, self._e
+        if not qp.p_constant:
+            self.p[:nv, :nv] = qp.p
+        self.q[:nv] = qp.q
+        if e:
+            self.a[:e, :nv] = qp.eq_a
+        rows = qp.torque_map[joints]
+        # rows scaled to unit norm (the same constraints), so that the slots keep one scale
+        # whichever joints fill them (Clarabel's equilibration, where it is on, is computed
+        # once on the first problem and kept by every update)
+        scale = np.einsum("ij,ij->i", rows, rows)
+        np.maximum(scale, 1e-24, out=scale)
+        np.power(scale, -0.5, out=scale)
+        np.multiply(rows, scale[:, None], out=self.a[self._slack_rows, :nv])
+        lower, upper = self.b[self._lower], self.b[self._upper]
+        np.multiply(qp.torque_limits[joints], scale, out=lower)
+        if qp.has_offset:
+            offset = qp.torque_offset[joints] * scale
+            np.subtract(lower, offset, out=upper)  # B x + c <= tau_max
+            lower += offset  # -(B x + c) <= tau_max
+        else:
+            upper[:] = lower
+
+
 class TorqueScreenedSolver:
     """Solve :class:`ReducedWrenchQp` problems with screened torque rows.
 
     Args:
         qp: the reduced cQP workspace (refilled by the caller before each :meth:`solve`).
-        factory: builds the screened QP's solver from (P, q, A, b, a_mask=...)
-            (``ClarabelDenseQp`` or ``OsqpDenseQp`` with their settings bound).
+        factory: builds the screened QP's solver from (P, q, A, b, a_mask=..., p_mask=...,
+            n_eq=...), the first n_eq rows of A being equalities (``ClarabelDenseQp`` or
+            ``OsqpDenseQp`` with their settings bound).
         full_factory: the same for the fallback with all torque rows (default: `factory`).
         slots: joints whose torque rows the screened QP holds (all joints when >= n).
         check_tolerance: torque excess [N·m] above tau_max that counts as a violation.
@@ -48,45 +116,28 @@ class TorqueScreenedSolver:
         self._factories.setdefault(self.slots, factory)
         self.check_tolerance = float(check_tolerance)
         self._joints = np.argsort(qp.torque_limits)[:self.slots]  # weakest joints first
-        r = qp.contact_a.shape[0]
-        self._a = {k: np.zeros((r + 2 * k, qp.nx)) for k in {self.slots, n}}
-        # contact rows are constant (contact axes): their zeros are structural
-        self._mask = {k: np.vstack([qp.contact_a != 0.0, np.ones((2 * k, qp.nx), dtype=bool)])
-                      for k in self._a}
-        self._b = {k: np.zeros(r + 2 * k) for k in {self.slots, n}}
-        for k in self._a:
-            self._a[k][:r] = qp.contact_a
-            self._b[k][:r] = qp.contact_b
+        self._qps = {k: _ScreenedQp(qp, k) for k in {self.slots, n}}
+        self._violation = qp.torque_limits + self.check_tolerance
+        self._inverse_limits = 1.0 / qp.torque_limits
+        self._none = np.zeros(0, dtype=int)
         self._solvers: dict[int, object] = {}
         self.full_solves = 0
         self.rounds = 0
 
-    def _fill(self, joints: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        qp, k = self.qp, joints.shape[0]
-        a, b = self._a[k], self._b[k]
-        r = qp.contact_a.shape[0]
-        rows = qp.torque_map[joints]
-        # rows scaled to unit norm (the same constraints), so that the slots keep one scale
-        # whichever joints fill them (Clarabel's equilibration, where it is on, is computed
-        # once on the first problem and kept by every update)
-        scale = 1.0 / np.maximum(np.sqrt(np.einsum("ij,ij->i", rows, rows)), 1e-12)
-        rows *= scale[:, None]
-        a[r:r + k] = -rows  # -(B x + c) <= tau_max
-        a[r + k:] = rows  # B x + c <= tau_max
-        limits, offset = qp.torque_limits[joints] * scale, qp.torque_offset[joints] * scale
-        b[r:r + k] = limits + offset
-        b[r + k:] = limits - offset
-        return a, b
-
     def _solve_with(self, joints: np.ndarray):
-        a, b = self._fill(joints)
-        solver = self._solvers.get(joints.shape[0])
+        k = joints.shape[0]
+        screened = self._qps[k]
+        screened.fill(self.qp, joints)
+        solver = self._solvers.get(k)
         if solver is None:
-            solver = self._factories[joints.shape[0]](self.qp.p, self.qp.q, a, b,
-                                                      a_mask=self._mask[joints.shape[0]])
-            self._solvers[joints.shape[0]] = solver
-        solver.update(self.qp.p, self.qp.q, a, b)
-        return solver.solve(), solver
+            solver = self._factories[k](screened.p, screened.q, screened.a, screened.b,
+                                        a_mask=screened.mask, p_mask=screened.p_mask,
+                                        n_eq=screened.n_eq)
+            self._solvers[k] = solver
+        solver.update(None if self.qp.p_constant else screened.p, screened.q, screened.a,
+                      screened.b)
+        x, status, solved, its = solver.solve()
+        return (x[:self.qp.n_vars] if solved else x, status, solved, its), solver
 
     def solve(self) -> QpSolution:
         """Solve the workspace's current cQP; x is the reduced solution (never raises)."""
@@ -95,7 +146,7 @@ class TorqueScreenedSolver:
         n = qp.torque_limits.shape[0]
         limits = qp.torque_limits
         joints = self._joints
-        kept = np.zeros(0, dtype=int)
+        kept = self._none
         iterations = 0
         while True:
             self.rounds += 1
@@ -108,11 +159,15 @@ class TorqueScreenedSolver:
                 joints = np.arange(n)
                 self.full_solves += 1
                 continue
-            ratio = np.abs(qp.torque_map @ x + qp.torque_offset) / limits
-            excess = (ratio - 1.0) * limits > self.check_tolerance
+            tau = qp.torque_map @ x  # |tau_j| = |B x + c|
+            if qp.has_offset:
+                tau += qp.torque_offset
+            np.abs(tau, out=tau)
+            excess = tau > self._violation
             excess[joints] = False
             if not excess.any():
                 break
+            ratio = tau / limits
             kept = np.union1d(kept, np.union1d(np.flatnonzero(excess),
                                                joints[ratio[joints] >= 1.0 - 1e-6]))
             if kept.shape[0] > self.slots:
@@ -122,10 +177,12 @@ class TorqueScreenedSolver:
             order = np.argsort(-ratio)
             rest = order[~np.isin(order, kept)]
             joints = np.concatenate([kept, rest[:self.slots - kept.shape[0]]])
-        if solved:
-            top = np.argpartition(-ratio, self.slots - 1)[:self.slots] if self.slots < n \
-                else np.arange(n)
-            self._joints = top
+        if solved:  # the next slots: the joints with the largest |tau_j| / tau_max,j
+            if self.slots < n:
+                np.multiply(tau, self._inverse_limits, out=tau)
+                self._joints = np.argpartition(tau, n - self.slots)[n - self.slots:]
+            else:
+                self._joints = np.arange(n)
         elapsed = time.perf_counter() - start
-        return QpSolution(x if solved else np.full(qp.nx, np.nan), status, solved, elapsed,
+        return QpSolution(x if solved else np.full(qp.n_vars, np.nan), status, solved, elapsed,
                           iterations)
