@@ -77,7 +77,9 @@ def damping_wrench(twist_a: npt.ArrayLike, twist_d: npt.ArrayLike, damping: npt.
 
 
 class CartesianCompliance:
-    """(4.10) with v_D = 0 for fixed gains (co-stiffness precomputed): the 1 kHz form.
+    """(4.10) with v_D = 0: the gains of one task, co-stiffness precomputed.
+
+    The controller evaluates all its tasks together with :class:`StackedCompliances`.
 
     Args:
         k_trans: K_trans (3, 3) [N/m], world axes.
@@ -88,7 +90,8 @@ class CartesianCompliance:
     def __init__(self, k_trans: npt.ArrayLike, k_rot: npt.ArrayLike,
                  damping: npt.ArrayLike) -> None:
         self.k_trans = np.array(k_trans, dtype=float)
-        self.k_tilde = co_stiffness(k_rot)
+        self.k_rot = np.array(k_rot, dtype=float)
+        self.k_tilde = co_stiffness(self.k_rot)
         self.damping = np.array(damping, dtype=float)
         self._trace = float(np.trace(self.k_tilde))
         self._symmetric = bool(np.array_equal(self.k_tilde, self.k_tilde.T))
@@ -96,22 +99,14 @@ class CartesianCompliance:
     def evaluate(self, position: np.ndarray, rotation: np.ndarray, twist: np.ndarray,
                  position_target: np.ndarray, rotation_target: np.ndarray
                  ) -> tuple[np.ndarray, float]:
-        """Return (F_A (6,) [N, N·m] on frame A, world axes; V^K [J]); see the function below."""
-        dx = position - position_target
-        k_rd = self.k_tilde @ rotation_target
-        s = k_rd @ rotation.T
-        # R_A R_D^T K~ = (K~ R_D R_A^T)^T when K~ is symmetric
-        s -= s.T.copy() if self._symmetric else rotation @ (rotation_target.T @ self.k_tilde)
-        wrench = self.damping @ twist
-        np.negative(wrench, out=wrench)
-        k_dx = self.k_trans @ dx
-        wrench[:3] -= k_dx
-        wrench[3] += s[2, 1]
-        wrench[4] += s[0, 2]
-        wrench[5] += s[1, 0]
-        energy = 0.5 * float(dx @ k_dx) - float(np.vdot(rotation, k_rd)) + self._trace
-        return wrench, energy
+        """Return (F_A (6,) [N, N·m] on frame A, world axes; V^K [J]).
 
+        One task of :class:`StackedCompliances` (the controller's form, all tasks at once).
+        """
+        wrenches, energy = StackedCompliances([self]).evaluate(
+            position[None], rotation[None], twist[None], position_target[None],
+            rotation_target[None])
+        return wrenches[0].copy(), energy
 
 
 class StackedCompliances:
@@ -180,6 +175,7 @@ class StackedCompliances:
         energy += self._trace - float(np.vdot(rotations, k_rd))
         return wrench, energy
 
+
 def cartesian_compliance(
     *,
     position: npt.ArrayLike,
@@ -196,7 +192,7 @@ def cartesian_compliance(
     Used for the CoM/base compliance (6.1) (A = frame C: x_c and R_b) and the interaction
     compliances (6.3). The sum of :func:`translational_wrench`, :func:`rotational_torque` and
     :func:`damping_wrench` with :func:`rotational_potential_trace`, written out once
-    (:class:`CartesianCompliance`, which the controller keeps per task).
+    (:class:`StackedCompliances`, which the controller evaluates for all its tasks at once).
     """
     return CartesianCompliance(k_trans, k_rot, damping).evaluate(
         np.asarray(position, float), np.asarray(rotation, float), np.asarray(twist, float),

@@ -31,7 +31,7 @@ from balance.control.clarabel_solver import (
 )
 from balance.control.compliance import CartesianCompliance, StackedCompliances
 from balance.control.gains import McbGains
-from balance.control.null_space import NullSpaceTorque
+from balance.control.null_space import NullSpaceTorque, posture_torque
 from balance.control.reduced_wrench_qp import ReducedWrenchQp
 from balance.control.support_reduction import SupportReduction
 from balance.control.torque_screening import TorqueScreenedSolver
@@ -285,10 +285,9 @@ class McbController:
         wrenches = self._last
         t1 = time.perf_counter()
         t_qp = t1 - t_qp
-        gains = self.gains
-        tau_pose = q[7:] - self.joint_targets
-        tau_pose *= -gains.posture_stiffness
-        tau_pose -= gains.posture_damping * v[6:]  # (6.33)
+        tau_pose = posture_torque(q[7:], v[6:], self.joint_targets,
+                                  stiffness=self.gains.posture_stiffness,
+                                  damping=self.gains.posture_damping)
         m_qq = kin.joint_inertia(robot.mass_matrix_view())
         tau = self._null_space(kin.joint, m_qq, tau_pose)
         tau -= kin.joint.T @ wrenches  # -J'^T F_opt (6.17)

@@ -13,9 +13,11 @@ __all__ = ["NullSpaceTorque", "null_space_projector", "null_space_torque", "post
 
 def posture_torque(q: npt.ArrayLike, q_dot: npt.ArrayLike, q_desired: npt.ArrayLike, *,
                    stiffness: float, damping: float) -> np.ndarray:
-    """Return tau_pose = -K_pose (q - q_d) - D_pose q_dot (n,) [N·m] (6.33)."""
-    return (-stiffness * (np.asarray(q, float) - np.asarray(q_desired, float))
-            - damping * np.asarray(q_dot, float))
+    """Return tau_pose = -K_pose (q - q_d) - D_pose q_dot (n,) [N·m] (6.33) (a new array)."""
+    tau = np.subtract(q, q_desired, dtype=float)
+    tau *= -stiffness
+    tau -= damping * np.asarray(q_dot, float)
+    return tau
 
 
 class NullSpaceTorque:

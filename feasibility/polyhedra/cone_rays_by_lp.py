@@ -33,7 +33,12 @@ import scipy.linalg
 
 from feasibility.exceptions import NumericalError, SolverError
 from feasibility.lp import LpStatus, solve_lp
-from feasibility.polyhedra.dd_row_insertion import RowInsertion
+from feasibility.polyhedra.dd_row_insertion import (
+    MAX_ZERO,
+    RowInsertion,
+    ambiguity_band,
+    zero_band,
+)
 from feasibility.polyhedra.null_vectors import certify_rays
 from feasibility.polyhedra.subspaces import null_space
 from feasibility.tolerances import Tolerances
@@ -210,8 +215,8 @@ class _FoundRays:
         """Certify every ray from its zero set; return the rays and zero sets (r, d), (r, m).
 
         Each ray becomes the null vector of its zero set with an a posteriori error bound e
-        (:func:`certify_rays`); with z = max(tol.zero, 4 e) every incidence must have
-        |w . r| <= z and every other row w . r >= max(tol.ambiguous, 10 z), and the LP vertex
+        (:func:`certify_rays`); every incidence must lie within its zero band and every other
+        row beyond its ambiguity band (as in the double description), and the LP vertex
         that the polar double description used must lie within _ROW_DRIFT of the certified ray.
 
         Raises:
@@ -222,11 +227,11 @@ class _FoundRays:
         zero_sets = np.array(self.zero_sets)
         rays, errors = certify_rays(raw, zero_sets, self.work, self.outer)
         values = rays @ self.work.T
-        zero = np.maximum(tol.zero, 4.0 * errors)[:, None]
-        band = np.maximum(tol.ambiguous, 10.0 * zero)
-        if (np.any(zero > 1e-8) or np.any(np.abs(values[zero_sets]) > np.broadcast_to(
-                zero, values.shape)[zero_sets]) or np.any(values[~zero_sets] < np.broadcast_to(
-                band, values.shape)[~zero_sets])):
+        zero = zero_band(errors, tol)[:, None]
+        # an incidence within its zero band, every other row beyond its ambiguity band
+        clear = np.where(zero_sets, np.abs(values) <= zero,
+                         values >= ambiguity_band(errors, tol)[:, None])
+        if np.any(zero > MAX_ZERO) or not clear.all():
             raise LpRaysAbandoned("an incidence of a found ray is ambiguous under certification")
         if np.linalg.norm(rays - raw, axis=1).max() > _ROW_DRIFT:
             raise LpRaysAbandoned("a found ray moved under certification")
@@ -284,7 +289,7 @@ def rays_by_lp(work: np.ndarray, tol: Tolerances, *, max_rays: int) -> tuple[np.
     Raises:
         LpRaysAbandoned: when a step cannot be certified or `max_rays` is exceeded.
     """
-    m, d = work.shape
+    d = work.shape[1]
     s = work.sum(axis=0)
     s /= np.linalg.norm(s)
     found = _FoundRays(work, tol)

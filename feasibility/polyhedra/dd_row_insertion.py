@@ -37,20 +37,27 @@ from feasibility.polyhedra.dd_adjacency import (
 from feasibility.polyhedra.null_vectors import certify_rays
 from feasibility.tolerances import Tolerances
 
-__all__ = ["RowInsertion"]
+__all__ = ["MAX_ZERO", "RowInsertion", "ambiguity_band", "zero_band"]
 
-_MAX_ZERO = 1e-8  # a ray whose zero band exceeds this cannot certify any incidence
+MAX_ZERO = 1e-8
+"""A ray whose zero band exceeds this cannot certify any incidence."""
+
 _EPS = float(np.finfo(float).eps)
 
 
-def _band(errors: np.ndarray, tol: Tolerances) -> np.ndarray:
+def zero_band(errors: np.ndarray, tol: Tolerances) -> np.ndarray:
+    """Zero band z = max(tol.zero, 4 e) of rays with forward errors e: |s| <= z is incident."""
+    return np.maximum(tol.zero, 4.0 * errors)
+
+
+def ambiguity_band(errors: np.ndarray, tol: Tolerances) -> np.ndarray:
     """Ambiguity band max(tol.ambiguous, 10 z), z = max(tol.zero, 4 e), of rays with errors e."""
     return np.maximum(max(tol.ambiguous, 10.0 * tol.zero), 40.0 * errors)
 
 
 def _near(values: np.ndarray, errors: np.ndarray, tol: Tolerances) -> np.ndarray:
     """Indices of the rays inside their ambiguity band (see :func:`_incident`)."""
-    return (np.abs(values) < _band(errors, tol)).nonzero()[0]
+    return (np.abs(values) < ambiguity_band(errors, tol)).nonzero()[0]
 
 
 def _incident(values: np.ndarray, near: np.ndarray, errors: np.ndarray, tol: Tolerances,
@@ -59,12 +66,12 @@ def _incident(values: np.ndarray, near: np.ndarray, errors: np.ndarray, tol: Tol
 
     A ray with a forward error bound e has zero band z = max(tol.zero, 4 e) and ambiguity
     band a = max(tol.ambiguous, 10 z): |s| <= z is an incidence, |s| >= a a strict sign,
-    anything in between raises. A ray so ill-determined that z exceeds ``_MAX_ZERO`` cannot
+    anything in between raises. A ray so ill-determined that z exceeds ``MAX_ZERO`` cannot
     resolve any |s| < a and raises too. The `near` rays are those with |s| < a.
     """
     magnitude = np.abs(values[near])
-    zero = np.maximum(tol.zero, 4.0 * errors[near])
-    ambiguous = (magnitude > zero) | (zero > _MAX_ZERO)
+    zero = zero_band(errors[near], tol)
+    ambiguous = (magnitude > zero) | (zero > MAX_ZERO)
     if ambiguous.any():
         k = int(np.flatnonzero(ambiguous)[np.argmin(magnitude[ambiguous])])
         band = max(tol.ambiguous, 10.0 * zero[k])
@@ -171,7 +178,8 @@ class RowInsertion:
                                                               certified):
             # a derived ray's sign cannot be decided with its a priori bound: certify them all
             # except those certainly cut off by this row (they are dropped below)
-            todo = certified + (values[certified:] > -_band(errors[certified:], tol)).nonzero()[0]
+            band = ambiguity_band(errors[certified:], tol)
+            todo = certified + (values[certified:] > -band).nonzero()[0]
             rays[todo], errors[todo] = certify_rays(
                 rays.take(todo, axis=0), unpack_zero_sets(words.take(todo, axis=0), i),
                 work[:i], outer[:i])

@@ -6,6 +6,7 @@ import numpy as np
 
 from balance.conventions import (
     mujoco_to_pinocchio_q,
+    mujoco_to_pinocchio_state,
     mujoco_to_pinocchio_v,
     pinocchio_to_mujoco_qpos,
     pinocchio_to_mujoco_qvel,
@@ -52,3 +53,17 @@ def test_fast_rotation_matches_the_spatial_module() -> None:
         quat = rng.normal(size=4)
         quat /= np.linalg.norm(quat)
         np.testing.assert_allclose(fast(quat), quat_wxyz_to_matrix(quat), atol=1e-14)
+
+
+def test_in_place_state_conversion_equals_the_allocating_ones() -> None:
+    """mujoco_to_pinocchio_state (the controller's) writes mujoco_to_pinocchio_q and _v."""
+    rng = np.random.default_rng(3)
+    q_out, v_out = np.full(10, np.nan), np.full(9, np.nan)
+    for _ in range(10):
+        quat = rng.normal(size=4)
+        quat /= np.linalg.norm(quat)
+        qpos = np.concatenate([rng.normal(size=3), quat, rng.normal(size=3)])
+        qvel = rng.normal(size=9)
+        mujoco_to_pinocchio_state(qpos, qvel, q_out, v_out)
+        np.testing.assert_array_equal(q_out, mujoco_to_pinocchio_q(qpos))
+        np.testing.assert_allclose(v_out, mujoco_to_pinocchio_v(qpos, qvel), atol=1e-14)

@@ -91,10 +91,10 @@ def test_cartesian_compliance_is_the_sum_of_its_parts() -> None:
                                    + rotational_potential_trace(r_a, r_d, K_ROT), rtol=1e-10)
 
 
-def test_stacked_compliances_equal_one_at_a_time() -> None:
-    """`StackedCompliances` gives each task's (4.10) wrench and the sum of the energies of
-    `CartesianCompliance` one at a time (1e-10): diagonal gains (the controller's elementwise
-    path) and full ones, one task and three."""
+def test_stacked_compliances_equal_the_parts_task_by_task() -> None:
+    """`StackedCompliances` gives each task's (4.15) + (4.28) + (4.32) wrench and the sum of
+    their (4.22) energies (1e-10): diagonal gains (the controller's elementwise path) and full
+    ones, one task and three."""
     rng = np.random.default_rng(11)
     diagonal = CartesianCompliance(np.diag([1500.0, 1500.0, 2000.0]),
                                    np.diag([300.0, 300.0, 150.0]),
@@ -107,6 +107,16 @@ def test_stacked_compliances_equal_one_at_a_time() -> None:
         poses = [(rng.normal(size=3), pin.exp3(rng.normal(size=3)), rng.normal(size=6),
                   rng.normal(size=3), pin.exp3(rng.normal(size=3))) for _ in range(m)]
         wrenches, energy = stacked.evaluate(*(np.array([p[i] for p in poses]) for i in range(5)))
-        one = [c.evaluate(*p) for c, p in zip(group, poses, strict=True)]
+        one = [_sum_of_parts(c, *p) for c, p in zip(group, poses, strict=True)]
         np.testing.assert_allclose(wrenches, [w for w, _ in one], rtol=1e-10, atol=1e-10)
         np.testing.assert_allclose(energy, sum(e for _, e in one), rtol=1e-10)
+
+
+def _sum_of_parts(c: CartesianCompliance, x_a, r_a, twist, x_d, r_d) -> tuple[np.ndarray, float]:
+    """(4.10) of one task from the separate terms (4.15), (4.28), (4.32) and (4.22)."""
+    k_rot = c.k_rot
+    wrench = translational_wrench(x_a, x_d, c.k_trans)
+    wrench[3:] += rotational_torque(r_a, r_d, k_rot)
+    wrench += damping_wrench(twist, np.zeros(6), c.damping, rotation_a=r_a, rotation_d=r_d)
+    dx = x_a - x_d
+    return wrench, 0.5 * dx @ c.k_trans @ dx + rotational_potential_trace(r_a, r_d, k_rot)
