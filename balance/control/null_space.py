@@ -46,7 +46,8 @@ class NullSpaceTorque:
             NumericalError: M_qq is not positive definite.
         """
         m = self._m
-        factor, info = lapack.dpotrf(joint_inertia, lower=False, clean=False)
+        # M_qq is symmetric: its transpose is the Fortran-ordered array LAPACK takes uncopied
+        factor, info = lapack.dpotrf(joint_inertia.T, lower=False, clean=False)
         if info != 0:
             raise NumericalError("the joint inertia M_qq is not positive definite "
                                  "(Cholesky failed)")

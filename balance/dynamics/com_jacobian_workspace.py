@@ -56,23 +56,23 @@ class ComJacobianWorkspace:
         for a, b, c, sign in ((0, 1, 2, -1.0), (0, 2, 1, 1.0), (1, 0, 2, 1.0), (1, 2, 0, -1.0),
                               (2, 0, 1, -1.0), (2, 1, 0, 1.0)):
             self._skew[c, 3 * a + b] = sign  # S(d)[a, b] = sign d_c
-        self._t_q = np.zeros((nv, n))
-        self._t_q[6:] = np.eye(n)
+        self._m_qq = np.zeros((n, n))
 
     def update(self) -> None:
         """Refill every attribute from the robot's last :meth:`RobotModel.update_dynamics`."""
         robot, data = self.robot, self.robot.data
+        v, j_com = robot.v, data.Jcom  # Jcom: a view of Pinocchio's matrix
         self.com[:] = data.com[0]
-        np.matmul(data.Jcom, robot.v, out=self.com_velocity)
+        np.matmul(j_com, v, out=self.com_velocity)
         self.base_rotation[:] = data.oMi[1].rotation
-        np.matmul(self.base_rotation, robot.v[3:6], out=self.base_angular_velocity)
-        j_bc = data.Jcom[:, 6:]
+        np.matmul(self.base_rotation, v[3:6], out=self.base_angular_velocity)
+        j_bc = j_com[:, 6:]
         robot.read_frames(self._frame_ids, self._poses, self.frame_jacobians)
         # Ad_i^T's lower-left block S(x_c - x_i)^T = S(x_i - x_c) (3.21), all frames at once
         d = self.positions - self.com
         self._skew_blocks[:] = (d @ self._skew).reshape(-1, 3, 3).transpose(1, 0, 2)
-        self._joint_blocks[:] = self.frame_jacobians[:, :, 6:]
-        self._joint_blocks[:, :3] -= j_bc
+        np.subtract(self.frame_jacobians[:, :3, 6:], j_bc, out=self._joint_blocks[:, :3])
+        self._joint_blocks[:, 3:] = self.frame_jacobians[:, 3:, 6:]
         self._j_bc = j_bc
 
     def adjoint(self) -> np.ndarray:
@@ -80,8 +80,15 @@ class ComJacobianWorkspace:
         return self.wrench_map.T.copy()
 
     def joint_inertia(self, mass_matrix: np.ndarray) -> np.ndarray:
-        """Return M_qq (n, n) of M_bar = T^T M T (3.20), T's joint columns (-R_b^T J_bc; 0; I)."""
-        t_q = self._t_q
-        np.matmul(self.base_rotation.T, self._j_bc, out=t_q[:3])
-        np.negative(t_q[:3], out=t_q[:3])
-        return t_q.T @ (mass_matrix @ t_q)
+        """Return M_qq (n, n) of M_bar = T^T M T (3.20), T's joint columns (-R_b^T J_bc; 0; I).
+
+        Pinocchio's free-flyer velocity is in base axes, so M's base-linear rows are the linear
+        momentum's: M[:3, :3] = m I and M[:3, 6:] = m R_b^T J_bc. The joint block of T^T M T
+        then reduces to M_qq = M_jj - m J_bc^T J_bc (the joint inertia with the CoM held;
+        :func:`~balance.dynamics.com_jacobians.com_coordinates_joint_inertia` forms T^T M T
+        itself, and the tests compare). The returned array is reused by the next call.
+        """
+        m_qq = np.matmul(self._j_bc.T, self._j_bc, out=self._m_qq)
+        m_qq *= -self.robot.mass
+        m_qq += mass_matrix[6:, 6:]
+        return m_qq

@@ -104,17 +104,17 @@ class RobotModel:
         """Kinematics and M(q) at (q, v), each Pinocchio pass once (the controller's minimal set).
 
         One position-level forward kinematics at q; the CoM Jacobian pass also fills the joint
-        Jacobians and the CoM position; frame placements; M(q) by the CRBA (upper triangle
-        mirrored where Pinocchio leaves it, so that :meth:`mass_matrix_view` is symmetric with
-        any version). Unlike :meth:`update` it computes no velocities: the caller forms them
-        from the Jacobians and `v` (CoM velocity J_com v, frame twists J_i v).
+        Jacobians and the CoM position; M(q) by the CRBA (upper triangle mirrored where
+        Pinocchio leaves it, so that :meth:`mass_matrix_view` is symmetric with any version).
+        Unlike :meth:`update` it computes no velocities (the caller forms them from the
+        Jacobians and `v`: CoM velocity J_com v, frame twists J_i v) and no frame placements
+        (:meth:`read_frames` updates the frames it reads).
         """
         model, data = self.model, self.data
         self.q = np.asarray(q, dtype=float)
         self.v = np.asarray(v, dtype=float)
         pin.forwardKinematics(model, data, self.q)
         pin.jacobianCenterOfMass(model, data, compute_subtree_coms=False)
-        pin.updateFramePlacements(model, data)
         mass = pin.crba(model, data, self.q)  # a new array each call
         if not self._crba_symmetric:
             mass[self._lower] = mass.T[self._lower]  # mirror the upper triangle
@@ -142,13 +142,14 @@ class RobotModel:
         """Write the placements and Jacobians of frames `frame_ids` (from :meth:`frame_id`).
 
         Into poses (psi, 4, 4) (homogeneous frame-to-world transforms, [m]) and jacobians
-        (psi, 6, nv) (LOCAL_WORLD_ALIGNED), at the last update: :meth:`frame_state` for all of
-        them in one loop.
+        (psi, 6, nv) (LOCAL_WORLD_ALIGNED), at the last update or :meth:`update_dynamics`:
+        :meth:`frame_state` for all of them in one loop, each placement recomputed from its
+        joint's (so it also serves after :meth:`update_dynamics`, which updates no frame).
         """
         model, data = self.model, self.data
-        placements = data.oMf
+        place = pin.updateFramePlacement  # returns data.oMf[frame_id], updated
         for k, frame_id in enumerate(frame_ids):
-            poses[k] = placements[frame_id].homogeneous
+            poses[k] = place(model, data, frame_id).homogeneous
             jacobians[k] = pin.getFrameJacobian(model, data, frame_id, _LWA)
 
     def com(self) -> np.ndarray:
