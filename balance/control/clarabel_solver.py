@@ -55,12 +55,15 @@ class ClarabelOptions:
         equilibrate: Ruiz equilibration, computed once on the first problem and kept by every
             update.
         iterative_refinement: refine each KKT solve.
+        max_step_fraction: the fraction of the step to the cone boundary taken (Clarabel's
+            default 0.99).
     """
 
     tolerance: float = 1e-9
     max_iter: int = 50
     equilibrate: bool = True
     iterative_refinement: bool = True
+    max_step_fraction: float = 0.99
 
     def settings(self) -> clarabel.DefaultSettings:
         """Return Clarabel's settings object (presolve off, structural zeros kept: updatable)."""
@@ -74,6 +77,7 @@ class ClarabelOptions:
         settings.tol_feas = self.tolerance
         settings.equilibrate_enable = self.equilibrate
         settings.iterative_refinement_enable = self.iterative_refinement
+        settings.max_step_fraction = self.max_step_fraction
         return settings
 
 
@@ -144,22 +148,26 @@ class ClarabelDenseQp:
             raise QpSolverError(f"Clarabel rejected the wrench QP: {exc}", "SetupError") from exc
         self._fresh = True
 
-    def update(self, p: np.ndarray | None, q: np.ndarray, a: np.ndarray, b: np.ndarray
-               ) -> None:
-        """Replace the values (same shapes; `p` None: P unchanged).
+    def update(self, p: np.ndarray | None, q: np.ndarray, a: np.ndarray | None,
+               b: np.ndarray | None) -> None:
+        """Replace the values (same shapes; `p`, `a` or `b` None: that part unchanged).
 
-        The first call after construction is a no-op.
+        The first call after construction is a no-op. Only what changes is passed on: an
+        update of A costs Clarabel ~7 us of the ~21 us of a full one (G1, 40 x 34).
         """
         if self._fresh:
             self._fresh = False
             return
         # Python lists: clarabel's bindings read them ~2 times faster than numpy arrays
+        data = {"q": q.tolist()}
+        if p is not None:
+            data["P"] = p.take(self._p_flat).tolist()
+        if a is not None:
+            data["A"] = a.take(self._a_flat).tolist()
+        if b is not None:
+            data["b"] = b.tolist()
         try:
-            if p is None:
-                self._solver.update(q=q.tolist(), A=a.take(self._a_flat).tolist(), b=b.tolist())
-            else:
-                self._solver.update(P=p.take(self._p_flat).tolist(), q=q.tolist(),
-                                    A=a.take(self._a_flat).tolist(), b=b.tolist())
+            self._solver.update(**data)
         except BaseException as exc:
             raise QpSolverError(f"Clarabel update failed: {exc}", "UpdateError") from exc
 

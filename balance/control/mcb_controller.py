@@ -6,7 +6,9 @@ One :meth:`McbController.step`:
 2. CoM/base compliance F_c^cpl (6.1) and interaction compliances F_int^cpl (6.3)-(6.5);
 3. the cQP (6.9)-(6.14) on Clarabel, built once and updated. By default in its reduced form
    (:class:`ReducedWrenchQp`: support equalities substituted, wrenches in contact axes) with
-   screened torque rows (:class:`TorqueScreenedSolver`), which gives the full cQP's solution;
+   screened torque rows (:class:`TorqueScreenedSolver`), which gives the full cQP's solution
+   (Clarabel sees its cost times 1 / min(Q): the same minimiser, resolved in fewer
+   iterations, see :func:`~balance.control.torque_screening.default_cost_scale`);
    ``formulation="reference"`` solves :func:`build_wrench_qp`'s problem as written;
 4. tau = -J'^T F_opt (6.17) with the CoM-coordinate J' (3.22), which already compensates gravity;
 5. tau' = tau + N_null tau_pose (6.31)-(6.33), clipped to the torque limits.
@@ -34,7 +36,7 @@ from balance.control.gains import McbGains
 from balance.control.null_space import NullSpaceTorque, posture_torque
 from balance.control.reduced_wrench_qp import ReducedWrenchQp
 from balance.control.support_reduction import SupportReduction
-from balance.control.torque_screening import TorqueScreenedSolver
+from balance.control.torque_screening import TorqueScreenedSolver, default_cost_scale
 from balance.control.wrench_qp import build_wrench_qp
 from balance.conventions import mujoco_to_pinocchio_state
 from balance.dynamics.com_jacobian_workspace import ComJacobianWorkspace
@@ -145,8 +147,11 @@ class McbController:
         qp_solver: "clarabel" (default, interior point) or "osqp" (optional, warm-started ADMM).
         formulation: "reduced" (default: equalities substituted, torque rows screened; the same
             solution) or "reference" (the cQP exactly as :func:`build_wrench_qp` writes it).
-        torque_slots: joints whose torque rows the reduced cQP always holds (the others are
-            checked at its solution and added when they bind).
+        torque_slots: the most joints whose torque rows the reduced cQP holds: those at or
+            above `torque_hold_ratio` of their limit at the last step (every other joint is
+            checked at the solution and added when it binds; see
+            :class:`TorqueScreenedSolver`).
+        torque_hold_ratio: |tau_j| / tau_max,j from which a joint's rows are held.
         clarabel_options: Clarabel's settings for the reduced cQP (its tolerance is
             ``gains.qp_tolerance``); the full-row fallback and the reference formulation use
             Clarabel's robust defaults (equilibration, iterative refinement).
@@ -158,8 +163,12 @@ class McbController:
     #: The reduced cQP's Clarabel settings: its rows are unit-scaled and its variables in
     #: newtons, so equilibration (kept from the first problem) only adds iterations, and the
     #: KKT solves are accurate enough without refinement (bench/bench_controller_step.py
-    #: compares the result with the reference formulation).
-    FAST_CLARABEL = ClarabelOptions(equilibrate=False, iterative_refinement=False)
+    #: compares the result with the reference formulation). Steps of 0.995 of the way to the
+    #: cone boundary (Clarabel: 0.99) on the scaled cost: G1 at 10 states, mean iterations
+    #: box 5.8 -> 5.4, feet 4 -> 3, hand on a wall 5 -> 5, each closer to a 1e-12 solve
+    #: (0.999 saves more but leaves 1.5e-2 N on the wall).
+    FAST_CLARABEL = ClarabelOptions(equilibrate=False, iterative_refinement=False,
+                                    max_step_fraction=0.995)
 
     def __init__(self, robot: RobotModel, *, supports: Sequence[SupportTask],
                  interactions: Sequence[InteractionTask] = (), com_target: npt.ArrayLike,
@@ -167,13 +176,12 @@ class McbController:
                  gains: McbGains, gravity: float = 9.81,
                  qp_solver: Literal["clarabel", "osqp"] = "clarabel",
                  formulation: Literal["reduced", "reference"] = "reduced",
-                 torque_slots: int = 4, clarabel_options: ClarabelOptions | None = None,
+                 torque_slots: int = 4, torque_hold_ratio: float = 0.8,
+                 clarabel_options: ClarabelOptions | None = None,
                  lifted: bool | None = None) -> None:
         self.robot = robot
         self.supports = tuple(supports)
         self.interactions = list(interactions)
-        self.com_target = np.array(com_target, dtype=float)
-        self.base_rotation_target = np.array(base_rotation_target, dtype=float)
         self.joint_targets = np.array(joint_targets, dtype=float)
         self.gains = gains
         self.gravity_wrench = np.array([0.0, 0.0, robot.mass * gravity, 0.0, 0.0, 0.0])
@@ -190,8 +198,12 @@ class McbController:
         self._c_positions = np.zeros((1 + n_int, 3))
         self._c_rotations = np.zeros((1 + n_int, 3, 3))
         self._c_twists = np.zeros((1 + n_int, 6))
+        # set points stacked like the tasks; row 0 (x_c,d, R_c,d) is com_target and
+        # base_rotation_target
         self._c_position_targets = np.zeros((1 + n_int, 3))
         self._c_rotation_targets = np.zeros((1 + n_int, 3, 3))
+        self.com_target = com_target
+        self.base_rotation_target = base_rotation_target
         self._feedforward = np.zeros((n_int, 6))
         self._refresh_interaction_targets()
         self._q_sup = np.tile(gains.q_sup, n_sup)
@@ -200,6 +212,7 @@ class McbController:
         self.qp_solver = qp_solver
         self.formulation = formulation
         self.torque_slots = torque_slots
+        self.torque_hold_ratio = torque_hold_ratio
         self.clarabel_options = clarabel_options or self.FAST_CLARABEL
         self._kinematics = ComJacobianWorkspace(robot, self.frames)
         self._reduced = ReducedWrenchQp([s.reduction() for s in self.supports], n_int,
@@ -216,13 +229,31 @@ class McbController:
         self._neg_torque_limits = -robot.torque_limits
 
     @property
+    def com_target(self) -> np.ndarray:
+        """x_c,d (3,) [m], world frame (a view: assign to it, or use :meth:`set_com_target`)."""
+        return self._c_position_targets[0]
+
+    @com_target.setter
+    def com_target(self, value: npt.ArrayLike) -> None:
+        self._c_position_targets[0] = value
+
+    @property
+    def base_rotation_target(self) -> np.ndarray:
+        """R_c,d = R_b,d (3, 3), base to world (a view, like :attr:`com_target`)."""
+        return self._c_rotation_targets[0]
+
+    @base_rotation_target.setter
+    def base_rotation_target(self, value: npt.ArrayLike) -> None:
+        self._c_rotation_targets[0] = value
+
+    @property
     def kinematics(self) -> ComJacobianWorkspace:
         """The frames' poses, Jacobians and the CoM at the last :meth:`step`'s state."""
         return self._kinematics
 
     def set_com_target(self, com_target: npt.ArrayLike) -> None:
         """Move the CoM set point x_c,d [m], world frame."""
-        self.com_target = np.array(com_target, dtype=float)
+        self.com_target = com_target
 
     def set_interaction_target(self, name: str, transform_target_to_world: Transform) -> None:
         """Move the set point of interaction task `name`.
@@ -269,8 +300,6 @@ class McbController:
             positions[1:] = kin.positions[n_sup:]
             rotations[1:] = kin.rotations[n_sup:]
             np.matmul(kin.frame_jacobians[n_sup:], v, out=twists[1:])
-        self._c_position_targets[0] = self.com_target
-        self._c_rotation_targets[0] = self.base_rotation_target
         compliance, energy = self._compliances.evaluate(
             positions, rotations, twists, self._c_position_targets, self._c_rotation_targets)
         np.add(compliance[1:], self._feedforward, out=self._f_int_rows)
@@ -313,7 +342,8 @@ class McbController:
         if self.qp_solver == "osqp":
             from balance.control.osqp_solver import OsqpDenseQp
 
-            return TorqueScreenedSolver(self._reduced, OsqpDenseQp, slots=self.torque_slots)
+            return TorqueScreenedSolver(self._reduced, OsqpDenseQp, slots=self.torque_slots,
+                                        hold_ratio=self.torque_hold_ratio)
         fast = dataclasses.replace(self.clarabel_options, tolerance=self.gains.qp_tolerance)
         robust = ClarabelOptions(tolerance=self.gains.qp_tolerance)
 
@@ -324,7 +354,9 @@ class McbController:
             return ClarabelDenseQp(p, q, a, b, options=robust, **pattern)
 
         return TorqueScreenedSolver(self._reduced, screened, full_factory=full,
-                                    slots=self.torque_slots)
+                                    slots=self.torque_slots,
+                                    hold_ratio=self.torque_hold_ratio,
+                                    cost_scale=default_cost_scale(self._reduced))
 
     def _distribute_reference(self, w: np.ndarray) -> tuple[QpSolution, np.ndarray]:
         """Solve the cQP as :func:`build_wrench_qp` writes it (world axes, +- equality pairs)."""

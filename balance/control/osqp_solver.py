@@ -52,9 +52,9 @@ class OsqpDenseQp:
             raise QpSolverError(f"OSQP rejected the wrench QP: {exc}", "SetupError") from exc
         self._fresh = True
 
-    def update(self, p: np.ndarray | None, q: np.ndarray, a: np.ndarray, b: np.ndarray
-               ) -> None:
-        """Replace the values (same shapes; `p` None: P unchanged).
+    def update(self, p: np.ndarray | None, q: np.ndarray, a: np.ndarray | None,
+               b: np.ndarray | None) -> None:
+        """Replace the values (same shapes; `p`, `a` or `b` None: that part unchanged).
 
         The first call after construction is a no-op.
         """
@@ -63,11 +63,15 @@ class OsqpDenseQp:
             return
         if p is not None:
             self._solver.update(Px=p.ravel()[self._p_flat])
-        if self._n_eq:
-            self._lower[:self._n_eq] = b[:self._n_eq]
-            self._solver.update(q=q, Ax=a[self._a_entries], l=self._lower, u=b)
-        else:
-            self._solver.update(q=q, Ax=a[self._a_entries], u=b)
+        data = {"q": q}
+        if a is not None:
+            data["Ax"] = a[self._a_entries]
+        if b is not None:
+            data["u"] = b
+            if self._n_eq:
+                self._lower[:self._n_eq] = b[:self._n_eq]
+                data["l"] = self._lower
+        self._solver.update(**data)
 
     def solve(self) -> tuple[np.ndarray | None, str, bool, int]:
         """Return (x or None, status, solved, iterations), warm-started from the last solve."""

@@ -1,14 +1,17 @@
 """`TorqueScreenedSolver`: the reduced cQP with only the torque rows (6.14) that can bind.
 
 Of the 2 n torque rows only a few are ever near their bound, but they are dense and make most
-of the QP. The solver keeps `slots` joints' rows (both signs) in a QP of fixed shape, checks
-every joint's torque -(B x + c) at its solution and, when one outside the slots exceeds its
-limit by more than `check_tolerance`, re-solves with it added (the joints already binding stay).
-A solution of the screened QP that satisfies every row is optimal for the full one (it solves a
-relaxation and is feasible), so the result is the full cQP's to the solvers' tolerances. When
-more joints than slots bind, or the screened solve fails without proving infeasibility, the step
-falls back to a second solver with all 2 n rows (its own, robust, settings). The next step's
-slots are the joints with the largest |tau_j| / tau_max,j.
+of the QP. The solver holds the rows (both signs) of the joints that were near their limit at
+the last solution (|tau_j| >= `hold_ratio` tau_max,j, at most `slots` of them, the largest
+first), checks every joint's torque -(B x + c) at its solution and, when one it does not hold
+exceeds its limit by more than `check_tolerance`, re-solves with it added (the joints already
+binding stay). A solution of the screened QP that satisfies every row is optimal for the full
+one (it solves a relaxation and is feasible), so the result is the full cQP's to the solvers'
+tolerances. When more joints than slots bind, or the screened solve fails without proving
+infeasibility, the step falls back to a second solver with all 2 n rows (its own, robust,
+settings). Each number k of held joints has its own solver of fixed shape, built on first use;
+with no joint near its limit (the G1 standing: every |tau_j| < 0.3 tau_max,j) the QP has no
+torque row at all (feet only, one Clarabel solve ~67 -> ~38 us).
 
 Each held joint's two rows are written with one slack s_j = B_j x / |B_j| (an equality row)
 and two bounds on s_j alone: the same constraints, with one dense row per joint instead of two
@@ -26,9 +29,26 @@ import numpy as np
 from balance.control.clarabel_solver import QpSolution
 from balance.control.reduced_wrench_qp import ReducedWrenchQp
 
-__all__ = ["TorqueScreenedSolver"]
+__all__ = ["TorqueScreenedSolver", "default_cost_scale"]
 
 DenseQpFactory = Callable[..., object]
+
+
+def default_cost_scale(qp: ReducedWrenchQp) -> float:
+    """Return 1 / (the smallest positive weight of Q_c, Q_sup, Q_int) of `qp`: Clarabel's cost.
+
+    With the default weights (Q_c = 10, Q_int = 1, Q_sup = 1e-3) the support-default term
+    (6.12), which alone fixes the distribution inside the null space of the CoM map, is ~1e-3
+    of the cost; at scale 1 it sits near Clarabel's absolute gap tolerance. Scaled by 1e3 the
+    minimiser is the same, Clarabel resolves that term and needs fewer interior-point
+    iterations. G1, 10 states of a 0.6 s run, the controller's settings
+    (``McbController.FAST_CLARABEL``), scale 1 -> 1e3: max |F - F_1e-12| hand on a wall
+    6.4e-3 -> 1.2e-4 N, box 4.1e-6 -> 1.9e-6 N, feet 6.1e-6 -> 7.2e-9 N; mean iterations
+    7.1 -> 5.0, 9.5 -> 5.4, 5.0 -> 3.0 (scaled down it needs more: bench/README.md).
+    """
+    weights = np.concatenate([qp.q_com, qp.weights])
+    positive = weights[weights > 0.0]
+    return float(1.0 / positive.min()) if positive.size else 1.0
 
 
 class _ScreenedQp:
@@ -36,14 +56,15 @@ class _ScreenedQp:
 
     Rows: the cQP's equalities (e), the slack rows B_j x / |B_j| - s_j = 0 (k), the contact
     rows (r), then -s_j <= (tau_max,j + c_j) / |B_j| (k) and s_j <= (tau_max,j - c_j) / |B_j|
-    (k). The first e + k rows are equalities.
+    (k). The first e + k rows are equalities. The cost is the cQP's times `cost_scale`.
     """
 
-    def __init__(self, qp: ReducedWrenchQp, k: int) -> None:
+    def __init__(self, qp: ReducedWrenchQp, k: int, cost_scale: float) -> None:
         nv, e, r = qp.n_vars, qp.eq_a.shape[0], qp.contact_a.shape[0]
         self.k, self.n_eq, self.n = k, e + k, nv + k
+        self.cost_scale = cost_scale
         self.p = np.zeros((self.n, self.n))
-        self.p[:nv, :nv] = qp.p
+        np.multiply(qp.p, cost_scale, out=self.p[:nv, :nv])
         self.p_mask = np.zeros((self.n, self.n), dtype=bool)
         self.p_mask[:nv, :nv] = qp.p_mask
         self.q = np.zeros(self.n)
@@ -66,15 +87,20 @@ class _ScreenedQp:
         self._lower = slice(e + k + r, e + 2 * k + r)
         self._upper = slice(e + 2 * k + r, None)
         self._e, self._nv = e, nv
+        #: which of A and b change between steps (the equality and slack rows, the bounds)
+        self.a_varies = e + k > 0
+        self.b_varies = k > 0
 
     def fill(self, qp: ReducedWrenchQp, joints: np.ndarray) -> None:
         """Write this step's P, q, equalities and the torque rows of `joints`."""
         nv, e = self._nv, self._e
         if not qp.p_constant:
-            self.p[:nv, :nv] = qp.p
-        self.q[:nv] = qp.q
+            np.multiply(qp.p, self.cost_scale, out=self.p[:nv, :nv])
+        np.multiply(qp.q, self.cost_scale, out=self.q[:nv])
         if e:
             self.a[:e, :nv] = qp.eq_a
+        if not self.k:
+            return
         rows = qp.torque_map[joints]
         # rows scaled to unit norm (the same constraints), so that the slots keep one scale
         # whichever joints fill them (Clarabel's equilibration, where it is on, is computed
@@ -102,40 +128,52 @@ class TorqueScreenedSolver:
             n_eq=...), the first n_eq rows of A being equalities (``ClarabelDenseQp`` or
             ``OsqpDenseQp`` with their settings bound).
         full_factory: the same for the fallback with all torque rows (default: `factory`).
-        slots: joints whose torque rows the screened QP holds (all joints when >= n).
+        slots: the most joints whose torque rows the screened QP holds (all joints when >= n).
+        hold_ratio: a joint is held at the next step when |tau_j| >= hold_ratio tau_max,j at
+            this one (0: always `slots` joints, the largest |tau_j| / tau_max,j).
         check_tolerance: torque excess [N·m] above tau_max that counts as a violation.
+        cost_scale: factor on P and q that the solvers see (the same minimiser). The
+            controller gives Clarabel :func:`default_cost_scale` (the reasons are there);
+            OSQP keeps 1 (its ADMM step size is tuned to the unscaled cost: scaled by 1e3 its
+            QP took 13 times as long on the hand-on-wall stance, bench_controller_step.py).
     """
 
     def __init__(self, qp: ReducedWrenchQp, factory: DenseQpFactory, *,
                  full_factory: DenseQpFactory | None = None, slots: int = 4,
-                 check_tolerance: float = 1e-6) -> None:
+                 hold_ratio: float = 0.8, check_tolerance: float = 1e-6,
+                 cost_scale: float = 1.0) -> None:
         self.qp = qp
+        self.cost_scale = float(cost_scale)
         n = qp.torque_limits.shape[0]
         self._factories = {n: full_factory or factory}
         self.slots = max(1, min(int(slots), n))
-        self._factories.setdefault(self.slots, factory)
+        self._factory = factory
+        self.hold_ratio = float(hold_ratio)
         self.check_tolerance = float(check_tolerance)
-        self._joints = np.argsort(qp.torque_limits)[:self.slots]  # weakest joints first
-        self._qps = {k: _ScreenedQp(qp, k) for k in {self.slots, n}}
+        self._none = np.zeros(0, dtype=int)
+        self._joints = self._none  # none held before the first solution
+        self._qps: dict[int, _ScreenedQp] = {}
         self._violation = qp.torque_limits + self.check_tolerance
         self._inverse_limits = 1.0 / qp.torque_limits
-        self._none = np.zeros(0, dtype=int)
         self._solvers: dict[int, object] = {}
         self.full_solves = 0
         self.rounds = 0
 
     def _solve_with(self, joints: np.ndarray):
         k = joints.shape[0]
-        screened = self._qps[k]
+        screened = self._qps.get(k)
+        if screened is None:
+            screened = self._qps[k] = _ScreenedQp(self.qp, k, self.cost_scale)
         screened.fill(self.qp, joints)
         solver = self._solvers.get(k)
         if solver is None:
-            solver = self._factories[k](screened.p, screened.q, screened.a, screened.b,
-                                        a_mask=screened.mask, p_mask=screened.p_mask,
-                                        n_eq=screened.n_eq)
+            factory = self._factories.get(k, self._factory)
+            solver = factory(screened.p, screened.q, screened.a, screened.b,
+                             a_mask=screened.mask, p_mask=screened.p_mask, n_eq=screened.n_eq)
             self._solvers[k] = solver
-        solver.update(None if self.qp.p_constant else screened.p, screened.q, screened.a,
-                      screened.b)
+        solver.update(None if self.qp.p_constant else screened.p, screened.q,
+                      screened.a if screened.a_varies else None,
+                      screened.b if screened.b_varies else None)
         x, status, solved, its = solver.solve()
         return (x[:self.qp.n_vars] if solved else x, status, solved, its), solver
 
@@ -177,10 +215,13 @@ class TorqueScreenedSolver:
             order = np.argsort(-ratio)
             rest = order[~np.isin(order, kept)]
             joints = np.concatenate([kept, rest[:self.slots - kept.shape[0]]])
-        if solved:  # the next slots: the joints with the largest |tau_j| / tau_max,j
+        if solved:  # the next step holds the joints near their limit, the largest first
             if self.slots < n:
                 np.multiply(tau, self._inverse_limits, out=tau)
-                self._joints = np.argpartition(tau, n - self.slots)[n - self.slots:]
+                near = np.flatnonzero(tau >= self.hold_ratio)
+                if near.shape[0] > self.slots:
+                    near = near[np.argpartition(-tau[near], self.slots - 1)[:self.slots]]
+                self._joints = near
             else:
                 self._joints = np.arange(n)
         elapsed = time.perf_counter() - start

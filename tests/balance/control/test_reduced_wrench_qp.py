@@ -13,8 +13,10 @@ import dataclasses
 import numpy as np
 import pytest
 
+from balance.control.clarabel_solver import ClarabelDenseQp, ClarabelOptions
 from balance.control.mcb_controller import McbController
 from balance.control.support_reduction import SupportReduction
+from balance.control.torque_screening import _ScreenedQp, default_cost_scale
 from balance.exceptions import QpSolverError
 from balance.sim.harness import run
 from balance.validate import ValidationSettings, prepare_validation
@@ -77,7 +79,8 @@ def test_reduced_formulation_gives_the_reference_solution(scene) -> None:
     (WRENCH_ATOL, TORQUE_ATOL); with one torque slot the screened solver still does (its re-solve
     and full-row fallback), and so does the other form of the reduced cQP (lifted where the
     default is dense, dense where it is lifted). In the box scene the wrist torque rows bind
-    (|tau| = tau_max)."""
+    (|tau| = tau_max) and are held for the next step; on the wall no joint comes near its
+    limit and the QP carries no torque row."""
     controller, states = _states(scene, 0.2)
     reference = _twin(controller, formulation="reference")
     one_slot = _twin(controller, torque_slots=1)
@@ -96,9 +99,45 @@ def test_reduced_formulation_gives_the_reference_solution(scene) -> None:
         jp = controller._kinematics.joint  # noqa: SLF001 - J' of the last step
         worst = max(worst, float(np.max(np.abs(jp.T @ ref.wrenches.ravel())
                                         / controller._tau_max)))  # noqa: SLF001
+    held = controller._solver._joints  # noqa: SLF001 - the joints the next step holds
     if scene.name == "g1-lift-box":
         assert worst == pytest.approx(1.0, abs=1e-4)
         assert one_slot._solver.full_solves > 0  # noqa: SLF001 - the fallback ran
+        binding = np.flatnonzero(np.abs(ref.torques) >= controller._tau_max - 1e-3)  # noqa: SLF001
+        assert binding.size >= 1 and set(binding) <= set(held)
+    else:  # no joint near its limit: the screened QP holds no torque row at all
+        assert held.size == 0 and set(controller._solver._solvers) == {0}  # noqa: SLF001
+
+
+def test_scaled_cost_resolves_the_distribution_in_fewer_iterations() -> None:
+    """Clarabel sees the cQP's cost times 1 / min(Q) = 1e3 (the same minimiser). At the 8
+    simulated hand-on-wall states, at the default tolerance (1e-9) and the controller's fast
+    settings, the scaled screened QP lands within 1e-3 N of a 1e-12 solve (measured 1.2e-4 N;
+    unscaled 1.1e-2 N), in fewer interior-point iterations (40 against 57 over the 8)."""
+    controller, states = _states(hand_on_wall_scene(), 0.2)
+    rq = controller._reduced  # noqa: SLF001 - refilled by each step
+    assert default_cost_scale(rq) == pytest.approx(1e3)
+    fast = dataclasses.replace(McbController.FAST_CLARABEL, tolerance=1e-9)
+    errors, iterations = {1.0: [], 1e3: []}, {1.0: 0, 1e3: 0}
+    for qpos in states:
+        controller.step(qpos, np.zeros(qpos.shape[0] - 1))
+        tight = None
+        for scale, options in ((1.0, ClarabelOptions(tolerance=1e-12)), (1.0, fast), (1e3, fast)):
+            qp = _ScreenedQp(rq, 0, scale)
+            qp.fill(rq, np.zeros(0, dtype=int))
+            x, status, solved, its = ClarabelDenseQp(
+                qp.p, qp.q, qp.a, qp.b, a_mask=qp.mask, p_mask=qp.p_mask, n_eq=qp.n_eq,
+                options=options).solve()
+            assert solved, status
+            wrenches = rq.wrenches(x[:rq.n_vars])
+            if tight is None:
+                tight = wrenches
+                continue
+            errors[scale].append(float(np.abs(wrenches - tight).max()))
+            iterations[scale] += its
+    assert max(errors[1e3]) < 1e-3
+    assert max(errors[1e3]) < max(errors[1.0])
+    assert iterations[1e3] < iterations[1.0]
 
 
 def test_anisotropic_support_weights_and_the_reference_agree() -> None:
