@@ -14,8 +14,13 @@ and prints the median and p99 of each part [ms] (``qp`` = assembly + update + so
 minimum step (the least-disturbed one on a shared machine), the real-time factor of the whole
 loop (controller + MuJoCo + recording), and how far each variant's wrenches are from the
 reference's on the first step (max abs difference [N, N·m]).
+
+Each (stance, variant) runs `REPEATS` times, the variants of a stance alternating, and the
+statistics pool the steps of all its runs; ``runs`` gives the range of the per-run step medians
+(on a shared VM the machine's speed drifts over seconds: one run alone can land in a slow
+window).
 Goal: controller step (dynamics + QP) median < 0.5 ms; simulation faster than real time.
-Run: .venv/bin/python bench/bench_controller_step.py
+Run: .venv/bin/python bench/bench_controller_step.py [REPEATS]
 """
 
 from __future__ import annotations
@@ -36,6 +41,7 @@ from tests.balance.g1_scenes import (  # noqa: E402
 )
 
 DURATION = 1.0
+REPEATS = 3
 VARIANTS = (("clarabel-ref", "clarabel", "reference"), ("clarabel", "clarabel", "reduced"),
             ("osqp", "osqp", "reduced"))
 
@@ -51,26 +57,34 @@ def _run(scene, solver: str, formulation: str):
     return trajectory, first.wrenches
 
 
-def main() -> None:
-    """Print one table row per (stance, variant)."""
+def main(repeats: int = REPEATS) -> None:
+    """Print one table row per (stance, variant), pooled over `repeats` alternating runs."""
     header = (f"{'stance':<16}{'variant':<14}{'dyn med':>9}{'qp med':>9}{'step med':>10}"
-              f"{'step p99':>10}{'step min':>10}{'sim med':>9}{'RTF':>7}{'|dF| vs ref':>13}")
+              f"{'step p99':>10}{'step min':>10}{'sim med':>9}{'RTF':>7}{'runs':>13}"
+              f"{'|dF| vs ref':>13}")
     print(header)
     for name, scene in (("2 feet", flat_feet_scene(0.0)), ("feet + hand", hand_on_wall_scene()),
                         ("feet + 2 hands", lift_box_scene())):
-        reference = None
-        for label, solver, formulation in VARIANTS:
-            trajectory, wrenches = _run(scene, solver, formulation)
-            t = trajectory.step_time * 1e3
+        times: dict[str, list[np.ndarray]] = {label: [] for label, _, _ in VARIANTS}
+        rtf: dict[str, list[float]] = {label: [] for label, _, _ in VARIANTS}
+        first: dict[str, np.ndarray] = {}
+        for _ in range(repeats):
+            for label, solver, formulation in VARIANTS:
+                trajectory, wrenches = _run(scene, solver, formulation)
+                times[label].append(trajectory.step_time * 1e3)
+                rtf[label].append(trajectory.duration / trajectory.wall_time)
+                first.setdefault(label, wrenches)
+        reference = first[VARIANTS[0][0]]
+        for label, _, _ in VARIANTS:
+            t = np.concatenate(times[label])
             step = t[:, 0] + t[:, 1]
-            if reference is None:
-                reference = wrenches
-            diff = float(np.abs(wrenches - reference).max())
+            runs = [float(np.median(r[:, 0] + r[:, 1])) for r in times[label]]
+            diff = float(np.abs(first[label] - reference).max())
             print(f"{name:<16}{label:<14}{np.median(t[:, 0]):9.3f}{np.median(t[:, 1]):9.3f}"
                   f"{np.median(step):10.3f}{np.percentile(step, 99):10.3f}{step.min():10.3f}"
-                  f"{np.median(t[:, 2]):9.3f}{trajectory.duration / trajectory.wall_time:7.2f}"
-                  f"{diff:13.3g}", flush=True)
+                  f"{np.median(t[:, 2]):9.3f}{np.median(rtf[label]):7.2f}"
+                  f"{min(runs):7.3f}-{max(runs):.3f}{diff:13.3g}", flush=True)
 
 
 if __name__ == "__main__":
-    main()
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else REPEATS)
