@@ -1,7 +1,8 @@
 """MCB controller step on the G1: dynamics, QP and simulation time per 1 kHz step.
 
 Stances: flat double support (2 supports), hand on a wall (2 feet + hand: 3 supports), holding
-a box (2 supports + 2 interaction hands: 4 task frames). Each runs `DURATION` s of simulated
+a box (2 supports + 2 interaction hands: 4 task frames), the library's ladder (2 feet + 2 palms
+on rungs: 4 supports). Each runs `DURATION` s of simulated
 time, on the same machine in the same run, with
 
 * ``clarabel``: the default, the reduced cQP (equalities substituted, torque rows screened) on
@@ -34,6 +35,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from balance.sim.harness import run  # noqa: E402
 from balance.validate import ValidationSettings, prepare_validation  # noqa: E402
+from scenes import load_library_scene  # noqa: E402
 from tests.balance.g1_scenes import (  # noqa: E402
     flat_feet_scene,
     hand_on_wall_scene,
@@ -64,7 +66,8 @@ def main(repeats: int = REPEATS) -> None:
               f"{'|dF| vs ref':>13}")
     print(header)
     for name, scene in (("2 feet", flat_feet_scene(0.0)), ("feet + hand", hand_on_wall_scene()),
-                        ("feet + 2 hands", lift_box_scene())):
+                        ("feet + 2 hands", lift_box_scene()),
+                        ("ladder (4)", load_library_scene("ladder_hands_on_rungs"))):
         times: dict[str, list[np.ndarray]] = {label: [] for label, _, _ in VARIANTS}
         rtf: dict[str, list[float]] = {label: [] for label, _, _ in VARIANTS}
         first: dict[str, np.ndarray] = {}

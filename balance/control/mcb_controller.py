@@ -157,7 +157,7 @@ class McbController:
             Clarabel's robust defaults (equilibration, iterative refinement).
         lifted: the reduced cQP in its lifted form (CoM residual as 6 variables and equality
             rows, block-diagonal P; see :mod:`balance.control.reduced_wrench_qp`); default:
-            when it has more than 18 variables, where it solves faster. The same solution.
+            when it has more than 12 variables, where it solves faster. The same solution.
     """
 
     #: The reduced cQP's Clarabel settings: its rows are unit-scaled and its variables in

@@ -14,7 +14,7 @@ R^_i = blkdiag(R_i, R_i) (contact to world). Then, with G = Ad^T and H = G T,
 
 with Q = blkdiag(Q_sup, Q_int) and F_ref = (F_sup^def; -F_int^cpl).
 
-Lifted form (``lifted=True``, the default for more than 18 variables): H^T Q_c H couples every
+Lifted form (``lifted=True``, the default for more than 12 variables): H^T Q_c H couples every
 variable, so P is dense. With y = Q_c^(1/2) H x (6 extra variables, 6 equality rows) the same
 cost is
 
@@ -22,10 +22,11 @@ cost is
     Q_c^(1/2) H x - y = 0,
 
 whose P = blkdiag(T^T Q T, I) is block diagonal (constant for isotropic support weights): the
-interior-point KKT systems factor with less fill (the G1 holding a box: 24 variables, one
-Clarabel solve ~150 -> ~120 us). The minimiser's x is the same; with two feet (12 variables) or
-two feet and a point contact (13) the dense form is the faster one (measured: lifted 74 vs 66 us
-and 87 vs 80 us).
+interior-point KKT systems factor with less fill. The minimiser's x is the same. Measured on
+the G1 (the controller's QP phase, scaled cost, torque rows of the joints near their limit;
+dense -> lifted): two feet (12 variables) 56 -> 58 us, two feet and a point contact (13)
+76 -> 77 us, feet and knees (18) 77 -> 78 us, the ladder's feet and palms (18, two wrist rows
+held) 159 -> 132 us, holding a box (24) 165 -> 130 us.
 """
 
 from __future__ import annotations
@@ -39,9 +40,9 @@ from balance.control.support_reduction import SupportReduction
 
 __all__ = ["ReducedWrenchQp"]
 
-#: Above this many reduced variables the lifted form is the default (measured on the G1: 12
-#: and 13 variables solve faster dense, 24 lifted).
-LIFT_ABOVE = 18
+#: Above this many reduced variables the lifted form is the default (measured on the G1, see
+#: the module docstring: dense is ahead by 1-2 us at 12 variables, lifted by 30 us from 18 on).
+LIFT_ABOVE = 12
 
 
 class ReducedWrenchQp:

@@ -77,16 +77,16 @@ def _twin(controller: McbController, **options) -> McbController:
 def test_reduced_formulation_gives_the_reference_solution(scene) -> None:
     """At 8 simulated states the reduced and reference cQPs give the same wrenches and torques
     (WRENCH_ATOL, TORQUE_ATOL); with one torque slot the screened solver still does (its re-solve
-    and full-row fallback), and so does the other form of the reduced cQP (lifted where the
-    default is dense, dense where it is lifted). In the box scene the wrist torque rows bind
+    and full-row fallback), and so does the dense form of the reduced cQP (both scenes are
+    lifted by default: 13 and 24 variables). In the box scene the wrist torque rows bind
     (|tau| = tau_max) and are held for the next step; on the wall no joint comes near its
     limit and the QP carries no torque row."""
     controller, states = _states(scene, 0.2)
     reference = _twin(controller, formulation="reference")
     one_slot = _twin(controller, torque_slots=1)
-    lifted = controller._reduced.lifted  # noqa: SLF001
-    assert lifted == (scene.name == "g1-lift-box")  # 24 variables lifted, 13 dense
-    other_form = _twin(controller, lifted=not lifted)
+    reduced = controller._reduced  # noqa: SLF001
+    assert reduced.lifted and reduced.nx == (24 if scene.name == "g1-lift-box" else 13)
+    other_form = _twin(controller, lifted=False)
     worst = 0.0
     for qpos in states:
         qvel = np.zeros(qpos.shape[0] - 1)
