@@ -105,7 +105,7 @@ class _ScreenedQp:
         # rows scaled to unit norm (the same constraints), so that the slots keep one scale
         # whichever joints fill them (Clarabel's equilibration, where it is on, is computed
         # once on the first problem and kept by every update)
-        scale = np.einsum("ij,ij->i", rows, rows)
+        scale = np.add.reduce(np.square(rows), axis=1)  # |B_j|^2 (ufuncs: no Python wrapper)
         np.maximum(scale, 1e-24, out=scale)
         np.power(scale, -0.5, out=scale)
         np.multiply(rows, scale[:, None], out=self.a[self._slack_rows, :nv])
@@ -218,7 +218,7 @@ class TorqueScreenedSolver:
         if solved:  # the next step holds the joints near their limit, the largest first
             if self.slots < n:
                 np.multiply(tau, self._inverse_limits, out=tau)
-                near = np.flatnonzero(tau >= self.hold_ratio)
+                near = (tau >= self.hold_ratio).nonzero()[0]
                 if near.shape[0] > self.slots:
                     near = near[np.argpartition(-tau[near], self.slots - 1)[:self.slots]]
                 self._joints = near
