@@ -145,7 +145,7 @@ class TorqueScreenedSolver:
         self.qp = qp
         self.cost_scale = float(cost_scale)
         n = qp.torque_limits.shape[0]
-        self._factories = {n: full_factory or factory}
+        self._full_factory = full_factory or factory
         self.slots = max(1, min(int(slots), n))
         self._factory = factory
         self.hold_ratio = float(hold_ratio)
@@ -167,7 +167,8 @@ class TorqueScreenedSolver:
         screened.fill(self.qp, joints)
         solver = self._solvers.get(k)
         if solver is None:
-            factory = self._factories.get(k, self._factory)
+            n = self.qp.torque_limits.shape[0]
+            factory = self._full_factory if k == n else self._factory
             solver = factory(screened.p, screened.q, screened.a, screened.b,
                              a_mask=screened.mask, p_mask=screened.p_mask, n_eq=screened.n_eq)
             self._solvers[k] = solver
