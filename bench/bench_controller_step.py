@@ -19,7 +19,8 @@ reference's on the first step (max abs difference [N, N·m]).
 Each (stance, variant) runs `REPEATS` times, the variants of a stance alternating, and the
 statistics pool the steps of all its runs; ``runs`` gives the range of the per-run step medians
 (on a shared VM the machine's speed drifts over seconds: one run alone can land in a slow
-window).
+window); ``/ref`` is the step median over the reference formulation's in the same alternating
+runs, which changes far less with the machine's speed than either does.
 Goal: controller step (dynamics + QP) median < 0.5 ms; simulation faster than real time.
 Run: .venv/bin/python bench/bench_controller_step.py [REPEATS]
 """
@@ -63,7 +64,7 @@ def main(repeats: int = REPEATS) -> None:
     """Print one table row per (stance, variant), pooled over `repeats` alternating runs."""
     header = (f"{'stance':<16}{'variant':<14}{'dyn med':>9}{'qp med':>9}{'step med':>10}"
               f"{'step p99':>10}{'step min':>10}{'sim med':>9}{'RTF':>7}{'runs':>13}"
-              f"{'|dF| vs ref':>13}")
+              f"{'/ref':>7}{'|dF| vs ref':>13}")
     print(header)
     for name, scene in (("2 feet", flat_feet_scene(0.0)), ("feet + hand", hand_on_wall_scene()),
                         ("feet + 2 hands", lift_box_scene()),
@@ -78,6 +79,8 @@ def main(repeats: int = REPEATS) -> None:
                 rtf[label].append(trajectory.duration / trajectory.wall_time)
                 first.setdefault(label, wrenches)
         reference = first[VARIANTS[0][0]]
+        ref_times = np.concatenate(times[VARIANTS[0][0]])
+        ref_step = float(np.median(ref_times[:, 0] + ref_times[:, 1]))
         for label, _, _ in VARIANTS:
             t = np.concatenate(times[label])
             step = t[:, 0] + t[:, 1]
@@ -86,7 +89,8 @@ def main(repeats: int = REPEATS) -> None:
             print(f"{name:<16}{label:<14}{np.median(t[:, 0]):9.3f}{np.median(t[:, 1]):9.3f}"
                   f"{np.median(step):10.3f}{np.percentile(step, 99):10.3f}{step.min():10.3f}"
                   f"{np.median(t[:, 2]):9.3f}{np.median(rtf[label]):7.2f}"
-                  f"{min(runs):7.3f}-{max(runs):.3f}{diff:13.3g}", flush=True)
+                  f"{min(runs):7.3f}-{max(runs):.3f}{np.median(step) / ref_step:7.3f}"
+                  f"{diff:13.3g}", flush=True)
 
 
 if __name__ == "__main__":
