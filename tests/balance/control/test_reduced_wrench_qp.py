@@ -113,7 +113,7 @@ def test_scaled_cost_resolves_the_distribution_in_fewer_iterations() -> None:
     """Clarabel sees the cQP's cost times 1 / min(Q) = 1e3 (the same minimiser). At the 8
     simulated hand-on-wall states, at the default tolerance (1e-9) and the controller's fast
     settings, the scaled screened QP lands within 1e-3 N of a 1e-12 solve (measured 1.2e-4 N;
-    unscaled 1.1e-2 N), in fewer interior-point iterations (40 against 57 over the 8)."""
+    unscaled 5.2e-3 N), in fewer interior-point iterations (40 against 57 over the 8)."""
     controller, states = _states(hand_on_wall_scene(), 0.2)
     rq = controller._reduced  # noqa: SLF001 - refilled by each step
     assert default_cost_scale(rq) == pytest.approx(1e3)
