@@ -14,6 +14,7 @@ from balance.sim.pushes import Push
 from balance.validate import ValidationSettings, validate_scene
 from scenes import load_scene
 from scenes.robot_registry import read_robot_model, resolve_robot
+from tests.balance.mujoco_geoms import body_geoms
 from tests.balance.robot_params import assert_holds_double_support
 
 REPO = Path(__file__).resolve().parents[3]
@@ -27,9 +28,7 @@ def test_t1_example_soles_are_the_bottom_faces_of_the_foot_boxes() -> None:
     model = mujoco.MjModel.from_xml_path(str(resolve_robot("t1")))
     for side in ("left", "right"):
         frame = profile.frame(f"{side}_foot")
-        body = model.body(frame.body).id
-        boxes = [g for g in range(model.ngeom) if model.geom_bodyid[g] == body
-                 and model.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX]
+        boxes = body_geoms(model, frame.body, mujoco.mjtGeom.mjGEOM_BOX)
         assert len(boxes) == 1
         half, centre = model.geom_size[boxes[0]], model.geom_pos[boxes[0]]
         np.testing.assert_allclose(frame.translation[2], centre[2] - half[2], atol=1e-12)

@@ -19,6 +19,7 @@ from balance.validate import Outcome, ValidationSettings, validate_scene
 from scenes.load import load_scene
 from scenes.robot_registry import resolve_robot
 from scenes.scene import DEFAULT_PYRAMID, Scene, SceneContact
+from tests.balance.mujoco_geoms import body_geoms
 from tests.balance.robot_params import assert_holds_double_support, require_robot
 from tests.conftest import REPO
 
@@ -60,9 +61,8 @@ def test_sole_rectangle_is_the_bottom_of_the_foot_box(talos) -> None:
         corners = to_body.apply(np.array([[x, y, 0.0] for x in frame.extent_x
                                           for y in frame.extent_y]))
         np.testing.assert_allclose(corners, urdf_corners, atol=1e-12)
-        body = model.body(frame.body).id  # MuJoCo compiled the same box on the same body
-        boxes = [g for g in range(model.ngeom) if model.geom_bodyid[g] == body
-                 and model.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX]
+        # MuJoCo compiled the same box on the same body
+        boxes = body_geoms(model, frame.body, mujoco.mjtGeom.mjGEOM_BOX)
         assert len(boxes) == 1
         np.testing.assert_allclose(model.geom_size[boxes[0]], 0.5 * size, atol=1e-12)
         np.testing.assert_allclose(model.geom_pos[boxes[0]], centre, atol=1e-12)
@@ -107,12 +107,8 @@ def test_hand_point_is_the_end_of_the_gripper(talos) -> None:
     profile, _, model = talos
     for side in ("left", "right"):
         frame = profile.frame(f"{side}_hand")
-        body = model.body(frame.body).id
-        lowest = []
-        for g in range(model.ngeom):
-            if model.geom_bodyid[g] != body or model.geom_type[g] != mujoco.mjtGeom.mjGEOM_MESH:
-                continue
-            lowest.append(_mesh_vertices(model, g)[:, 2].min())
+        lowest = [_mesh_vertices(model, g)[:, 2].min()
+                  for g in body_geoms(model, frame.body, mujoco.mjtGeom.mjGEOM_MESH)]
         assert frame.translation[2] == pytest.approx(min(lowest), abs=5e-4)
 
 
@@ -121,9 +117,7 @@ def test_knee_point_is_the_front_of_the_knee_mesh(talos) -> None:
     profile, _, model = talos
     for side in ("left", "right"):
         frame = profile.frame(f"{side}_knee")
-        body = model.body(frame.body).id
-        meshes = [g for g in range(model.ngeom) if model.geom_bodyid[g] == body
-                  and model.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH]
+        meshes = body_geoms(model, frame.body, mujoco.mjtGeom.mjGEOM_MESH)
         assert len(meshes) == 1
         vertices = _mesh_vertices(model, meshes[0])
         near = vertices[np.abs(vertices[:, 2] - frame.translation[2]) < 0.015]

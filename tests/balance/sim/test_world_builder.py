@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import mujoco
 import numpy as np
 import pytest
 
@@ -12,6 +13,7 @@ from balance.sim.world_builder import POINT_SURFACE_FRICTION, AttachedMass, Soft
 from scenes import load_library_scene
 from scenes.scene import Scene
 from tests.balance.g1_scenes import hand_on_wall_scene
+from tests.balance.mujoco_geoms import body_geoms
 
 
 @pytest.fixture(scope="module")
@@ -66,9 +68,7 @@ def test_robot_starts_on_its_surfaces() -> None:
                         frame_of={c.name: contact_frame_name(c) for c in scene.contacts})
     model, data = world.model, world.data
     for side in ("left", "right"):
-        body = model.body(f"{side}_ankle_roll_link").id
-        spheres = [g for g in range(model.ngeom)
-                   if model.geom_bodyid[g] == body and model.geom_type[g] == 2]
+        spheres = body_geoms(model, f"{side}_ankle_roll_link", mujoco.mjtGeom.mjGEOM_SPHERE)
         assert len(spheres) == 4
         bottoms = [data.geom_xpos[g][2] - model.geom_size[g][0] for g in spheres]
         np.testing.assert_allclose(bottoms, 0.0, atol=1e-3)
