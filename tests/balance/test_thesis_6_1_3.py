@@ -42,18 +42,24 @@ def hand_on_wall():
 def test_hand_takes_load_as_the_com_approaches_it(hand_on_wall) -> None:
     """Exp. 1 (Fig. 6.3): the commanded hand normal force exceeds fmin by > 10 N with the CoM
     toward the wall, and sits at fmin (within 1 N) with the CoM away from it; the simulated hand
-    force follows the commanded one (within 3 N) at both holds."""
+    force follows the commanded one (within 3 N) at both holds, both averaged over the 50 ms
+    before the instant. The hand slides on the frictionless wall and its contact chatters
+    (about 8 % of the steps from 1 to 2 s carry no force), so one step's simulated force can
+    be 0 N."""
     scene, report = hand_on_wall
     tr = report.trajectory
     fmin = scene.contact("right_hand").fmin
-    toward, away = _at(tr, 1.9), _at(tr, 4.4)
     # the point contact (3.44) carries a force along its (rolling) normal only: |f| = f_n
     commanded = np.linalg.norm(tr.commanded[:, 2, :3], axis=1)
     measured = np.einsum("tj,tj->t", tr.measured[:, 2, :3], tr.frame_rotations[:, 2, :, 2])
-    assert commanded[toward] > fmin + 10.0
-    assert abs(commanded[away] - fmin) < 1.0
-    assert abs(measured[toward] - commanded[toward]) < 3.0
-    assert abs(measured[away] - commanded[away]) < 3.0
+
+    def held(values, t):
+        return float(values[_at(tr, t - 0.05):_at(tr, t) + 1].mean())
+
+    assert held(commanded, 1.9) > fmin + 10.0
+    assert abs(held(commanded, 4.4) - fmin) < 1.0
+    assert abs(held(measured, 1.9) - held(commanded, 1.9)) < 3.0
+    assert abs(held(measured, 4.4) - held(commanded, 4.4)) < 3.0
     assert report.metrics.qp_failures == 0 and not report.metrics.fell
 
 
