@@ -6,7 +6,9 @@ on rungs: 4 supports). Each runs `DURATION` s of simulated
 time, on the same machine in the same run, with
 
 * ``clarabel``: the default, the reduced cQP (equalities substituted, torque rows screened) on
-  Clarabel with the controller's fast settings;
+  Clarabel with the controller's fast settings, each step first solved on the last step's
+  active set and kept when KKT certifies it (``ActiveSetReuse``);
+* ``clarabel-ipm``: the same without the active-set reuse (every step by interior point);
 * ``clarabel-ref``: the reference formulation (`build_wrench_qp`: world axes, +- equality pairs,
   all 2 n torque rows) on Clarabel's robust settings, the controller before this change;
 * ``osqp``: the reduced cQP on the optional OSQP adapter (warm-started ADMM, 1e-6);
@@ -14,7 +16,8 @@ time, on the same machine in the same run, with
 and prints the median and p99 of each part [ms] (``qp`` = assembly + update + solve), the
 minimum step (the least-disturbed one on a shared machine), the real-time factor of the whole
 loop (controller + MuJoCo + recording), and how far each variant's wrenches are from the
-reference's on the first step (max abs difference [N, N·m]).
+reference's on the first step (max abs difference [N, N·m]); ``cert`` is the share of steps
+whose solution the active-set reuse certified.
 
 Each (stance, variant) runs `REPEATS` times, the variants of a stance alternating, and the
 statistics pool the steps of all its runs; ``runs`` gives the range of the per-run step medians
@@ -45,43 +48,50 @@ from tests.balance.g1_scenes import (  # noqa: E402
 
 DURATION = 1.0
 REPEATS = 3
-VARIANTS = (("clarabel-ref", "clarabel", "reference"), ("clarabel", "clarabel", "reduced"),
-            ("osqp", "osqp", "reduced"))
+VARIANTS = (("clarabel-ref", "clarabel", "reference", False),
+            ("clarabel", "clarabel", "reduced", True),
+            ("clarabel-ipm", "clarabel", "reduced", False),
+            ("osqp", "osqp", "reduced", False))
 
 
-def _run(scene, solver: str, formulation: str):
+def _run(scene, solver: str, formulation: str, reuse: bool):  # noqa: FBT001
     prepared = prepare_validation(scene, ValidationSettings())
     controller = prepared.controller
     controller.qp_solver = solver
     controller.formulation = formulation
+    controller.active_set_reuse = reuse
     first = controller.step(prepared.world.data.qpos, prepared.world.data.qvel)
     controller._solver = None  # noqa: SLF001 - rebuild inside the timed run
     trajectory = run(prepared.world, controller, duration=DURATION)
-    return trajectory, first.wrenches
+    reuse = getattr(controller._solver, "reuse", None)  # noqa: SLF001
+    certified = reuse.certified / max(reuse.attempts, 1) if reuse is not None else np.nan
+    return trajectory, first.wrenches, certified
 
 
 def main(repeats: int = REPEATS) -> None:
     """Print one table row per (stance, variant), pooled over `repeats` alternating runs."""
     header = (f"{'stance':<16}{'variant':<14}{'dyn med':>9}{'qp med':>9}{'step med':>10}"
               f"{'step p99':>10}{'step min':>10}{'sim med':>9}{'RTF':>7}{'runs':>13}"
-              f"{'/ref':>7}{'|dF| vs ref':>13}")
+              f"{'/ref':>7}{'|dF| vs ref':>13}{'cert':>6}")
     print(header)
     for name, scene in (("2 feet", flat_feet_scene(0.0)), ("feet + hand", hand_on_wall_scene()),
                         ("feet + 2 hands", lift_box_scene()),
                         ("ladder (4)", load_library_scene("ladder_hands_on_rungs"))):
-        times: dict[str, list[np.ndarray]] = {label: [] for label, _, _ in VARIANTS}
-        rtf: dict[str, list[float]] = {label: [] for label, _, _ in VARIANTS}
+        times: dict[str, list[np.ndarray]] = {v[0]: [] for v in VARIANTS}
+        rtf: dict[str, list[float]] = {v[0]: [] for v in VARIANTS}
         first: dict[str, np.ndarray] = {}
+        certified: dict[str, list[float]] = {v[0]: [] for v in VARIANTS}
         for _ in range(repeats):
-            for label, solver, formulation in VARIANTS:
-                trajectory, wrenches = _run(scene, solver, formulation)
+            for label, solver, formulation, reuse in VARIANTS:
+                trajectory, wrenches, share = _run(scene, solver, formulation, reuse)
+                certified[label].append(share)
                 times[label].append(trajectory.step_time * 1e3)
                 rtf[label].append(trajectory.duration / trajectory.wall_time)
                 first.setdefault(label, wrenches)
         reference = first[VARIANTS[0][0]]
         ref_times = np.concatenate(times[VARIANTS[0][0]])
         ref_step = float(np.median(ref_times[:, 0] + ref_times[:, 1]))
-        for label, _, _ in VARIANTS:
+        for label, *_ in VARIANTS:
             t = np.concatenate(times[label])
             step = t[:, 0] + t[:, 1]
             runs = [float(np.median(r[:, 0] + r[:, 1])) for r in times[label]]
@@ -90,7 +100,13 @@ def main(repeats: int = REPEATS) -> None:
                   f"{np.median(step):10.3f}{np.percentile(step, 99):10.3f}{step.min():10.3f}"
                   f"{np.median(t[:, 2]):9.3f}{np.median(rtf[label]):7.2f}"
                   f"{min(runs):7.3f}-{max(runs):.3f}{np.median(step) / ref_step:7.3f}"
-                  f"{diff:13.3g}", flush=True)
+                  f"{diff:13.3g}{_percent(certified[label]):>6}", flush=True)
+
+
+def _percent(shares: list[float]) -> str:
+    """The mean share of certified steps, as a percentage ('-' without the reuse)."""
+    share = float(np.mean(shares))
+    return "-" if np.isnan(share) else f"{100 * share:.0f}%"
 
 
 if __name__ == "__main__":

@@ -182,10 +182,20 @@ class ClarabelDenseQp:
             solution = self._solver.solve()
         except BaseException as exc:
             raise QpSolverError(f"Clarabel failed: {exc}", "Panic") from exc
+        self._solution = solution
         status = str(solution.status).split(".")[-1]
         solved = status in _SOLVED
         return (np.array(solution.x) if solved else None, status, solved,
                 int(solution.iterations))
+
+    def dual(self) -> np.ndarray:
+        """Return the last solve's multipliers z (m,), one per row of A (Clarabel's sign).
+
+        Clarabel writes the rows as A x + s = b, s in the cone, with the stationarity
+        P x + q + A^T z = 0: z >= 0 on the inequality rows at an optimum, free on the
+        equalities.
+        """
+        return np.array(self._solution.z)
 
     @staticmethod
     def is_infeasible(status: str) -> bool:

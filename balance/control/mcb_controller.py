@@ -8,7 +8,9 @@ One :meth:`McbController.step`:
    (:class:`ReducedWrenchQp`: support equalities substituted, wrenches in contact axes) with
    screened torque rows (:class:`TorqueScreenedSolver`), which gives the full cQP's solution
    (Clarabel sees its cost times 1 / min(Q): the same minimiser, resolved in fewer
-   iterations, see :func:`~balance.control.torque_screening.default_cost_scale`);
+   iterations, see :func:`~balance.control.torque_screening.default_cost_scale`), each step
+   first on the last step's active set, kept when the KKT conditions certify it
+   (:class:`ActiveSetReuse`);
    ``formulation="reference"`` solves :func:`build_wrench_qp`'s problem as written;
 4. tau = -J'^T F_opt (6.17) with the CoM-coordinate J' (3.22), which already compensates gravity;
 5. tau' = tau + N_null tau_pose (6.31)-(6.33), clipped to the torque limits.
@@ -25,6 +27,7 @@ from typing import Literal
 import numpy as np
 import numpy.typing as npt
 
+from balance.control.active_set_reuse import ActiveSetReuse
 from balance.control.clarabel_solver import (
     ClarabelDenseQp,
     ClarabelOptions,
@@ -158,6 +161,10 @@ class McbController:
         lifted: the reduced cQP in its lifted form (CoM residual as 6 variables and equality
             rows, block-diagonal P; see :mod:`balance.control.reduced_wrench_qp`); default:
             when it has more than 12 variables, where it solves faster. The same solution.
+        active_set_reuse: (Clarabel, reduced formulation) first solve each step's cQP with
+            the last solution's active rows as equalities and keep that solution when the
+            KKT conditions certify it (:class:`ActiveSetReuse`): the same solution in 0-1
+            interior-point iterations while the active set holds; the screened QP otherwise.
     """
 
     #: The reduced cQP's Clarabel settings: its rows are unit-scaled and its variables in
@@ -178,7 +185,7 @@ class McbController:
                  formulation: Literal["reduced", "reference"] = "reduced",
                  torque_slots: int = 4, torque_hold_ratio: float = 0.8,
                  clarabel_options: ClarabelOptions | None = None,
-                 lifted: bool | None = None) -> None:
+                 lifted: bool | None = None, active_set_reuse: bool = True) -> None:
         self.robot = robot
         self.supports = tuple(supports)
         self.interactions = list(interactions)
@@ -214,6 +221,7 @@ class McbController:
         self.torque_slots = torque_slots
         self.torque_hold_ratio = torque_hold_ratio
         self.clarabel_options = clarabel_options or self.FAST_CLARABEL
+        self.active_set_reuse = active_set_reuse
         self._kinematics = ComJacobianWorkspace(robot, self.frames)
         self._reduced = ReducedWrenchQp([s.reduction() for s in self.supports], n_int,
                                         q_com=gains.q_com, q_sup=self._q_sup, q_int=self._q_int,
@@ -353,10 +361,19 @@ class McbController:
         def full(p, q, a, b, **pattern):
             return ClarabelDenseQp(p, q, a, b, options=robust, **pattern)
 
+        # the equality QPs of the active-set reuse: refined, so that W's rows hold to ~1e-11
+        exact = dataclasses.replace(fast, iterative_refinement=True)
+
+        def equality(p, q, a, b, **pattern):
+            return ClarabelDenseQp(p, q, a, b, options=exact, **pattern)
+
+        scale = default_cost_scale(self._reduced)
+        reuse = ActiveSetReuse(self._reduced, equality, cost_scale=scale) \
+            if self.active_set_reuse else None
         return TorqueScreenedSolver(self._reduced, screened, full_factory=full,
                                     slots=self.torque_slots,
-                                    hold_ratio=self.torque_hold_ratio,
-                                    cost_scale=default_cost_scale(self._reduced))
+                                    hold_ratio=self.torque_hold_ratio, cost_scale=scale,
+                                    reuse=reuse)
 
     def _distribute_reference(self, w: np.ndarray) -> tuple[QpSolution, np.ndarray]:
         """Solve the cQP as :func:`build_wrench_qp` writes it (world axes, +- equality pairs)."""

@@ -57,6 +57,9 @@ class ReducedWrenchQp:
             lifted, else 0); eq_mask: eq_a's structural nonzeros.
         contact_a: (r, n_vars) block diagonal, constant; contact_b: (r,), constant.
         torque_map: B (n, n_vars); torque_offset: c (n,), so tau = -(B x + c) [N·m].
+        row_map: every inequality row's left-hand side stacked (r + n, n_vars): the contact
+            rows unit-normalised, then B (``torque_map`` is a view of its last n rows), so
+            that one product checks all of them; contact_unit_b: (r,) their right-hand side.
         transform: T (6 psi, nx); offset: F0 (6 psi,) [N, N·m], world axes.
         torque_limits: tau_max (n,) [N·m].
         has_offset: some support has F0 != 0 (else c = 0 and F = T x).
@@ -106,7 +109,12 @@ class ReducedWrenchQp:
         self._neg_sqrt_q_com = -self._sqrt_q_com
         self._sqrt_q_com_col = self._sqrt_q_com[:, None]
         self._scaled_map = np.zeros((6, 6 * psi))
-        self.torque_map = np.zeros((n, nv))
+        r = self.contact_a.shape[0]
+        norms = np.maximum(np.linalg.norm(self.contact_a, axis=1), 1e-300)
+        self.row_map = np.zeros((r + n, nv))
+        self.row_map[:r] = self.contact_a / norms[:, None]
+        self.contact_unit_b = self.contact_b / norms
+        self.torque_map = self.row_map[r:]
         self.torque_offset = np.zeros(n)
 
     def _rotation_blocks(self) -> tuple[np.ndarray | None, tuple[int, ...]]:

@@ -13,6 +13,10 @@ settings). Each number k of held joints has its own solver of fixed shape, built
 with no joint near its limit (the G1 standing: every |tau_j| < 0.3 tau_max,j) the QP has no
 torque row at all (feet only, one Clarabel solve ~67 -> ~38 us).
 
+With `reuse` (the controller's default on Clarabel) each step first tries the last
+solution's active set as equalities (:class:`ActiveSetReuse`); the screened interior-point
+solve runs only when that is not certified, and sets the next step's active set.
+
 Each held joint's two rows are written with one slack s_j = B_j x / |B_j| (an equality row)
 and two bounds on s_j alone: the same constraints, with one dense row per joint instead of two
 (the KKT systems factor with less fill: the G1 holding a box, one Clarabel solve ~125 -> ~105
@@ -26,6 +30,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from balance.control.active_set_reuse import ActiveSetReuse
 from balance.control.clarabel_solver import QpSolution
 from balance.control.reduced_wrench_qp import ReducedWrenchQp
 
@@ -136,13 +141,17 @@ class TorqueScreenedSolver:
             controller gives Clarabel :func:`default_cost_scale` (the reasons are there);
             OSQP keeps 1 (its ADMM step size is tuned to the unscaled cost: scaled by 1e3 its
             QP took 13 times as long on the hand-on-wall stance, bench_controller_step.py).
+        reuse: tried first at each step: the last solution's active set as equalities,
+            accepted when KKT certifies it (:class:`ActiveSetReuse`); every solved step
+            sets its working set. None: every step solves the screened QP.
     """
 
     def __init__(self, qp: ReducedWrenchQp, factory: DenseQpFactory, *,
                  full_factory: DenseQpFactory | None = None, slots: int = 4,
                  hold_ratio: float = 0.8, check_tolerance: float = 1e-6,
-                 cost_scale: float = 1.0) -> None:
+                 cost_scale: float = 1.0, reuse: ActiveSetReuse | None = None) -> None:
         self.qp = qp
+        self.reuse = reuse
         self.cost_scale = float(cost_scale)
         n = qp.torque_limits.shape[0]
         self._full_factory = full_factory or factory
@@ -158,6 +167,7 @@ class TorqueScreenedSolver:
         self._solvers: dict[int, object] = {}
         self.full_solves = 0
         self.rounds = 0
+        self._held_stale = False
 
     def _solve_with(self, joints: np.ndarray):
         k = joints.shape[0]
@@ -178,9 +188,28 @@ class TorqueScreenedSolver:
         x, status, solved, its = solver.solve()
         return (x[:self.qp.n_vars] if solved else x, status, solved, its), solver
 
+    def _hold(self, ratio: np.ndarray) -> None:
+        """Hold, at the next step, the joints with |tau_j| / tau_max,j = `ratio` near 1."""
+        n = ratio.shape[0]
+        if self.slots >= n:
+            self._joints = np.arange(n)
+            return
+        near = (ratio >= self.hold_ratio).nonzero()[0]  # the largest first
+        if near.shape[0] > self.slots:
+            near = near[np.argpartition(-ratio[near], self.slots - 1)[:self.slots]]
+        self._joints = near
+
     def solve(self) -> QpSolution:
         """Solve the workspace's current cQP; x is the reduced solution (never raises)."""
         start = time.perf_counter()
+        if self.reuse is not None:
+            certified = self.reuse.solve()
+            if certified is not None:
+                self._held_stale = True  # held joints: from its torques, when next needed
+                return certified
+            if self._held_stale:
+                self._hold(np.abs(self.reuse.torque) * self._inverse_limits)
+                self._held_stale = False
         qp = self.qp
         n = qp.torque_limits.shape[0]
         limits = qp.torque_limits
@@ -216,15 +245,11 @@ class TorqueScreenedSolver:
             order = np.argsort(-ratio)
             rest = order[~np.isin(order, kept)]
             joints = np.concatenate([kept, rest[:self.slots - kept.shape[0]]])
-        if solved:  # the next step holds the joints near their limit, the largest first
-            if self.slots < n:
-                np.multiply(tau, self._inverse_limits, out=tau)
-                near = (tau >= self.hold_ratio).nonzero()[0]
-                if near.shape[0] > self.slots:
-                    near = near[np.argpartition(-tau[near], self.slots - 1)[:self.slots]]
-                self._joints = near
-            else:
-                self._joints = np.arange(n)
+        if solved:
+            np.multiply(tau, self._inverse_limits, out=tau)
+            self._hold(tau)
+            if self.reuse is not None:
+                self.reuse.observe(x)
         elapsed = time.perf_counter() - start
         return QpSolution(x if solved else np.full(qp.n_vars, np.nan), status, solved, elapsed,
                           iterations)

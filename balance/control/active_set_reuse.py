@@ -1,0 +1,255 @@
+"""`ActiveSetReuse`: the reduced cQP solved with the last step's active rows as equalities.
+
+Between two 1 kHz steps the cQP's active set (the contact rows (6.13) and joint-torque rows
+(6.14) that hold with equality at its optimum) rarely changes. With the last solution's active
+set W written as equalities, the problem
+
+    min 1/2 x^T P x + q^T x   s.t.  (the cQP's equalities),   a_i x = b_i   (i in W)
+
+has no inequality left, and Clarabel solves it in its initial KKT solve (0 or 1
+interior-point iteration instead of 3-6). Its solution (x, z) is the full cQP's when the
+Karush-Kuhn-Tucker conditions of the full problem hold:
+
+* primal feasibility: every contact and torque row outside W holds at x (within
+  `primal_tolerance`);
+* dual feasibility: the multiplier z_i of every row of W is >= 0 (within `dual_tolerance`),
+  Clarabel's sign (A x + s = b, P x + q + A^T z = 0): a negative one means that the row
+  would rather come off its bound;
+* complementary slackness (z_i = 0 off W, a_i x = b_i on W) and stationarity hold by
+  construction.
+
+P is positive definite (Q_sup > 0), so the KKT point is the unique minimiser: the result is the
+full cQP's, to the solvers' tolerances, not an approximation. When the check fails (the active
+set changed: a push, a contact force reaching a friction edge, a joint leaving its limit) the
+step solves the screened QP by interior point as before (:class:`TorqueScreenedSolver`), and
+that solution's active set is the next step's W. Clarabel computes every solution.
+
+All rows are checked with one product, ``ReducedWrenchQp.row_map @ x``: the contact rows
+unit-normalised (their slack in newtons for the force rows), the torques in newton-metres as
+:class:`TorqueScreenedSolver` checks them, W's rows like the others. The equality QP is solved
+with iterative refinement: its rows of W then hold to ~2e-11 in 0 iterations (without it,
+Clarabel's static regularisation left ~5e-9 and took one iteration; ladder, 16 against 27 us).
+
+Measured on the G1 (0.6 s with a shove and, on the wall, the CoM moving toward the hand;
+tests/balance/control/test_active_set_reuse.py): 98-99 % of the steps certified; each
+certified solution meets the full cQP's KKT conditions, evaluated independently in numpy, to
+a relative stationarity residual of 6.5e-12. One Clarabel call at a fixed state, interior point
+-> equality QP: feet 28 -> 3 us, box 88 -> 23 us, ladder 78 -> 6 us.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+import numpy as np
+
+from balance.control.clarabel_solver import QpSolution
+from balance.control.reduced_wrench_qp import ReducedWrenchQp
+
+__all__ = ["ActiveSetReuse"]
+
+EqualityQpFactory = Callable[..., object]
+
+
+class _EqualityQp:
+    """Buffers of one working set's equality QP on the cQP's variables (n_vars,).
+
+    Rows: the cQP's equalities (e), then the working rows of ``qp.row_map``: contact rows
+    (unit-normalised, constant) and torque rows B_j x = +tau_max,j - c_j (`upper`, from
+    index r on) or B_j x = -tau_max,j - c_j (`lower`), refilled each step.
+    """
+
+    def __init__(self, qp: ReducedWrenchQp, upper: np.ndarray, lower: np.ndarray) -> None:
+        nv, e, r = qp.n_vars, qp.eq_a.shape[0], qp.contact_a.shape[0]
+        self.rows = np.concatenate([upper, r + lower])  # into row_map
+        #: +1 where z >= 0 certifies the row (A x <= b), -1 for the lower torque rows
+        self.dual_signs = np.concatenate([np.ones(upper.shape[0]), -np.ones(lower.shape[0])])
+        bounds = np.concatenate([qp.contact_unit_b, qp.torque_limits])
+        self._bounds = bounds[self.rows] * self.dual_signs
+        self._torque = self.rows >= r
+        self._offset_index = self.rows[self._torque] - r
+        self.n_fixed = e  # rows whose multiplier is free
+        m = e + self.rows.shape[0]
+        self.a = np.zeros((m, nv))
+        self.mask = np.zeros((m, nv), dtype=bool)
+        self.b = np.zeros(m)
+        self.a[:e], self.mask[:e], self.b[:e] = qp.eq_a, qp.eq_mask, qp.eq_b
+        self.a[e:] = qp.row_map[self.rows]
+        self.mask[e:] = self.a[e:] != 0.0  # contact rows: constant, zeros are structural
+        self.mask[e:][self._torque, :qp.nx] = True  # the lifted form's y is in no torque row
+        self.b[e:] = self._bounds
+        self._e = e
+        self.a_varies = e > 0 or bool(self._torque.any())
+        self.b_varies = qp.has_offset and bool(self._torque.any())
+
+    def fill(self, qp: ReducedWrenchQp) -> None:
+        """Write this step's equality rows and working torque rows."""
+        e = self._e
+        if e:
+            self.a[:e] = qp.eq_a
+        if self.a_varies:
+            np.take(qp.row_map, self.rows, axis=0, out=self.a[e:])
+        if self.b_varies:
+            b = self.b[e:]
+            b[:] = self._bounds
+            b[self._torque] -= qp.torque_offset[self._offset_index]
+
+
+class ActiveSetReuse:
+    """Solve :class:`ReducedWrenchQp` problems on the last active set, KKT-certified.
+
+    Args:
+        qp: the reduced cQP workspace (refilled by the caller before each :meth:`solve`).
+        factory: builds an equality QP's solver from (P, q, A, b, a_mask=..., p_mask=...,
+            n_eq=...) (``ClarabelDenseQp`` with its settings bound); every row is an equality.
+            It must offer ``dual()``, the multipliers of the last solve.
+        cost_scale: factor on P and q that the solver sees (the same minimiser; as the
+            screened solver's, :func:`~balance.control.torque_screening.default_cost_scale`).
+        primal_tolerance: violation [N per unit contact row, N·m] that fails the
+            certificate.
+        dual_tolerance: how negative a multiplier on W (scaled cost per unit row) may be.
+        active_tolerance: slack [N per unit contact row, N·m] below which a row of a
+            solution joins the next step's W.
+        releases: re-solves per step after releasing the rows of W with negative
+            multipliers.
+        cache_size: working sets whose solvers are kept (least recently used dropped).
+
+    Attributes:
+        attempts: steps that tried a working set; certified: those whose solution was
+            certified (the others fell back to the interior-point solve); iterations: the
+            interior-point iterations of the certified solves, summed; refused_dual,
+            refused_primal: the refusals by a negative multiplier, by a violated row.
+    """
+
+    def __init__(self, qp: ReducedWrenchQp, factory: EqualityQpFactory, *,
+                 cost_scale: float = 1.0, primal_tolerance: float = 1e-6,
+                 dual_tolerance: float = 1e-6, active_tolerance: float = 1e-5,
+                 releases: int = 1, cache_size: int = 16) -> None:
+        self.qp = qp
+        self._factory = factory
+        self.cost_scale = float(cost_scale)
+        self.primal_tolerance = float(primal_tolerance)
+        self.dual_tolerance = float(dual_tolerance)
+        self.active_tolerance = float(active_tolerance)
+        self.releases = max(0, int(releases))
+        self.cache_size = max(1, int(cache_size))
+        r = qp.contact_a.shape[0]
+        self._r = r
+        upper = np.concatenate([qp.contact_unit_b, qp.torque_limits])
+        self._upper_active = upper - self.active_tolerance
+        self._lower_active = self.active_tolerance - qp.torque_limits
+        self._upper_violation = upper + self.primal_tolerance
+        self._lower_violation = -qp.torque_limits - self.primal_tolerance
+        self._p = np.zeros((qp.n_vars, qp.n_vars))
+        self._q = np.zeros(qp.n_vars)
+        if qp.p_constant:
+            np.multiply(qp.p, self.cost_scale, out=self._p)
+        self._working: tuple[np.ndarray, np.ndarray] | None = None
+        self._key: tuple[bytes, bytes] | None = None
+        self._problems: dict[tuple[bytes, bytes], tuple[_EqualityQp, object]] = {}
+        self._values = np.zeros(r + qp.torque_limits.shape[0])
+        self.attempts = 0
+        self.certified = 0
+        self.iterations = 0
+        self.refused_dual = 0
+        self.refused_primal = 0
+
+    @property
+    def torque(self) -> np.ndarray:
+        """B x + c (n,) [N·m] at the last observed or certified solution (tau = -(B x + c))."""
+        return self._values[self._r:]
+
+    def _evaluate(self, x: np.ndarray) -> np.ndarray:
+        """Return row_map @ x (+ c on the torque rows) (r + n,) at x (n_vars,)."""
+        values = self.qp.row_map @ x
+        if self.qp.has_offset:
+            values[self._r:] += self.qp.torque_offset
+        return values
+
+    def _set_working(self, values: np.ndarray) -> None:
+        """Take the rows active at `values` (from :meth:`_evaluate`) as the working set."""
+        self._values = values
+        self.set_working_set((values > self._upper_active).nonzero()[0],
+                             (values[self._r:] < self._lower_active).nonzero()[0])
+
+    def set_working_set(self, upper: np.ndarray, lower: np.ndarray) -> None:
+        """Set the working set W.
+
+        `upper`: sorted rows of ``row_map`` at their upper bound (contact rows 0..r-1, then
+        the joints at +tau_max as r + j); `lower`: sorted joints at -tau_max.
+        """
+        upper = np.asarray(upper, dtype=np.intp)
+        lower = np.asarray(lower, dtype=np.intp)
+        self._working = (upper, lower)
+        self._key = (upper.tobytes(), lower.tobytes())
+
+    def observe(self, x: np.ndarray) -> None:
+        """Take the active rows at solution `x` (n_vars,) as the next step's working set."""
+        self._set_working(self._evaluate(x))
+
+    def _problem(self) -> tuple[_EqualityQp, object]:
+        """Return the working set's equality QP and solver (built with this step's data)."""
+        key = self._key
+        entry = self._problems.pop(key, None)
+        if entry is None:
+            eq = _EqualityQp(self.qp, *self._working)
+            eq.fill(self.qp)
+            solver = self._factory(self._p, self._q, eq.a, eq.b, a_mask=eq.mask,
+                                   p_mask=self.qp.p_mask, n_eq=eq.a.shape[0])
+            entry = (eq, solver)
+            if len(self._problems) >= self.cache_size:
+                self._problems.pop(next(iter(self._problems)))
+        self._problems[key] = entry  # most recently used last
+        return entry
+
+    def solve(self) -> QpSolution | None:
+        """Return the workspace's cQP solution on the working set if certified, else None.
+
+        x (n_vars,) is the reduced solution, as :meth:`TorqueScreenedSolver.solve`'s. When
+        rows of W come out with negative multipliers (rows that the last solution touched
+        without binding) they are released and the equality QP solved once more (at most
+        `releases` times per step). On success the working set becomes this solution's
+        active set; on failure it is kept (the caller solves otherwise and calls
+        :meth:`observe`).
+        """
+        if self._working is None:
+            return None
+        start = time.perf_counter()
+        self.attempts += 1
+        qp = self.qp
+        if not qp.p_constant:
+            np.multiply(qp.p, self.cost_scale, out=self._p)
+        np.multiply(qp.q, self.cost_scale, out=self._q)
+        releases = self.releases
+        while True:
+            eq, solver = self._problem()
+            eq.fill(qp)
+            solver.update(None if qp.p_constant else self._p, self._q,
+                          eq.a if eq.a_varies else None, eq.b if eq.b_varies else None)
+            x, status, solved, iterations = solver.solve()
+            if not solved:
+                return None
+            if not eq.dual_signs.shape[0]:
+                break
+            z = solver.dual()[eq.n_fixed:]
+            z *= eq.dual_signs
+            if z.min() >= -self.dual_tolerance:
+                break
+            if not releases:
+                self.refused_dual += 1
+                return None  # a working row would come off its bound
+            releases -= 1
+            keep = z >= -self.dual_tolerance
+            upper, lower = self._working
+            self.set_working_set(upper[keep[:upper.shape[0]]], lower[keep[upper.shape[0]:]])
+        x = x[:qp.n_vars]
+        values = self._evaluate(x)
+        if (values > self._upper_violation).any() or \
+                (values[self._r:] < self._lower_violation).any():
+            self.refused_primal += 1
+            return None  # a row outside W is violated
+        self.certified += 1
+        self.iterations += iterations
+        self._set_working(values)
+        return QpSolution(x, status, solved, time.perf_counter() - start, iterations)
