@@ -24,11 +24,14 @@ set changed: a push, a contact force reaching a friction edge, a joint leaving i
 step solves the screened QP by interior point as before (:class:`TorqueScreenedSolver`), and
 that solution's active set is the next step's W. Clarabel computes every solution.
 
-All rows are checked with one product, ``ReducedWrenchQp.row_map @ x``: the contact rows
-unit-normalised (their slack in newtons for the force rows), the torques in newton-metres as
-:class:`TorqueScreenedSolver` checks them, W's rows like the others. The equality QP is solved
-with iterative refinement: its rows of W then hold to ~2e-11 in 0 iterations (without it,
-Clarabel's static regularisation left ~5e-9 and took one iteration; ladder, 16 against 27 us).
+The rows are evaluated at x as the unit-normalised contact rows (their slack in newtons for the
+force rows) and the joint torques J'^T F (in newton-metres, as :class:`TorqueScreenedSolver`
+checks them; B = J'^T T is never formed on a certified step, only its rows in W). A row is
+active when within `active_tolerance` of its bound; when the active rows at x are exactly W,
+every other row has at least that slack, so primal feasibility needs no further test; otherwise
+the rows are checked against `primal_tolerance`. The equality QP is solved with iterative
+refinement: its rows of W then hold to ~2e-11 in 0 iterations (without it, Clarabel's static
+regularisation left ~5e-9 and took one iteration; ladder, 16 against 27 us).
 
 Measured on the G1 (0.6 s with a shove and, on the wall, the CoM moving toward the hand;
 tests/balance/control/test_active_set_reuse.py): 98-99 % of the steps certified; each
@@ -55,45 +58,48 @@ EqualityQpFactory = Callable[..., object]
 class _EqualityQp:
     """Buffers of one working set's equality QP on the cQP's variables (n_vars,).
 
-    Rows: the cQP's equalities (e), then the working rows of ``qp.row_map``: contact rows
-    (unit-normalised, constant) and torque rows B_j x = +tau_max,j - c_j (`upper`, from
-    index r on) or B_j x = -tau_max,j - c_j (`lower`), refilled each step.
+    Rows: the cQP's equalities (e), the working contact rows (unit-normalised, constant), then
+    the working torque rows B_j x = +tau_max,j - c_j (joints at their upper bound) and
+    B_j x = -tau_max,j - c_j (lower), refilled each step.
     """
 
     def __init__(self, qp: ReducedWrenchQp, upper: np.ndarray, lower: np.ndarray) -> None:
         nv, e, r = qp.n_vars, qp.eq_a.shape[0], qp.contact_a.shape[0]
-        self.rows = np.concatenate([upper, r + lower])  # into row_map
+        self.upper, self.lower = upper, lower
+        contact = upper[upper < r]
+        self.joints = np.concatenate([upper[upper >= r] - r, lower])
+        nc, nt = contact.shape[0], self.joints.shape[0]
         #: +1 where z >= 0 certifies the row (A x <= b), -1 for the lower torque rows
         self.dual_signs = np.concatenate([np.ones(upper.shape[0]), -np.ones(lower.shape[0])])
-        bounds = np.concatenate([qp.contact_unit_b, qp.torque_limits])
-        self._bounds = bounds[self.rows] * self.dual_signs
-        self._torque = self.rows >= r
-        self._offset_index = self.rows[self._torque] - r
+        self._torque_bounds = self.dual_signs[nc:] * qp.torque_limits[self.joints]
         self.n_fixed = e  # rows whose multiplier is free
-        m = e + self.rows.shape[0]
+        m = e + nc + nt
         self.a = np.zeros((m, nv))
         self.mask = np.zeros((m, nv), dtype=bool)
         self.b = np.zeros(m)
         self.a[:e], self.mask[:e], self.b[:e] = qp.eq_a, qp.eq_mask, qp.eq_b
-        self.a[e:] = qp.row_map[self.rows]
-        self.mask[e:] = self.a[e:] != 0.0  # contact rows: constant, zeros are structural
-        self.mask[e:][self._torque, :qp.nx] = True  # the lifted form's y is in no torque row
-        self.b[e:] = self._bounds
-        self._e = e
-        self.a_varies = e > 0 or bool(self._torque.any())
-        self.b_varies = qp.has_offset and bool(self._torque.any())
+        self.a[e:e + nc] = qp.contact_unit_a[contact]
+        self.mask[e:e + nc] = self.a[e:e + nc] != 0.0  # constant: zeros are structural
+        self.b[e:e + nc] = qp.contact_unit_b[contact]
+        self._torque = slice(e + nc, m)
+        self.mask[self._torque, :qp.nx] = True  # the lifted form's y is in no torque row
+        self._e, self._nx = e, qp.nx
+        self.a_varies = e + nt > 0
+        self.b_varies = nt > 0 and qp.has_offset
+        self.fill(qp)
+        if nt and not qp.has_offset:
+            self.b[self._torque] = self._torque_bounds
 
     def fill(self, qp: ReducedWrenchQp) -> None:
         """Write this step's equality rows and working torque rows."""
         e = self._e
         if e:
             self.a[:e] = qp.eq_a
-        if self.a_varies:
-            np.take(qp.row_map, self.rows, axis=0, out=self.a[e:])
-        if self.b_varies:
-            b = self.b[e:]
-            b[:] = self._bounds
-            b[self._torque] -= qp.torque_offset[self._offset_index]
+        if self.joints.shape[0]:
+            qp.torque_rows(self.joints, self.a[self._torque, :self._nx])
+            if qp.has_offset:
+                np.subtract(self._torque_bounds, qp.torque_offset[self.joints],
+                            out=self.b[self._torque])
 
 
 class ActiveSetReuse:
@@ -109,8 +115,8 @@ class ActiveSetReuse:
         primal_tolerance: violation [N per unit contact row, N·m] that fails the
             certificate.
         dual_tolerance: how negative a multiplier on W (scaled cost per unit row) may be.
-        active_tolerance: slack [N per unit contact row, N·m] below which a row of a
-            solution joins the next step's W.
+        active_tolerance: slack [N per unit contact row, N·m] below which a row is active
+            (> `primal_tolerance`).
         releases: re-solves per step after releasing the rows of W with negative
             multipliers.
         cache_size: working sets whose solvers are kept (least recently used dropped).
@@ -126,6 +132,8 @@ class ActiveSetReuse:
                  cost_scale: float = 1.0, primal_tolerance: float = 1e-6,
                  dual_tolerance: float = 1e-6, active_tolerance: float = 1e-5,
                  releases: int = 1, cache_size: int = 16) -> None:
+        if not active_tolerance > primal_tolerance:
+            raise ValueError("active_tolerance must exceed primal_tolerance")
         self.qp = qp
         self._factory = factory
         self.cost_scale = float(cost_scale)
@@ -134,7 +142,7 @@ class ActiveSetReuse:
         self.active_tolerance = float(active_tolerance)
         self.releases = max(0, int(releases))
         self.cache_size = max(1, int(cache_size))
-        r = qp.contact_a.shape[0]
+        r, n = qp.contact_a.shape[0], qp.torque_limits.shape[0]
         self._r = r
         upper = np.concatenate([qp.contact_unit_b, qp.torque_limits])
         self._upper_active = upper - self.active_tolerance
@@ -145,10 +153,11 @@ class ActiveSetReuse:
         self._q = np.zeros(qp.n_vars)
         if qp.p_constant:
             np.multiply(qp.p, self.cost_scale, out=self._p)
-        self._working: tuple[np.ndarray, np.ndarray] | None = None
+        self._values = np.zeros(r + n)
+        self._upper_mask = np.zeros(r + n, dtype=bool)
+        self._lower_mask = np.zeros(n, dtype=bool)
         self._key: tuple[bytes, bytes] | None = None
         self._problems: dict[tuple[bytes, bytes], tuple[_EqualityQp, object]] = {}
-        self._values = np.zeros(r + qp.torque_limits.shape[0])
         self.attempts = 0
         self.certified = 0
         self.iterations = 0
@@ -157,49 +166,56 @@ class ActiveSetReuse:
 
     @property
     def torque(self) -> np.ndarray:
-        """B x + c (n,) [N·m] at the last observed or certified solution (tau = -(B x + c))."""
+        """B x + c (n,) [N·m] at the last evaluated solution (tau = -(B x + c))."""
         return self._values[self._r:]
 
-    def _evaluate(self, x: np.ndarray) -> np.ndarray:
-        """Return row_map @ x (+ c on the torque rows) (r + n,) at x (n_vars,)."""
-        values = self.qp.row_map @ x
-        if self.qp.has_offset:
-            values[self._r:] += self.qp.torque_offset
-        return values
+    @property
+    def working_set(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """W as (rows at their upper bound: contact rows 0..r-1, then joints j as r + j;
+        joints at -tau_max), or None before the first solution."""
+        if self._key is None:
+            return None
+        return (np.frombuffer(self._key[0], dtype=bool).nonzero()[0],
+                np.frombuffer(self._key[1], dtype=bool).nonzero()[0])
 
-    def _set_working(self, values: np.ndarray) -> None:
-        """Take the rows active at `values` (from :meth:`_evaluate`) as the working set."""
-        self._values = values
-        self.set_working_set((values > self._upper_active).nonzero()[0],
-                             (values[self._r:] < self._lower_active).nonzero()[0])
+    def _evaluate(self, x: np.ndarray) -> tuple[bytes, bytes]:
+        """Evaluate the rows at x (n_vars,) into ``_values``; return the key of its active set.
 
-    def set_working_set(self, upper: np.ndarray, lower: np.ndarray) -> None:
-        """Set the working set W.
-
-        `upper`: sorted rows of ``row_map`` at their upper bound (contact rows 0..r-1, then
-        the joints at +tau_max as r + j); `lower`: sorted joints at -tau_max.
+        ``_values`` = (unit contact rows x (r,), J'^T F (n,)), F = T x + F0.
         """
-        upper = np.asarray(upper, dtype=np.intp)
-        lower = np.asarray(lower, dtype=np.intp)
-        self._working = (upper, lower)
-        self._key = (upper.tobytes(), lower.tobytes())
+        qp, values, r = self.qp, self._values, self._r
+        np.matmul(qp.contact_unit_a, x, out=values[:r])
+        qp.joint_torques(qp.wrenches(x), values[r:])
+        np.greater(values, self._upper_active, out=self._upper_mask)
+        np.less(values[r:], self._lower_active, out=self._lower_mask)
+        return self._upper_mask.tobytes(), self._lower_mask.tobytes()
 
     def observe(self, x: np.ndarray) -> None:
         """Take the active rows at solution `x` (n_vars,) as the next step's working set."""
-        self._set_working(self._evaluate(x))
+        self._key = self._evaluate(x)
+
+    def set_working_set(self, upper: np.ndarray, lower: np.ndarray) -> None:
+        """Set W: `upper`, rows at their upper bound (contact rows 0..r-1, then the joints at
+        +tau_max as r + j); `lower`, the joints at -tau_max (as :attr:`working_set`)."""
+        upper_mask = np.zeros(self._upper_mask.shape[0], dtype=bool)
+        lower_mask = np.zeros(self._lower_mask.shape[0], dtype=bool)
+        upper_mask[np.asarray(upper, dtype=np.intp)] = True
+        lower_mask[np.asarray(lower, dtype=np.intp)] = True
+        self._key = (upper_mask.tobytes(), lower_mask.tobytes())
 
     def _problem(self) -> tuple[_EqualityQp, object]:
         """Return the working set's equality QP and solver (built with this step's data)."""
         key = self._key
         entry = self._problems.pop(key, None)
         if entry is None:
-            eq = _EqualityQp(self.qp, *self._working)
-            eq.fill(self.qp)
+            eq = _EqualityQp(self.qp, *self.working_set)
             solver = self._factory(self._p, self._q, eq.a, eq.b, a_mask=eq.mask,
                                    p_mask=self.qp.p_mask, n_eq=eq.a.shape[0])
             entry = (eq, solver)
             if len(self._problems) >= self.cache_size:
                 self._problems.pop(next(iter(self._problems)))
+        else:
+            entry[0].fill(self.qp)
         self._problems[key] = entry  # most recently used last
         return entry
 
@@ -213,7 +229,7 @@ class ActiveSetReuse:
         active set; on failure it is kept (the caller solves otherwise and calls
         :meth:`observe`).
         """
-        if self._working is None:
+        if self._key is None:
             return None
         start = time.perf_counter()
         self.attempts += 1
@@ -224,7 +240,6 @@ class ActiveSetReuse:
         releases = self.releases
         while True:
             eq, solver = self._problem()
-            eq.fill(qp)
             solver.update(None if qp.p_constant else self._p, self._q,
                           eq.a if eq.a_varies else None, eq.b if eq.b_varies else None)
             x, status, solved, iterations = solver.solve()
@@ -241,15 +256,16 @@ class ActiveSetReuse:
                 return None  # a working row would come off its bound
             releases -= 1
             keep = z >= -self.dual_tolerance
-            upper, lower = self._working
-            self.set_working_set(upper[keep[:upper.shape[0]]], lower[keep[upper.shape[0]:]])
-        x = x[:qp.n_vars]
-        values = self._evaluate(x)
-        if (values > self._upper_violation).any() or \
-                (values[self._r:] < self._lower_violation).any():
-            self.refused_primal += 1
-            return None  # a row outside W is violated
+            n_upper = eq.upper.shape[0]
+            self.set_working_set(eq.upper[keep[:n_upper]], eq.lower[keep[n_upper:]])
+        key = self._evaluate(x)
+        if key != self._key:  # rows outside W became active: check every row
+            values = self._values
+            if (values > self._upper_violation).any() or \
+                    (values[self._r:] < self._lower_violation).any():
+                self.refused_primal += 1
+                return None  # a row outside W is violated
+            self._key = key
         self.certified += 1
         self.iterations += iterations
-        self._set_working(values)
         return QpSolution(x, status, solved, time.perf_counter() - start, iterations)

@@ -56,10 +56,11 @@ class ReducedWrenchQp:
         eq_a: (n_eq, n_vars), eq_b: (n_eq,): equality rows eq_a x = eq_b (n_eq = 6 when
             lifted, else 0); eq_mask: eq_a's structural nonzeros.
         contact_a: (r, n_vars) block diagonal, constant; contact_b: (r,), constant.
-        torque_map: B (n, n_vars); torque_offset: c (n,), so tau = -(B x + c) [N·m].
-        row_map: every inequality row's left-hand side stacked (r + n, n_vars): the contact
-            rows unit-normalised, then B (``torque_map`` is a view of its last n rows), so
-            that one product checks all of them; contact_unit_b: (r,) their right-hand side.
+        torque_map: B (n, n_vars), formed on first use after each update (a step certified
+            on its last active set needs only a few of its rows, :meth:`torque_rows`);
+            torque_offset: c (n,), so tau = -(B x + c) [N·m].
+        joint_jacobian: J' (6 psi, n) of the last update (the caller's array).
+        contact_unit_a: the contact rows unit-normalised (r, n_vars); contact_unit_b: (r,).
         transform: T (6 psi, nx); offset: F0 (6 psi,) [N, N·m], world axes.
         torque_limits: tau_max (n,) [N·m].
         has_offset: some support has F0 != 0 (else c = 0 and F = T x).
@@ -109,12 +110,12 @@ class ReducedWrenchQp:
         self._neg_sqrt_q_com = -self._sqrt_q_com
         self._sqrt_q_com_col = self._sqrt_q_com[:, None]
         self._scaled_map = np.zeros((6, 6 * psi))
-        r = self.contact_a.shape[0]
         norms = np.maximum(np.linalg.norm(self.contact_a, axis=1), 1e-300)
-        self.row_map = np.zeros((r + n, nv))
-        self.row_map[:r] = self.contact_a / norms[:, None]
+        self.contact_unit_a = self.contact_a / norms[:, None]
         self.contact_unit_b = self.contact_b / norms
-        self.torque_map = self.row_map[r:]
+        self._torque_map = np.zeros((n, nv))
+        self._torque_map_stale = True
+        self.joint_jacobian = np.zeros((6 * psi, n))
         self.torque_offset = np.zeros(n)
 
     def _rotation_blocks(self) -> tuple[np.ndarray | None, tuple[int, ...]]:
@@ -251,7 +252,24 @@ class ReducedWrenchQp:
             q_x -= qh.T @ com_wrench if residual is None else -(qh.T @ residual)
         if self.has_offset:
             np.matmul(joint_jacobian.T, f0, out=self.torque_offset)
-        np.matmul(joint_jacobian.T, t, out=self.torque_map[:, :nx])
+        self.joint_jacobian = joint_jacobian
+        self._torque_map_stale = True
+
+    @property
+    def torque_map(self) -> np.ndarray:
+        """B = J'^T T (n, n_vars) of the last update (the lifted y's columns are zero)."""
+        if self._torque_map_stale:
+            np.matmul(self.joint_jacobian.T, self.transform, out=self._torque_map[:, :self.nx])
+            self._torque_map_stale = False
+        return self._torque_map
+
+    def torque_rows(self, joints: np.ndarray, out: np.ndarray) -> None:
+        """Write B's rows `joints` (k,) into `out` (k, nx): (J'_j)^T T, without forming B."""
+        np.matmul(self.joint_jacobian.T[joints], self.transform, out=out)
+
+    def joint_torques(self, wrenches: np.ndarray, out: np.ndarray) -> None:
+        """Write B x + c = J'^T F (n,) [N·m] of the wrenches F = T x + F0 into `out`."""
+        np.matmul(self.joint_jacobian.T, wrenches, out=out)
 
     def wrenches(self, x: np.ndarray) -> np.ndarray:
         """Return F = T x + F0 (6 psi,) [N, N·m], world axes about each task frame."""

@@ -48,12 +48,11 @@ def kkt_residual(qp: ReducedWrenchQp, wrenches: np.ndarray) -> tuple[float, floa
     x = qp.transform.T @ (wrenches.ravel() - qp.offset)
     if qp.lifted:
         x = np.concatenate([x, qp.eq_a[:, :qp.nx] @ x])
-    r = qp.contact_a.shape[0]
-    values = qp.row_map @ x
-    values[r:] += qp.torque_offset
-    rows = np.vstack([qp.row_map, -qp.row_map[r:]])
-    slack = np.concatenate([qp.contact_unit_b, qp.torque_limits, qp.torque_limits]) \
-        - np.concatenate([values, -values[r:]])
+    b = qp.torque_map
+    torque = b @ x + qp.torque_offset
+    rows = np.vstack([qp.contact_unit_a, b, -b])
+    slack = np.concatenate([qp.contact_unit_b - qp.contact_unit_a @ x,
+                            qp.torque_limits - torque, qp.torque_limits + torque])
     gradient = qp.p @ x + qp.q
     columns = np.hstack([qp.eq_a.T, -qp.eq_a.T, rows[slack < 1e-6].T])
     _, residual = nnls(columns, -gradient)
@@ -113,7 +112,7 @@ def test_reused_active_sets_give_the_interior_point_solution(scene) -> None:
     assert 0.8 * reuse.attempts < reuse.certified < reuse.attempts
     assert reuse.iterations <= reuse.certified
     if scene.name == "g1-lift-box":
-        upper, lower = reuse._working  # noqa: SLF001
+        upper, lower = reuse.working_set
         assert np.concatenate([upper[upper >= reuse._r], lower]).size >= 1  # noqa: SLF001
 
 
@@ -136,7 +135,7 @@ def test_a_wrong_working_set_is_refused() -> None:
     reuse = controller._solver.reuse  # noqa: SLF001
     controller.step(qpos, qvel)  # refills the controller's workspace at this state
     reuse.observe(x_ipm)  # W: the interior-point solution's active rows
-    good = reuse._working  # noqa: SLF001
+    good = reuse.working_set
     r = reuse._r  # noqa: SLF001
     assert np.concatenate([good[0][good[0] >= r], good[1]]).size >= 1  # the wrists bind
 
@@ -159,4 +158,4 @@ def test_a_wrong_working_set_is_refused() -> None:
     released = attempt(padded)
     assert released is not None and reuse.refused_dual == dual + 1
     np.testing.assert_allclose(released.x, solution.x, atol=1e-9)
-    assert np.array_equal(reuse._working[0], good[0])  # noqa: SLF001
+    assert np.array_equal(reuse.working_set[0], good[0])
