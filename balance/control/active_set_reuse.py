@@ -171,8 +171,11 @@ class ActiveSetReuse:
 
     @property
     def working_set(self) -> tuple[np.ndarray, np.ndarray] | None:
-        """W as (rows at their upper bound: contact rows 0..r-1, then joints j as r + j;
-        joints at -tau_max), or None before the first solution."""
+        """The working set W, or None before the first solution.
+
+        (rows at their upper bound: contact rows 0..r-1, then joints j as r + j; joints at
+        -tau_max).
+        """
         if self._key is None:
             return None
         return (np.frombuffer(self._key[0], dtype=bool).nonzero()[0],
@@ -195,8 +198,11 @@ class ActiveSetReuse:
         self._key = self._evaluate(x)
 
     def set_working_set(self, upper: np.ndarray, lower: np.ndarray) -> None:
-        """Set W: `upper`, rows at their upper bound (contact rows 0..r-1, then the joints at
-        +tau_max as r + j); `lower`, the joints at -tau_max (as :attr:`working_set`)."""
+        """Set the working set W (as :attr:`working_set` gives it).
+
+        `upper`: rows at their upper bound (contact rows 0..r-1, then the joints at +tau_max as
+        r + j); `lower`: the joints at -tau_max.
+        """
         upper_mask = np.zeros(self._upper_mask.shape[0], dtype=bool)
         lower_mask = np.zeros(self._lower_mask.shape[0], dtype=bool)
         upper_mask[np.asarray(upper, dtype=np.intp)] = True

@@ -325,7 +325,7 @@ class McbController:
         tau_pose = posture_torque(q[7:], v[6:], self.joint_targets,
                                   stiffness=self.gains.posture_stiffness,
                                   damping=self.gains.posture_damping)
-        m_qq = kin.joint_inertia(robot.mass_matrix_view())
+        m_qq = kin.joint_inertia(robot.mass_matrix_view(), lower_only=True)
         tau = self._null_space(kin.joint, m_qq, tau_pose)
         tau -= kin.joint.T @ wrenches  # -J'^T F_opt (6.17)
         np.minimum(tau, robot.torque_limits, out=tau)

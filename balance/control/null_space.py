@@ -37,10 +37,13 @@ class NullSpaceTorque:
         self._m = n_rows
         self._rhs = np.empty((n_joints, n_rows + 1), order="F")
         self._gram = np.empty((n_rows + 1, n_rows + 1))
+        self._diagonal = self._gram.reshape(-1)[::n_rows + 2]  # a view (also the unused corner)
 
     def __call__(self, joint_jacobian: np.ndarray, joint_inertia: np.ndarray,
                  torque: np.ndarray) -> np.ndarray:
         """Return N_null tau (n,) [N·m] (a new array); `joint_inertia` is not modified.
+
+        Only the lower triangle of `joint_inertia` is read (M_qq is symmetric).
 
         Raises:
             NumericalError: M_qq is not positive definite.
@@ -56,7 +59,7 @@ class NullSpaceTorque:
         rhs[:, m] = torque
         w, _ = lapack.dtrtrs(factor, rhs, lower=False, trans=1, overwrite_b=True)
         gram = np.matmul(w.T, w, out=self._gram)
-        gram.ravel()[::m + 2] += self.regularisation  # + eps I (also on the unused corner)
+        self._diagonal += self.regularisation  # + eps I
         lam_inv, rhs_y = gram[:m, :m], gram[:m, m]
         _, y, info = lapack.dposv(lam_inv, rhs_y, lower=False)
         if info != 0:  # J' M^-1 J'^T + eps I not positive definite in floating point: use LU

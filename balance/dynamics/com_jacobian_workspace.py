@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
+from scipy.linalg import blas
 
 from balance.dynamics.robot_model import RobotModel
 
@@ -79,7 +80,7 @@ class ComJacobianWorkspace:
         """Return Ad = G^T (6 psi, 6), Ad_i = Ad(I, x_c - x_i) (3.21) (a copy)."""
         return self.wrench_map.T.copy()
 
-    def joint_inertia(self, mass_matrix: np.ndarray) -> np.ndarray:
+    def joint_inertia(self, mass_matrix: np.ndarray, *, lower_only: bool = False) -> np.ndarray:
         """Return M_qq (n, n) of M_bar = T^T M T (3.20), T's joint columns (-R_b^T J_bc; 0; I).
 
         Pinocchio's free-flyer velocity is in base axes, so M's base-linear rows are the linear
@@ -87,7 +88,16 @@ class ComJacobianWorkspace:
         then reduces to M_qq = M_jj - m J_bc^T J_bc (the joint inertia with the CoM held;
         :func:`~balance.dynamics.com_jacobians.com_coordinates_joint_inertia` forms T^T M T
         itself, and the tests compare). The returned array is reused by the next call.
+
+        With `lower_only` only the lower triangle is M_qq's (the upper one holds M_jj's), from
+        one symmetric rank-3 update (BLAS dsyrk, ~4 against ~8 us): all that the Cholesky of
+        :class:`~balance.control.null_space.NullSpaceTorque` reads. A new array.
         """
+        if lower_only:
+            # dsyrk on the (symmetric) M_jj in Fortran order, upper triangle: its transpose
+            # is C-ordered with M_qq in the lower triangle
+            return blas.dsyrk(-self.robot.mass, self._j_bc, beta=1.0, c=mass_matrix[6:, 6:],
+                              trans=1, lower=0).T
         m_qq = np.matmul(self._j_bc.T, self._j_bc, out=self._m_qq)
         m_qq *= -self.robot.mass
         m_qq += mass_matrix[6:, 6:]

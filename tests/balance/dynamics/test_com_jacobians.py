@@ -74,7 +74,8 @@ def test_joint_inertia_in_com_coordinates_is_symmetric_positive(robot: RobotMode
 
 def test_workspace_matches_the_reference_functions(robot: RobotModel) -> None:
     """`ComJacobianWorkspace` after one `update_dynamics` gives the same Ad, J', x_i, R_i, M and
-    M_qq as `com_frame_jacobians` / `com_coordinates_joint_inertia` after `update` (1e-12)."""
+    M_qq as `com_frame_jacobians` / `com_coordinates_joint_inertia` after `update` (1e-12), and
+    the lower triangle of M_qq's dsyrk form (the null space's input) equals it (1e-12)."""
     from balance.dynamics.com_jacobian_workspace import ComJacobianWorkspace
 
     workspace = ComJacobianWorkspace(robot, FRAMES)
@@ -96,3 +97,5 @@ def test_workspace_matches_the_reference_functions(robot: RobotModel) -> None:
         np.testing.assert_allclose(fast_m, mass, atol=1e-12)
         np.testing.assert_allclose(fast_mqq, com_coordinates_joint_inertia(robot, mass),
                                    atol=1e-10)
+        lower = workspace.joint_inertia(fast_m, lower_only=True)  # the controller's form
+        np.testing.assert_allclose(np.tril(lower), np.tril(fast_mqq), atol=1e-12)
