@@ -70,8 +70,8 @@ class _EqualityQp:
         self.joints = np.concatenate([upper[upper >= r] - r, lower])
         nc, nt = contact.shape[0], self.joints.shape[0]
         #: +1 where z >= 0 certifies the row (A x <= b), -1 for the lower torque rows
-        self.dual_signs = np.concatenate([np.ones(upper.shape[0]), -np.ones(lower.shape[0])])
-        self._torque_bounds = self.dual_signs[nc:] * qp.torque_limits[self.joints]
+        self.dual_signs = [1.0] * upper.shape[0] + [-1.0] * lower.shape[0]
+        self._torque_bounds = np.array(self.dual_signs[nc:]) * qp.torque_limits[self.joints]
         self.n_fixed = e  # rows whose multiplier is free
         m = e + nc + nt
         self.a = np.zeros((m, nv))
@@ -154,10 +154,13 @@ class ActiveSetReuse:
         if qp.p_constant:
             np.multiply(qp.p, self.cost_scale, out=self._p)
         self._values = np.zeros(r + n)
-        self._upper_mask = np.zeros(r + n, dtype=bool)
-        self._lower_mask = np.zeros(n, dtype=bool)
-        self._key: tuple[bytes, bytes] | None = None
-        self._problems: dict[tuple[bytes, bytes], tuple[_EqualityQp, object]] = {}
+        self._contact_values, self._torques = self._values[:r], self._values[r:]  # views
+        # the active set's masks, one buffer: rows at their upper bound (r + n), then joints
+        # at their lower bound (n); its bytes are the working set's key
+        self._masks = np.zeros(r + 2 * n, dtype=bool)
+        self._upper_mask, self._lower_mask = self._masks[:r + n], self._masks[r + n:]
+        self._key: bytes | None = None
+        self._problems: dict[bytes, tuple[_EqualityQp, object]] = {}
         self.attempts = 0
         self.certified = 0
         self.iterations = 0
@@ -167,7 +170,7 @@ class ActiveSetReuse:
     @property
     def torque(self) -> np.ndarray:
         """B x + c (n,) [N·m] at the last evaluated solution (tau = -(B x + c))."""
-        return self._values[self._r:]
+        return self._torques
 
     @property
     def working_set(self) -> tuple[np.ndarray, np.ndarray] | None:
@@ -178,20 +181,21 @@ class ActiveSetReuse:
         """
         if self._key is None:
             return None
-        return (np.frombuffer(self._key[0], dtype=bool).nonzero()[0],
-                np.frombuffer(self._key[1], dtype=bool).nonzero()[0])
+        masks = np.frombuffer(self._key, dtype=bool)
+        split = self._upper_mask.shape[0]
+        return masks[:split].nonzero()[0], masks[split:].nonzero()[0]
 
-    def _evaluate(self, x: np.ndarray) -> tuple[bytes, bytes]:
+    def _evaluate(self, x: np.ndarray) -> bytes:
         """Evaluate the rows at x (n_vars,) into ``_values``; return the key of its active set.
 
         ``_values`` = (unit contact rows x (r,), J'^T F (n,)), F = T x + F0.
         """
-        qp, values, r = self.qp, self._values, self._r
-        np.matmul(qp.contact_unit_a, x, out=values[:r])
-        qp.joint_torques(qp.wrenches(x), values[r:])
-        np.greater(values, self._upper_active, out=self._upper_mask)
-        np.less(values[r:], self._lower_active, out=self._lower_mask)
-        return self._upper_mask.tobytes(), self._lower_mask.tobytes()
+        qp = self.qp
+        np.matmul(qp.contact_unit_a, x, out=self._contact_values)
+        qp.joint_torques(qp.wrenches(x), self._torques)
+        np.greater(self._values, self._upper_active, out=self._upper_mask)
+        np.less(self._torques, self._lower_active, out=self._lower_mask)
+        return self._masks.tobytes()
 
     def observe(self, x: np.ndarray) -> None:
         """Take the active rows at solution `x` (n_vars,) as the next step's working set."""
@@ -203,11 +207,10 @@ class ActiveSetReuse:
         `upper`: rows at their upper bound (contact rows 0..r-1, then the joints at +tau_max as
         r + j); `lower`: the joints at -tau_max.
         """
-        upper_mask = np.zeros(self._upper_mask.shape[0], dtype=bool)
-        lower_mask = np.zeros(self._lower_mask.shape[0], dtype=bool)
-        upper_mask[np.asarray(upper, dtype=np.intp)] = True
-        lower_mask[np.asarray(lower, dtype=np.intp)] = True
-        self._key = (upper_mask.tobytes(), lower_mask.tobytes())
+        masks = np.zeros(self._masks.shape[0], dtype=bool)
+        masks[np.asarray(upper, dtype=np.intp)] = True
+        masks[self._upper_mask.shape[0] + np.asarray(lower, dtype=np.intp)] = True
+        self._key = masks.tobytes()
 
     def _problem(self) -> tuple[_EqualityQp, object]:
         """Return the working set's equality QP and solver (built with this step's data)."""
@@ -251,24 +254,23 @@ class ActiveSetReuse:
             x, status, solved, iterations = solver.solve()
             if not solved:
                 return None
-            if not eq.dual_signs.shape[0]:
+            if not eq.dual_signs:
                 break
-            z = solver.dual()[eq.n_fixed:]
-            z *= eq.dual_signs
-            if z.min() >= -self.dual_tolerance:
+            # sign-corrected multipliers of W's rows (Python floats: a few entries)
+            z = [s * v for s, v in zip(eq.dual_signs, solver.dual()[eq.n_fixed:], strict=True)]
+            if min(z) >= -self.dual_tolerance:
                 break
             if not releases:
                 self.refused_dual += 1
                 return None  # a working row would come off its bound
             releases -= 1
-            keep = z >= -self.dual_tolerance
+            keep = np.array(z) >= -self.dual_tolerance
             n_upper = eq.upper.shape[0]
             self.set_working_set(eq.upper[keep[:n_upper]], eq.lower[keep[n_upper:]])
         key = self._evaluate(x)
         if key != self._key:  # rows outside W became active: check every row
-            values = self._values
-            if (values > self._upper_violation).any() or \
-                    (values[self._r:] < self._lower_violation).any():
+            if (self._values > self._upper_violation).any() or \
+                    (self._torques < self._lower_violation).any():
                 self.refused_primal += 1
                 return None  # a row outside W is violated
             self._key = key

@@ -26,7 +26,7 @@ _SOLVED = {"Solved", "AlmostSolved"}
 _INFEASIBLE = {"PrimalInfeasible", "AlmostPrimalInfeasible"}
 
 
-@dataclass(frozen=True)
+@dataclass(slots=True)  # one per 1 kHz step: not frozen, which costs ~2 us to build
 class QpSolution:
     """One solve.
 
@@ -188,14 +188,14 @@ class ClarabelDenseQp:
         return (np.array(solution.x) if solved else None, status, solved,
                 int(solution.iterations))
 
-    def dual(self) -> np.ndarray:
-        """Return the last solve's multipliers z (m,), one per row of A (Clarabel's sign).
+    def dual(self) -> list[float]:
+        """Return the last solve's multipliers z (m floats), one per row of A (Clarabel's sign).
 
         Clarabel writes the rows as A x + s = b, s in the cone, with the stationarity
         P x + q + A^T z = 0: z >= 0 on the inequality rows at an optimum, free on the
-        equalities.
+        equalities. Clarabel's own list (its few entries are read faster than an array's).
         """
-        return np.array(self._solution.z)
+        return self._solution.z
 
     @staticmethod
     def is_infeasible(status: str) -> bool:

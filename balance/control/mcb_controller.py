@@ -108,7 +108,7 @@ class InteractionTask:
     feedforward: np.ndarray = field(default_factory=lambda: np.zeros(6))
 
 
-@dataclass(frozen=True)
+@dataclass(slots=True)  # built at 1 kHz: a frozen dataclass costs ~3 us to build, this ~1
 class McbStep:
     """What one step commanded.
 

@@ -104,7 +104,8 @@ class ReducedWrenchQp:
         if self.lifted:
             self._lift()
         self._h = np.zeros((6, nx))
-        self._t_blocks, self._looped = self._rotation_blocks()
+        self._t_blocks, looped = self._rotation_blocks()
+        self._looped_blocks = self._looped_views(looped)
         self._int_cols = slice(int(self.columns[n_sup]), nx)
         self._int_weights = self.weights[6 * n_sup:]
         self._neg_sqrt_q_com = -self._sqrt_q_com
@@ -135,6 +136,22 @@ class ReducedWrenchQp:
                 self.transform, shape=(j, 2, 3, 3),
                 strides=(6 * (rows + cols), 3 * (rows + cols), rows, cols), writeable=True)
         return view, tuple(range(j, self.n_support))
+
+    def _looped_views(self, looped: tuple[int, ...]) -> list[tuple]:
+        """Return the blocks of T written support by support each step.
+
+        Per support: (k, T's force block (3, k_i) as a view, N_f or None when it is zero, the
+        torque block, N_t or None). A point contact's N_t is zero: its block is never written.
+        """
+        blocks = []
+        for k in looped:
+            rows, cols = 6 * k, slice(self.columns[k], self.columns[k + 1])
+            basis = self.reductions[k].basis
+            blocks.append((k, self.transform[rows:rows + 3, cols],
+                           basis[:3].copy() if np.any(basis[:3]) else None,
+                           self.transform[rows + 3:rows + 6, cols],
+                           basis[3:].copy() if np.any(basis[3:]) else None))
+        return blocks
 
     def _contact_rows(self) -> tuple[np.ndarray, np.ndarray]:
         """Return the constant contact rows (r, n_vars), block diagonal, and their (r,) b."""
@@ -213,12 +230,14 @@ class ReducedWrenchQp:
         t, f0, nx = self.transform, self.offset, self.nx
         if self._t_blocks is not None:  # T_i = blkdiag(R_i, R_i), all such supports at once
             self._t_blocks[:] = support_rotations[:self._t_blocks.shape[0], None]
-        for k in self._looped:
-            r, rot = self.reductions[k], support_rotations[k]
-            rows, cols = 6 * k, slice(self.columns[k], self.columns[k + 1])
-            t[rows:rows + 3, cols] = rot @ r.basis[:3]
-            t[rows + 3:rows + 6, cols] = rot @ r.basis[3:]
+        for k, force_view, force_basis, torque_view, torque_basis in self._looped_blocks:
+            rot = support_rotations[k]
+            if force_basis is not None:  # R N_f, R N_t; a zero block stays zero
+                np.matmul(rot, force_basis, out=force_view)
+            if torque_basis is not None:
+                np.matmul(rot, torque_basis, out=torque_view)
             if self.has_offset:
+                r, rows = self.reductions[k], 6 * k
                 f0[rows:rows + 3] = rot @ r.offset[:3]
                 f0[rows + 3:rows + 6] = rot @ r.offset[3:]
         if self._gram is None:
