@@ -154,6 +154,7 @@ class ActiveSetReuse:
         if qp.p_constant:
             np.multiply(qp.p, self.cost_scale, out=self._p)
         self._values = np.zeros(r + n)
+        self._wrenches = np.zeros(qp.transform.shape[0])
         self._contact_values, self._torques = self._values[:r], self._values[r:]  # views
         # the active set's masks, one buffer: rows at their upper bound (r + n), then joints
         # at their lower bound (n); its bytes are the working set's key
@@ -188,11 +189,12 @@ class ActiveSetReuse:
     def _evaluate(self, x: np.ndarray) -> bytes:
         """Evaluate the rows at x (n_vars,) into ``_values``; return the key of its active set.
 
-        ``_values`` = (unit contact rows x (r,), J'^T F (n,)), F = T x + F0.
+        ``_values`` = (unit contact rows x (r,), J'^T F (n,)), F = T x + F0 (``_wrenches``).
         """
         qp = self.qp
         np.matmul(qp.contact_unit_a, x, out=self._contact_values)
-        qp.joint_torques(qp.wrenches(x), self._torques)
+        self._wrenches = qp.wrenches(x)
+        qp.joint_torques(self._wrenches, self._torques)
         np.greater(self._values, self._upper_active, out=self._upper_mask)
         np.less(self._torques, self._lower_active, out=self._lower_mask)
         return self._masks.tobytes()
@@ -276,4 +278,5 @@ class ActiveSetReuse:
             self._key = key
         self.certified += 1
         self.iterations += iterations
-        return QpSolution(x, status, solved, time.perf_counter() - start, iterations)
+        return QpSolution(x, status, solved, time.perf_counter() - start, iterations,
+                          self._wrenches)

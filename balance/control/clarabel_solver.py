@@ -31,11 +31,14 @@ class QpSolution:
     """One solve.
 
     Attributes:
-        x: the wrenches F (6 psi,) [N, N·m] (NaN when not solved).
+        x: the wrenches F (6 psi,) [N, N·m] (NaN when not solved); the reduced cQP's
+            variables for its solvers.
         status: Clarabel's status name ("Solved", "PrimalInfeasible", ...).
         solved: status is Solved or AlmostSolved.
         solve_time: wall time of update + solve [s].
         iterations: interior-point iterations (summed over the solves of one step).
+        wrenches: for a reduced solution, F = T x + F0 (6 psi,) world axes when the solver
+            already formed it (the active-set certificate does), else None.
     """
 
     x: np.ndarray
@@ -43,6 +46,7 @@ class QpSolution:
     solved: bool
     solve_time: float
     iterations: int
+    wrenches: np.ndarray | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
