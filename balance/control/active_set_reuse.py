@@ -31,7 +31,7 @@ active when within `active_tolerance` of its bound; when the active rows at x ar
 every other row has at least that slack, so primal feasibility needs no further test; otherwise
 the rows are checked against `primal_tolerance`. The equality QP is solved with iterative
 refinement: its rows of W then hold to ~2e-11 in 0 iterations (without it, Clarabel's static
-regularisation left ~5e-9 and took one iteration; ladder, 16 against 27 us).
+regularisation left ~5e-9 and took one iteration; box, 16 against 27 us).
 
 Measured on the G1 (0.6 s with a shove and, on the wall, the CoM moving toward the hand;
 tests/balance/control/test_active_set_reuse.py): 98-99 % of the steps certified; each
