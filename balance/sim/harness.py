@@ -12,6 +12,7 @@ from balance.control.mcb_controller import McbController
 from balance.exceptions import SimulationError
 from balance.sim.blas_threads import single_threaded_blas
 from balance.sim.contact_log import ContactLog, contact_forces_local, support_wrenches
+from balance.sim.frozen_gc import frozen_gc
 from balance.sim.pushes import Push
 from balance.sim.trajectory import Trajectory
 from balance.sim.world_builder import World
@@ -73,7 +74,7 @@ def run(world: World, controller: McbController, *, duration: float,
     rec_qpos = []
     normals = None
     start_wall = time.perf_counter()
-    with single_threaded_blas():
+    with single_threaded_blas(), frozen_gc():
         normals = _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, names,
                         (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, log, rec_tau,
                          rec_ok, rec_status, rec_time, rec_qpos))
