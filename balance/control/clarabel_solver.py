@@ -37,8 +37,8 @@ class QpSolution:
         solved: status is Solved or AlmostSolved.
         solve_time: wall time of update + solve [s].
         iterations: interior-point iterations (summed over the solves of one step).
-        wrenches: for a reduced solution, F = T x + F0 (6 psi,) world axes when the solver
-            already formed it (the active-set certificate does), else None.
+        wrenches: for a reduced solution, F = T x + F0 (6 psi,) world axes, formed by the
+            solver for its checks (None when not solved or not a reduced solution).
     """
 
     x: np.ndarray

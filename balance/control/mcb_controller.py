@@ -343,10 +343,7 @@ class McbController:
         if not isinstance(self._solver, TorqueScreenedSolver):
             self._solver = self._screened_solver()
         solution = self._solver.solve()
-        if not solution.solved:
-            return solution, solution.x
-        wrenches = solution.wrenches  # formed by the active-set certificate, else here
-        return solution, rq.wrenches(solution.x) if wrenches is None else wrenches
+        return solution, solution.wrenches if solution.solved else solution.x
 
     def _screened_solver(self) -> TorqueScreenedSolver:
         """Build the reduced cQP's solver: fast settings, robust full-row fallback."""

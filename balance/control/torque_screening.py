@@ -200,7 +200,10 @@ class TorqueScreenedSolver:
         self._joints = near
 
     def solve(self) -> QpSolution:
-        """Solve the workspace's current cQP; x is the reduced solution (never raises)."""
+        """Solve the workspace's current cQP (never raises).
+
+        x is the reduced solution; ``wrenches`` its F = T x + F0 (world axes) when solved.
+        """
         start = time.perf_counter()
         if self.reuse is not None:
             certified = self.reuse.solve()
@@ -227,9 +230,10 @@ class TorqueScreenedSolver:
                 joints = np.arange(n)
                 self.full_solves += 1
                 continue
-            tau = qp.torque_map @ x  # |tau_j| = |B x + c|
-            if qp.has_offset:
-                tau += qp.torque_offset
+            # |tau_j| = |B x + c| = |J'^T F|: from the wrenches, without forming B
+            wrenches = qp.wrenches(x)
+            tau = np.empty(n)
+            qp.joint_torques(wrenches, tau)
             np.abs(tau, out=tau)
             excess = tau > self._violation
             excess[joints] = False
@@ -252,4 +256,4 @@ class TorqueScreenedSolver:
                 self.reuse.observe(x)
         elapsed = time.perf_counter() - start
         return QpSolution(x if solved else np.full(qp.n_vars, np.nan), status, solved, elapsed,
-                          iterations)
+                          iterations, wrenches if solved else None)
