@@ -47,3 +47,38 @@ def exact_polytope_vertices(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def minkowski_brute_force(points_a: np.ndarray, points_b: np.ndarray) -> np.ndarray:
     """All pairwise sums of two point sets (no pruning), shape (p*q, d)."""
     return (points_a[:, None, :] + points_b[None, :, :]).reshape(-1, points_a.shape[1])
+
+
+def robustness_by_cvxpy(stance, com: np.ndarray) -> tuple[str, float]:
+    """The force-robustness SOCP written in cvxpy (solved on Clarabel through cvxpy's reduction).
+
+    The reference for :func:`feasibility.stance.robustness.force_robustness`, which builds the
+    same problem directly in Clarabel's conic form. Returns (cvxpy status, rho [N]).
+    """
+    import cvxpy as cp
+
+    required = stance.required_contact_wrench(np.asarray(com, dtype=float))
+    forces, rho, constraints = [], cp.Variable(), []
+    total_f, total_tau = 0, 0
+    for c in stance.contacts:
+        rotation = c.transform_contact_to_world.rotation
+        points = c.transform_contact_to_world.apply(c.force_points())
+        normal_sum = 0
+        for x in points:
+            f = cp.Variable(3)
+            local = rotation.T @ f
+            constraints.append(cp.SOC(c.friction * local[2] - rho * np.sqrt(1 + c.friction**2),
+                                      local[:2]))
+            total_f = total_f + f
+            total_tau = total_tau + cp.hstack([x[1] * f[2] - x[2] * f[1],
+                                               x[2] * f[0] - x[0] * f[2],
+                                               x[0] * f[1] - x[1] * f[0]])
+            normal_sum = normal_sum + local[2]
+            forces.append(f)
+        constraints.append(normal_sum >= c.fmin)
+        if c.fmax is not None:
+            constraints.append(normal_sum <= c.fmax)
+    constraints += [total_f == required[:3], total_tau == required[3:]]
+    problem = cp.Problem(cp.Maximize(rho), constraints)
+    problem.solve(solver=cp.CLARABEL)
+    return problem.status, (float(rho.value) if rho.value is not None else float("nan"))

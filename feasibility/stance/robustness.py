@@ -1,4 +1,4 @@
-r"""Force robustness with exact Coulomb cones: an SOCP on cvxpy + Clarabel (Del Prete et al. 2016).
+r"""Force robustness with exact Coulomb cones: an SOCP on Clarabel (Del Prete et al. 2016).
 
 In the spirit of Del Prete, Tonneau and Mansard (2016), "Fast algorithms to test robust static
 equilibrium for legged robots": the robustness rho [N] of a static stance is the largest force
@@ -22,9 +22,9 @@ says the stance cannot balance with exact cones by that much.
 Known answer: N equal point forces under a CoM over their centroid give
 rho = m g sin(atan mu) / N.
 
-This module is the only one in :mod:`feasibility` that uses cvxpy (imported on first use: it
-takes seconds to import); every cvxpy or Clarabel failure is re-raised as
-:class:`~feasibility.exceptions.SolverError`.
+The SOCP is built directly in Clarabel's conic form (one solver, built once per call, as the
+controller's wrench QP is); the tests check it against the same problem written in cvxpy. Every
+Clarabel failure is re-raised as :class:`~feasibility.exceptions.SolverError`.
 """
 
 from __future__ import annotations
@@ -33,9 +33,11 @@ import enum
 import time
 from dataclasses import dataclass
 
+import clarabel
 import numpy as np
 import numpy.typing as npt
 
+from feasibility.csc import dense_to_csc
 from feasibility.exceptions import InvalidInputError, SolverError
 from feasibility.spatial import skew
 from feasibility.stance.stance import Stance
@@ -55,13 +57,13 @@ class RobustnessStatus(enum.Enum):
     UNBOUNDED = "unbounded"  # internal stress without fmax makes rho arbitrarily large
 
 
-_STATUS = {
-    "optimal": RobustnessStatus.OPTIMAL,
-    "optimal_inaccurate": RobustnessStatus.OPTIMAL_INACCURATE,
-    "infeasible": RobustnessStatus.INFEASIBLE,
-    "infeasible_inaccurate": RobustnessStatus.INFEASIBLE,
-    "unbounded": RobustnessStatus.UNBOUNDED,
-    "unbounded_inaccurate": RobustnessStatus.UNBOUNDED,
+_STATUS = {  # Clarabel's status names; dual infeasibility is an unbounded primal
+    "Solved": RobustnessStatus.OPTIMAL,
+    "AlmostSolved": RobustnessStatus.OPTIMAL_INACCURATE,
+    "PrimalInfeasible": RobustnessStatus.INFEASIBLE,
+    "AlmostPrimalInfeasible": RobustnessStatus.INFEASIBLE,
+    "DualInfeasible": RobustnessStatus.UNBOUNDED,
+    "AlmostDualInfeasible": RobustnessStatus.UNBOUNDED,
 }
 
 
@@ -78,7 +80,7 @@ class ForceRobustness:
             (mu f_n - ||f_t||) / sqrt(1 + mu^2) [N], one (k_i,) array per contact, or None;
             their minimum is `value` at the optimum.
         names: contact names, in stance order.
-        seconds: wall time [s] (cvxpy build and Clarabel solve).
+        seconds: wall time [s] (build and Clarabel solve).
     """
 
     value: float
@@ -108,7 +110,7 @@ def force_robustness(
 
     Raises:
         InvalidInputError: bad CoM shape or a stance without contacts.
-        SolverError: if cvxpy or Clarabel fails (including Rust panics).
+        SolverError: if Clarabel fails (including Rust panics) or stops short of an answer.
     """
     del tolerances  # Clarabel's defaults (1e-8) are tighter than anything we report
     start = time.perf_counter()
@@ -161,38 +163,50 @@ def _solve_socp(*, basis: list[np.ndarray], mu: np.ndarray, total: np.ndarray,
                 moment: np.ndarray, per_contact: np.ndarray, required: np.ndarray,
                 fmin: np.ndarray, fmax: np.ndarray,
                 ) -> tuple[float, RobustnessStatus, np.ndarray | None]:
-    """The cvxpy adapter: build, solve on Clarabel, translate statuses and errors."""
-    import cvxpy as cp  # deferred: importing cvxpy takes seconds
+    """Build the SOCP in Clarabel's form, solve it once, translate statuses and errors.
 
+    Variables x = (f, rho), f (3k,) stacked in world axes; Clarabel minimises -rho subject to
+    A x + s = b with s in (zero cone: equilibrium, 6 rows) x (nonnegative cone: fmin, fmax
+    rows) x (one 3-D second-order cone per force point: s = (mu f_n - rho sqrt(1 + mu^2), f_t)).
+    """
     k = mu.shape[0]
+    n = 3 * k + 1
+    normal_rows = per_contact @ basis[2]
+    bounded = np.isfinite(fmax)
+    blocks_a = [np.hstack([total, np.zeros((3, 1))]), np.hstack([moment, np.zeros((3, 1))]),
+                np.hstack([-normal_rows, np.zeros((len(fmin), 1))]),
+                np.hstack([normal_rows[bounded], np.zeros((int(bounded.sum()), 1))])]
+    blocks_b = [required[:3], required[3:], -fmin, fmax[bounded]]
+    cones_a = np.zeros((3 * k, n))
+    cones_a[0::3, :-1] = -mu[:, None] * basis[2]
+    cones_a[0::3, -1] = np.sqrt(1.0 + mu**2)
+    cones_a[1::3, :-1] = -basis[0]
+    cones_a[2::3, :-1] = -basis[1]
+    a = np.vstack([*blocks_a, cones_a])
+    b = np.concatenate([*blocks_b, np.zeros(3 * k)])
+    q = np.zeros(n)
+    q[-1] = -1.0
+    cones = [clarabel.ZeroConeT(6), clarabel.NonnegativeConeT(len(fmin) + int(bounded.sum()))]
+    cones += [clarabel.SecondOrderConeT(3) for _ in range(k)]
+    settings = clarabel.DefaultSettings()
+    settings.verbose = False
     try:
-        f = cp.Variable(3 * k)
-        rho = cp.Variable()
-        normal = basis[2] @ f
-        tangential = cp.vstack([basis[0] @ f, basis[1] @ f])
-        constraints = [
-            cp.SOC(cp.multiply(mu, normal) - rho * np.sqrt(1.0 + mu**2), tangential, axis=0),
-            total @ f == required[:3],
-            moment @ f == required[3:],
-            per_contact @ normal >= fmin,
-        ]
-        bounded = np.isfinite(fmax)
-        if np.any(bounded):
-            constraints.append(per_contact[bounded] @ normal <= fmax[bounded])
-        problem = cp.Problem(cp.Maximize(rho), constraints)
-        problem.solve(solver=cp.CLARABEL)
-    except (KeyboardInterrupt, SystemExit):
-        raise
-    except BaseException as exc:  # cvxpy errors and Clarabel's Rust panics alike
-        raise SolverError(f"the robustness SOCP failed in cvxpy/Clarabel: {exc}") from exc
-    status = _STATUS.get(problem.status)
+        solution = clarabel.DefaultSolver(dense_to_csc(np.zeros((n, n))), q, dense_to_csc(a),
+                                          b, cones, settings).solve()
+    except BaseException as exc:  # Clarabel's Rust panics surface as BaseException subclasses
+        if isinstance(exc, KeyboardInterrupt | SystemExit):
+            raise
+        raise SolverError(f"the robustness SOCP failed in Clarabel: {exc}") from exc
+    name = str(solution.status).split(".")[-1]
+    status = _STATUS.get(name)
     if status is None:
-        raise SolverError(f"the robustness SOCP ended with cvxpy status {problem.status!r}")
+        raise SolverError(f"the robustness SOCP ended with Clarabel status {name!r}")
     if status is RobustnessStatus.UNBOUNDED:
         return np.inf, status, None
-    if status is RobustnessStatus.INFEASIBLE or f.value is None or rho.value is None:
-        return np.nan, RobustnessStatus.INFEASIBLE, None
-    return float(rho.value), status, np.array(f.value, dtype=float)
+    if status is RobustnessStatus.INFEASIBLE:
+        return np.nan, status, None
+    x = np.array(solution.x, dtype=float)
+    return float(x[-1]), status, x[:-1]
 
 
 def _read_only(array: np.ndarray) -> np.ndarray:

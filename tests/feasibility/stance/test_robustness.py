@@ -10,7 +10,8 @@ from feasibility.exceptions import InvalidInputError, SolverError
 from feasibility.spatial import Transform
 from feasibility.stance.robustness import RobustnessStatus, force_robustness
 from feasibility.stance.stance import Stance
-from tests.known_answers import INNER4, G, robustness_four_points
+from tests.known_answers import INNER4, TILTED_SCENES, G, robustness_four_points
+from tests.references import robustness_by_cvxpy
 
 REL = 1e-6  # Clarabel's accuracy on these problems, relative
 
@@ -103,17 +104,78 @@ def test_fmin_above_the_weight_is_infeasible():
 
 
 def test_solver_failures_become_solver_errors(monkeypatch):
-    """A failure inside cvxpy/Clarabel is re-raised as SolverError, the cause kept."""
-    import cvxpy
+    """A failure inside Clarabel (here a stand-in for a Rust panic) is a SolverError, cause kept."""
+    import clarabel
 
-    def boom(self, *args, **kwargs):
-        raise cvxpy.error.SolverError("Clarabel panicked")
+    class Panic(BaseException):
+        pass
 
-    monkeypatch.setattr(cvxpy.Problem, "solve", boom)
+    def boom(*args, **kwargs):
+        raise Panic("Clarabel panicked")
+
+    monkeypatch.setattr(clarabel, "DefaultSolver", boom)
     stance, com, _ = robustness_four_points()
-    with pytest.raises(SolverError, match="robustness SOCP failed in cvxpy/Clarabel") as info:
+    with pytest.raises(SolverError, match="robustness SOCP failed in Clarabel") as info:
         force_robustness(stance, com)
-    assert isinstance(info.value.__cause__, cvxpy.error.SolverError)
+    assert isinstance(info.value.__cause__, Panic)
+
+
+def test_clarabel_stopping_short_is_a_solver_error(monkeypatch):
+    """A status other than solved / infeasible / unbounded (e.g. MaxIterations) raises."""
+    import clarabel
+
+    real = clarabel.DefaultSettings
+
+    def one_iteration():
+        settings = real()
+        settings.max_iter = 1
+        return settings
+
+    monkeypatch.setattr(clarabel, "DefaultSettings", one_iteration)
+    stance, com, _ = robustness_four_points()
+    with pytest.raises(SolverError, match="Clarabel status 'MaxIterations'"):
+        force_robustness(stance, com)
+
+
+REFERENCE_STATUS = {"optimal": RobustnessStatus.OPTIMAL, "infeasible": RobustnessStatus.INFEASIBLE,
+                     "unbounded": RobustnessStatus.UNBOUNDED}
+
+
+def test_direct_clarabel_form_agrees_with_cvxpy_on_the_tilted_stances():
+    """Differential test: the same SOCP through cvxpy's reduction gives the same status and rho."""
+    for name, build in TILTED_SCENES.items():
+        stance, com = build(), np.array([0.05, 0.0, 0.8])
+        ours = force_robustness(stance, com)
+        status, rho = robustness_by_cvxpy(stance, com)
+        assert ours.status is REFERENCE_STATUS[status], name
+        if ours.status is RobustnessStatus.OPTIMAL:
+            assert ours.value == pytest.approx(rho, abs=1e-6 * stance.weight), name
+
+
+def test_direct_clarabel_form_agrees_with_cvxpy_on_random_stances():
+    """Random 1-5 point/rectangle stances with fmin, fmax and tilts: same status, same rho."""
+    rng = np.random.default_rng(18)
+    statuses = []
+    for _ in range(25):
+        contacts = []
+        for i in range(int(rng.integers(1, 6))):
+            pose = Transform.from_rpy(translation=rng.uniform(-0.4, 0.4, 3) * (1, 1, 0.5),
+                                      rpy=rng.uniform(-0.4, 0.4, 3) * (1, 1, 3))
+            fmax = None if rng.random() < 0.5 else float(rng.uniform(200, 900))
+            kind = dict(friction=float(rng.uniform(0.2, 1.0)), pyramid=INNER4,
+                        fmin=float(rng.uniform(0, 40)), fmax=fmax)
+            contacts.append(PointContact(f"p{i}", pose, **kind) if rng.random() < 0.5 else
+                            RectangleContact.centred(f"r{i}", pose, size=(0.1, 0.2), **kind))
+        stance = Stance(contacts, mass=float(rng.uniform(20, 70)))
+        com = np.r_[rng.uniform(-0.2, 0.2, 2), 0.8]
+        ours = force_robustness(stance, com)
+        status, rho = robustness_by_cvxpy(stance, com)
+        assert ours.status is REFERENCE_STATUS[status]
+        statuses.append(ours.status)
+        if ours.status is RobustnessStatus.OPTIMAL:
+            assert ours.value == pytest.approx(rho, abs=1e-6 * stance.weight)
+    assert statuses.count(RobustnessStatus.OPTIMAL) >= 5
+    assert len(set(statuses)) >= 2  # the draws reach more than one outcome
 
 
 def test_bad_com_is_rejected():
