@@ -1,5 +1,8 @@
 """The `stancelab` command: a Typer app with one thin module per command.
 
+Each command module imports only typer and the standard library at the top and the rest inside
+its function, so ``stancelab --help`` loads no numpy and each command loads only what it runs.
+
 Errors are handled here and only here: a :class:`~feasibility.exceptions.StancelabError` (bad
 input, IO, a numerical failure we detect) prints one line on stderr and exits 2; anything else is
 a bug in stancelab and exits 101 with its traceback.
@@ -16,7 +19,6 @@ from typer.core import TyperGroup
 from typer.exceptions import TyperException
 
 from cli.commands import check, convert, polygon, report, scenes, schema, validate, web
-from cli.console import print_error
 from cli.exit_codes import ExitCode
 from feasibility.exceptions import StancelabError
 
@@ -30,11 +32,15 @@ class _StancelabGroup(TyperGroup):
         try:
             return super().invoke(ctx)
         except StancelabError as exc:
+            from cli.console import print_error
+
             print_error(str(exc))
             raise typer.Exit(int(ExitCode.BAD_INPUT)) from None
         except (typer.Exit, typer.Abort, TyperException):  # exits and usage errors (exit 2)
             raise
         except Exception as exc:  # a bug: keep the traceback, distinct exit code
+            from cli.console import print_error
+
             traceback.print_exc(file=sys.stderr)
             print_error(f"internal error ({type(exc).__name__}); this is a bug in stancelab")
             raise typer.Exit(int(ExitCode.INTERNAL)) from None

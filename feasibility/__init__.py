@@ -1,4 +1,4 @@
-"""Stancelab's pure geometry and contact mechanics (numpy/scipy; no robot, no simulator, no I/O).
+"""Stancelab's geometry and contact mechanics (numpy, HiGHS, Clarabel; no robot, no sim, no I/O).
 
 - ``feasibility.polyhedra``: H/V polyhedra and our own double description method;
 - ``feasibility.contacts``: contact models (thesis 3.4) and the contact map (3.25);

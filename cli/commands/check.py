@@ -7,13 +7,7 @@ from typing import Annotated
 
 import typer
 
-from cli.console import stdout_console
 from cli.exceptions import CliInputError
-from cli.exit_codes import exit_code_for
-from cli.json_output import emit_json, evaluation_to_json
-from cli.text_output import print_evaluation
-from scenes import load_scene_reference
-from scenes.evaluation import evaluate_scene
 
 
 class Method(enum.StrEnum):
@@ -67,6 +61,13 @@ def check(
 
     Exit status: 0 feasible, 1 infeasible (or uncertain), 2 bad input.
     """
+    from cli.console import stdout_console
+    from cli.exit_codes import exit_code_for
+    from cli.json_output import emit_json, evaluation_to_json
+    from cli.text_output import print_evaluation
+    from scenes import load_scene_reference
+    from scenes.evaluation import evaluate_scene
+
     loaded = load_scene_reference(scene)
     if com is not None:
         loaded = loaded.with_com(parse_com(com))

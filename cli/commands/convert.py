@@ -11,14 +11,7 @@ from typing import Annotated
 
 import typer
 
-from cli.canonical_form import canonical_layout
-from cli.console import print_note
 from cli.exceptions import CliInputError
-from cli.exit_codes import ExitCode
-from cli.json_output import emit_text
-from cli.output_files import check_output_path, write_text_output
-from feasibility.exceptions import PolyhedronError
-from feasibility.polyhedra import HPolyhedron, format_cdd, h_to_v, parse_cdd, v_to_h
 
 
 def _read(path: Path) -> str:
@@ -51,6 +44,14 @@ def convert(
 
     Exit status: 0 converted, 1 the polyhedron is empty, 2 bad input.
     """
+    from cli.canonical_form import canonical_layout
+    from cli.console import print_note
+    from cli.exit_codes import ExitCode
+    from cli.json_output import emit_text
+    from cli.output_files import check_output_path, write_text_output
+    from feasibility.exceptions import PolyhedronError
+    from feasibility.polyhedra import HPolyhedron, format_cdd, h_to_v, parse_cdd, v_to_h
+
     if output is not None:
         check_output_path(output, force=force, inputs=(file,))
     try:

@@ -8,12 +8,6 @@ from typing import Annotated
 import typer
 
 from cli.commands.check import Method, library_method, parse_com
-from cli.console import print_note
-from cli.exit_codes import exit_code_for
-from cli.figures.polygon_figure import save_polygon_figure
-from cli.output_files import check_output_path
-from scenes import load_scene_reference
-from scenes.evaluation import evaluate_scene
 
 
 def polygon(
@@ -37,6 +31,13 @@ def polygon(
 
     Exit status: 0 feasible, 1 infeasible (the figure is written either way), 2 bad input.
     """
+    from cli.console import print_note
+    from cli.exit_codes import exit_code_for
+    from cli.figures.polygon_figure import save_polygon_figure
+    from cli.output_files import check_output_path
+    from scenes import load_scene_reference
+    from scenes.evaluation import evaluate_scene
+
     loaded = load_scene_reference(scene)
     inputs = [Path(loaded.file)] if Path(loaded.file).exists() else []
     check_output_path(output, force=force, inputs=inputs, suffixes=(".svg", ".png"))

@@ -11,24 +11,14 @@ from __future__ import annotations
 import enum
 import os
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
-from rich.progress import (
-    BarColumn,
-    MofNCompleteColumn,
-    Progress,
-    TextColumn,
-    TimeElapsedColumn,
-    TimeRemainingColumn,
-)
 
 from cli.commands.check import Method, library_method
-from cli.console import print_note, stderr_console, stdout_console
-from cli.exit_codes import ExitCode
-from cli.report.batch import BatchOptions, BatchResult, check_output_folder, run_batch
-from cli.report.executors import check_executor_options
-from cli.report.scene_job import JobSettings
+
+if TYPE_CHECKING:
+    from cli.report.batch import BatchOptions, BatchResult
 
 __all__ = ["Executor", "report", "run_with_progress", "summary_lines"]
 
@@ -69,6 +59,19 @@ def run_with_progress(scenes: list[str], options: BatchOptions) -> BatchResult:
     Raises:
         CliInputError: see :func:`cli.report.batch.run_batch`.
     """
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
+
+    from cli.console import print_note, stderr_console
+    from cli.report.batch import check_output_folder, run_batch
+    from cli.report.executors import check_executor_options
+
     check_output_folder(options.output)
     check_executor_options(options.executor, workers=options.workers,
                            scheduler=options.scheduler)
@@ -120,6 +123,11 @@ def report(
 
     Exit status: 0 all scenes done, 1 some scene failed, 2 bad input.
     """
+    from cli.console import stdout_console
+    from cli.exit_codes import ExitCode
+    from cli.report.batch import BatchOptions
+    from cli.report.scene_job import JobSettings
+
     settings = JobSettings(method=library_method(method), robustness=robustness,
                            validate=validate, duration=duration, posture_image=images)
     options = BatchOptions(output=output, settings=settings,

@@ -5,19 +5,13 @@ from __future__ import annotations
 from typing import Annotated
 
 import typer
-from rich.table import Table
-from rich.text import Text
-
-from cli.console import stdout_console
-from cli.json_output import emit_json, emit_text
-from feasibility.exceptions import InvalidInputError
-from scenes import list_library
-from scenes.library import library_path
-from scenes.robot_registry import read_robot_model, resolve_robot, robot_names
 
 
 def _robot_row(robot: str) -> tuple[str, float | None, str | None]:
     """(name, summed mass [kg], None), or (name, None, install line) for a missing extra."""
+    from feasibility.exceptions import InvalidInputError
+    from scenes.robot_registry import read_robot_model, resolve_robot
+
     try:
         return robot, read_robot_model(resolve_robot(robot)).mass, None
     except InvalidInputError as exc:
@@ -36,6 +30,15 @@ def scenes(
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
 ) -> None:
     """List the built-in scenes with their descriptions and sources."""
+    from rich.table import Table
+    from rich.text import Text
+
+    from cli.console import stdout_console
+    from cli.json_output import emit_json, emit_text
+    from scenes import list_library
+    from scenes.library import library_path
+    from scenes.robot_registry import robot_names
+
     if name is not None:
         emit_text(library_path(name).read_text(encoding="utf-8"))
         return

@@ -8,11 +8,6 @@ from typing import Annotated
 
 import typer
 
-from cli.console import print_note
-from cli.json_output import emit_text
-from cli.output_files import check_output_path, write_text_output
-from scenes import scene_json_schema
-
 
 def schema(
     *,
@@ -25,6 +20,11 @@ def schema(
     ] = False,
 ) -> None:
     """Print the JSON Schema of scene files (point your editor's YAML plugin at it)."""
+    from cli.console import print_note
+    from cli.json_output import emit_text
+    from cli.output_files import check_output_path, write_text_output
+    from scenes import scene_json_schema
+
     text = json.dumps(scene_json_schema(), indent=2) + "\n"
     if output is None:
         emit_text(text)

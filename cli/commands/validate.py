@@ -12,12 +12,6 @@ from typing import Annotated
 
 import typer
 
-from cli.console import print_note, stdout_console
-from cli.exit_codes import ExitCode
-from cli.json_output import emit_json
-from cli.output_files import check_output_path
-from scenes import load_scene_reference
-
 __all__ = ["validate"]
 
 
@@ -45,6 +39,11 @@ def validate(
     """Validate a stance in simulation. Exit status: 0 pass, 1 fail, 2 bad input."""
     from balance.sim.pushes import Push
     from balance.validate import ValidationSettings, validate_scene
+    from cli.console import print_note
+    from cli.exit_codes import ExitCode
+    from cli.json_output import emit_json
+    from cli.output_files import check_output_path
+    from scenes import load_scene_reference
 
     loaded = load_scene_reference(scene)
     for output, suffixes in ((plot, (".png", ".svg", ".pdf")), (video, (".mp4",))):
@@ -74,6 +73,8 @@ def validate(
 
 
 def _print_report(report) -> None:
+    from cli.console import stdout_console
+
     console = stdout_console()
     m = report.metrics
     console.print(f"scene {report.scene} on {report.robot}: {report.outcome.value.upper()}")

@@ -14,8 +14,6 @@ from typing import Annotated
 
 import typer
 
-from scenes import load_scene_reference
-
 
 def web(
     scene: Annotated[
@@ -37,6 +35,8 @@ def web(
 
     Prints the URL on stderr and serves until Ctrl-C.
     """
+    from scenes import load_scene_reference
+
     load_scene_reference(scene)  # raises SceneError: one stderr line, exit 2
     command = [sys.executable, "-m", "web", scene, "--port", str(port), "--host", host]
     command += [] if robustness else ["--no-robustness"]

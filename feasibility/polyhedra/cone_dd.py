@@ -15,12 +15,16 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
 from feasibility.exceptions import InvalidInputError, NumericalError
 from feasibility.polyhedra.cone_rays_by_lp import LpRaysAbandoned, rays_by_lp
 from feasibility.polyhedra.dd_row_insertion import RowInsertion
-from feasibility.polyhedra.subspaces import matrix_rank, null_space, orthonormal_range
+from feasibility.polyhedra.subspaces import (
+    matrix_rank,
+    null_space,
+    orthonormal_range,
+    pivoted_qr,
+)
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 
 __all__ = [
@@ -98,8 +102,8 @@ def _insertion_order(work: np.ndarray, start: np.ndarray) -> np.ndarray:
 
 def _initial_basis(rows: np.ndarray, dim: int, rel_tol: float) -> np.ndarray:
     """Pick `dim` well-conditioned, linearly independent rows by QR with column pivoting."""
-    _, r, perm = scipy.linalg.qr(rows.T, mode="economic", pivoting=True)
-    diag = np.abs(np.diag(r))
+    diag, perm = pivoted_qr(rows.T)
+    diag = np.abs(diag)
     if diag.size < dim or diag[dim - 1] <= rel_tol * max(1.0, float(diag[0])):
         raise NumericalError(
             "double description: could not find an independent starting basis "

@@ -29,7 +29,6 @@ ambiguity band of :class:`~feasibility.tolerances.Tolerances`; anything else rai
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg
 
 from feasibility.exceptions import NumericalError, SolverError
 from feasibility.lp import LpStatus, solve_lp
@@ -40,7 +39,7 @@ from feasibility.polyhedra.dd_row_insertion import (
     zero_band,
 )
 from feasibility.polyhedra.null_vectors import certify_rays
-from feasibility.polyhedra.subspaces import null_space
+from feasibility.polyhedra.subspaces import null_space, pivoted_qr
 from feasibility.tolerances import Tolerances
 
 __all__ = ["LpRaysAbandoned", "rays_by_lp"]
@@ -150,8 +149,8 @@ def _vertex_basis(work: np.ndarray, s: np.ndarray, u: np.ndarray) -> np.ndarray:
         free = null_space(np.vstack([work[tight], s]), 1e-9)
         if free.shape[1] == 0:
             # d - 1 independent tight rows: QR with pivoting on their transposes
-            _, r, perm = scipy.linalg.qr(work[tight].T, mode="economic", pivoting=True)
-            if tight.size < d - 1 or abs(r[d - 2, d - 2]) <= 1e-9 * abs(r[0, 0]):
+            diag, perm = pivoted_qr(work[tight].T)
+            if tight.size < d - 1 or abs(diag[d - 2]) <= 1e-9 * abs(diag[0]):
                 raise LpRaysAbandoned("section vertex: tight rows of rank < d - 1")
             return tight[perm[: d - 1]]
         direction = free[:, 0]

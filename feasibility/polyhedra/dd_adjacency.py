@@ -18,7 +18,6 @@ they share at least dim - 2 zero rows and either
 from __future__ import annotations
 
 import numpy as np
-import scipy.sparse
 
 __all__ = ["adjacent_pairs", "mark_row", "unpack_zero_sets", "word_count"]
 
@@ -174,8 +173,8 @@ def _algebraic_test(common: np.ndarray, others: np.ndarray, compact: np.ndarray,
         mask = unpack_zero_sets(common[start : start + step], n_rows)
         if mask.size <= _DENSE_GRAM:
             gram = mask.astype(float) @ outer
-        else:
-            gram = scipy.sparse.csr_matrix(mask, dtype=float) @ outer
+        else:  # one pair over very many rows: sum only its common rows' products
+            gram = np.stack([outer[row].sum(axis=0) for row in mask])
         eig = np.linalg.eigvalsh(gram.reshape(-1, dim, dim))
         level = eig[:, 2] / np.maximum(1.0, eig[:, -1])  # rank >= dim - 2 iff eig[2] > 0
         keep[start : start + step] = level > _RANK_POSITIVE  # eigenvalue error ~1e-16 |S|

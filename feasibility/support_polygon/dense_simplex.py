@@ -15,7 +15,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.linalg.blas import dger
 
 from feasibility.exceptions import NumericalError
 
@@ -49,14 +48,10 @@ def tableau(a: np.ndarray, b: np.ndarray, costs: np.ndarray, basis: np.ndarray) 
 def pivot(t: np.ndarray, basis: np.ndarray, r: int, j: int, entry: float | None = None) -> None:
     """Make column j basic in row r: one rank-1 update of the whole tableau, in place.
 
-    `entry` is T_rj if the caller has it. The update runs as BLAS dger on the Fortran-ordered
-    view t.T of a C-ordered tableau (one call instead of three numpy ones); should BLAS hand
-    back a copy instead (a tableau that is not C-contiguous), numpy does it.
+    `entry` is T_rj if the caller has it.
     """
     row = t[r] * (1.0 / (t[r, j] if entry is None else entry))
-    view = t.T
-    if dger(-1.0, row, t[:, j].copy(), a=view, overwrite_a=True) is not view:
-        t -= t[:, j, None] * row  # dger worked on a copy: t is unchanged so far
+    t -= np.multiply.outer(t[:, j], row)
     t[r] = row
     basis[r] = j
 

@@ -127,7 +127,7 @@ def test_exit_2_on_unknown_method(run_cli):
 
 def test_exit_101_on_an_internal_error(run_cli, monkeypatch):
     """A bug (any non-Stancelab exception) exits 101 and keeps the traceback on stderr."""
-    import cli.commands.check as check_module
+    import scenes.evaluation as check_module  # check imports evaluate_scene when it runs
 
     def broken(*args, **kwargs):
         raise RuntimeError("boom")

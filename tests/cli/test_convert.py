@@ -111,7 +111,7 @@ def test_never_writes_over_the_input(run_cli, tmp_path, cdd_dir):
 
 def test_exit_101_on_an_internal_error(run_cli, cdd_dir, monkeypatch):
     """A bug in the conversion exits 101 with a traceback."""
-    import cli.commands.convert as convert_module
+    import feasibility.polyhedra as convert_module  # convert imports h_to_v when it runs
 
     def broken(*args, **kwargs):
         raise IndexError("bug")

@@ -74,7 +74,7 @@ def test_missing_output_option_is_a_usage_error(run_cli):
 
 def test_exit_101_on_an_internal_error(run_cli, tmp_path, monkeypatch):
     """A bug while drawing exits 101 with a traceback."""
-    import cli.commands.polygon as polygon_module
+    import cli.figures.polygon_figure as polygon_module  # imported by the command as it runs
 
     def broken(*args, **kwargs):
         raise ZeroDivisionError("x")

@@ -47,7 +47,7 @@ def test_robots_lists_masses(run_cli):
 
 def test_exit_101_on_an_internal_error(run_cli, monkeypatch):
     """A bug in the listing exits 101."""
-    import cli.commands.scenes as scenes_module
+    import scenes as scenes_module  # the command imports list_library when it runs
 
     monkeypatch.setattr(scenes_module, "list_library", lambda: [None])
     assert run_cli("scenes").exit_code == 101

@@ -30,7 +30,7 @@ def test_output_file_and_overwrite_rules(run_cli, tmp_path):
 
 def test_exit_101_on_an_internal_error(run_cli, monkeypatch):
     """A bug while building the schema exits 101."""
-    import cli.commands.schema as schema_module
+    import scenes as schema_module  # schema imports scene_json_schema when it runs
 
     monkeypatch.setattr(schema_module, "scene_json_schema", lambda: {"x": object()})
     result = run_cli("schema")
