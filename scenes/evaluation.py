@@ -143,7 +143,7 @@ def _summary(scene_contact: SceneContact, contact: Contact) -> ContactSummary:
 def evaluate_scene(
     scene: Scene,
     *,
-    method: PolygonMethod = "slice",
+    method: PolygonMethod = "ray_shooting",
     robustness: bool = True,
     tolerances: Tolerances = DEFAULT_TOLERANCES,
 ) -> SceneEvaluation:
@@ -151,9 +151,9 @@ def evaluate_scene(
 
     Args:
         scene: the scene (use ``scene.with_com(...)`` to evaluate another CoM).
-        method: support polygon method: "slice" (3.53-3.56), "ray_shooting" (Bretl & Lall)
-            or "lp" (LP oracle).
-        robustness: also solve the force-robustness SOCP (the slowest step).
+        method: support polygon method: "ray_shooting" (Bretl & Lall, the default), "slice"
+            (3.53-3.56, the cross-check; docs/support-polygon.md) or "lp" (LP oracle).
+        robustness: also solve the force-robustness SOCP.
         tolerances: numerical tolerances for every step.
 
     Returns:

@@ -51,7 +51,7 @@ def check(
     ] = None,
     method: Annotated[
         Method, typer.Option("--method", help="Support polygon method (bretl = ray shooting).")
-    ] = Method.SLICE,
+    ] = Method.BRETL,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
     robustness: Annotated[
         bool, typer.Option("--robustness/--no-robustness", help="Solve the robustness SOCP.")

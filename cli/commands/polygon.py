@@ -22,7 +22,7 @@ def polygon(
     ] = None,
     method: Annotated[
         Method, typer.Option("--method", help="Support polygon method (bretl = ray shooting).")
-    ] = Method.SLICE,
+    ] = Method.BRETL,
     force: Annotated[
         bool, typer.Option("--force", help="Overwrite an existing output file.")
     ] = False,

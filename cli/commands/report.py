@@ -111,7 +111,7 @@ def report(
         "--scheduler", help="Dask scheduler address (default: a local cluster of --workers "
         "processes).")] = None,
     method: Annotated[Method, typer.Option(
-        "--method", help="Support polygon method (bretl = ray shooting).")] = Method.SLICE,
+        "--method", help="Support polygon method (bretl = ray shooting).")] = Method.BRETL,
     robustness: Annotated[bool, typer.Option(
         "--robustness/--no-robustness", help="Solve the robustness SOCP.")] = True,
     images: Annotated[bool, typer.Option(

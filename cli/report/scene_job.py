@@ -39,7 +39,7 @@ class JobSettings:
         posture_image: render the 3D posture image (MuJoCo, EGL).
     """
 
-    method: Literal["slice", "ray_shooting", "lp"] = "slice"
+    method: Literal["slice", "ray_shooting", "lp"] = "ray_shooting"
     robustness: bool = True
     validate: bool = False
     duration: float = 5.0

@@ -155,7 +155,9 @@ def test_com_option_overrides_the_scene(run_cli):
 @pytest.mark.parametrize("method", ["bretl", "lp"])
 def test_other_methods_agree_with_the_slice(run_cli, method):
     """Ray shooting (bretl) and the LP oracle find the slice's polygon area for lift-box."""
-    slice_doc = json.loads(run_cli("check", "lift-box", "--json", "--no-robustness").stdout)
+    slice_doc = json.loads(run_cli("check", "lift-box", "--json", "--no-robustness",
+                                   "--method", "slice").stdout)
+    assert slice_doc["method"] == "slice"
     other = json.loads(run_cli("check", "lift-box", "--json", "--no-robustness",
                                "--method", method).stdout)
     assert other["method"] == {"bretl": "ray_shooting", "lp": "lp"}[method]
