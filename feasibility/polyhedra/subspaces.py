@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 __all__ = ["matrix_rank", "null_space", "orthonormal_range", "pivoted_qr"]
@@ -42,31 +44,33 @@ def orthonormal_range(matrix: np.ndarray, rel_tol: float) -> np.ndarray:
 
 
 def pivoted_qr(matrix: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Householder QR with column pivoting (Businger-Golub), the choice LAPACK's dgeqp3 makes.
+    """QR with column pivoting (Businger-Golub), the choice LAPACK's dgeqp3 makes.
 
-    Each step moves the remaining column of largest residual norm to the front (the first on
-    ties), so the leading columns of the permutation are a well-conditioned independent subset.
+    Each step takes the remaining column of largest residual norm (the first on ties) and
+    removes its direction from the others (Gram-Schmidt, applied twice for orthogonality), so
+    the leading columns of the permutation are a well-conditioned independent subset and
+    |R_kk| is the residual norm of the k-th pivot.
 
     Returns:
-        (diagonal of R, shape (min(m, n),), nonincreasing in magnitude; the column
-        permutation, shape (n,)). R itself and Q are not formed.
+        (|diagonal of R|, shape (min(m, n),), nonincreasing; the column permutation, shape
+        (n,)). R itself and Q are not formed.
     """
-    a = np.array(matrix, dtype=float, copy=True)
-    m, n = a.shape
-    perm = np.arange(n)
+    rest = np.array(matrix, dtype=float, copy=True)
+    m, n = rest.shape
+    order: list[int] = []
     diag = np.zeros(min(m, n))
+    norms = (rest * rest).sum(axis=0)
     for k in range(min(m, n)):
-        rest = a[k:, k:]
-        p = k + int(np.argmax(np.einsum("ij,ij->j", rest, rest)))
-        a[:, [k, p]] = a[:, [p, k]]
-        perm[[k, p]] = perm[[p, k]]
-        x = a[k:, k]
-        alpha = float(np.linalg.norm(x))
-        if alpha == 0.0:
+        p = int(norms.argmax())
+        if norms[p] <= 0.0:
             break  # the remaining columns are zero: so is the rest of R's diagonal
-        v = x.copy()
-        v[0] += alpha if x[0] >= 0 else -alpha
-        v /= np.linalg.norm(v)
-        a[k:, k:] -= 2.0 * np.outer(v, v @ a[k:, k:])
-        diag[k] = a[k, k]
-    return diag, perm
+        diag[k] = math.sqrt(norms[p])
+        q = rest[:, p] / diag[k]
+        rest -= q[:, None] * (q @ rest)
+        rest -= q[:, None] * (q @ rest)  # reorthogonalise ("twice is enough")
+        order.append(p)
+        norms = (rest * rest).sum(axis=0)
+        norms[order] = -1.0
+    taken = np.zeros(n, dtype=bool)
+    taken[order] = True
+    return diag, np.concatenate([np.array(order, dtype=np.intp), np.flatnonzero(~taken)])
