@@ -38,8 +38,8 @@ from balance.sim.pushes import Push
 from balance.sim.trajectory import Trajectory
 from balance.sim.world_builder import AttachedMass, SoftGround, World, build_world
 from feasibility.exceptions import InvalidInputError
+from scenes.contacts import RectangleSceneContact
 from scenes.scene import Scene
-from scenes.to_stance import contact_from_scene
 
 __all__ = ["Outcome", "PreparedRun", "ValidationReport", "ValidationSettings",
            "clip_to_robot_sole", "prepare_validation", "robot_scene", "validate_scene"]
@@ -241,7 +241,8 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
 def _sole_frame(contact, profile: RobotProfile):
     """The robot's rectangle frame under a rectangle scene contact, or None."""
     frame = profile.frame(contact_frame_name(contact))
-    if contact.type != "rectangle" or frame.kind != "rectangle" or frame.extent_x is None:
+    if (not isinstance(contact, RectangleSceneContact) or frame.kind != "rectangle"
+            or frame.extent_x is None):
         return None
     return frame
 
@@ -261,7 +262,7 @@ def clip_to_robot_sole(contact, profile: RobotProfile):
     ey = (max(y0, frame.extent_y[0]), min(y1, frame.extent_y[1]))
     if (ex, ey) == ((x0, x1), (y0, y1)):
         return contact
-    return dataclasses.replace(contact, size=None, extent_x=ex, extent_y=ey)
+    return contact.with_extent(ex, ey)
 
 
 def robot_scene(scene: Scene, robot: str | None = None) -> Scene:
@@ -281,7 +282,7 @@ def _effective_contact(contact, profile: RobotProfile, notes: list[str], margin:
     by `margin` [m] on each side where it stays wider than 2 `margin`.
     """
     if _sole_frame(contact, profile) is None:
-        return contact_from_scene(contact)
+        return contact.to_contact()
     clipped = clip_to_robot_sole(contact, profile)
     ex, ey = clipped.rectangle_extent
     if clipped is not contact:
@@ -290,8 +291,8 @@ def _effective_contact(contact, profile: RobotProfile, notes: list[str], margin:
         ex, ey = (ex[0] + margin, ex[1] - margin), (ey[0] + margin, ey[1] - margin)
         notes.append(f"contact {contact.name!r}: the controller keeps its CoP {margin * 1e3:g} mm "
                      "inside the rectangle's edges")
-        clipped = dataclasses.replace(contact, size=None, extent_x=ex, extent_y=ey)
-    return contact_from_scene(clipped)
+        clipped = clipped.with_extent(ex, ey)
+    return clipped.to_contact()
 
 
 def _outcome(metrics: RunMetrics, trajectory: Trajectory, settings: ValidationSettings,

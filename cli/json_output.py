@@ -27,7 +27,6 @@ from typing import Any
 
 from feasibility.verdict import Verdict
 from scenes.evaluation import SceneEvaluation
-from scenes.scene import DEFAULT_RECTANGLE_MODEL
 
 __all__ = ["emit_json", "emit_text", "evaluation_to_json", "is_feasible"]
 
@@ -94,13 +93,12 @@ def _contact_json(summary: Any) -> dict[str, Any]:
     contact = summary.scene_contact
     return {
         "name": contact.name,
-        "type": contact.type,
+        "type": contact.kind,
         "link": contact.link,
         "friction": contact.friction,
         "pyramid": {"kind": contact.pyramid.kind, "edges": contact.pyramid.edges,
                     "default": contact.pyramid_is_default},
-        "model": ((contact.model or DEFAULT_RECTANGLE_MODEL)
-                  if contact.type == "rectangle" else None),
+        "model": contact.model_name(),
         "fmin": contact.fmin,
         "fmax": contact.fmax,
         "faces": summary.n_faces,

@@ -10,7 +10,6 @@ from rich.text import Text
 
 from feasibility.verdict import Verdict
 from scenes.evaluation import ContactSummary, SceneEvaluation
-from scenes.scene import DEFAULT_RECTANGLE_MODEL
 
 __all__ = ["print_evaluation"]
 
@@ -54,9 +53,9 @@ def _contacts_table(evaluation: SceneEvaluation) -> Table:
         table.add_column(header, justify=justify)  # type: ignore[arg-type]
     for summary in evaluation.contacts:
         c = summary.scene_contact
-        model = (c.model or DEFAULT_RECTANGLE_MODEL) if c.type == "rectangle" else "-"
+        model = c.model_name() or "-"
         fmax = "-" if c.fmax is None else f"{c.fmax:.0f}"
-        table.add_row(c.name, c.type, f"{c.friction:.3g}", _pyramid(summary), model,
+        table.add_row(c.name, c.kind, f"{c.friction:.3g}", _pyramid(summary), model,
                       f"{c.fmin:.0f}", fmax, str(summary.n_faces), str(summary.n_generators))
     return table
 

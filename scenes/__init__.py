@@ -4,6 +4,13 @@ Evaluating a scene with the whole feasibility pipeline is :func:`scenes.evaluati
 (kept out of this facade so that ``import scenes`` does not load the solvers).
 """
 
+from scenes.contacts import (
+    DEFAULT_PYRAMID,
+    PointSceneContact,
+    PolygonSceneContact,
+    RectangleSceneContact,
+    SceneContact,
+)
 from scenes.exceptions import SceneError, SceneEvaluationError
 from scenes.json_schema import scene_json_schema
 from scenes.library import (
@@ -15,12 +22,15 @@ from scenes.library import (
 from scenes.load import load_scene, scene_from_data, scene_from_text
 from scenes.robot_registry import robot_names
 from scenes.save import save_scene, scene_to_data, scene_to_yaml
-from scenes.scene import DEFAULT_PYRAMID, Scene, SceneContact, SceneLoad
+from scenes.scene import Scene, SceneLoad
 from scenes.to_stance import scene_to_stance
 
 __all__ = [
     "DEFAULT_PYRAMID",
     "LibraryEntry",
+    "PointSceneContact",
+    "PolygonSceneContact",
+    "RectangleSceneContact",
     "Scene",
     "SceneContact",
     "SceneError",

@@ -36,8 +36,9 @@ from feasibility.support_polygon import (
 )
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 from feasibility.verdict import Verdict
+from scenes.contacts import SceneContact
 from scenes.exceptions import SceneError, SceneEvaluationError
-from scenes.scene import Scene, SceneContact
+from scenes.scene import Scene
 from scenes.to_stance import scene_to_stance
 
 __all__ = [

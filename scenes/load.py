@@ -16,13 +16,13 @@ from typing import Any
 import yaml
 from pydantic import ValidationError
 
-from feasibility.contacts import PyramidSpec
 from feasibility.exceptions import InvalidInputError
+from scenes.contacts import contact_from_entry
 from scenes.exceptions import SceneError
 from scenes.pymanoid_json import is_pymanoid_stance, pymanoid_to_scene_data
 from scenes.robot_registry import read_robot_model, resolve_robot
-from scenes.scene import DEFAULT_GRAVITY, DEFAULT_PYRAMID, Scene, SceneContact, SceneLoad
-from scenes.schema import ContactModel, SceneModel
+from scenes.scene import DEFAULT_GRAVITY, Scene, SceneLoad
+from scenes.schema import SceneModel
 from scenes.to_stance import scene_to_stance
 from scenes.validation_errors import describe_value, first_problem
 
@@ -167,7 +167,8 @@ def scene_from_data(
                              _unknown_link(contact.link, str(model.robot), frames))
     scene = Scene(
         name=model.name,
-        contacts=tuple(_scene_contact(c) for c in model.contacts),
+        contacts=tuple(contact_from_entry(c, file=file, path=f"contacts[{i}]")
+                       for i, c in enumerate(model.contacts)),
         mass=mass,
         mass_from_robot=mass_from_robot,
         com=_tuple(model.com),
@@ -211,29 +212,3 @@ def _unknown_link(link: str, robot: str, frames: frozenset[str]) -> str:
 
 def _tuple(values: list[float] | None) -> Any:
     return None if values is None else tuple(float(v) for v in values)
-
-
-def _scene_contact(model: ContactModel) -> SceneContact:
-    pyramid = DEFAULT_PYRAMID
-    if model.pyramid is not None:
-        pyramid = PyramidSpec(kind=model.pyramid.kind, edges=model.pyramid.edges)
-    extent = model.extent
-    return SceneContact(
-        name=model.name,
-        type=model.type,
-        position=_tuple(model.position),
-        quat_wxyz=_tuple(model.orientation),
-        rpy=_tuple(model.rpy),
-        friction=model.friction,
-        pyramid=pyramid,
-        pyramid_is_default=model.pyramid is None,
-        model=model.model,
-        size=_tuple(model.size),
-        extent_x=_tuple(extent.x) if extent is not None else None,
-        extent_y=_tuple(extent.y) if extent is not None else None,
-        vertices=(tuple(_tuple(v) for v in model.vertices)
-                  if model.vertices is not None else None),
-        fmin=model.fmin,
-        fmax=model.fmax,
-        link=model.link,
-    )

@@ -1,7 +1,8 @@
 """Scene -> YAML, round-trip stable: ``load_scene(save_scene(s, p)) == s``.
 
-Saved files are explicit: every contact's pyramid is written out (also when the source relied on
-the default), and nothing is written over an existing file unless the caller asks.
+Saved files are explicit: every contact's pyramid and rectangle model is written out (also when
+the source relied on the default), and nothing is written over an existing file unless the
+caller asks.
 """
 
 from __future__ import annotations
@@ -13,8 +14,9 @@ from typing import Any
 
 import yaml
 
+from scenes.contacts import SceneContact
 from scenes.exceptions import SceneError
-from scenes.scene import DEFAULT_GRAVITY, Scene, SceneContact
+from scenes.scene import DEFAULT_GRAVITY, Scene
 
 __all__ = ["save_scene", "scene_to_data", "scene_to_yaml"]
 
@@ -25,22 +27,19 @@ def _contact_data(contact: SceneContact) -> dict[str, Any]:
     data: dict[str, Any] = {"name": contact.name}
     if contact.link is not None:
         data["link"] = contact.link
-    data["type"] = contact.type
+    data["type"] = contact.kind
     data["position"] = list(contact.position)
     if contact.rpy is not None:
         data["rpy"] = list(contact.rpy)
     elif contact.quat_wxyz is not None:
         data["orientation"] = list(contact.quat_wxyz)
-    if contact.size is not None:
-        data["size"] = list(contact.size)
-    if contact.extent_x is not None and contact.extent_y is not None:
-        data["extent"] = {"x": list(contact.extent_x), "y": list(contact.extent_y)}
-    if contact.vertices is not None:
-        data["vertices"] = [list(v) for v in contact.vertices]
+    geometry = contact.geometry_data()
+    model = geometry.pop("model", None)
+    data.update(geometry)
     data["friction"] = contact.friction
     data["pyramid"] = {"kind": contact.pyramid.kind, "edges": contact.pyramid.edges}
-    if contact.model is not None:
-        data["model"] = contact.model
+    if model is not None:
+        data["model"] = model
     data["fmin"] = contact.fmin
     if contact.fmax is not None:
         data["fmax"] = contact.fmax

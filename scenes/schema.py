@@ -84,8 +84,9 @@ class ContactModel(_Model):
         description="Polygon vertices [[x, y], ...] [m] in the contact frame, convex and "
         "counter-clockwise seen from the normal.",
     )
-    friction: StrictFloat = Field(
-        ge=0.0, description="Coulomb friction coefficient mu (>= 0); 0 on a point contact means "
+    friction: StrictFloat = Field(  # >= 0 is checked by SceneContact.problems, the one place
+        json_schema_extra={"minimum": 0.0},
+        description="Coulomb friction coefficient mu (>= 0); 0 on a point contact means "
         "normal force only (3.44).",
     )
     pyramid: PyramidModel | None = Field(

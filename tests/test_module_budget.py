@@ -39,3 +39,20 @@ def test_contact_family_one_class_per_module() -> None:
                    and obj.__module__ == module.__name__]
         assert len(classes) == 1, path
         assert _snake(classes[0].__name__) == path.stem
+
+
+def test_scene_contact_family_one_class_per_module() -> None:
+    """Each scene-contact kind has its module, named after its class, and its file ``type``."""
+    from scenes.contacts import CONTACT_KINDS, SceneContact
+
+    models = sorted((REPO / "scenes" / "contacts").glob("*_scene_contact.py"))
+    assert len(models) == len(CONTACT_KINDS) == 3
+    for path in models:
+        module = importlib.import_module(f"scenes.contacts.{path.stem}")
+        classes = [obj for _, obj in inspect.getmembers(module, inspect.isclass)
+                   if issubclass(obj, SceneContact) and obj is not SceneContact
+                   and obj.__module__ == module.__name__]
+        assert len(classes) == 1, path
+        assert _snake(classes[0].__name__) == path.stem
+        assert CONTACT_KINDS[classes[0].kind] is classes[0]
+        assert path.stem == f"{classes[0].kind}_scene_contact"

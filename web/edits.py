@@ -15,8 +15,16 @@ from typing import Any, Literal
 
 from feasibility.contacts.friction_pyramid import PyramidSpec
 from feasibility.exceptions import StancelabError
+from scenes.contacts import (
+    CONTACT_KINDS,
+    DEFAULT_RECTANGLE_MODEL,
+    PolygonSceneContact,
+    RectangleSceneContact,
+    SceneContact,
+)
+from scenes.contacts.rectangle_scene_contact import extent_of_size, size_problem
 from scenes.exceptions import SceneError
-from scenes.scene import Scene, SceneContact, SceneLoad
+from scenes.scene import Scene, SceneLoad
 from scenes.to_stance import scene_to_stance
 
 __all__ = [
@@ -74,7 +82,7 @@ class MoveContact:
 
 @dataclass(frozen=True)
 class SetContactField:
-    """Set one property of contact `name` (units as in :class:`~scenes.scene.SceneContact`).
+    """Set one property of contact `name` (units as in :class:`~scenes.contacts.SceneContact`).
 
     Attributes:
         name: the contact.
@@ -171,50 +179,65 @@ def parse_vertices(text: str) -> tuple[tuple[float, float], ...] | EditRejected:
     return tuple(out)
 
 
-def _replace_contact(scene: Scene, name: str, **changes: Any) -> Scene:
-    contacts = tuple(dataclasses.replace(c, **changes) if c.name == name else c
-                     for c in scene.contacts)
+def _replace_contact(scene: Scene, name: str, edited: SceneContact) -> Scene:
+    contacts = tuple(edited if c.name == name else c for c in scene.contacts)
     return dataclasses.replace(scene, contacts=contacts)
 
 
-def _type_changes(contact: SceneContact, new_type: str) -> dict[str, Any]:
-    if new_type not in ("rectangle", "point", "polygon"):
+def _as_kind(contact: SceneContact, new_type: str) -> SceneContact:
+    """`contact` rebuilt as another kind, with the geometry a new contact of that kind gets."""
+    if new_type not in CONTACT_KINDS:
         raise SceneError("<edit>", "type", f"must be one of point, polygon, rectangle, got "
                          f"{new_type!r}")
-    changes: dict[str, Any] = {"type": new_type, "size": None, "extent_x": None,
-                               "extent_y": None, "vertices": None, "model": None}
+    common = contact.common_fields()
     if new_type == "rectangle":
-        changes["size"] = NEW_RECTANGLE_SIZE
-        changes["model"] = contact.model or "thesis"
-        if changes["model"] == "thesis" and contact.pyramid.edges != 4:
-            changes["pyramid"] = PyramidSpec(kind=contact.pyramid.kind, edges=4)
-    elif new_type == "polygon":
-        changes["vertices"] = NEW_POLYGON_VERTICES
-    return changes
+        if contact.pyramid.edges != 4:  # the default (thesis) model needs 4 edges
+            common["pyramid"] = PyramidSpec(kind=contact.pyramid.kind, edges=4)
+        return RectangleSceneContact.centred(size=NEW_RECTANGLE_SIZE, **common)
+    if new_type == "polygon":
+        return PolygonSceneContact(vertices=NEW_POLYGON_VERTICES, **common)
+    return CONTACT_KINDS[new_type](**common)
 
 
-def _field_changes(contact: SceneContact, field: str, value: Any) -> dict[str, Any]:
+def _edited_contact(contact: SceneContact, path: str, field: str, value: Any) -> SceneContact:
+    """`contact` with one field set; `path` (``contacts[i]``) names it in messages."""
     if field == "type":
-        return _type_changes(contact, str(value))
+        return _as_kind(contact, str(value))
+    if field in ("size", "vertices", "model") and field not in contact.geometry_keys:
+        problem = (f"only a rectangle takes a model, this contact is a {contact.kind}"
+                   if field == "model" else f"a {contact.kind} contact takes no {field}")
+        raise SceneError("<edit>", f"{path}.{field}", problem)
     if field in _NUMBER_FIELDS:
-        return {field: float(value)}
-    if field == "fmax":
-        return {"fmax": None if value is None else float(value)}
-    if field == "size":
-        return {"size": (float(value[0]), float(value[1])), "extent_x": None, "extent_y": None}
-    if field == "vertices":
-        return {"vertices": tuple((float(x), float(y)) for x, y in value)}
-    if field == "pyramid_kind":
-        return {"pyramid": PyramidSpec(kind=value, edges=contact.pyramid.edges),
-                "pyramid_is_default": False}
-    if field == "pyramid_edges":
-        return {"pyramid": PyramidSpec(kind=contact.pyramid.kind, edges=int(value)),
-                "pyramid_is_default": False}
-    if field == "model":
-        return {"model": value}
-    if field == "link":
-        return {"link": value or None}
-    raise SceneError("<edit>", "field", f"unknown contact field {field!r}")
+        changes: dict[str, Any] = {field: float(value)}
+    elif field == "fmax":
+        changes = {"fmax": None if value is None else float(value)}
+    elif field == "size":
+        size = (float(value[0]), float(value[1]))
+        problem = size_problem(size)
+        if problem is not None:
+            raise SceneError("<edit>", f"{path}.{problem[0]}", problem[1])
+        extent_x, extent_y = extent_of_size(size)
+        changes = {"extent_x": extent_x, "extent_y": extent_y}
+    elif field == "vertices":
+        changes = {"vertices": tuple((float(x), float(y)) for x, y in value)}
+    elif field == "pyramid_kind":
+        changes = {"pyramid": PyramidSpec(kind=value, edges=contact.pyramid.edges),
+                   "pyramid_is_default": False}
+    elif field == "pyramid_edges":
+        changes = {"pyramid": PyramidSpec(kind=contact.pyramid.kind, edges=int(value)),
+                   "pyramid_is_default": False}
+    elif field == "model":
+        changes = {"model": value or DEFAULT_RECTANGLE_MODEL}
+    elif field == "link":
+        changes = {"link": value or None}
+    else:
+        raise SceneError("<edit>", "field", f"unknown contact field {field!r}")
+    return dataclasses.replace(contact, **changes)
+
+
+def _index(scene: Scene, name: str) -> int:
+    scene.contact(name)
+    return next(i for i, c in enumerate(scene.contacts) if c.name == name)
 
 
 def _apply(scene: Scene, edit: Edit) -> Scene:  # noqa: PLR0911 - one branch per edit type
@@ -222,11 +245,13 @@ def _apply(scene: Scene, edit: Edit) -> Scene:  # noqa: PLR0911 - one branch per
         scene.contact(edit.name)
         norm = sum(v * v for v in edit.quat_wxyz) ** 0.5
         quat = tuple(float(v) / norm for v in edit.quat_wxyz) if norm > 0 else (1.0, 0, 0, 0)
-        return _replace_contact(scene, edit.name, rpy=None, quat_wxyz=quat,
-                                position=tuple(float(v) for v in edit.position))
+        moved = dataclasses.replace(scene.contact(edit.name), rpy=None, quat_wxyz=quat,
+                                    position=tuple(float(v) for v in edit.position))
+        return _replace_contact(scene, edit.name, moved)
     if isinstance(edit, SetContactField):
-        changes = _field_changes(scene.contact(edit.name), edit.field, edit.value)
-        return _replace_contact(scene, edit.name, **changes)
+        path = f"contacts[{_index(scene, edit.name)}]"
+        edited = _edited_contact(scene.contact(edit.name), path, edit.field, edit.value)
+        return _replace_contact(scene, edit.name, edited)
     if isinstance(edit, AddContact):
         return dataclasses.replace(scene, contacts=(*scene.contacts, edit.contact))
     if isinstance(edit, RemoveContact):

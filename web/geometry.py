@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
-from scenes.scene import SceneContact
+from scenes.contacts import SceneContact
 
 __all__ = [
     "CONE_HEIGHT",
@@ -35,7 +35,7 @@ def patch_outline(contact: SceneContact) -> np.ndarray:
 
     A point contact is drawn as a small 12-gon of radius :data:`POINT_PATCH_RADIUS`.
     """
-    if contact.type == "point":
+    if not contact.has_area:
         angles = np.linspace(0.0, 2 * np.pi, 12, endpoint=False)
         return POINT_PATCH_RADIUS * np.column_stack([np.cos(angles), np.sin(angles)])
     return contact.outline_in_contact_frame()

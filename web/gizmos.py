@@ -12,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-from scenes.scene import SceneContact
+from scenes.contacts import SceneContact
 from web.edits import MoveContact
 
 __all__ = [

@@ -1,7 +1,7 @@
 """The numbers the app redraws on every edit: support polygon, CoM margin, force robustness.
 
 :class:`LiveAnalyzer` is owned by one session (no shared state). It caches the feasibility
-contact built for each :class:`~scenes.scene.SceneContact` (a frozen, hashable value), so a
+contact built for each :class:`~scenes.contacts.SceneContact` (a frozen, hashable value), so a
 gizmo drag rebuilds only the contact that moved; the polygon uses the fast ray-shooting method
 (Bretl & Lall) by default. Robustness (an SOCP) is computed separately, off the drag path.
 """
@@ -24,8 +24,8 @@ from feasibility.support_polygon import (
     compute_support_polygon,
 )
 from feasibility.verdict import Verdict
-from scenes.scene import Scene, SceneContact
-from scenes.to_stance import contact_from_scene
+from scenes.contacts import SceneContact
+from scenes.scene import Scene
 
 __all__ = ["LiveAnalysis", "LiveAnalyzer"]
 
@@ -76,7 +76,7 @@ class LiveAnalyzer:
             if contact is None:
                 if len(self._contacts) >= _CACHE_LIMIT:
                     self._contacts.clear()
-                contact = contact_from_scene(scene_contact)
+                contact = scene_contact.to_contact()
                 self._contacts[scene_contact] = contact
             contacts.append(contact)
         loads = [ExternalLoad(ld.name, ld.point, ld.wrench) for ld in scene.loads]

@@ -13,7 +13,8 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from scenes.scene import Scene, SceneContact
+from scenes.contacts import SceneContact
+from scenes.scene import Scene
 from web.geometry import PATCH_THICKNESS, fan_mesh, patch_outline, pyramid_mesh, slab_mesh
 from web.gizmos import contact_node
 from web.robot_meshes import RobotMeshes

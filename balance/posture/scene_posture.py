@@ -9,7 +9,8 @@ from balance.dynamics.robot_model import RobotModel
 from balance.posture.frame_pose_task import FramePoseTask
 from balance.posture.solve_posture import PostureResult, solve_posture
 from feasibility.spatial import Transform
-from scenes.scene import Scene, SceneContact
+from scenes.contacts import SceneContact
+from scenes.scene import Scene
 
 __all__ = ["contact_frame_name", "default_com_target", "solve_scene_posture"]
 
@@ -22,26 +23,19 @@ def contact_frame_name(contact: SceneContact) -> str:
 def default_com_target(scene: Scene, *, height: float) -> np.ndarray:
     """Return the scene's ``com`` [m], world frame, or the most robust point of its polygon.
 
-    The most robust point is the Chebyshev centre of the static support polygon (Sec. 3.6), at
-    `height` [m] above the mean contact height; when the polygon cannot be computed, the mean of
-    the contact positions.
+    Without a ``com``, the target is the mean of the contact positions, `height` [m] above
+    their mean height.
     """
     if scene.com is not None:
         return np.array(scene.com, dtype=float)
     positions = np.array([c.position for c in scene.contacts], dtype=float)
     centre = positions.mean(axis=0)
-    try:
-        from balance.sim.polygon_centre import support_polygon_centre
-
-        centre[:2] = support_polygon_centre(scene)
-    except Exception:  # noqa: BLE001 - any failure falls back to the contacts' mean
-        pass
     return np.array([centre[0], centre[1], positions[:, 2].mean() + height])
 
 
 def _yaw_of(contacts: tuple[SceneContact, ...]) -> float:
     headings = [c.transform_contact_to_world.rotation[:, 0] for c in contacts
-                if c.type != "point" and abs(c.transform_contact_to_world.rotation[2, 2]) > 0.9]
+                if c.has_area and abs(c.transform_contact_to_world.rotation[2, 2]) > 0.9]
     if not headings:
         return 0.0
     mean = np.mean(headings, axis=0)
@@ -68,7 +62,7 @@ def solve_scene_posture(scene: Scene, robot: RobotModel, *,
     for contact in scene.contacts:
         frame = contact_frame_name(contact)
         robot.frame_id(frame)
-        mode = "normal" if contact.type == "point" else "pose"
+        mode = "pose" if contact.has_area else "normal"
         tasks.append(FramePoseTask(frame, contact.transform_contact_to_world, mode=mode))
     standing = profile.standing_vector(robot.joint_names)
     robot.update(robot.configuration(base_position=[0, 0, profile.base_height],
@@ -76,7 +70,7 @@ def solve_scene_posture(scene: Scene, robot: RobotModel, *,
     com_height = float(robot.com()[2])
     target = (default_com_target(scene, height=com_height) if com_target is None
               else np.array(com_target, dtype=float))
-    feet = [c for c in scene.contacts if c.type != "point"] or list(scene.contacts)
+    feet = [c for c in scene.contacts if c.has_area] or list(scene.contacts)
     centre = np.mean([c.position for c in feet], axis=0)
     yaw = _yaw_of(scene.contacts)
     quat = np.array([np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)])

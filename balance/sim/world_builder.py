@@ -98,7 +98,7 @@ def _add_surface(spec: mujoco.MjSpec, contact, soft: SoftGround | None, *, padde
     geom.pos = transform.apply(np.array([[0.0, 0.0, -_SURFACE_HALF_THICKNESS]]))[0]
     geom.quat = matrix_to_quat_wxyz(transform.rotation)
     friction = contact.friction
-    if contact.type == "point":
+    if not contact.has_area:
         friction = max(friction, POINT_SURFACE_FRICTION)
     geom.friction = [friction, 0.005, 0.0001]
     geom.priority = 2
@@ -119,7 +119,7 @@ def _add_robot_pad(spec: mujoco.MjSpec, profile: RobotProfile, contact, frame_na
     pad = spec.body(frame.body).add_geom()
     pad.name = f"contact_pad:{contact.name}"
     to_body = frame.transform_frame_to_body
-    if contact.type == "point":
+    if not contact.has_area:
         pad.type = mujoco.mjtGeom.mjGEOM_SPHERE
         pad.size = [_HAND_SPHERE, 0, 0]
         centre = np.zeros(2)
@@ -200,7 +200,7 @@ def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
     lowest = np.inf
     for contact in scene.contacts:
         frame = profile.frame(frame_of[contact.name])
-        padded = contact.type == "point" or frame.kind != "rectangle"
+        padded = not contact.has_area or frame.kind != "rectangle"
         _add_surface(spec, contact, soft.get(contact.name), padded=padded)
         lowest = min(lowest, float(np.min(contact.outline_world()[:, 2])))
         if padded:

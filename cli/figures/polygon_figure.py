@@ -58,7 +58,7 @@ def _draw_contacts(ax: Axes, evaluation: SceneEvaluation) -> None:
     for contact in evaluation.scene.contacts:
         world = contact.outline_world()
         centre = world[:, :2].mean(axis=0)
-        if contact.type == "point":
+        if not contact.has_area:
             ax.plot(*centre, marker="s", color="0.25", markersize=6, linestyle="none")
         else:
             patch = PolygonPatch(world[:, :2], closed=True, facecolor="0.85", edgecolor="0.25",

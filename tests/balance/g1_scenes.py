@@ -7,7 +7,13 @@ from __future__ import annotations
 
 import math
 
-from scenes.scene import DEFAULT_PYRAMID, Scene, SceneContact, SceneLoad
+from scenes.contacts import (
+    DEFAULT_PYRAMID,
+    PointSceneContact,
+    RectangleSceneContact,
+    SceneContact,
+)
+from scenes.scene import Scene, SceneLoad
 
 G1_MASS = 33.341142
 SCALE = G1_MASS / 76.4
@@ -17,7 +23,7 @@ SOLE_Y = (-0.025, 0.025)
 
 def feet(*, fmin: float = 0.0, friction: float = 0.7) -> tuple[SceneContact, SceneContact]:
     """Both feet flat on the ground at y = +-0.1 m."""
-    return tuple(SceneContact(name=f"{side}_foot", link=f"{side}_foot", type="rectangle",
+    return tuple(RectangleSceneContact(name=f"{side}_foot", link=f"{side}_foot",
                               position=(0.0, y, 0.0), extent_x=SOLE_X, extent_y=SOLE_Y,
                               friction=friction, pyramid=DEFAULT_PYRAMID, model="thesis",
                               fmin=fmin)
@@ -33,7 +39,7 @@ def flat_feet_scene(com_x: float) -> Scene:
 def hand_on_wall_scene() -> Scene:
     """Exp. 1: feet (fmin 50 N scaled) plus the right hand, a frictionless point contact
     (3.44) on a wall to the right (normal +y), fmin 20 N scaled."""
-    hand = SceneContact(name="right_hand", link="right_hand", type="point",
+    hand = PointSceneContact(name="right_hand", link="right_hand",
                         position=(0.15, -0.33, 0.85), rpy=(-math.pi / 2, 0.0, 0.0),
                         friction=0.0, pyramid=DEFAULT_PYRAMID, fmin=20.0 * SCALE)
     return Scene(name="g1-hand-on-wall", contacts=(*feet(fmin=50.0 * SCALE, friction=0.5657),

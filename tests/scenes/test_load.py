@@ -7,6 +7,7 @@ import pytest
 
 from feasibility.exceptions import StancelabError
 from scenes import DEFAULT_PYRAMID, SceneError, load_scene, scene_from_text
+from scenes.contacts import DEFAULT_RECTANGLE_MODEL
 from scenes.library import library_path
 
 MINIMAL = """\
@@ -30,7 +31,8 @@ def test_minimal_scene_gets_the_documented_defaults():
     assert contact.pyramid == DEFAULT_PYRAMID
     assert (contact.pyramid.kind, contact.pyramid.edges) == ("inner", 4)
     assert contact.pyramid_is_default is True
-    assert contact.model is None and contact.fmin == 0.0 and contact.fmax is None
+    assert contact.model == DEFAULT_RECTANGLE_MODEL == "thesis"  # resolved once, at load
+    assert contact.fmin == 0.0 and contact.fmax is None
     assert contact.transform_contact_to_world.rotation.tolist() == [[1, 0, 0], [0, 1, 0],
                                                                      [0, 0, 1]]
 
@@ -97,7 +99,7 @@ def test_json_file_in_our_format(tmp_path):
     path.write_text('{"name": "j", "mass": 10, "contacts": [{"name": "p", "type": "point", '
                     '"position": [0, 0, 0], "friction": 0.3}]}')
     scene = load_scene(path)
-    assert scene.name == "j" and scene.contacts[0].type == "point"
+    assert scene.name == "j" and scene.contacts[0].kind == "point"
 
 
 def test_scene_error_is_a_stancelab_error_with_its_parts():

@@ -29,7 +29,7 @@ def test_pymanoid_stance_is_read_unchanged(tmp_path):
     assert scene.name == "double"
     assert scene.mass == 62.0 and scene.com == (0.0, 0.0, 0.9)
     left = scene.contact("left_foot")
-    assert left.type == "rectangle" and left.size == (0.24, 0.13)
+    assert left.kind == "rectangle" and left.size == (0.24, 0.13)
     assert left.model == "corners" and left.fmin == 0.0 and left.friction == 0.5
     assert (left.pyramid.kind, left.pyramid.edges) == ("inner", 4)
     assert left.position == (0.20, 0.15, 0.1)

@@ -8,7 +8,7 @@ import pytest
 from feasibility.contacts import PointContact, PolygonContact, RectangleContact
 from feasibility.exceptions import InvalidInputError
 from scenes import SceneError, scene_from_text, scene_to_stance
-from scenes import to_stance as to_stance_module
+from scenes.contacts import point_scene_contact as point_module
 
 TEXT = """\
 name: mix
@@ -81,7 +81,7 @@ def test_a_contact_model_rejection_names_the_contact(monkeypatch):
     def reject(*args, **kwargs):
         raise InvalidInputError("friction must be >= 0, got -1")
 
-    monkeypatch.setattr(to_stance_module, "PointContact", reject)
+    monkeypatch.setattr(point_module, "PointContact", reject)
     with pytest.raises(SceneError) as info:
         scene_to_stance(scene)
     assert str(info.value) == "<scene>: contacts[1]: friction must be >= 0, got -1"

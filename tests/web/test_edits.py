@@ -81,9 +81,9 @@ def test_type_switches_reset_geometry(flat) -> None:
     """Switching to a point clears size and model; back to a rectangle restores both."""
     point = apply_edit(flat, SetContactField("left_foot", "type", "point"))
     contact = point.contact("left_foot")
-    assert (contact.type, contact.size, contact.model) == ("point", None, None)
+    assert contact.kind == "point" and not contact.has_area
     rect = apply_edit(point, SetContactField("left_foot", "type", "rectangle")).contact("left_foot")
-    assert (rect.type, rect.size, rect.model) == ("rectangle", (0.2, 0.1), "thesis")
+    assert (rect.kind, rect.size, rect.model) == ("rectangle", (0.2, 0.1), "thesis")
 
 
 def test_last_contact_cannot_be_removed(flat) -> None:

@@ -7,7 +7,8 @@ from typing import Any
 
 import numpy as np
 
-from scenes.scene import Scene, SceneContact
+from scenes.contacts import PolygonSceneContact, RectangleSceneContact, SceneContact
+from scenes.scene import Scene
 from web.edits import (
     AddContact,
     EditRejected,
@@ -21,12 +22,12 @@ from web.panels.stance_panel import SessionLike
 
 __all__ = ["ContactPanel", "format_vertices", "new_contact_name"]
 
-_MODELS = ("thesis", "corners", "(none)")
+_MODELS = ("thesis", "corners")
 
 
 def format_vertices(contact: SceneContact) -> str:
     """Polygon vertices as the text field shows them: ``"x, y; x, y; ..."`` [m]."""
-    if contact.vertices is None:
+    if not isinstance(contact, PolygonSceneContact):
         return ""
     return "; ".join(f"{x:g}, {y:g}" for x, y in contact.vertices)
 
@@ -91,8 +92,7 @@ class ContactPanel:
         user(self.friction, lambda: self._set("friction", self.friction.value))
         user(self.pyramid_kind, lambda: self._set("pyramid_kind", self.pyramid_kind.value))
         user(self.pyramid_edges, lambda: self._set("pyramid_edges", int(self.pyramid_edges.value)))
-        user(self.model, lambda: self._set("model", None if self.model.value == "(none)"
-                                           else self.model.value))
+        user(self.model, lambda: self._set("model", self.model.value))
         user(self.fmin, lambda: self._set("fmin", self.fmin.value))
         user(self.fmax, self._fmax_edited)
         user(self.vertices, self._vertices_edited)
@@ -147,15 +147,15 @@ class ContactPanel:
         if self.selected.value not in names:
             self.selected.value = names[0]
         contact = scene.contact(self.selected.value)
-        self.type.value = contact.type
+        self.type.value = contact.kind
         self.position.value = tuple(float(v) for v in contact.position)
-        is_rectangle = contact.type == "rectangle"
-        self.size.visible = self.model.visible = is_rectangle
-        self.vertices.visible = contact.type == "polygon"
-        if is_rectangle:
-            (x0, x1), (y0, y1) = contact.rectangle_extent
-            self.size.value = (x1 - x0, y1 - y0)
-            self.model.value = contact.model or "thesis"
+        self.size.visible = "size" in contact.geometry_keys
+        self.model.visible = contact.model_name() is not None
+        self.vertices.visible = "vertices" in contact.geometry_keys
+        if isinstance(contact, RectangleSceneContact):
+            self.size.value = contact.size
+        if contact.model_name() is not None:
+            self.model.value = contact.model_name()
         self.vertices.value = format_vertices(contact)
         self.friction.value = float(contact.friction)
         self.pyramid_kind.value = contact.pyramid.kind

@@ -67,7 +67,7 @@ def test_library_scene_has_a_g1_posture(entry) -> None:
         target = contact.transform_contact_to_world
         assert np.linalg.norm(pose.translation - target.translation) < POSITION_TOLERANCE, \
             contact.name
-        if contact.type == "point":
+        if not contact.has_area:
             cosine = float(pose.rotation[:, 2] @ target.rotation[:, 2])
             assert np.arccos(np.clip(cosine, -1.0, 1.0)) < ANGLE_TOLERANCE, contact.name
         else:

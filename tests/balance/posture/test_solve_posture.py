@@ -29,7 +29,7 @@ def test_library_postures_reach_their_contacts(robot: RobotModel, name: str) -> 
         pose = robot.frame_transform(frame)
         target = contact.transform_contact_to_world
         assert np.linalg.norm(pose.translation - target.translation) < 1e-3
-        if contact.type != "point":
+        if contact.has_area:
             rotation_error = pose.rotation.T @ target.rotation
             assert np.arccos(np.clip((np.trace(rotation_error) - 1) / 2, -1, 1)) < 1e-2
     assert np.linalg.norm(robot.com()[:2] - np.array(scene.com[:2])) < 3e-3

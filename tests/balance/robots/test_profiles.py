@@ -12,7 +12,8 @@ from balance.robots import builtin_profile
 from balance.robots.torque_motors import load_spec_with_torque_motors
 from balance.sim.pushes import Push
 from balance.validate import Outcome, ValidationSettings, validate_scene
-from scenes.scene import DEFAULT_PYRAMID, Scene, SceneContact
+from scenes.contacts import DEFAULT_PYRAMID, RectangleSceneContact
+from scenes.scene import Scene
 from tests.balance.robot_params import robot_params
 
 
@@ -60,7 +61,7 @@ def test_unknown_frames_and_robots_are_reported() -> None:
 
 def test_apollo_holds_flat_double_support_with_a_push() -> None:
     """Apollo (80.9 kg) stands on its soles 0.2 m apart and absorbs a 10 N·s lateral push."""
-    feet = tuple(SceneContact(name=f"{side}_foot", link=f"{side}_foot", type="rectangle",
+    feet = tuple(RectangleSceneContact(name=f"{side}_foot", link=f"{side}_foot",
                               position=(0.0, y, 0.0), extent_x=(-0.1, 0.1),
                               extent_y=(-0.0425, 0.0425), friction=0.7, pyramid=DEFAULT_PYRAMID,
                               model="thesis")

@@ -16,9 +16,10 @@ from balance.robots import builtin_profile
 from balance.robots.torque_motors import load_spec_with_torque_motors
 from balance.sim.pushes import Push
 from balance.validate import Outcome, ValidationSettings, validate_scene
+from scenes.contacts import DEFAULT_PYRAMID, PointSceneContact, RectangleSceneContact
 from scenes.load import load_scene
 from scenes.robot_registry import resolve_robot
-from scenes.scene import DEFAULT_PYRAMID, Scene, SceneContact
+from scenes.scene import Scene
 from tests.balance.mujoco_geoms import body_geoms
 from tests.balance.robot_params import assert_holds_double_support, require_robot
 from tests.conftest import REPO
@@ -129,12 +130,12 @@ def test_talos_leans_on_a_wall_with_its_gripper() -> None:
     the right at 1 m height with f_min = 20 N: Talos holds for 1 s with the hand pressing
     >= 20 N and neither hand nor feet slipping."""
     require_robot("talos")
-    feet = tuple(SceneContact(name=f"{side}_foot", link=f"{side}_foot", type="rectangle",
+    feet = tuple(RectangleSceneContact(name=f"{side}_foot", link=f"{side}_foot",
                               position=(0.0, y, 0.0), extent_x=(-0.105, 0.105),
                               extent_y=(-0.065, 0.065), friction=0.7, pyramid=DEFAULT_PYRAMID,
                               model="thesis")
                  for side, y in (("left", 0.1), ("right", -0.1)))
-    hand = SceneContact(name="right_hand", link="right_hand", type="point",
+    hand = PointSceneContact(name="right_hand", link="right_hand",
                         position=(0.0, -0.6, 1.0), rpy=(-np.pi / 2, 0.0, 0.0), friction=0.0,
                         pyramid=DEFAULT_PYRAMID, fmin=20.0)
     scene = Scene(name="talos-hand-on-wall", contacts=(*feet, hand), mass=90.272192,
