@@ -17,6 +17,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from bench import (  # noqa: E402
     bench_cwc_conversion,
+    bench_pipeline,
     bench_startup,
     bench_support_polygon,
     bench_web_update,
@@ -59,6 +60,10 @@ def main() -> None:
         print("goal polygon: not measured (pypoman missing)")
     print()
     print(bench_web_update.report(bench_web_update.run()))
+    print()
+    pipeline = bench_pipeline.run()
+    print(bench_pipeline.report(pipeline))
+    print("\n".join(bench_pipeline.goal_lines(pipeline)))
     print()
     startup = bench_startup.run()
     print(bench_startup.report(startup))

@@ -1,0 +1,150 @@
+"""P(A, b) against the wrench cone alone, and `check`'s default path against its parts.
+
+Goals (issue 18, goal 1): P(A, b) (``build_stance_wrench_set``: force limits fmin > 0 and fmax
+included) within 2x the time of the contact wrench cone of the same contacts alone (the same
+call with fmin = 0 and no fmax), and within 50 ms for 4 contacts; ``evaluate_scene`` with its
+default method (the whole `check` analysis: P(A, b), polygon, (3.51) check, robustness SOCP,
+loads) within 1.5x the time of the ray-shooting polygon plus P(A, b). Inputs: every library
+scene and seeded random 1-8 contact stances (rectangles with fmin > 0 and fmax, points,
+polygons; tilted, non-coplanar). Times: the minimum over rounds, every quantity timed in each
+round.
+
+Run: .venv/bin/python bench/bench_pipeline.py
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from bench.scenes import INNER4  # noqa: E402
+from feasibility.contacts import PointContact, PolygonContact, RectangleContact  # noqa: E402
+from feasibility.spatial import Transform  # noqa: E402
+from feasibility.stance.stance import Stance  # noqa: E402
+from feasibility.stance.wrench_set import build_stance_wrench_set  # noqa: E402
+from feasibility.support_polygon import compute_support_polygon  # noqa: E402
+
+RATIO_GOAL = 2.0
+FOUR_CONTACT_MS = 50.0
+DEFAULT_PATH_GOAL = 1.5
+
+
+def random_stance(seed: int, n: int, *, limits: bool = True) -> Stance:
+    """n contacts around a 0.6 m box: rectangles (fmin > 0, fmax), points and polygons.
+
+    With ``limits=False`` the same contacts without fmin and fmax (their wrench cone).
+    """
+    rng = np.random.default_rng(seed)
+    contacts = []
+    for i in range(n):
+        pose = Transform.from_rpy(translation=(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3),
+                                               rng.uniform(0.0, 0.4)),
+                                  rpy=(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3),
+                                       rng.uniform(-np.pi, np.pi)))
+        common = {"friction": float(rng.uniform(0.4, 0.9)), "pyramid": INNER4}
+        fmin, fmax = float(rng.uniform(5, 30)), float(rng.uniform(300, 800))
+        bounds = {"fmin": fmin, "fmax": fmax} if limits else {}
+        kind = i % 3
+        if kind == 0:
+            contacts.append(RectangleContact.centred(f"rect{i}", pose, size=(0.2, 0.1),
+                                                     **bounds, **common))
+        elif kind == 1:
+            contacts.append(PointContact(f"point{i}", pose, **common))
+        else:
+            angles = np.sort(rng.uniform(0, 2 * np.pi, 5))
+            outline = 0.06 * np.c_[np.cos(angles), np.sin(angles)]
+            contacts.append(PolygonContact(f"poly{i}", pose, vertices=outline,
+                                           **({"fmin": fmin} if limits else {}), **common))
+    return Stance(contacts, mass=60.0)
+
+
+def _best(fn, rounds: int) -> float:
+    best = np.inf
+    for _ in range(rounds):
+        start = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - start)
+    return best * 1e3
+
+
+def _inputs():
+    """(label, stance, the same stance without force limits, scene or None) per input."""
+    from scenes import list_library, load_library_scene, scene_to_stance
+
+    for entry in list_library():
+        scene = load_library_scene(entry.name)
+        free = replace(scene, contacts=tuple(replace(c, fmin=0.0, fmax=None)
+                                             for c in scene.contacts))
+        yield entry.name, scene_to_stance(scene), scene_to_stance(free), scene
+    for n in range(1, 9):
+        yield (f"random {n} contacts", random_stance(n, n), random_stance(n, n, limits=False),
+               None)
+
+
+def run(*, rounds: int = 3) -> list[dict]:
+    """One row per input: times [ms] of the cone, P(A, b), ray shooting and the default path."""
+    from scenes.evaluation import evaluate_scene
+
+    rows = []
+    for label, stance, cone_stance, scene in _inputs():
+        row = {"input": label, "contacts": len(stance.contacts)}
+        try:
+            row["cone"] = _best(lambda s=cone_stance: build_stance_wrench_set(s), rounds)
+            row["P"] = _best(lambda s=stance: build_stance_wrench_set(s), rounds)
+            row["ray"] = _best(lambda s=stance: compute_support_polygon(s), rounds)
+            if scene is not None:
+                row["default"] = _best(lambda s=scene: evaluate_scene(s), rounds)
+        except Exception as exc:  # noqa: BLE001 (a benchmark row records any failure)
+            row["error"] = f"{type(exc).__name__}: {exc}"
+        rows.append(row)
+    return rows
+
+
+def report(rows: list[dict]) -> str:
+    """The table: times [ms] and the two ratios of goal 1."""
+    lines = ["P(A, b) and check's default path (min over rounds, ms; P/cone = P(A, b) over the "
+             "cone of the same contacts without force limits; default/(ray+P) = evaluate_scene "
+             "over ray shooting + P(A, b))",
+             f"{'input':26s} {'n':>2s} {'cone':>8s} {'P(A,b)':>8s} {'P/cone':>7s} {'ray':>7s} "
+             f"{'default':>8s} {'def/(ray+P)':>11s}"]
+    for r in rows:
+        if "error" in r:
+            lines.append(f"{r['input']:26s} {r['contacts']:2d} ERROR {r['error']}")
+            continue
+        default = r.get("default")
+        ratio = "" if default is None else f"{default / (r['ray'] + r['P']):11.2f}"
+        lines.append(f"{r['input']:26s} {r['contacts']:2d} {r['cone']:8.1f} {r['P']:8.1f} "
+                     f"{r['P'] / r['cone']:7.2f} {r['ray']:7.2f} "
+                     f"{'' if default is None else f'{default:8.1f}':>8s} {ratio}")
+    return "\n".join(lines)
+
+
+def goal_lines(rows: list[dict]) -> list[str]:
+    """Goal 1's three conditions, MET / MISSED."""
+    ok = [r for r in rows if "error" not in r]
+    ratios = [r["P"] / r["cone"] for r in ok]
+    four = [r["P"] for r in ok if r["contacts"] == 4]
+    paths = [r["default"] / (r["ray"] + r["P"]) for r in ok if "default" in r]
+    failed = len(rows) - len(ok)
+    return [
+        f"goal P(A, b) <= {RATIO_GOAL}x the cone alone: worst {max(ratios):.2f}x, median "
+        f"{float(np.median(ratios)):.2f}x over {len(ok)} stances ({failed} failed): "
+        f"{'MET' if max(ratios) <= RATIO_GOAL and not failed else 'MISSED'}",
+        f"goal P(A, b) <= {FOUR_CONTACT_MS:.0f} ms for 4 contacts: worst {max(four):.1f} ms: "
+        f"{'MET' if max(four) <= FOUR_CONTACT_MS else 'MISSED'}",
+        f"goal check's default path <= {DEFAULT_PATH_GOAL}x ray shooting + P(A, b): worst "
+        f"{max(paths):.2f}x on the library: "
+        f"{'MET' if max(paths) <= DEFAULT_PATH_GOAL else 'MISSED'}",
+    ]
+
+
+if __name__ == "__main__":
+    table = run()
+    print(report(table))
+    print("\n".join(goal_lines(table)))
