@@ -2,7 +2,7 @@
 
 Both solvers read a CSC matrix as ``data``, ``indices`` (row of each entry), ``indptr`` (where
 each column starts) and ``shape``; Clarabel reads them off any object with those attributes, so
-:mod:`feasibility` needs no scipy.sparse (whose import costs more than the problems we solve).
+:mod:`feasibility` needs no scipy.sparse (docs/start-up.md).
 """
 
 from __future__ import annotations

@@ -2,8 +2,8 @@
 
 The problem is passed to HiGHS exactly as :func:`scipy.optimize.linprog` (method "highs") passes
 it (rows ``-inf <= A_ub x <= b_ub`` and ``b_eq <= A_eq x <= b_eq``, one column-wise matrix, dual
-simplex, presolve on), without importing scipy.optimize, whose import alone takes longer than
-every LP of a ``stancelab check``. The tests compare the two on the same problems.
+simplex, presolve on), so :mod:`feasibility` needs no scipy (docs/start-up.md); the tests
+compare the two on the same problems.
 """
 
 from __future__ import annotations
