@@ -18,6 +18,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from bench import (  # noqa: E402
     bench_cwc_conversion,
     bench_pipeline,
+    bench_report,
+    bench_small_polyhedra,
     bench_startup,
     bench_support_polygon,
     bench_web_update,
@@ -61,6 +63,10 @@ def main() -> None:
     print()
     print(bench_web_update.report(bench_web_update.run()))
     print()
+    small, skip = bench_small_polyhedra.run()
+    print(bench_small_polyhedra.report(small, skip))
+    print("\n".join(bench_small_polyhedra.goal_lines(small)))
+    print()
     pipeline = bench_pipeline.run()
     print(bench_pipeline.report(pipeline))
     print("\n".join(bench_pipeline.goal_lines(pipeline)))
@@ -68,6 +74,8 @@ def main() -> None:
     startup = bench_startup.run()
     print(bench_startup.report(startup))
     print("\n".join(bench_startup.goal_lines(startup)))
+    print()
+    print(bench_report.report(bench_report.run()))
 
 
 if __name__ == "__main__":

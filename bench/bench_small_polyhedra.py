@@ -1,0 +1,101 @@
+"""Per-call cost on small polyhedra: d-cubes and cross-polytopes, ours against pycddlib.
+
+Goal (issue 18, goal 3): H->V and V->H of d-cubes and cross-polytopes up to 8-D within 2x
+pycddlib's floating-point time (the 1-2 contact cones are in bench_cwc_conversion.py). Both
+directions of both families: H->V of the cube (2d facets, 2^d vertices) and of the
+cross-polytope (2^d facets, 2d vertices); V->H of the cube's vertices. Times: the minimum over
+repeats [ms], ours and cdd interleaved.
+
+Run: .venv/bin/python bench/bench_small_polyhedra.py
+"""
+
+from __future__ import annotations
+
+import itertools
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from bench import peers  # noqa: E402
+from feasibility.polyhedra import HPolyhedron, VPolyhedron, h_to_v, v_to_h  # noqa: E402
+
+GOAL = 2.0
+
+
+def _best_pair(ours, theirs, repeats: int = 7) -> tuple[float, float]:
+    ours()
+    theirs()
+    a = b = np.inf
+    for _ in range(repeats):
+        start = time.perf_counter()
+        ours()
+        a = min(a, time.perf_counter() - start)
+        start = time.perf_counter()
+        theirs()
+        b = min(b, time.perf_counter() - start)
+    return a * 1e3, b * 1e3
+
+
+def run(dims: tuple[int, ...] = (3, 4, 5, 6, 7, 8)) -> tuple[list[dict], str]:
+    """One row per (family, direction, dimension): ours, cdd [ms] and the ratio."""
+    cdd, note = peers.cdd()
+    if cdd is None:
+        return [], note
+
+    def cdd_h_to_v(h: HPolyhedron):
+        mat = cdd.matrix_from_array(np.hstack([h.b[:, None], -h.A]),
+                                    rep_type=cdd.RepType.INEQUALITY)
+        return cdd.copy_generators(cdd.polyhedron_from_matrix(mat))
+
+    def cdd_v_to_h(v: VPolyhedron):
+        mat = cdd.matrix_from_array(np.hstack([np.ones((v.vertices.shape[0], 1)), v.vertices]),
+                                    rep_type=cdd.RepType.GENERATOR)
+        return cdd.copy_inequalities(cdd.polyhedron_from_matrix(mat))
+
+    rows = []
+    for d in dims:
+        signs = np.array(list(itertools.product([-1.0, 1.0], repeat=d)))
+        cube = HPolyhedron(np.vstack([np.eye(d), -np.eye(d)]), np.ones(2 * d))
+        cross = HPolyhedron(signs, np.ones(signs.shape[0]))
+        corners = VPolyhedron(signs)
+        cases = [("cube", "H->V", lambda h=cube: h_to_v(h), lambda h=cube: cdd_h_to_v(h)),
+                 ("cross-polytope", "H->V", lambda h=cross: h_to_v(h),
+                  lambda h=cross: cdd_h_to_v(h)),
+                 ("cube", "V->H", lambda v=corners: v_to_h(v), lambda v=corners: cdd_v_to_h(v))]
+        for family, direction, ours, theirs in cases:
+            a, b = _best_pair(ours, theirs)
+            rows.append({"family": family, "direction": direction, "dim": d, "ours": a,
+                         "cdd": b, "ratio": a / b})
+    return rows, ""
+
+
+def report(rows: list[dict], note: str) -> str:
+    """The table, or the skip note."""
+    if not rows:
+        return note
+    lines = ["Small polyhedra (min over repeats, ms; ratio = ours / cdd)",
+             f"{'family':16s} {'dir':5s} {'d':>2s} {'ours':>8s} {'cdd':>8s} {'ratio':>7s}"]
+    lines += [f"{r['family']:16s} {r['direction']:5s} {r['dim']:2d} {r['ours']:8.2f} "
+              f"{r['cdd']:8.2f} {r['ratio']:7.2f}" for r in rows]
+    return "\n".join(lines)
+
+
+def goal_lines(rows: list[dict]) -> list[str]:
+    """Goal 3 on the cubes and cross-polytopes, MET / MISSED."""
+    if not rows:
+        return ["goal small polyhedra: not measured (pycddlib missing)"]
+    worst = max(rows, key=lambda r: r["ratio"])
+    return [f"goal small polyhedra, ours/cdd <= {GOAL} on d-cubes and cross-polytopes "
+            f"3-{max(r['dim'] for r in rows)}-D: worst {worst['ratio']:.1f} ({worst['family']} "
+            f"{worst['direction']} {worst['dim']}-D): "
+            f"{'MET' if worst['ratio'] <= GOAL else 'MISSED'}"]
+
+
+if __name__ == "__main__":
+    table, skip = run()
+    print(report(table, skip))
+    print("\n".join(goal_lines(table)))
