@@ -28,6 +28,7 @@ import numpy as np
 
 from balance.control.gains import McbGains
 from balance.control.mcb_controller import InteractionTask, McbController, SupportTask
+from balance.control.mpc_setup import ComStep, locked_inertia_controller
 from balance.dynamics.robot_model import RobotModel
 from balance.posture.scene_posture import contact_frame_name, solve_scene_posture
 from balance.robots import resolve_profile
@@ -45,6 +46,8 @@ __all__ = ["Outcome", "PreparedRun", "ValidationReport", "ValidationSettings",
            "clip_to_robot_sole", "prepare_validation", "robot_scene", "validate_scene"]
 
 DEFAULT_ROBOT = "g1"
+CONTROLLERS = ("mcb", "li-mpc", "li-mpc-reduced")
+"""The balancing controllers `validate` runs (docs/controllers.md says when to pick which)."""
 
 
 class Outcome(enum.Enum):
@@ -76,6 +79,9 @@ class ValidationSettings:
         schedule: schedule(t, controller) before each step (moving set points).
         sole_margin: the controller's rectangle contacts are shrunk by this [m] on each side
             (CoP kept off the sole's edge; see the module docstring).
+        controller: "mcb" (6.1), "li-mpc" (8.2, the locked-inertia cQP-MPC) or
+            "li-mpc-reduced" (8.2.2, later steps' resultant in P(A, b)); see docs/controllers.md.
+        com_step: a step in the CoM set point (the MPCs preview it over their horizon).
     """
 
     duration: float = 5.0
@@ -92,8 +98,13 @@ class ValidationSettings:
     timestep: float = 0.001
     sole_margin: float = 0.005
     schedule: Callable[[float, McbController], None] | None = field(default=None, compare=False)
+    controller: str = "mcb"
+    com_step: ComStep | None = None
 
     def __post_init__(self) -> None:
+        if self.controller not in CONTROLLERS:
+            raise InvalidInputError(f"--controller must be one of {', '.join(CONTROLLERS)}, got "
+                                    f"{self.controller!r}")
         if not self.duration > 0.0:
             raise InvalidInputError(f"duration must be > 0, got {self.duration}")
         if not 0.0 < self.timestep <= 0.01:
@@ -113,6 +124,8 @@ class PreparedRun:
     controller: McbController
     posture_residuals: Mapping[str, float]
     notes: list[str]
+    contacts: tuple = ()
+    """The feasibility contacts the controller constrains (clipped, sole margin applied)."""
 
 
 @dataclass(frozen=True)
@@ -225,15 +238,23 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         raise InvalidInputError(f"soft contacts {sorted(unknown)} are not contacts of the scene")
     world = build_world(scene, profile, posture.qpos, frame_of=frame_of, soft=soft,
                         attached=attached, timestep=settings.timestep)
-    supports = [SupportTask.from_contact(_effective_contact(c, profile, notes,
-                                                            settings.sole_margin),
-                                         frame_of[c.name])
-                for c in scene.contacts]
+    effective = [_effective_contact(c, profile, notes, settings.sole_margin)
+                 for c in scene.contacts]
+    supports = [SupportTask.from_contact(contact, frame_of[c.name])
+                for contact, c in zip(effective, scene.contacts, strict=True)]
     gains = settings.gains or profile.gains
     controller = McbController(robot, supports=supports, interactions=interactions,
                                com_target=robot.com(), base_rotation_target=robot.base_rotation(),
                                joint_targets=posture.q[7:], gains=gains, gravity=gravity)
-    prepared = PreparedRun(scene, profile, robot, world, controller, posture.residuals, notes)
+    if settings.controller != "mcb":
+        preview = (settings.com_step.preview(controller.com_target)
+                   if settings.com_step is not None else None)
+        controller = locked_inertia_controller(  # type: ignore[assignment]
+            controller, effective, reduced=settings.controller == "li-mpc-reduced",
+            com_preview=preview, gravity=gravity, timestep=settings.timestep)
+        notes.append(f"controller {settings.controller} (thesis 8.2)")
+    prepared = PreparedRun(scene, profile, robot, world, controller, posture.residuals, notes,
+                           tuple(effective))
     prepared.extra_pushes = tuple(pushes)  # type: ignore[attr-defined]
     return prepared
 
@@ -329,8 +350,11 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
         if push.body not in {prepared.world.model.body(i).name
                              for i in range(prepared.world.model.nbody)}:
             raise InvalidInputError(f"push body {push.body!r} is not a body of the robot")
+    schedule = settings.schedule
+    if settings.com_step is not None and settings.controller == "mcb":
+        schedule = _step_schedule(settings.com_step, prepared.controller, schedule)
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
-                     pushes=pushes, schedule=settings.schedule)
+                     pushes=pushes, schedule=schedule)
     metrics = compute_metrics(trajectory, settle=settings.settle,
                               fall_distance=settings.fall_distance)
     notes = list(prepared.notes)
@@ -339,6 +363,19 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     return ValidationReport(scene.name, prepared.profile.name, outcome, metrics, fmin,
                             dict(prepared.posture_residuals), tuple(notes), trajectory,
                             prepared.world.model)
+
+
+def _step_schedule(step: ComStep, controller: McbController,
+                   inner: Callable[[float, McbController], None] | None):
+    """Return schedule(t, controller) applying `step` to the MCB's set point (then `inner`)."""
+    target = step.preview(controller.com_target)
+
+    def schedule(t: float, ctl: McbController) -> None:
+        ctl.set_com_target(target(t))
+        if inner is not None:
+            inner(t, ctl)
+
+    return schedule
 
 
 def with_settings(settings: ValidationSettings, **changes: object) -> ValidationSettings:

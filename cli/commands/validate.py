@@ -1,4 +1,4 @@
-"""`stancelab validate SCENE`: hold the scene's posture in MuJoCo under the MCB controller.
+"""`stancelab validate SCENE`: hold the scene's posture in MuJoCo under a balancing controller.
 
 Settles into the posture, holds, applies the pushes, and reports pass/fall, CoM error, slip,
 minimum normal forces against fmin, commanded vs simulated contact forces, torques against
@@ -41,9 +41,16 @@ def validate(
     video: Annotated[Path | None, typer.Option("--video", help="Render an H.264 .mp4 (MuJoCo "
                                                                "on EGL, encoded by PyAV).")] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite output files.")] = False,
+    controller: Annotated[str, typer.Option(
+        "--controller", help="mcb (6.1), li-mpc (8.2 locked-inertia cQP-MPC) or li-mpc-reduced "
+        "(8.2.2, later steps in P(A, b)); docs/controllers.md.")] = "mcb",
+    com_step: Annotated[str | None, typer.Option(
+        "--com-step", help="Step the CoM set point by DX,DY,DZ [m] at T [s] (the MPCs preview "
+        "it), e.g. 0.05,0,0@1")] = None,
 ) -> None:
     """Validate a stance in simulation. Exit status: 0 pass, 1 fail, 2 bad input."""
     from balance.sim.pushes import Push
+    from balance.control.mpc_setup import ComStep
     from balance.validate import ValidationSettings, validate_scene
 
     loaded = load_scene_reference(scene)
@@ -52,7 +59,9 @@ def validate(
             check_output_path(output, force=force, suffixes=suffixes)
     settings = ValidationSettings(duration=duration,
                                   pushes=tuple(Push.parse(p) for p in push or ()),
-                                  robot=robot, soft_contacts=tuple(soft or ()))
+                                  robot=robot, soft_contacts=tuple(soft or ()),
+                                  controller=controller,
+                                  com_step=ComStep.parse(com_step) if com_step else None)
     report = validate_scene(loaded, settings=settings)
     if plot is not None:
         from cli.figures.trajectory_plots import save_trajectory_plots

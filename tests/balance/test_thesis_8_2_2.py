@@ -1,0 +1,136 @@
+"""Thesis 8.2.2 (V10) on the G1: the locked-inertia cQP-MPC in front of a wall, and its reduced
+variant.
+
+Feet (6-D rectangles) and both hands (frictionless point contacts) on a wall 30 cm in front; the
+CoM set point steps 5 cm forward at t = 1 s; N = 10, T = 50 ms. One 3 s run of the full MPC
+(re-solved every 10 ms to keep the test short), shared by the tests.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from balance.control.locked_inertia_mpc import LockedInertiaMpc, MpcSettings
+from balance.control.mpc_setup import ComStep, stance_wrench_rows
+from balance.sim.harness import run
+from balance.validate import ValidationSettings, prepare_validation
+from tests.balance.g1_scenes import hands_on_front_wall_scene
+
+STEP = ComStep((0.05, 0.0, 0.0), 1.0)
+SETTINGS = MpcSettings(point_default=6.5, resolve_every=10)
+CAPTURE = (0.8, 1.1, 1.3)
+
+
+def _controller(prepared, *, reduced: bool, settings: MpcSettings = SETTINGS,
+                start=None) -> LockedInertiaMpc:
+    mpc = prepared.controller
+    start = mpc.com_target.copy() if start is None else start
+    rows = (stance_wrench_rows(prepared.contacts, prepared.robot.mass, 9.81) if reduced
+            else None)
+    return LockedInertiaMpc(prepared.robot, supports=mpc.supports, com_target=start,
+                            base_rotation_target=mpc.base_rotation_target,
+                            joint_targets=mpc.joint_targets, gains=mpc.gains, settings=settings,
+                            wrench_set=rows, com_preview=STEP.preview(start))
+
+
+@pytest.fixture(scope="module")
+def wall_run():
+    """The 3 s run, every solve's predicted wrenches checked, states captured at CAPTURE."""
+    prepared = prepare_validation(hands_on_front_wall_scene(),
+                                  ValidationSettings(controller="li-mpc", com_step=STEP))
+    start = prepared.controller.com_target.copy()
+    controller = _controller(prepared, reduced=False, start=start)
+    data = prepared.world.data
+    solutions, states = [], {}
+
+    def schedule(t, ctl):
+        if ctl.last_solution is not None and (not solutions or
+                                              solutions[-1][1] is not ctl.last_solution):
+            solutions.append((ctl.kinematics.rotations[:4].copy(), ctl.last_solution))
+        for at in CAPTURE:
+            if at not in states and t >= at:
+                states[at] = (data.qpos.copy(), data.qvel.copy(), t)
+
+    trajectory = run(prepared.world, controller, duration=3.0, schedule=schedule)
+    return prepared, start, trajectory, solutions, states
+
+
+def test_prepared_controller_is_the_locked_inertia_mpc(wall_run) -> None:
+    """`validate --controller li-mpc` builds the 8.2 MPC, all four end effectors supports."""
+    prepared = wall_run[0]
+    assert isinstance(prepared.controller, LockedInertiaMpc)
+    assert not prepared.controller.reduced
+    assert [s.name for s in prepared.controller.supports] == [
+        "left_foot", "right_foot", "left_hand", "right_hand"]
+
+
+def test_every_predicted_step_satisfies_the_contact_model(wall_run) -> None:
+    """(8.25)-(8.26): A_i F_i <= b_i (1e-6 of the row's scale) and the point contacts'
+    equalities (|.| < 1e-6) at all N steps of every solve, in each contact's frame."""
+    prepared, _, _, solutions, _ = wall_run
+    supports = prepared.controller.supports
+    assert len(solutions) > 250 and all(sol.solved for _, sol in solutions)
+    worst = 0.0
+    for rotations, sol in solutions:
+        wrenches = sol.step_wrenches.reshape(10, 4, 6)
+        for i, support in enumerate(supports):
+            r = rotations[i]
+            local = np.concatenate([wrenches[:, i, :3] @ r, wrenches[:, i, 3:] @ r], axis=1)
+            scale = np.linalg.norm(support.a_local, axis=1) * 100.0 + 1.0
+            worst = max(worst, float(((local @ support.a_local.T - support.b) / scale).max()))
+            if support.a_eq_local.shape[0]:
+                eq = np.abs(local @ support.a_eq_local.T - support.b_eq).max()
+                assert eq < 1e-6
+    assert worst < 1e-6
+
+
+def test_motion_anticipates_the_step_by_at_most_one_horizon(wall_run) -> None:
+    """The CoM does not move before t = 1 - N T = 0.5 s (< 0.2 mm) but has moved forward by
+    1 mm before the step at 1 s: the MPC previews the set point over its 0.5 s horizon."""
+    _, start, tr, _, _ = wall_run
+    dx = tr.com[:, 0] - tr.com[0, 0]
+    assert np.abs(dx[tr.time < 0.5]).max() < 2e-4
+    assert dx[np.searchsorted(tr.time, 1.0) - 1] > 1e-3
+    assert np.allclose(tr.com_target[tr.time >= 1.0], start + [0.05, 0.0, 0.0])
+
+
+def test_settles_within_one_and_a_half_seconds(wall_run) -> None:
+    """From t = 2.5 s the CoM is within 1 cm of the new set point and slower than 1 cm/s."""
+    _, start, tr, _, _ = wall_run
+    late = tr.time >= 2.5
+    error = np.linalg.norm(tr.com[late] - (start + [0.05, 0.0, 0.0]), axis=1)
+    assert error.max() < 0.01
+    speed = np.linalg.norm(np.diff(tr.com[late], axis=0), axis=1) / np.diff(tr.time[late])
+    assert speed.max() < 0.01
+    assert tr.qp_solved.all()
+
+
+def test_hand_forces_fall_below_their_default(wall_run) -> None:
+    """8.2.2: to accelerate the CoM toward the wall the MPC lets go of the hands: their
+    commanded normal force falls more than 2 N below the 6.5 N default (15 N on TORO, scaled)
+    around the step; it holds the default (0.3 N) before anticipating and is back within 3 N
+    of it at the end."""
+    _, _, tr, _, _ = wall_run
+    hands = np.linalg.norm(tr.commanded[:, 2:, :3], axis=2)
+    around = (tr.time > 0.5) & (tr.time < 1.5)
+    assert hands[around].min(axis=0).max() < 6.5 - 2.0
+    assert np.abs(hands[tr.time < 0.4] - 6.5).max() < 0.3
+    assert np.abs(hands[-1] - 6.5).max() < 3.0
+
+
+def test_reduced_variant_gives_the_same_first_step_wrench(wall_run) -> None:
+    """The P(A, b)-reduced MPC's F[0] on the same state equals the full MPC's within 5 % (of
+    |F[0]|), before, just after and during the step."""
+    prepared, start, _, _, states = wall_run
+    for qpos, qvel, t in states.values():
+        results = []
+        for reduced in (False, True):
+            ctl = _controller(prepared, reduced=reduced, start=start)
+            ctl.time = t
+            ctl.step(qpos, qvel)
+            assert ctl.last_solution.solved
+            results.append(ctl.last_solution.first_wrenches)
+        full, red = results
+        assert np.linalg.norm(red - full) < 0.05 * np.linalg.norm(full)
+    assert len(states) == len(CAPTURE)
