@@ -205,12 +205,16 @@ def build_cqp_mpc(*, prediction: Prediction, zeta: np.ndarray, zeta_target: np.n
     """Build the full cQP-MPC (8.23)-(8.27): k N variables, every step's contact rows.
 
     Args:
-        prediction: (8.22) at this state; zeta: zeta[l] (12,); zeta_target: (N, 12).
+        prediction: (8.22) at this state.
+        zeta: zeta[l] (12,).
+        zeta_target: zeta_d (N, 12) of the predicted steps l+1..l+N.
         q_zeta: diagonal of Q_zeta per step (12,) or (N, 12).
         wrench_map: G = Ad_sup^T (6, 6 psi), frozen.
         basis: the supports' reduced coordinates at their poses.
-        q_u: diagonal of Q_u for one step (6 psi,); defaults: F_def (N, 6 psi), world axes.
-        joint_jacobian: J' (6 psi, n); tau_max: (n,) [N·m].
+        q_u: diagonal of Q_u for one step (6 psi,).
+        defaults: u_d = F_def (N, 6 psi) of steps l..l+N-1, world axes.
+        joint_jacobian: J' (6 psi, n).
+        tau_max: (n,) [N·m].
     """
     n = prediction.horizon
     k = basis.size
@@ -268,21 +272,22 @@ class CqpMpcSolver:
         self._qp.update(problem.p, problem.q, problem.a, problem.b)
         x, status, solved, iterations = self._qp.solve()
         elapsed = time.perf_counter() - start
-        return solution_of(problem, x, status, solved, iterations, elapsed)
+        return solution_of(problem, x if solved else None, status, iterations, elapsed)
 
 
-def solution_of(problem: CqpMpcProblem, x: np.ndarray | None, status: str, solved: bool,
-                iterations: int, elapsed: float) -> MpcSolution:
+def solution_of(problem: CqpMpcProblem, x: np.ndarray | None, status: str, iterations: int,
+                elapsed: float) -> MpcSolution:
     """Return the :class:`MpcSolution` of `problem` at x (None: unsolved, NaN wrenches)."""
     n = problem.horizon
     psi6 = problem.basis.transform.shape[0]
     if x is None:
         nan = np.full(psi6, np.nan)
         return MpcSolution(nan, None, np.full((n, 6), np.nan), np.full((n, 12), np.nan),
-                           status, False, iterations, elapsed)
+                           status, solved=False, iterations=iterations, solve_time=elapsed)
     k = problem.basis.size
     first = problem.basis.transform @ x[:k] + problem.basis.offset
     s, w0 = problem.resultant_map
     b_x, e = problem.tracking_map
     return MpcSolution(first, problem.step_wrenches(x), (s @ x + w0).reshape(n, 6),
-                       (b_x @ x + e + problem.zeta_target).reshape(n, 12), status, solved, iterations, elapsed)
+                       (b_x @ x + e + problem.zeta_target).reshape(n, 12), status,
+                       solved=True, iterations=iterations, solve_time=elapsed)

@@ -9,7 +9,9 @@ One :meth:`LockedInertiaMpc.step` (the MCB's interface, so the harness runs eith
    held;
 3. tau = -J'^T F[0] (8.28) + N_null tau_pose (6.31)-(6.33), clipped to the torque limits.
 
-All end effectors are supports (8.2: psi_int = 0).
+All end effectors are supports (8.2: psi_int = 0). In the returned :class:`McbStep`,
+``com_wrench`` is the commanded resultant G F[0] at the CoM, ``delta_c`` that minus the weight
+(M_cc v_c_dot of (8.20)), and ``energy`` NaN (no compliance potential).
 """
 
 from __future__ import annotations
@@ -269,7 +271,8 @@ class LockedInertiaMpc:
         self.time += self.timestep
         end = time.perf_counter()
         return McbStep(tau, wrenches.reshape(-1, 6).copy(), resultant, resultant - weight,
-                       status, solved, float("nan"), end - start - (t1 - t_qp), t1 - t_qp, end - start)
+                       status, solved, float("nan"), end - start - (t1 - t_qp), t1 - t_qp,
+                       end - start)
 
 
 def _options(settings: MpcSettings):

@@ -49,8 +49,8 @@ def validate(
         "it), e.g. 0.05,0,0@1")] = None,
 ) -> None:
     """Validate a stance in simulation. Exit status: 0 pass, 1 fail, 2 bad input."""
-    from balance.sim.pushes import Push
     from balance.control.mpc_setup import ComStep
+    from balance.sim.pushes import Push
     from balance.validate import ValidationSettings, validate_scene
 
     loaded = load_scene_reference(scene)
