@@ -156,20 +156,18 @@ class LockedInertiaModel:
         return a, b, c
 
     def predict(self, horizon: int) -> Prediction:
-        """Return the N-step prediction (8.22) with the matrices frozen."""
+        """Return the N-step prediction (8.22) with the matrices frozen.
+
+        A = I + E with E^2 = 0 (E: the T Phi blocks), so A^k = I + k E and
+        zeta[i] = (I + i E) zeta[0] + sum_j (B + (i - 1 - j) E B) W[j] + (i c + i (i - 1)/2 E c).
+        """
         a, b, c = self.discrete()
         n = horizon
-        powers = [np.eye(12)]
-        for _ in range(n):
-            powers.append(a @ powers[-1])
-        a_s = np.vstack(powers[1:])
-        b_s = np.zeros((12 * n, 6 * n))
-        c_s = np.zeros(12 * n)
-        ab = [p @ b for p in powers[:n]]
-        acc = np.zeros(12)
-        for i in range(n):
-            acc = a @ acc + c
-            c_s[12 * i:12 * i + 12] = acc
-            for j in range(i + 1):
-                b_s[12 * i:12 * i + 12, 6 * j:6 * j + 6] = ab[i - j]
+        e = a - np.eye(12)
+        steps = np.arange(1, n + 1, dtype=float)
+        a_s = (np.eye(12)[None] + steps[:, None, None] * e[None]).reshape(12 * n, 12)
+        lag = np.subtract.outer(np.arange(n), np.arange(n)).astype(float)
+        lower = (lag >= 0.0).astype(float)
+        b_s = np.kron(lower, b) + np.kron(lower * lag, e @ b)
+        c_s = (steps[:, None] * c + (steps * (steps - 1) / 2)[:, None] * (e @ c)).reshape(-1)
         return Prediction(a_s, b_s, c_s)

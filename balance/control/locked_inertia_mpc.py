@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
+from balance.control.clarabel_solver import ClarabelOptions
 from balance.control.cqp_mpc import (
     CqpMpcProblem,
     CqpMpcSolver,
@@ -48,7 +49,7 @@ from balance.dynamics.robot_model import RobotModel
 from feasibility.exceptions import InvalidInputError
 from feasibility.spatial import skew
 
-__all__ = ["LockedInertiaMpc", "MpcSettings", "static_default"]
+__all__ = ["LockedInertiaMpc", "MpcSettings", "solver_options", "static_default"]
 
 _Vec3 = tuple[float, float, float]
 _Vec6 = tuple[float, float, float, float, float, float]
@@ -98,34 +99,39 @@ class MpcSettings:
                          *self.q_angular_velocity], float)
 
 
-def static_default(positions: np.ndarray, rotations: np.ndarray, point: np.ndarray,
+def static_default(positions: np.ndarray, rotations: np.ndarray, points: np.ndarray,
                    weight: float, q_u: np.ndarray, point_normals: Sequence[float | None]
                    ) -> np.ndarray:
-    """Return a static distribution F_def (6 psi,) [N, N·m], world axes about each frame.
+    """Return static distributions F_def (n, 6 psi) [N, N·m], world axes about each frame.
 
-    Supports with a value in `point_normals` (point contacts) push that normal force; the others
-    share the rest least-squares in Q_u (Remark 6.1) so that the resultant about `point` is
-    the weight (0, 0, weight, 0, 0, 0): the default is an equilibrium with the CoM at `point`.
+    One per point of `points` (n, 3) [m]. Supports with a value in `point_normals` (point
+    contacts) push that normal force; the others share the rest least-squares in Q_u
+    (Remark 6.1) so that the resultant about the point is the weight (0, 0, weight, 0, 0, 0):
+    each default is an equilibrium with the CoM at its point. Written about the world origin
+    the constraint matrix is the same for every point: one pseudo-inverse serves them all.
     """
+    points = np.atleast_2d(np.asarray(points, float))
     psi = len(point_normals)
-    f_def = np.zeros(6 * psi)
     free = [i for i in range(psi) if point_normals[i] is None]
-    rest = np.array([0.0, 0.0, weight, 0.0, 0.0, 0.0])
+    fixed = np.zeros(6 * psi)
+    rest = np.zeros((points.shape[0], 6))  # the free supports' resultant, about the origin
+    rest[:, 2] = weight
+    rest[:, 3:] = np.cross(points, [0.0, 0.0, weight])
     for i, normal in enumerate(point_normals):
         if normal is not None:
-            f_def[6 * i:6 * i + 3] = normal * rotations[i][:, 2]
-            lever = positions[i] - point
-            rest -= np.concatenate([f_def[6 * i:6 * i + 3],
-                                    np.cross(lever, f_def[6 * i:6 * i + 3])])
+            force = normal * rotations[i][:, 2]
+            fixed[6 * i:6 * i + 3] = force
+            rest -= np.concatenate([force, np.cross(positions[i], force)])
     g = np.zeros((6, 6 * len(free)))
     for j, i in enumerate(free):
         g[:, 6 * j:6 * j + 6] = np.eye(6)
-        g[3:, 6 * j:6 * j + 3] = skew(positions[i] - point)
+        g[3:, 6 * j:6 * j + 3] = skew(positions[i])
     w_inv = np.concatenate([1.0 / q_u[6 * i:6 * i + 6] for i in free])
     gw = g * w_inv
-    share = gw.T @ np.linalg.solve(gw @ g.T, rest)
+    share = np.linalg.solve(gw @ g.T, rest.T).T @ gw  # (n, 6 |free|)
+    f_def = np.tile(fixed, (points.shape[0], 1))
     for j, i in enumerate(free):
-        f_def[6 * i:6 * i + 6] = share[6 * j:6 * j + 6]
+        f_def[:, 6 * i:6 * i + 6] = share[:, 6 * j:6 * j + 6]
     return f_def
 
 
@@ -223,10 +229,9 @@ class LockedInertiaMpc:
         positions, rotations = kin.positions[:psi], kin.rotations[:psi]
         weight = robot.mass * self.gravity
         # u_d[l + i] (i = 0..N-1): the equilibrium at the set point of step l + i
-        defaults = np.array([static_default(positions, rotations,
-                                            self.target_at(self.time + i * s.period), weight,
-                                            self._q_u, self._point_normals)
-                             for i in range(n)])
+        points = np.vstack([self.target_at(self.time), targets[:-1]])
+        defaults = static_default(positions, rotations, points, weight, self._q_u,
+                                  self._point_normals)
         basis = SupportWrenchBasis.at(self._reductions, rotations)
         common = dict(prediction=prediction, zeta=zeta, zeta_target=zeta_target,
                       q_zeta=s.q_zeta(), wrench_map=kin.wrench_map, basis=basis, q_u=self._q_u,
@@ -250,7 +255,7 @@ class LockedInertiaMpc:
         if self._steps % self.settings.resolve_every == 0:
             problem = self.build_problem()
             if self._solver is None:
-                self._solver = CqpMpcSolver(problem, _options(self.settings))
+                self._solver = CqpMpcSolver(problem, solver_options(self.settings))
             solution = self._solver.solve(problem)
             self.last_problem, self.last_solution = problem, solution
             status, solved = solution.status, solution.solved
@@ -275,7 +280,8 @@ class LockedInertiaMpc:
                        end - start)
 
 
-def _options(settings: MpcSettings):
-    from balance.control.clarabel_solver import ClarabelOptions
-
-    return dataclasses.replace(ClarabelOptions(), tolerance=settings.qp_tolerance)
+def solver_options(settings: MpcSettings) -> ClarabelOptions:
+    """Clarabel's settings: unit-norm rows and newton-sized variables need no equilibration,
+    and the KKT solves no refinement (the MCB's fast settings, FAST_CLARABEL)."""
+    return dataclasses.replace(ClarabelOptions(), tolerance=settings.qp_tolerance,
+                               equilibrate=False, iterative_refinement=False)

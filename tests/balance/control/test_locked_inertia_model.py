@@ -124,7 +124,7 @@ def test_static_default_is_an_equilibrium_at_the_point() -> None:
     positions, rotations, _ = _two_feet_and_a_hand()
     point = np.array([0.03, 0.0, 0.7])
     q_u = np.tile([1e-3, 1e-3, 1e-3, 3e-3, 3e-3, 3e-3], 3)
-    f = static_default(positions, rotations, point, 327.0, q_u, [None, None, 6.5])
+    f = static_default(positions, rotations, point, 327.0, q_u, [None, None, 6.5])[0]
     g = _wrench_map(positions, point)
     np.testing.assert_allclose(g @ f, [0, 0, 327.0, 0, 0, 0], atol=1e-9)
     np.testing.assert_allclose(f[12:15], [-6.5, 0.0, 0.0], atol=1e-12)
@@ -141,7 +141,7 @@ def test_resultant_cost_is_the_least_distribution_cost() -> None:
     point = np.array([0.0, 0.0, 0.7])
     g = _wrench_map(positions, point)
     q_u = np.tile([1e-3, 2e-3, 1e-3, 3e-3, 3e-3, 4e-3], 3)
-    f_def = static_default(positions, rotations, point, 327.0, q_u, [None, None, 6.5])
+    f_def = static_default(positions, rotations, point, 327.0, q_u, [None, None, 6.5])[0]
     f_def[12:18] += [0.0, 2.0, 0.0, 0.0, 0.0, 0.0]  # off the hand's subspace
     q_w, w_def = resultant_cost(basis, g, q_u, f_def[None])
     h_mat, h = regulariser(basis, q_u, f_def[None])
@@ -168,3 +168,20 @@ def test_wrench_set_rows_move_a_com_wrench_to_the_origin() -> None:
     scale = (a @ moved) / (rows @ w)
     assert np.all(scale > 0)
     np.testing.assert_allclose(rhs * scale, b, rtol=1e-12)
+
+
+def test_prediction_equals_the_rollout_of_the_euler_step() -> None:
+    """(8.22)'s condensed matrices equal N applications of (8.21) for random Phi, state and
+    wrenches (1e-12)."""
+    rng = np.random.default_rng(4)
+    model = LockedInertiaModel(np.diag([30.0, 30.0, 30.0, 2.0, 3.0, 1.0]),
+                               np.eye(3) + 0.1 * rng.normal(size=(3, 3)), 0.05)
+    pred = model.predict(10)
+    a, b, c = model.discrete()
+    zeta, wrenches = rng.normal(size=12), rng.normal(size=60)
+    rollout, x = [], zeta
+    for i in range(10):
+        x = a @ x + b @ wrenches[6 * i:6 * i + 6] + c
+        rollout.append(x)
+    np.testing.assert_allclose(pred.a_s @ zeta + pred.b_s @ wrenches + pred.c_s,
+                               np.concatenate(rollout), atol=1e-12)
