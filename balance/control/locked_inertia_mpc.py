@@ -281,7 +281,10 @@ class LockedInertiaMpc:
 
 
 def solver_options(settings: MpcSettings) -> ClarabelOptions:
-    """Clarabel's settings: unit-norm rows and newton-sized variables need no equilibration,
-    and the KKT solves no refinement (the MCB's fast settings, FAST_CLARABEL)."""
+    """Return Clarabel's settings of the MPC: the MCB's fast ones (FAST_CLARABEL).
+
+    Unit-norm rows and newton-sized variables need no equilibration, the KKT solves no
+    refinement.
+    """
     return dataclasses.replace(ClarabelOptions(), tolerance=settings.qp_tolerance,
                                equilibrate=False, iterative_refinement=False)
