@@ -17,8 +17,9 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -169,7 +170,9 @@ def _add_load(spec: mujoco.MjSpec, profile: RobotProfile, k: int, load: Attached
 
 def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
                 frame_of: Mapping[str, str], soft: Mapping[str, SoftGround] | None = None,
-                attached: Sequence[AttachedMass] = (), timestep: float = 0.001) -> World:
+                attached: Sequence[AttachedMass] = (), timestep: float = 0.001,
+                load_robot: Callable[[Path], tuple[mujoco.MjSpec, dict[str, float]]]
+                = load_spec_with_torque_motors) -> World:
     """Build the world of `scene` with the robot at `qpos`.
 
     Args:
@@ -180,12 +183,15 @@ def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
         soft: contact name -> soft surface parameters.
         attached: bodies fixed to robot frames (carried loads).
         timestep: simulator step [s].
+        load_robot: reads the robot file with its actuators (default: torque motors; the
+            position-actuated variant:
+            :func:`~balance.robots.position_servos.position_servo_loader`).
 
     Raises:
         SimulationError: the spec does not compile or names a missing geom.
     """
     soft = soft or {}
-    spec, _ = load_spec_with_torque_motors(profile.model_path())
+    spec, _ = load_robot(profile.model_path())
     spec.option.timestep = timestep
     # MuJoCo's soft friction creeps under a sustained tangential load (a palm on a table slid
     # 9 mm/s); elliptic cones with impratio 10 make friction nearly rigid.
