@@ -60,9 +60,10 @@ def hands_on_front_wall_scene() -> Scene:
     """8.2.2 (TORO in front of a wall), G1 scale: feet (fmin 50 N scaled) and the backs of both
     hands as frictionless point contacts (3.44) on a wall 30 cm in front (normal -x), 85 cm up,
     fmin 0."""
-    hands = tuple(SceneContact(name=f"{side}_hand", link=f"{side}_hand", type="point",
-                               position=(0.30, sign * 0.2, 0.85), rpy=(0.0, -math.pi / 2, 0.0),
-                               friction=0.0, pyramid=DEFAULT_PYRAMID, fmin=0.0)
+    hands = tuple(PointSceneContact(name=f"{side}_hand", link=f"{side}_hand",
+                                    position=(0.30, sign * 0.2, 0.85),
+                                    rpy=(0.0, -math.pi / 2, 0.0), friction=0.0,
+                                    pyramid=DEFAULT_PYRAMID, fmin=0.0)
                   for side, sign in (("left", 1.0), ("right", -1.0)))
     return Scene(name="g1-hands-on-front-wall",
                  contacts=(*feet(fmin=50.0 * SCALE, friction=0.5657), *hands),
