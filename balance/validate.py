@@ -46,7 +46,7 @@ __all__ = ["Outcome", "PreparedRun", "ValidationReport", "ValidationSettings",
            "clip_to_robot_sole", "prepare_validation", "robot_scene", "validate_scene"]
 
 DEFAULT_ROBOT = "g1"
-CONTROLLERS = ("mcb", "li-mpc", "li-mpc-reduced")
+CONTROLLERS = ("mcb", "li-mpc", "li-mpc-reduced", "lipm-mpc")
 """The balancing controllers `validate` runs (docs/controllers.md says when to pick which)."""
 
 
@@ -79,8 +79,9 @@ class ValidationSettings:
         schedule: schedule(t, controller) before each step (moving set points).
         sole_margin: the controller's rectangle contacts are shrunk by this [m] on each side
             (CoP kept off the sole's edge; see the module docstring).
-        controller: "mcb" (6.1), "li-mpc" (8.2, the locked-inertia cQP-MPC) or
-            "li-mpc-reduced" (8.2.2, later steps' resultant in P(A, b)); see docs/controllers.md.
+        controller: "mcb" (6.1), "li-mpc" (8.2, the locked-inertia cQP-MPC),
+            "li-mpc-reduced" (8.2.2, later steps' resultant in P(A, b)) or "lipm-mpc" (8.1, the
+            LIPM MPC with a momentum observer on position-actuated legs); docs/controllers.md.
         com_step: a step in the CoM set point (the MPCs preview it over their horizon).
     """
 
@@ -246,7 +247,7 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     controller = McbController(robot, supports=supports, interactions=interactions,
                                com_target=robot.com(), base_rotation_target=robot.base_rotation(),
                                joint_targets=posture.q[7:], gains=gains, gravity=gravity)
-    if settings.controller != "mcb":
+    if settings.controller in ("li-mpc", "li-mpc-reduced"):
         preview = (settings.com_step.preview(controller.com_target)
                    if settings.com_step is not None else None)
         controller = locked_inertia_controller(  # type: ignore[assignment]
@@ -255,6 +256,11 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         notes.append(f"controller {settings.controller} (thesis 8.2)")
     prepared = PreparedRun(scene, profile, robot, world, controller, posture.residuals, notes,
                            tuple(effective))
+    if settings.controller == "lipm-mpc":
+        from balance.control.lipm_validation import lipm_validation_controller
+
+        prepared.world, prepared.controller = lipm_validation_controller(prepared, controller)
+        notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos")
     prepared.extra_pushes = tuple(pushes)  # type: ignore[attr-defined]
     return prepared
 
@@ -352,7 +358,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                              for i in range(prepared.world.model.nbody)}:
             raise InvalidInputError(f"push body {push.body!r} is not a body of the robot")
     schedule = settings.schedule
-    if settings.com_step is not None and settings.controller == "mcb":
+    if settings.com_step is not None and settings.controller in ("mcb", "lipm-mpc"):
         schedule = _step_schedule(settings.com_step, prepared.controller, schedule)
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
                      pushes=pushes, schedule=schedule)

@@ -88,13 +88,16 @@ class LipmMpcController:
         floor_height: [m].
         servo_joints: indices (among the n joints) on position servos; the rest torque motors.
         use_disturbance: K_e != 0 (True) or K_e = 0.
+        posture_stiffness, posture_damping: the arm joints' PD toward the start posture
+            [N m/rad, N m s/rad] (the MCB's (6.33) defaults).
     """
 
     def __init__(self, robot: RobotModel, *, gains: LipmGains, zmp: ZmpPositionController,
                  leg_ik: LegIk, feet: Sequence[str], hands: Sequence[HandTask],
                  hand_compliance: CartesianCompliance, observer: MomentumObserver,
                  com_setpoint: np.ndarray, floor_height: float, servo_joints: np.ndarray,
-                 use_disturbance: bool = True) -> None:
+                 use_disturbance: bool = True, posture_stiffness: float = 40.0,
+                 posture_damping: float = 1.0) -> None:
         self.robot, self.gains, self.zmp, self.leg_ik = robot, gains, zmp, leg_ik
         self.feet = [robot.frame_id(f) for f in feet]
         self.hands = list(hands)
@@ -106,6 +109,8 @@ class LipmMpcController:
         self.servo_joints = np.asarray(servo_joints, int)
         self.motor_joints = np.setdiff1d(np.arange(robot.n_joints), self.servo_joints)
         self.use_disturbance = use_disturbance
+        self.posture_stiffness = float(posture_stiffness)
+        self.posture_damping = float(posture_damping)
         self._hold = leg_ik.q[7:].copy()  # servo joints off the legs (the waist) hold these
         legs = leg_ik.joint_indices()
         self._held = np.setdiff1d(self.servo_joints, legs)
@@ -137,11 +142,15 @@ class LipmMpcController:
         for f, wrench in zip(self.feet, foot_wrenches, strict=True):
             rate += pin.getFrameJacobian(model, data, f, _LWA).T @ wrench
         tau_obsv = self.observer.update(mass @ v, rate)
-        hand_jac = np.vstack([pin.getFrameJacobian(model, data, h, _LWA)
-                              for h in self._hand_ids])
-        hand_wrenches = interaction_wrenches(tau_obsv, hand_jac).reshape(-1, 6)
-        hand_positions = np.array([data.oMf[h].translation for h in self._hand_ids])
-        disturbance = disturbance_torques(hand_wrenches, hand_positions, self.origin)
+        hand_jac = np.array([pin.getFrameJacobian(model, data, h, _LWA)
+                             for h in self._hand_ids]).reshape(-1, model.nv)
+        hand_positions = np.array([data.oMf[h].translation
+                                   for h in self._hand_ids]).reshape(-1, 3)
+        if self._hand_ids:
+            hand_wrenches = interaction_wrenches(tau_obsv, hand_jac).reshape(-1, 6)
+            disturbance = disturbance_torques(hand_wrenches, hand_positions, self.origin)
+        else:  # (8.8): no interaction end effector, no disturbance input
+            hand_wrenches, disturbance = np.zeros((0, 6)), np.zeros(2)
         zeta = np.concatenate([com[:2] - self.origin[:2], com_velocity[:2]])
         cop_w = self.gains.cop(zeta, np.zeros(4), disturbance,
                                use_disturbance=self.use_disturbance)
@@ -158,10 +167,15 @@ class LipmMpcController:
                            disturbance)
 
     def _arm_torques(self, q, v, gravity, hand_jac, hand_positions) -> np.ndarray:
-        """Return the motor joints' torques: gravity compensation + J^T F_cpl of each hand."""
+        """Return the motor joints' torques.
+
+        Gravity compensation + J^T F_cpl of each hand, plus a joint PD toward the start
+        posture (6.33's gains) that holds free arms.
+        """
         data = self._data
         base = data.oMi[1]
         tau = gravity[6:].copy()
+        tau -= self.posture_stiffness * (q[7:] - self._hold) + self.posture_damping * v[6:]
         for k, task in enumerate(self.hands):
             placement = data.oMf[self._hand_ids[k]]
             jac = hand_jac[6 * k:6 * k + 6]

@@ -96,7 +96,8 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, name
         if schedule is not None:
             schedule(t, controller)
         out = controller.step(data.qpos, data.qvel)
-        data.ctrl[:] = out.torques
+        ctrl = getattr(out, "ctrl", None)  # a position-actuated robot's servo angles
+        data.ctrl[:] = out.torques if ctrl is None else ctrl
         data.xfrc_applied[:] = 0.0
         for push in pushes:
             if push.active(t):

@@ -42,8 +42,9 @@ def validate(
                                                                "on EGL, encoded by PyAV).")] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite output files.")] = False,
     controller: Annotated[str, typer.Option(
-        "--controller", help="mcb (6.1), li-mpc (8.2 locked-inertia cQP-MPC) or li-mpc-reduced "
-        "(8.2.2, later steps in P(A, b)); docs/controllers.md.")] = "mcb",
+        "--controller", help="mcb (6.1), li-mpc (8.2 locked-inertia cQP-MPC), li-mpc-reduced "
+        "(8.2.2, later steps in P(A, b)) or lipm-mpc (8.1, LIPM MPC + momentum observer, legs "
+        "on position servos); docs/controllers.md.")] = "mcb",
     com_step: Annotated[str | None, typer.Option(
         "--com-step", help="Step the CoM set point by DX,DY,DZ [m] at T [s] (the MPCs preview "
         "it), e.g. 0.05,0,0@1")] = None,
