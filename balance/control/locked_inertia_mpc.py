@@ -2,11 +2,12 @@
 
 One :meth:`LockedInertiaMpc.step` (the MCB's interface, so the harness runs either):
 1. kinematics and M(q) at (q, v) into the MCB's :class:`ComJacobianWorkspace`;
-2. every `resolve_every` steps: the locked-inertia model (8.20)-(8.22) frozen at this state, the
-   preview of the CoM set point over the horizon (t + i T, i = 1..N), the default distribution
-   of every predicted step (:func:`static_default`), and the cQP-MPC (8.23)-(8.27), full
-   (:func:`build_cqp_mpc`) or reduced (:func:`build_reduced_cqp_mpc`); between solves F[0] is
-   held;
+2. every `resolve_every` steps: the locked-inertia model (8.20)-(8.22) frozen at this state,
+   the preview of the CoM set point over the horizon (t + i T, i = 1..N), the default
+   distribution of every predicted step (:func:`static_default`), and the cQP-MPC
+   (8.23)-(8.27), full (:func:`build_cqp_mpc`) or reduced (:func:`build_reduced_cqp_mpc`);
+   between solves F[0] is held, or (reduced, `first_step_between`) the first step's
+   distribution is re-solved against the last plan (:func:`build_first_step_problem`);
 3. tau = -J'^T F[0] (8.28) + N_null tau_pose (6.31)-(6.33), clipped to the torque limits.
 
 All end effectors are supports (8.2: psi_int = 0). In the returned :class:`McbStep`,
@@ -42,7 +43,7 @@ from balance.control.locked_inertia_model import (
 )
 from balance.control.mcb_controller import McbStep, SupportTask
 from balance.control.null_space import NullSpaceTorque, posture_torque
-from balance.control.reduced_cqp_mpc import build_reduced_cqp_mpc
+from balance.control.reduced_cqp_mpc import build_first_step_problem, build_reduced_cqp_mpc
 from balance.conventions import mujoco_to_pinocchio_state
 from balance.dynamics.com_jacobian_workspace import ComJacobianWorkspace
 from balance.dynamics.robot_model import RobotModel
@@ -69,6 +70,9 @@ class MpcSettings:
         point_default: the default normal force [N] of a point contact in u_d (8.2.2: 15 N on
             TORO's 76.4 kg; the G1 default 6.5 N is that scaled by mass).
         resolve_every: control steps between two MPC solves (1: every step).
+        first_step_between: (reduced variant) at the steps between two MPC solves, re-solve
+            the first step's distribution against the current state with the later
+            resultants held at the last plan (a 1 kHz distribution under a slower MPC).
         qp_tolerance: Clarabel's gap and feasibility tolerance.
     """
 
@@ -81,6 +85,7 @@ class MpcSettings:
     q_wrench: _Vec6 = (1e-3, 1e-3, 1e-3, 3e-3, 3e-3, 3e-3)
     point_default: float = 6.5
     resolve_every: int = 1
+    first_step_between: bool = False
     qp_tolerance: float = 1e-8
 
     def __post_init__(self) -> None:
@@ -181,7 +186,8 @@ class LockedInertiaMpc:
         self._tau_max = gains.torque_limit_fraction * robot.torque_limits
         self._kinematics = ComJacobianWorkspace(robot, self.frames)
         self._null_space = NullSpaceTorque(6 * psi, robot.n_joints)
-        self._solver: CqpMpcSolver | None = None
+        self._solvers: dict[str, CqpMpcSolver] = {}
+        self._plan: np.ndarray | None = None
         self._wrenches = np.zeros(6 * psi)
         self._steps = 0
         self._q = np.zeros(robot.model.nq)
@@ -209,8 +215,12 @@ class LockedInertiaMpc:
             return self.com_target.copy()
         return np.asarray(self.com_preview(t), float)
 
-    def build_problem(self) -> CqpMpcProblem:
-        """Return the cQP-MPC at the last kinematics update (the model frozen there)."""
+    def build_problem(self, plan: np.ndarray | None = None) -> CqpMpcProblem:
+        """Return the cQP-MPC at the last kinematics update (the model frozen there).
+
+        With a `plan` (N - 1, 6) of later resultants (reduced variant) only the first step's
+        distribution is a variable (:func:`build_first_step_problem`).
+        """
         kin, robot, s = self._kinematics, self.robot, self.settings
         n, psi = s.horizon, len(self.supports)
         base = robot.data.oMi[1]
@@ -236,6 +246,8 @@ class LockedInertiaMpc:
         common = dict(prediction=prediction, zeta=zeta, zeta_target=zeta_target,
                       q_zeta=s.q_zeta(), wrench_map=kin.wrench_map, basis=basis, q_u=self._q_u,
                       defaults=defaults, joint_jacobian=kin.joint, tau_max=self._tau_max)
+        if plan is not None:
+            return build_first_step_problem(**common, plan=plan)
         if self.wrench_set is None:
             return build_cqp_mpc(**common)
         return build_reduced_cqp_mpc(**common, wrench_set=self.wrench_set, com=kin.com.copy())
@@ -252,15 +264,21 @@ class LockedInertiaMpc:
             self.com_target = self.target_at(self.time)
         t_qp = time.perf_counter()
         status, solved = "Held", True
-        if self._steps % self.settings.resolve_every == 0:
-            problem = self.build_problem()
-            if self._solver is None:
-                self._solver = CqpMpcSolver(problem, solver_options(self.settings))
-            solution = self._solver.solve(problem)
+        resolve = self._steps % self.settings.resolve_every == 0
+        between = (not resolve and self.settings.first_step_between
+                   and self._plan is not None)
+        if resolve or between:
+            problem = self.build_problem(plan=self._plan if between else None)
+            slot = "first" if between else "mpc"
+            if slot not in self._solvers:
+                self._solvers[slot] = CqpMpcSolver(problem, solver_options(self.settings))
+            solution = self._solvers[slot].solve(problem)
             self.last_problem, self.last_solution = problem, solution
             status, solved = solution.status, solution.solved
             if solved:
                 self._wrenches = solution.first_wrenches
+                if resolve and self.reduced:
+                    self._plan = solution.resultants[1:].copy()
         t1 = time.perf_counter()
         wrenches = self._wrenches
         tau_pose = posture_torque(q[7:], v[6:], self.joint_targets,

@@ -35,7 +35,8 @@ from balance.control.cqp_mpc import (
 from balance.control.locked_inertia_model import Prediction
 from feasibility.spatial import skew
 
-__all__ = ["build_reduced_cqp_mpc", "resultant_cost", "wrench_set_rows_at_com"]
+__all__ = ["build_first_step_problem", "build_reduced_cqp_mpc", "resultant_cost",
+           "wrench_set_rows_at_com"]
 
 
 def wrench_set_rows_at_com(a_world: np.ndarray, b_world: np.ndarray, com: np.ndarray
@@ -114,4 +115,41 @@ def build_reduced_cqp_mpc(*, prediction: Prediction, zeta: np.ndarray, zeta_targ
                                           for _ in range(nt // 2))
               + tuple(f"P(A,b)@{i + 1}" for i in range(n - 1) for _ in range(rp)))
     return CqpMpcProblem(p * scale, q * scale, a, b, a_mask, 0, basis, "reduced", (b_x, e),
+                         np.asarray(zeta_target, float).reshape(-1), (s, w0), scale, labels)
+
+
+def build_first_step_problem(*, prediction: Prediction, zeta: np.ndarray,
+                             zeta_target: np.ndarray, q_zeta: np.ndarray,
+                             wrench_map: np.ndarray, basis: SupportWrenchBasis, q_u: np.ndarray,
+                             defaults: np.ndarray, joint_jacobian: np.ndarray,
+                             tau_max: np.ndarray, plan: np.ndarray) -> CqpMpcProblem:
+    """Build the reduced cQP-MPC with the later resultants fixed: x = z[0] only.
+
+    `plan` (N - 1, 6) holds W[1..N-1] (the last reduced solve's); the first step's
+    distribution is re-solved against the current state with the contact and torque rows of
+    the full problem. At the plan's own state it has the same z[0] as the reduced problem
+    (its other variables held at their optimum). Other arguments as
+    :func:`build_reduced_cqp_mpc`.
+    """
+    n = prediction.horizon
+    k = basis.size
+    b_s, e0, qz = tracking_cost(prediction, zeta, zeta_target, q_zeta)
+    s = np.zeros((6 * n, k))
+    s[:6] = wrench_map @ basis.transform
+    w0 = np.concatenate([wrench_map @ basis.offset, np.asarray(plan, float).reshape(-1)])
+    b_x = b_s @ s
+    e = e0 + b_s @ w0
+    p, q = condensed_cost(b_x, e, qz)
+    h_mat, h = regulariser(basis, q_u, np.atleast_2d(defaults)[:1])
+    p += h_mat
+    q += h[0]
+    scale = 1.0 / float(np.min(q_u))
+    t_a, t_b = torque_rows(basis, joint_jacobian, tau_max)
+    a = np.vstack([basis.a, t_a])
+    a_mask = np.zeros(a.shape, dtype=bool)
+    a_mask[:basis.a.shape[0]] = basis.a != 0.0
+    a_mask[basis.a.shape[0]:] = True
+    labels = ("contacts@0",) * basis.a.shape[0] + ("tau_max",) * t_a.shape[0]
+    return CqpMpcProblem(p * scale, q * scale, a, np.concatenate([basis.b, t_b]), a_mask, 0,
+                         basis, "first-step", (b_x, e),
                          np.asarray(zeta_target, float).reshape(-1), (s, w0), scale, labels)

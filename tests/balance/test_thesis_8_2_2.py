@@ -134,3 +134,24 @@ def test_reduced_variant_gives_the_same_first_step_wrench(wall_run) -> None:
         full, red = results
         assert np.linalg.norm(red - full) < 0.05 * np.linalg.norm(full)
     assert len(states) == len(CAPTURE)
+
+
+def test_first_step_resolve_against_the_plan_is_the_reduced_solution(wall_run) -> None:
+    """With the later resultants held at the reduced MPC's own optimum, the first-step problem
+    (the 1 kHz re-solve between 50 ms MPC solves) returns the same F[0] (within 1e-4 of |F[0]|)
+    on the same state: fixing variables at their optimum keeps the others' optimum."""
+    from balance.control.cqp_mpc import CqpMpcSolver
+    from balance.control.locked_inertia_mpc import solver_options
+
+    prepared, start, _, _, states = wall_run
+    qpos, qvel, t = states[CAPTURE[1]]
+    ctl = _controller(prepared, reduced=True, start=start)
+    ctl.time = t
+    ctl.step(qpos, qvel)
+    reduced = ctl.last_solution
+    problem = ctl.build_problem(plan=reduced.resultants[1:])
+    assert problem.layout == "first-step" and problem.n_variables == 14
+    first = CqpMpcSolver(problem, solver_options(SETTINGS)).solve(problem)
+    assert first.solved
+    scale = np.linalg.norm(reduced.first_wrenches)
+    assert np.linalg.norm(first.first_wrenches - reduced.first_wrenches) < 1e-4 * scale
