@@ -9,9 +9,11 @@ Stance: feet (6-D) and both hands (point contacts) on a wall 30 cm in front
    alternating; prints the medians of build
    and solve [ms], the ratio full / reduced of build + solve, the variables and rows, and the
    largest |F_red[0] - F_full[0]| / |F_full[0]| over the states.
-2. The control step in the 1 kHz loop (:func:`step_rows`): the reduced MPC re-solved every 1 ms
-   next to the MCB (its default, reduced cQP) on the same stance, `DURATION` s each; median and
-   p99 of the controller step (dynamics + QP) [ms] and the real-time factor of the loop.
+2. The control step in the 1 kHz loop (:func:`step_rows`): the reduced MPC re-solved every 1 ms,
+   and re-solved every 50 ms with the first-step distribution re-solved every 1 ms against its
+   plan (``first_step_between``), next to the MCB (its default, reduced cQP) on the same stance,
+   `DURATION` s each; median and p99 of the controller step (dynamics + QP) [ms] and the
+   real-time factor of the loop.
    bench/bench_controller_step.py prints these rows after its own table.
 BLAS runs single-threaded, as in the harness.
 Run: .venv/bin/python bench/bench_mpc_step.py [REPEATS]
@@ -44,14 +46,15 @@ DURATION = 1.0
 STEP = ComStep((0.05, 0.0, 0.0), 1.0)
 
 
-def _controller(prepared, start, *, reduced: bool, every: int = 1) -> LockedInertiaMpc:
+def _controller(prepared, start, *, reduced: bool, every: int = 1,
+                between: bool = False) -> LockedInertiaMpc:
     mcb = prepared.controller
     rows = stance_wrench_rows(prepared.contacts, prepared.robot.mass, 9.81) if reduced else None
+    settings = MpcSettings(resolve_every=every, first_step_between=between)
     return LockedInertiaMpc(prepared.robot, supports=mcb.supports, com_target=start,
                             base_rotation_target=mcb.base_rotation_target,
                             joint_targets=mcb.joint_targets, gains=mcb.gains,
-                            settings=MpcSettings(resolve_every=every), wrench_set=rows,
-                            com_preview=STEP.preview(start))
+                            settings=settings, wrench_set=rows, com_preview=STEP.preview(start))
 
 
 def _states(prepared, start) -> list[tuple[np.ndarray, np.ndarray, float]]:
@@ -105,20 +108,35 @@ def first_step_table(repeats: int = REPEATS) -> None:
               f"{total[name]:9.3f}{total['full'] / total[name]:11.2f}")
     print(f"first-step wrench, reduced vs full over {len(states)} states: max relative "
           f"difference {100 * worst:.2f} %")
+    ctl = variants["reduced"]
+    plan = ctl.last_solution.resultants[1:]
+    times = []
+    with single_threaded_blas():
+        solver = None
+        for _ in range(repeats * len(states)):
+            t0 = time.perf_counter()
+            problem = ctl.build_problem(plan=plan)
+            solver = solver or CqpMpcSolver(problem, solver_options(ctl.settings))
+            solver.solve(problem)
+            times.append(time.perf_counter() - t0)
+    print(f"first-step re-solve against the plan ({problem.n_variables} variables, "
+          f"{problem.a.shape[0]} rows): build + solve median {np.median(times) * 1e3:.3f} ms")
 
 
 def step_rows(duration: float = DURATION) -> list[str]:
     """Return table rows: MCB and reduced-MPC controller step in the 1 kHz loop (same stance)."""
     rows = []
-    for label in ("mcb", "li-mpc-reduced"):
+    for label, every, between in (("mcb", 0, False), ("li-mpc-reduced", 1, False),
+                                  ("reduced 50ms+1ms", 50, True)):
         prepared = prepare_validation(hands_on_front_wall_scene(), ValidationSettings())
         controller = prepared.controller
         if label != "mcb":
-            controller = _controller(prepared, controller.com_target.copy(), reduced=True)
+            controller = _controller(prepared, controller.com_target.copy(), reduced=True,
+                                     every=every, between=between)
             controller.time = 0.5  # the run covers the anticipation and the step
         trajectory = run(prepared.world, controller, duration=duration)
         step = (trajectory.step_time[:, 0] + trajectory.step_time[:, 1]) * 1e3
-        rows.append(f"{'front wall (4)':<16}{label:<16}{np.median(step):10.3f}"
+        rows.append(f"{'front wall (4)':<16}{label:<18}{np.median(step):10.3f}"
                     f"{np.percentile(step, 99):10.3f}"
                     f"{trajectory.duration / trajectory.wall_time:7.2f}")
     return rows
@@ -126,7 +144,7 @@ def step_rows(duration: float = DURATION) -> list[str]:
 
 def print_step_rows(duration: float = DURATION) -> None:
     """Print :func:`step_rows` under a header."""
-    print(f"{'stance':<16}{'controller':<16}{'step med':>10}{'step p99':>10}{'RTF':>7}")
+    print(f"{'stance':<16}{'controller':<18}{'step med':>10}{'step p99':>10}{'RTF':>7}")
     for row in step_rows(duration):
         print(row, flush=True)
 

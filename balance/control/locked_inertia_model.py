@@ -32,10 +32,22 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from feasibility.spatial import skew
-
 __all__ = ["LockedInertiaModel", "Prediction", "average_angular_velocity", "composite_inertia",
-           "left_jacobian_inverse", "locked_inertia_state", "rotation_log"]
+           "cross", "left_jacobian_inverse", "locked_inertia_state", "rotation_log", "skew3"]
+
+
+def skew3(v: np.ndarray) -> np.ndarray:
+    """Return S(v) (3, 3), S(v) b = v x b (no input checks: the controller's hot path)."""
+    x, y, z = float(v[0]), float(v[1]), float(v[2])
+    return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+
+
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Return a x b over the last axis of (..., 3) arrays (np.cross without its axis handling)."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    return np.stack([a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
+                     a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
+                     a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]], axis=-1)
 
 
 def rotation_log(rotation: npt.ArrayLike) -> np.ndarray:
@@ -57,7 +69,7 @@ def left_jacobian_inverse(phi: npt.ArrayLike) -> np.ndarray:
     """Return J_l(phi)^-1 (3, 3): phi_dot = J_l^-1 omega for R = exp(S(phi)) R_ref, omega in W."""
     phi = np.asarray(phi, float)
     angle = float(np.linalg.norm(phi))
-    s = skew(phi)
+    s = skew3(phi)
     if angle < 1e-6:
         return np.eye(3) - 0.5 * s + s @ s / 12.0
     coef = (1.0 - 0.5 * angle * np.sin(angle) / (1.0 - np.cos(angle))) / angle**2
@@ -73,7 +85,7 @@ def composite_inertia(mass_matrix: np.ndarray, mass: float, com: np.ndarray,
     moves it to the CoM, R_b rotates it to world axes.
     """
     c = base_rotation.T @ (com - base_position)
-    s = skew(c)
+    s = skew3(c)
     i_c = mass_matrix[3:6, 3:6] + mass * s @ s  # I_O = I_c - m S(c)^2
     m_cc = np.zeros((6, 6))
     m_cc[:3, :3] = mass * np.eye(3)
@@ -93,7 +105,7 @@ def average_angular_velocity(mass_matrix: np.ndarray, v: np.ndarray, mass: float
     """
     momentum = mass_matrix[:6] @ v
     c = base_rotation.T @ (com - base_position)
-    l_c = momentum[3:] - np.cross(c, momentum[:3])
+    l_c = momentum[3:] - cross(c, momentum[:3])
     return np.linalg.solve(inertia[3:, 3:], base_rotation @ l_c)
 
 
@@ -168,6 +180,9 @@ class LockedInertiaModel:
         a_s = (np.eye(12)[None] + steps[:, None, None] * e[None]).reshape(12 * n, 12)
         lag = np.subtract.outer(np.arange(n), np.arange(n)).astype(float)
         lower = (lag >= 0.0).astype(float)
-        b_s = np.kron(lower, b) + np.kron(lower * lag, e @ b)
+        # kron(lower, B) + kron(lower * lag, E B), written as one broadcast
+        b_s = (lower[:, None, :, None] * b[None, :, None, :]
+               + (lower * lag)[:, None, :, None] * (e @ b)[None, :, None, :]
+               ).reshape(12 * n, 6 * n)
         c_s = (steps[:, None] * c + (steps * (steps - 1) / 2)[:, None] * (e @ c)).reshape(-1)
         return Prediction(a_s, b_s, c_s)

@@ -38,8 +38,10 @@ from balance.control.locked_inertia_model import (
     LockedInertiaModel,
     average_angular_velocity,
     composite_inertia,
+    cross,
     left_jacobian_inverse,
     locked_inertia_state,
+    skew3,
 )
 from balance.control.mcb_controller import McbStep, SupportTask
 from balance.control.null_space import NullSpaceTorque, posture_torque
@@ -48,7 +50,6 @@ from balance.conventions import mujoco_to_pinocchio_state
 from balance.dynamics.com_jacobian_workspace import ComJacobianWorkspace
 from balance.dynamics.robot_model import RobotModel
 from feasibility.exceptions import InvalidInputError
-from feasibility.spatial import skew
 
 __all__ = ["LockedInertiaMpc", "MpcSettings", "solver_options", "static_default"]
 
@@ -121,16 +122,16 @@ def static_default(positions: np.ndarray, rotations: np.ndarray, points: np.ndar
     fixed = np.zeros(6 * psi)
     rest = np.zeros((points.shape[0], 6))  # the free supports' resultant, about the origin
     rest[:, 2] = weight
-    rest[:, 3:] = np.cross(points, [0.0, 0.0, weight])
+    rest[:, 3:] = cross(points, np.array([0.0, 0.0, weight]))
     for i, normal in enumerate(point_normals):
         if normal is not None:
             force = normal * rotations[i][:, 2]
             fixed[6 * i:6 * i + 3] = force
-            rest -= np.concatenate([force, np.cross(positions[i], force)])
+            rest -= np.concatenate([force, cross(positions[i], force)])
     g = np.zeros((6, 6 * len(free)))
     for j, i in enumerate(free):
         g[:, 6 * j:6 * j + 6] = np.eye(6)
-        g[3:, 6 * j:6 * j + 3] = skew(positions[i])
+        g[3:, 6 * j:6 * j + 3] = skew3(positions[i])
     w_inv = np.concatenate([1.0 / q_u[6 * i:6 * i + 6] for i in free])
     gw = g * w_inv
     share = np.linalg.solve(gw @ g.T, rest.T).T @ gw  # (n, 6 |free|)
