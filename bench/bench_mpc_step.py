@@ -6,9 +6,10 @@ Stance: feet (6-D) and both hands (point contacts) on a wall 30 cm in front
 1. First-step solve, side by side: states captured every 0.1 s from 0.5 to 1.5 s of a run of the
    full MPC; on each, both variants build their cQP-MPC and solve it (each on its own Clarabel
    solver with the controller's settings, warmed on the first state), `REPEATS` times,
-   alternating; prints the medians of build
-   and solve [ms], the ratio full / reduced of build + solve, the variables and rows, and the
-   largest |F_red[0] - F_full[0]| / |F_full[0]| over the states.
+   alternating; prints the medians of build and solve [ms], the ratios full / reduced of the
+   solve and of build + solve, the variables and rows, and the largest
+   |F_red[0] - F_full[0]| / |F_full[0]| over the states; then the first-step re-solve against
+   the reduced MPC's plan (the 1 kHz part of ``first_step_between``).
 2. The control step in the 1 kHz loop (:func:`step_rows`): the reduced MPC re-solved every 1 ms,
    and re-solved every 50 ms with the first-step distribution re-solved every 1 ms against its
    plan (``first_step_between``), next to the MCB (its default, reduced cQP) on the same stance,
@@ -100,12 +101,14 @@ def first_step_table(repeats: int = REPEATS) -> None:
             worst = max(worst, float(np.linalg.norm(first["reduced"] - first["full"])
                                      / np.linalg.norm(first["full"])))
     print(f"{'variant':<10}{'vars':>6}{'rows':>6}{'build med':>11}{'solve med':>11}"
-          f"{'total':>9}{'full/this':>11}")
+          f"{'total':>9}{'full/this solve':>17}{'full/this total':>17}")
     total = {n: float(np.median(np.add(*timings[n]))) * 1e3 for n in variants}
+    solves = {n: float(np.median(timings[n][1])) * 1e3 for n in variants}
     for name in variants:
-        build, solve = (float(np.median(x)) * 1e3 for x in timings[name])
-        print(f"{name:<10}{shapes[name][0]:>6}{shapes[name][1]:>6}{build:11.3f}{solve:11.3f}"
-              f"{total[name]:9.3f}{total['full'] / total[name]:11.2f}")
+        build = float(np.median(timings[name][0])) * 1e3
+        print(f"{name:<10}{shapes[name][0]:>6}{shapes[name][1]:>6}{build:11.3f}"
+              f"{solves[name]:11.3f}{total[name]:9.3f}{solves['full'] / solves[name]:17.2f}"
+              f"{total['full'] / total[name]:17.2f}")
     print(f"first-step wrench, reduced vs full over {len(states)} states: max relative "
           f"difference {100 * worst:.2f} %")
     ctl = variants["reduced"]
