@@ -29,7 +29,7 @@ from cli.exit_codes import ExitCode
 from cli.figures.polygon_figure import save_polygon_figure
 from feasibility.exceptions import StancelabError
 from scenes import list_library, load_scene
-from scenes.evaluation import SceneEvaluation, evaluate_scene
+from scenes.evaluation import SceneEvaluation, analyse
 
 __all__ = ["demo", "main"]
 
@@ -128,7 +128,7 @@ def demo(
     for entry in list_library():
         start = time.perf_counter()
         try:
-            evaluation = evaluate_scene(load_scene(entry.file))
+            evaluation = analyse(load_scene(entry.file))
         except StancelabError as exc:
             all_ok = False
             table.add_row(entry.name, Text("error", style="bold red"), "NO",

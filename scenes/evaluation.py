@@ -1,11 +1,13 @@
-"""Evaluate a scene with the feasibility pipeline: the job `stancelab check` and `make demo` run.
+"""The one analysis pipeline: :func:`analyse` serves `stancelab check`, `report` and the web app.
 
-For a scene it builds the stance, the total contact wrench set P(A, b) (thesis Fig. 3.11), the
-static support polygon (3.52-3.56) by the chosen method and, at the CoM, the wrench check (3.51),
-the CoM's signed distance to the polygon edge, the force robustness (Del Prete et al. 2016) and
+For a scene it takes the stance built once at load (``scene.stance``) and computes the total
+contact wrench set P(A, b) (thesis Fig. 3.11), the static support polygon (3.52-3.56) by the
+chosen method and, at the CoM, the wrench check (3.51), the CoM's signed distance to the polygon
+edge, the force robustness (Del Prete et al. 2016) and
 how much of each load the stance could carry. The verdict is the wrench check's at the CoM
 (exact for the wrench, whatever the polygon method); without a CoM it says whether any CoM
-balances (a non-empty polygon).
+balances (a non-empty polygon). Every caller gets its verdict from here, so the browser and
+`stancelab check` cannot disagree near a boundary.
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
 
@@ -29,6 +31,7 @@ from feasibility.stance import (
 )
 from feasibility.support_polygon import (
     ComMargin,
+    PolygonMethod,
     SupportPolygon,
     com_margin,
     compute_support_polygon,
@@ -39,24 +42,46 @@ from feasibility.verdict import Verdict
 from scenes.contacts import SceneContact
 from scenes.exceptions import SceneError, SceneEvaluationError
 from scenes.scene import Scene
-from scenes.to_stance import scene_to_stance
 
 __all__ = [
     "LOAD_CAPACITY_CAP",
+    "AnalysisOptions",
     "ContactSummary",
     "LoadCapacity",
     "PolygonMethod",
     "SceneEvaluation",
-    "evaluate_scene",
+    "analyse",
     "load_capacities",
+    "robustness_at",
 ]
-
-PolygonMethod = Literal["slice", "ray_shooting", "lp"]
 
 LOAD_CAPACITY_CAP = 100.0
 """Largest load factor searched by :func:`load_capacities` (dimensionless)."""
 
 _BISECTION_STEPS = 50
+
+
+@dataclass(frozen=True, kw_only=True)
+class AnalysisOptions:
+    """What :func:`analyse` computes (frozen; each default lives here only).
+
+    Attributes:
+        method: the support polygon method (a :class:`PolygonMethod` or its name).
+        wrench_check: build P(A, b) and run (3.51) at the CoM, which gives the verdict; False
+            (the web app while a contact is dragged) leaves the verdict pending (None).
+        robustness: also solve the force-robustness SOCP (the slowest step).
+        load_capacities: also find how much of each load the stance could carry.
+        tolerances: numerical tolerances for every step.
+    """
+
+    method: PolygonMethod = PolygonMethod.SLICE
+    wrench_check: bool = True
+    robustness: bool = True
+    load_capacities: bool = True
+    tolerances: Tolerances = DEFAULT_TOLERANCES
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "method", PolygonMethod.parse(self.method))
 
 
 @dataclass(frozen=True)
@@ -97,9 +122,10 @@ class SceneEvaluation:
     Attributes:
         scene: the evaluated scene (with the CoM that was evaluated).
         method: the support polygon method.
-        verdict: FEASIBLE / INFEASIBLE / UNCERTAIN (see the module docstring).
+        verdict: FEASIBLE / INFEASIBLE / UNCERTAIN (see the module docstring); None when the
+            options skipped the wrench check.
         contacts: one summary per contact, scene order.
-        wrench_set: P(A, b) about the world origin, world axes.
+        wrench_set: P(A, b) about the world origin, world axes (None when skipped).
         polygon: the static support polygon [m], world x-y.
         com: the CoM [m], world frame, shape (3,), or None.
         com_check: the (3.51) check of the required wrench at the CoM, or None.
@@ -114,9 +140,9 @@ class SceneEvaluation:
 
     scene: Scene
     method: str
-    verdict: Verdict
+    verdict: Verdict | None
     contacts: tuple[ContactSummary, ...]
-    wrench_set: StanceWrenchSet
+    wrench_set: StanceWrenchSet | None
     polygon: SupportPolygon
     com: np.ndarray | None
     com_check: ComWrenchCheck | None
@@ -141,21 +167,19 @@ def _summary(scene_contact: SceneContact, contact: Contact) -> ContactSummary:
     return ContactSummary(scene_contact, n_faces, n_generators)
 
 
-def evaluate_scene(
+def analyse(
     scene: Scene,
+    options: AnalysisOptions | None = None,
     *,
-    method: PolygonMethod = "slice",
-    robustness: bool = True,
-    tolerances: Tolerances = DEFAULT_TOLERANCES,
+    wrench_set: StanceWrenchSet | None = None,
 ) -> SceneEvaluation:
     """Run the feasibility pipeline on a scene at its CoM (``scene.com``, may be None).
 
     Args:
         scene: the scene (use ``scene.with_com(...)`` to evaluate another CoM).
-        method: support polygon method: "slice" (3.53-3.56), "ray_shooting" (Bretl & Lall)
-            or "lp" (LP oracle).
-        robustness: also solve the force-robustness SOCP (the slowest step).
-        tolerances: numerical tolerances for every step.
+        options: what to compute; default :class:`AnalysisOptions()`.
+        wrench_set: P(A, b) of this scene's contacts when the caller already has it (the web
+            app keeps it while only the CoM, mass or loads change).
 
     Returns:
         A :class:`SceneEvaluation`; polygon and CoM in the world frame [m], wrenches about the
@@ -167,23 +191,25 @@ def evaluate_scene(
             sign test in the double description), naming the scene's file.
     """
     try:
-        return _evaluate(scene, method=method, robustness=robustness, tolerances=tolerances)
+        return _analyse(scene, options or AnalysisOptions(), wrench_set)
     except (SceneError, SceneEvaluationError):
         raise
     except StancelabError as exc:
         raise SceneEvaluationError(scene.file, str(exc)) from exc
 
 
-def _evaluate(scene: Scene, *, method: PolygonMethod, robustness: bool,
-              tolerances: Tolerances) -> SceneEvaluation:
+def _analyse(scene: Scene, options: AnalysisOptions, wrench_set: StanceWrenchSet | None
+             ) -> SceneEvaluation:
     timings: dict[str, float] = {}
+    tolerances, method = options.tolerances, options.method
     start = time.perf_counter()
-    stance = _timed(timings, "stance", lambda: scene_to_stance(scene))
+    stance = _timed(timings, "stance", lambda: scene.stance)
     summaries = tuple(_summary(sc, c)
                       for sc, c in zip(scene.contacts, stance.contacts, strict=True))
-    wrench_set = _timed(timings, "wrench_set",
-                        lambda: build_stance_wrench_set(stance, tolerances=tolerances))
-    if method == "slice":  # reuse P(A, b) instead of building it a second time
+    if wrench_set is None and (options.wrench_check or method is PolygonMethod.SLICE):
+        wrench_set = _timed(timings, "wrench_set",
+                            lambda: build_stance_wrench_set(stance, tolerances=tolerances))
+    if method is PolygonMethod.SLICE:  # reuse P(A, b) instead of building it a second time
         polygon = _timed(timings, "polygon", lambda: slicing.compute(
             stance, tolerances=tolerances, wrench_set=wrench_set))
     else:
@@ -193,17 +219,21 @@ def _evaluate(scene: Scene, *, method: PolygonMethod, robustness: bool,
     com_check = margin = None
     robust_value, robust_status = None, "no com" if com is None else "skipped"
     loads: tuple[LoadCapacity, ...] = ()
+    verdict: Verdict | None = None
+    checked = options.wrench_check and wrench_set is not None
     if com is not None:
-        required = stance.required_contact_wrench(com)
-        com_check = _timed(timings, "com", lambda: check_com_wrench(
-            wrench_set, required, tolerances=tolerances))
+        if checked:
+            required = stance.required_contact_wrench(com)
+            com_check = _timed(timings, "com", lambda: check_com_wrench(
+                wrench_set, required, tolerances=tolerances))
+            verdict = com_check.verdict
         margin = com_margin(polygon, com, tolerances=tolerances)
-        if robustness:
-            robust_value, robust_status = _timed(timings, "robustness", lambda: _robustness(
-                stance, com, tolerances))
-        loads = _timed(timings, "loads", lambda: load_capacities(
-            wrench_set, stance, com, tolerances=tolerances))
-        verdict = com_check.verdict
+        if options.robustness:
+            robust_value, robust_status = _timed(timings, "robustness", lambda: robustness_at(
+                stance, com, tolerances=tolerances))
+        if checked and options.load_capacities:
+            loads = _timed(timings, "loads", lambda: load_capacities(
+                wrench_set, stance, com, tolerances=tolerances))
     else:
         verdict = Verdict.INFEASIBLE if polygon.empty else Verdict.FEASIBLE
     timings["total"] = time.perf_counter() - start
@@ -212,9 +242,14 @@ def _evaluate(scene: Scene, *, method: PolygonMethod, robustness: bool,
                            timings)
 
 
-def _robustness(
-    stance: Stance, com: np.ndarray, tolerances: Tolerances
+def robustness_at(
+    stance: Stance, com: np.ndarray, *, tolerances: Tolerances = DEFAULT_TOLERANCES
 ) -> tuple[float | None, str]:
+    """Force robustness [N] at `com` [m] (world frame; Del Prete et al. 2016) and its status.
+
+    Returns:
+        (value, or None when not finite, and the solver status such as "optimal").
+    """
     result = force_robustness(stance, com, tolerances=tolerances)
     status = str(getattr(result.status, "value", result.status))
     value = float(result.value)

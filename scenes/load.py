@@ -23,7 +23,6 @@ from scenes.pymanoid_json import is_pymanoid_stance, pymanoid_to_scene_data
 from scenes.robot_registry import read_robot_model, resolve_robot
 from scenes.scene import DEFAULT_GRAVITY, Scene, SceneLoad
 from scenes.schema import SceneModel
-from scenes.to_stance import scene_to_stance
 from scenes.validation_errors import describe_value, first_problem
 
 __all__ = ["load_scene", "scene_from_data", "scene_from_text"]
@@ -62,8 +61,8 @@ def load_scene(path: str | Path, *, build_stance: bool = True) -> Scene:
     Args:
         path: a ``.yaml``/``.yml`` scene, a ``.json`` scene in our format, or a pymanoid stance
             ``.json`` (``com``, per-contact ``pos``, ``rpy``, ``shape``, ``friction``).
-        build_stance: also build the feasibility stance once, so that every value the contact
-            models reject is reported here, with its field path.
+        build_stance: also build the feasibility stance (kept as ``scene.stance``), so that
+            every value the contact models reject is reported here, with its field path.
 
     Returns:
         The scene; positions [m] and orientations are in the world frame, forces in [N].
@@ -182,7 +181,7 @@ def scene_from_data(
         file=file,
     )
     if build_stance:
-        scene_to_stance(scene)
+        _ = scene.stance  # built once here, kept for the analysis
     return scene
 
 

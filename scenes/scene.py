@@ -12,12 +12,16 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
-from typing import Literal
+from functools import cached_property
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 import numpy.typing as npt
 
 from scenes.contacts import SceneContact
+
+if TYPE_CHECKING:
+    from feasibility.stance.stance import Stance
 
 __all__ = ["DEFAULT_GRAVITY", "Scene", "SceneLoad"]
 
@@ -81,6 +85,17 @@ class Scene:
         from scenes.checks import check_scene  # checks imports this module's types
 
         check_scene(self)
+
+    @cached_property
+    def stance(self) -> Stance:
+        """The feasibility stance of this scene, built once (on first use) and then kept.
+
+        Raises:
+            SceneError: naming the contact or load a feasibility constructor rejects.
+        """
+        from scenes.to_stance import scene_to_stance  # to_stance imports this module
+
+        return scene_to_stance(self)
 
     def with_com(self, com: npt.ArrayLike) -> Scene:
         """Return a copy with another CoM [m], world frame, shape (3,)."""

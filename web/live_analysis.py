@@ -1,35 +1,35 @@
-"""The numbers the app redraws on every edit: support polygon, CoM margin, force robustness.
+"""The numbers the app redraws on every edit: support polygon, CoM margin, verdict, robustness.
 
-:class:`LiveAnalyzer` is owned by one session (no shared state). It caches the feasibility
-contact built for each :class:`~scenes.contacts.SceneContact` (a frozen, hashable value), so a
-gizmo drag rebuilds only the contact that moved; the polygon uses the fast ray-shooting method
-(Bretl & Lall) by default. Robustness (an SOCP) is computed separately, off the drag path.
+:class:`LiveAnalyzer` is owned by one session (no shared state) and runs the one analysis
+pipeline, :func:`scenes.evaluation.analyse`, so the browser's verdict is `stancelab check`'s:
+the wrench check (3.51) at the CoM. Each scene contact builds its feasibility contact once and
+edits keep the contacts they do not touch, so a gizmo drag rebuilds only the contact that
+moved; P(A, b) is kept per set of contacts, so CoM, mass and load edits reuse it. While a
+contact is dragged (``live=True``) the wrench check waits for the drag's end (the verdict is
+pending, None); the polygon uses the fast ray-shooting method (Bretl & Lall) by default.
+Robustness (an SOCP) is computed separately, off the drag path.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from feasibility.contacts import Contact
 from feasibility.exceptions import StancelabError
-from feasibility.stance import force_robustness
-from feasibility.stance.stance import ExternalLoad, Stance
-from feasibility.support_polygon import (
-    ComMargin,
-    SupportPolygon,
-    com_margin,
-    compute_support_polygon,
-)
+from feasibility.stance import StanceWrenchSet
+from feasibility.stance.stance import Stance
+from feasibility.support_polygon import ComMargin, PolygonMethod, SupportPolygon
 from feasibility.verdict import Verdict
 from scenes.contacts import SceneContact
+from scenes.evaluation import AnalysisOptions, SceneEvaluation, analyse, robustness_at
 from scenes.scene import Scene
 
 __all__ = ["LiveAnalysis", "LiveAnalyzer"]
 
-_CACHE_LIMIT = 256
+_CACHE_LIMIT = 64
 
 
 @dataclass(frozen=True)
@@ -41,49 +41,51 @@ class LiveAnalysis:
         polygon: static support polygon [m], world x-y (3.52-3.56).
         margin: signed CoM distance [m] to the polygon boundary (positive inside), or None
             without a CoM.
-        verdict: the margin's verdict (FEASIBLE also when there is no CoM but a polygon).
-        seconds: wall time [s] of the stance + polygon + margin computation.
+        verdict: the wrench check's verdict (3.51) at the CoM, as `stancelab check` gives it;
+            without a CoM, FEASIBLE when the polygon is not empty; None while a contact drag
+            is in flight (the check runs when it ends).
+        seconds: wall time [s] of the analysis.
+        evaluation: the full :class:`SceneEvaluation` it was read from.
     """
 
     scene: Scene
     polygon: SupportPolygon
     margin: ComMargin | None
-    verdict: Verdict
+    verdict: Verdict | None
     seconds: float
-    extras: dict = field(default_factory=dict, compare=False)
+    evaluation: SceneEvaluation | None = field(default=None, compare=False)
 
 
 class LiveAnalyzer:
-    """Builds stances with a per-contact cache and computes the live polygon and margin.
+    """Runs :func:`~scenes.evaluation.analyse` for the app, keeping P(A, b) per contact set.
 
     Args:
-        method: support polygon method ("ray_shooting" for drags).
+        method: support polygon method (ray shooting for drags).
     """
 
-    def __init__(self, *, method: str = "ray_shooting") -> None:
-        self.method = method
-        self._contacts: dict[SceneContact, Contact] = {}
+    def __init__(self, *, method: PolygonMethod | str = PolygonMethod.RAY_SHOOTING) -> None:
+        self.options = AnalysisOptions(method=method, robustness=False, load_capacities=False)
+        self._wrench_sets: dict[tuple[SceneContact, ...], StanceWrenchSet] = {}
+
+    @property
+    def method(self) -> PolygonMethod:
+        """The support polygon method."""
+        return self.options.method
 
     def stance(self, scene: Scene) -> Stance:
-        """Return the scene's stance (world poses), reusing cached contacts.
+        """Return the scene's stance (world poses); unchanged contacts are the same objects.
 
         Raises:
-            InvalidInputError: a contact constructor rejects a value.
+            SceneError: a contact constructor rejects a value.
         """
-        contacts = []
-        for scene_contact in scene.contacts:
-            contact = self._contacts.get(scene_contact)
-            if contact is None:
-                if len(self._contacts) >= _CACHE_LIMIT:
-                    self._contacts.clear()
-                contact = scene_contact.to_contact()
-                self._contacts[scene_contact] = contact
-            contacts.append(contact)
-        loads = [ExternalLoad(ld.name, ld.point, ld.wrench) for ld in scene.loads]
-        return Stance(contacts, mass=scene.mass, gravity=scene.gravity, loads=loads)
+        return scene.stance
 
-    def analyse(self, scene: Scene) -> LiveAnalysis:
-        """Compute the polygon and CoM margin of `scene`.
+    def analyse(self, scene: Scene, *, live: bool = False) -> LiveAnalysis:
+        """Compute the polygon, CoM margin and verdict of `scene`.
+
+        Args:
+            scene: the scene.
+            live: an intermediate drag pose: skip building P(A, b) for new contacts.
 
         Returns:
             A :class:`LiveAnalysis`; polygon and margin in the world x-y plane [m].
@@ -92,14 +94,17 @@ class LiveAnalyzer:
             StancelabError: the pipeline cannot evaluate this scene.
         """
         start = time.perf_counter()
-        stance = self.stance(scene)
-        polygon = compute_support_polygon(stance, method=self.method)
-        margin = None if scene.com is None else com_margin(polygon, scene.com)
-        if margin is not None:
-            verdict = margin.verdict
-        else:
-            verdict = Verdict.INFEASIBLE if polygon.empty else Verdict.FEASIBLE
-        return LiveAnalysis(scene, polygon, margin, verdict, time.perf_counter() - start)
+        wrench_set = self._wrench_sets.get(scene.contacts)
+        options = self.options
+        if live and wrench_set is None:
+            options = dataclasses.replace(options, wrench_check=False)
+        evaluation = analyse(scene, options, wrench_set=wrench_set)
+        if evaluation.wrench_set is not None and wrench_set is None:
+            if len(self._wrench_sets) >= _CACHE_LIMIT:
+                self._wrench_sets.clear()
+            self._wrench_sets[scene.contacts] = evaluation.wrench_set
+        return LiveAnalysis(scene, evaluation.polygon, evaluation.com_margin, evaluation.verdict,
+                            time.perf_counter() - start, evaluation)
 
     def robustness(self, scene: Scene) -> tuple[float | None, str]:
         """Force robustness [N] at the scene's CoM (Del Prete et al. 2016) and its status.
@@ -110,9 +115,7 @@ class LiveAnalyzer:
         if scene.com is None:
             return None, "no com"
         try:
-            result = force_robustness(self.stance(scene), np.array(scene.com, dtype=float))
+            return robustness_at(scene.stance, np.array(scene.com, dtype=float),
+                                 tolerances=self.options.tolerances)
         except StancelabError as exc:
             return None, f"failed: {exc}"
-        value = float(result.value)
-        status = str(getattr(result.status, "value", result.status))
-        return (value if np.isfinite(value) else None), status

@@ -26,6 +26,8 @@ VERDICT_COLORS = {
     Verdict.UNCERTAIN: (240, 180, 0),
 }
 """RGB of the CoM marker per verdict."""
+PENDING_COLOR = (150, 150, 150)
+"""RGB of the CoM marker while the verdict is pending (a contact is being dragged)."""
 GROUND_LIFT = 0.003
 """Height [m] above the lowest contact at which the ground copy of the polygon is drawn."""
 
@@ -71,5 +73,6 @@ class PolygonView:
         if visible:
             self.at_com.points = closed_loop_segments(vertices, z=float(com[2]))
         self.com.position = com
-        self.com.color = VERDICT_COLORS[analysis.verdict]
+        self.com.color = (PENDING_COLOR if analysis.verdict is None
+                          else VERDICT_COLORS[analysis.verdict])
         self.drop.points = np.array([[com, [com[0], com[1], ground_z]]], np.float32)

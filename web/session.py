@@ -103,7 +103,7 @@ class Session:
                 self._reject(edited.message, edit)
                 return False
             try:
-                analysis = self.analyzer.analyse(edited)
+                analysis = self.analyzer.analyse(edited, live=live)
             except StancelabError as exc:
                 self._reject(f"cannot evaluate this stance: {exc}", edit)
                 return False
@@ -315,6 +315,8 @@ class Session:
             return {"scene": dataclasses.replace(self.scene),
                     "polygon": self.analysis.polygon.vertices.copy(),
                     "area": self.analysis.polygon.area, "margin": margin,
-                    "verdict": self.analysis.verdict.value, "message": self.message,
+                    "verdict": (None if self.analysis.verdict is None
+                                else self.analysis.verdict.value),
+                    "message": self.message,
                     "message_is_error": self.message_is_error,
                     "robustness": self.robustness}

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import enum
 from typing import Annotated
 
 import typer
@@ -12,24 +11,28 @@ from cli.exceptions import CliInputError
 from cli.exit_codes import exit_code_for
 from cli.json_output import emit_json, evaluation_to_json
 from cli.text_output import print_evaluation
+from feasibility.exceptions import InvalidInputError
+from feasibility.support_polygon.polygon_method import PolygonMethod
 from scenes import load_scene_reference
-from scenes.evaluation import evaluate_scene
+from scenes.evaluation import AnalysisOptions, analyse
+
+MethodOption = Annotated[str, typer.Option(
+    "--method", metavar="slice|ray_shooting|lp",
+    help="Support polygon method: slice (the thesis pipeline), ray_shooting (Bretl & Lall; "
+         "the old name bretl is still accepted) or lp (the reference).")]
+"""The ``--method`` option of check, polygon and report: the library's own spelling."""
 
 
-class Method(enum.StrEnum):
-    """Support polygon methods as named on the command line."""
+def polygon_method(text: str) -> PolygonMethod:
+    """Parse ``--method`` (:meth:`PolygonMethod.parse`: ``bretl`` is an alias of ray_shooting).
 
-    SLICE = "slice"
-    BRETL = "bretl"
-    LP = "lp"
-
-
-_LIBRARY_METHOD = {Method.SLICE: "slice", Method.BRETL: "ray_shooting", Method.LP: "lp"}
-
-
-def library_method(method: Method) -> str:
-    """The feasibility library's name of a command-line method (bretl -> ray_shooting)."""
-    return _LIBRARY_METHOD[method]
+    Raises:
+        CliInputError: no method has that name.
+    """
+    try:
+        return PolygonMethod.parse(text)
+    except InvalidInputError as exc:
+        raise CliInputError("--method", str(exc).removeprefix("method ")) from exc
 
 
 def parse_com(text: str) -> tuple[float, float, float]:
@@ -55,9 +58,7 @@ def check(
         str | None,
         typer.Option("--com", help="CoM X,Y,Z [m] to evaluate instead of the scene's."),
     ] = None,
-    method: Annotated[
-        Method, typer.Option("--method", help="Support polygon method (bretl = ray shooting).")
-    ] = Method.SLICE,
+    method: MethodOption = PolygonMethod.SLICE.value,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
     robustness: Annotated[
         bool, typer.Option("--robustness/--no-robustness", help="Solve the robustness SOCP.")
@@ -67,10 +68,11 @@ def check(
 
     Exit status: 0 feasible, 1 infeasible (or uncertain), 2 bad input.
     """
+    options = AnalysisOptions(method=polygon_method(method), robustness=robustness)
     loaded = load_scene_reference(scene)
     if com is not None:
         loaded = loaded.with_com(parse_com(com))
-    evaluation = evaluate_scene(loaded, method=library_method(method), robustness=robustness)
+    evaluation = analyse(loaded, options)
     if as_json:
         emit_json(evaluation_to_json(evaluation))
     else:

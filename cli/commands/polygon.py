@@ -7,13 +7,14 @@ from typing import Annotated
 
 import typer
 
-from cli.commands.check import Method, library_method, parse_com
+from cli.commands.check import MethodOption, parse_com, polygon_method
 from cli.console import print_note
 from cli.exit_codes import exit_code_for
 from cli.figures.polygon_figure import save_polygon_figure
 from cli.output_files import check_output_path
+from feasibility.support_polygon.polygon_method import PolygonMethod
 from scenes import load_scene_reference
-from scenes.evaluation import evaluate_scene
+from scenes.evaluation import AnalysisOptions, analyse
 
 
 def polygon(
@@ -26,9 +27,7 @@ def polygon(
         str | None,
         typer.Option("--com", help="CoM X,Y,Z [m] to show instead of the scene's."),
     ] = None,
-    method: Annotated[
-        Method, typer.Option("--method", help="Support polygon method (bretl = ray shooting).")
-    ] = Method.SLICE,
+    method: MethodOption = PolygonMethod.SLICE.value,
     force: Annotated[
         bool, typer.Option("--force", help="Overwrite an existing output file.")
     ] = False,
@@ -37,12 +36,13 @@ def polygon(
 
     Exit status: 0 feasible, 1 infeasible (the figure is written either way), 2 bad input.
     """
+    options = AnalysisOptions(method=polygon_method(method), robustness=False)
     loaded = load_scene_reference(scene)
     inputs = [Path(loaded.file)] if Path(loaded.file).exists() else []
     check_output_path(output, force=force, inputs=inputs, suffixes=(".svg", ".png"))
     if com is not None:
         loaded = loaded.with_com(parse_com(com))
-    evaluation = evaluate_scene(loaded, method=library_method(method), robustness=False)
+    evaluation = analyse(loaded, options)
     save_polygon_figure(evaluation, output)
     print_note(f"wrote {output}")
     raise typer.Exit(int(exit_code_for(evaluation.verdict)))

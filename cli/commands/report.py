@@ -23,12 +23,13 @@ from rich.progress import (
     TimeRemainingColumn,
 )
 
-from cli.commands.check import Method, library_method
+from cli.commands.check import MethodOption, polygon_method
 from cli.console import print_note, stderr_console, stdout_console
 from cli.exit_codes import ExitCode
 from cli.report.batch import BatchOptions, BatchResult, check_output_folder, run_batch
 from cli.report.executors import check_executor_options
 from cli.report.scene_job import JobSettings
+from feasibility.support_polygon.polygon_method import PolygonMethod
 
 __all__ = ["Executor", "report", "run_with_progress", "summary_lines"]
 
@@ -107,8 +108,7 @@ def report(
     scheduler: Annotated[str | None, typer.Option(
         "--scheduler", help="Dask scheduler address (default: a local cluster of --workers "
         "processes).")] = None,
-    method: Annotated[Method, typer.Option(
-        "--method", help="Support polygon method (bretl = ray shooting).")] = Method.SLICE,
+    method: MethodOption = PolygonMethod.SLICE.value,
     robustness: Annotated[bool, typer.Option(
         "--robustness/--no-robustness", help="Solve the robustness SOCP.")] = True,
     images: Annotated[bool, typer.Option(
@@ -120,7 +120,7 @@ def report(
 
     Exit status: 0 all scenes done, 1 some scene failed, 2 bad input.
     """
-    settings = JobSettings(method=library_method(method), robustness=robustness,
+    settings = JobSettings(method=polygon_method(method), robustness=robustness,
                            validate=validate, duration=duration, posture_image=images)
     options = BatchOptions(output=output, settings=settings,
                            workers=_default_workers() if workers is None else workers,

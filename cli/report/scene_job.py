@@ -13,10 +13,11 @@ import io
 import time
 import traceback
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import Any
 
 from cli.report.tables import json_ready
 from feasibility.exceptions import InvalidInputError, StancelabError
+from feasibility.support_polygon.polygon_method import PolygonMethod
 from feasibility.verdict import Verdict
 from scenes.scene import Scene
 
@@ -32,23 +33,21 @@ class JobSettings:
     """Options shared by every scene of a batch (part of the cache key).
 
     Attributes:
-        method: support polygon method ("slice", "ray_shooting" or "lp").
+        method: the support polygon method (a :class:`PolygonMethod` or its name).
         robustness: solve the force-robustness SOCP.
         validate: run the MuJoCo validation (balance.validate.validate_scene).
         duration: simulated time of a validation [s].
         posture_image: render the 3D posture image (MuJoCo, EGL).
     """
 
-    method: Literal["slice", "ray_shooting", "lp"] = "slice"
+    method: PolygonMethod = PolygonMethod.SLICE
     robustness: bool = True
     validate: bool = False
     duration: float = 5.0
     posture_image: bool = True
 
     def __post_init__(self) -> None:
-        if self.method not in ("slice", "ray_shooting", "lp"):
-            raise InvalidInputError(
-                f"method must be one of slice, ray_shooting, lp, got {self.method!r}")
+        object.__setattr__(self, "method", PolygonMethod.parse(self.method))
         if not self.duration > 0.0:
             raise InvalidInputError(f"duration must be > 0 s, got {self.duration}")
 
@@ -147,11 +146,11 @@ def _internal(exc: Exception) -> str:
 def _run(job: SceneJob) -> SceneOutcome:
     from cli.figures.polygon_figure import polygon_figure
     from cli.json_output import evaluation_to_json
-    from scenes.evaluation import evaluate_scene
+    from scenes.evaluation import AnalysisOptions, analyse
 
     settings = job.settings
-    evaluation = evaluate_scene(job.scene, method=settings.method,
-                                robustness=settings.robustness)
+    evaluation = analyse(job.scene, AnalysisOptions(method=settings.method,
+                                                    robustness=settings.robustness))
     record = _base_record(job.id, job.file, job.scene.name, job.parameters)
     record["check"] = evaluation_to_json(evaluation)
     figures = {"polygon.svg": _svg_bytes(polygon_figure(evaluation))}

@@ -26,7 +26,7 @@ class PointSceneContact(SceneContact):
         """The point itself, shape (1, 2) [m], contact frame."""
         return np.zeros((1, 2))
 
-    def to_contact(self) -> PointContact:
+    def _build_contact(self) -> PointContact:
         """The feasibility :class:`PointContact` (see :meth:`SceneContact.to_contact`)."""
         return PointContact(self.name, self.transform_contact_to_world,
                             **self._common_contact_arguments())

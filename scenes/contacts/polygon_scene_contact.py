@@ -33,7 +33,7 @@ class PolygonSceneContact(SceneContact):
         """The vertices [m], contact frame, shape (k, 2), counter-clockwise."""
         return np.array(self.vertices, dtype=float)
 
-    def to_contact(self) -> PolygonContact:
+    def _build_contact(self) -> PolygonContact:
         """The feasibility :class:`PolygonContact` (see :meth:`SceneContact.to_contact`)."""
         return PolygonContact(self.name, self.transform_contact_to_world, vertices=self.vertices,
                               **self._common_contact_arguments())

@@ -89,7 +89,7 @@ class RectangleSceneContact(SceneContact):
         (x0, x1), (y0, y1) = self.extent_x, self.extent_y
         return np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], dtype=float)
 
-    def to_contact(self) -> RectangleContact:
+    def _build_contact(self) -> RectangleContact:
         """The feasibility :class:`RectangleContact` (see :meth:`SceneContact.to_contact`)."""
         return RectangleContact(self.name, self.transform_contact_to_world,
                                 extent_x=self.extent_x, extent_y=self.extent_y, model=self.model,

@@ -106,9 +106,11 @@ class SceneContact(ABC):
         points = np.column_stack([local, np.zeros(local.shape[0])])
         return self.transform_contact_to_world.apply(points).reshape(-1, 3)
 
-    @abstractmethod
     def to_contact(self) -> Contact:
-        """Build the feasibility contact (the one conversion of the scene model).
+        """The feasibility contact (the one conversion of the scene model), built once.
+
+        The contact is immutable and cached on this value, so scenes that share a contact (an
+        edit changes one contact and keeps the others) share its polyhedra.
 
         Returns:
             A contact whose wrench sets are in the contact frame (face/span) or about the world
@@ -117,6 +119,15 @@ class SceneContact(ABC):
         Raises:
             InvalidInputError: when the contact model rejects the values.
         """
+        return self._contact
+
+    @cached_property
+    def _contact(self) -> Contact:
+        return self._build_contact()
+
+    @abstractmethod
+    def _build_contact(self) -> Contact:
+        """Build this kind's feasibility contact."""
 
     def model_name(self) -> str | None:
         """The contact model's name where a kind has several (a rectangle's), else None."""

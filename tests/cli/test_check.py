@@ -132,7 +132,7 @@ def test_exit_101_on_an_internal_error(run_cli, monkeypatch):
     def broken(*args, **kwargs):
         raise RuntimeError("boom")
 
-    monkeypatch.setattr(check_module, "evaluate_scene", broken)
+    monkeypatch.setattr(check_module, "analyse", broken)
     result = run_cli("check", "flat-double-support")
     assert result.exit_code == 101
     assert "Traceback" in result.stderr and "RuntimeError: boom" in result.stderr
@@ -152,13 +152,13 @@ def test_com_option_overrides_the_scene(run_cli):
     assert json.loads(outside.stdout)["com_margin"] == pytest.approx(-0.2, abs=1e-9)
 
 
-@pytest.mark.parametrize("method", ["bretl", "lp"])
+@pytest.mark.parametrize("method", ["ray_shooting", "bretl", "lp"])
 def test_other_methods_agree_with_the_slice(run_cli, method):
-    """Ray shooting (bretl) and the LP oracle find the slice's polygon area for lift-box."""
+    """Ray shooting (also by its old name bretl) and the LP oracle find the slice's area."""
     slice_doc = json.loads(run_cli("check", "lift-box", "--json", "--no-robustness").stdout)
     other = json.loads(run_cli("check", "lift-box", "--json", "--no-robustness",
                                "--method", method).stdout)
-    assert other["method"] == {"bretl": "ray_shooting", "lp": "lp"}[method]
+    assert other["method"] == {"bretl": "ray_shooting"}.get(method, method)
     assert other["support_polygon"]["area"] == pytest.approx(
         slice_doc["support_polygon"]["area"], rel=1e-4)
     assert other["feasible"] is slice_doc["feasible"] is True

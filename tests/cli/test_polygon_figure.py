@@ -8,7 +8,7 @@ from matplotlib.patches import Polygon as PolygonPatch
 
 from cli.figures.polygon_figure import nearest_boundary_point, polygon_figure
 from scenes import load_library_scene
-from scenes.evaluation import evaluate_scene
+from scenes.evaluation import AnalysisOptions, analyse
 
 SQUARE = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
 
@@ -32,7 +32,8 @@ def test_nearest_point_of_degenerate_polygons():
 
 def test_figure_draws_contacts_polygon_and_com():
     """Flat feet: two contact patches from their world corners plus the filled polygon."""
-    evaluation = evaluate_scene(load_library_scene("flat-double-support"), robustness=False)
+    evaluation = analyse(load_library_scene("flat-double-support"),
+                         AnalysisOptions(robustness=False))
     figure = polygon_figure(evaluation)
     (ax,) = figure.axes
     patches = [p for p in ax.patches if isinstance(p, PolygonPatch)]
@@ -63,7 +64,7 @@ def test_unbounded_polygon_frames_the_stance():
     not the arbitrary clipping box, and no infinite margin is annotated."""
     from scenes import scene_from_text
 
-    evaluation = evaluate_scene(scene_from_text(CHIMNEY), method="lp", robustness=False)
+    evaluation = analyse(scene_from_text(CHIMNEY), AnalysisOptions(method="lp", robustness=False))
     assert not evaluation.polygon.bounded
     (ax,) = polygon_figure(evaluation).axes
     assert ax.get_xlim() == pytest.approx((-0.6, 0.6))

@@ -12,7 +12,7 @@ import pytest
 
 from feasibility.verdict import Verdict
 from scenes import list_library, load_library_scene
-from scenes.evaluation import evaluate_scene
+from scenes.evaluation import AnalysisOptions, analyse
 
 ENTRIES = list_library()
 
@@ -32,7 +32,7 @@ def test_verdict_at_the_scene_com_is_the_expected_one(entry):
     """Each scene is feasible or infeasible at its CoM exactly as its `expect` says."""
     scene = load_library_scene(entry.name)
     assert scene.com is not None
-    evaluation = evaluate_scene(scene, robustness=False)
+    evaluation = analyse(scene, AnalysisOptions(robustness=False))
     assert evaluation.verdict.value == entry.expect
 
 
@@ -50,25 +50,26 @@ def _without(name: str, contacts: tuple[str, ...] = (), *, loads: bool = False):
 ])
 def test_the_extra_contacts_are_needed(name, removed):
     """Without its hand, knee or palm contacts the scene's CoM no longer balances."""
-    evaluation = evaluate_scene(_without(name, removed), robustness=False)
+    evaluation = analyse(_without(name, removed), AnalysisOptions(robustness=False))
     assert evaluation.verdict is Verdict.INFEASIBLE
 
 
 def test_the_push_is_what_lets_the_robot_lean():
     """push-table's CoM is beyond the toes: feasible only with the table pushing back."""
-    assert evaluate_scene(_without("push-table", loads=True),
-                          robustness=False).verdict is Verdict.INFEASIBLE
+    assert analyse(_without("push-table", loads=True),
+                   AnalysisOptions(robustness=False)).verdict is Verdict.INFEASIBLE
 
 
 def test_neither_ridge_foot_can_stand_alone():
     """Fig. 3.3: tan(30 deg) > mu~, so each inclined foot alone has an empty support polygon."""
     for foot in ("left_foot", "right_foot"):
-        evaluation = evaluate_scene(_without("ridge-fig-3-3", (foot,)), robustness=False)
+        evaluation = analyse(_without("ridge-fig-3-3", (foot,)), AnalysisOptions(robustness=False))
         assert evaluation.polygon.empty
 
 
 def test_flat_double_support_polygon_is_the_hull_of_the_feet():
     """With f_min = 0 on flat ground the polygon is conv(feet) (Def. 3.5, Fig. 3.10), 0.2 x 0.27."""
-    evaluation = evaluate_scene(load_library_scene("flat-double-support"), robustness=False)
+    evaluation = analyse(load_library_scene("flat-double-support"),
+                         AnalysisOptions(robustness=False))
     assert evaluation.polygon.area == pytest.approx(0.2 * 0.27, abs=1e-12)
     assert evaluation.com_margin.distance == pytest.approx(0.1, abs=1e-12)

@@ -117,10 +117,10 @@ def test_typed_right_angle_is_snapped_and_evaluates():
     """A wall at rpy 1.5707963 (pi/2 typed to 7 decimals) is read as exactly pi/2 and evaluates."""
     import numpy as np
 
-    from scenes.evaluation import evaluate_scene
+    from scenes.evaluation import AnalysisOptions, analyse
 
     text = library_path("hand-on-wall").read_text()
     scene = scene_from_text(text.replace("-1.5707963267948966", "-1.5707963"))
     rotation = scene.contact("right_hand").transform_contact_to_world.rotation
     np.testing.assert_array_equal(rotation, [[1, 0, 0], [0, 0, 1], [0, -1, 0]])
-    assert evaluate_scene(scene, method="slice", robustness=False).polygon.area > 0
+    assert analyse(scene, AnalysisOptions(method="slice", robustness=False)).polygon.area > 0

@@ -76,7 +76,7 @@ def test_contact_world_outline_matches_the_transform():
 
 def test_a_contact_model_rejection_names_the_contact(monkeypatch):
     """An InvalidInputError from a contact constructor becomes a SceneError at contacts[i]."""
-    scene = scene_from_text(TEXT)
+    scene = scene_from_text(TEXT, build_stance=False)
 
     def reject(*args, **kwargs):
         raise InvalidInputError("friction must be >= 0, got -1")

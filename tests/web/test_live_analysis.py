@@ -49,3 +49,18 @@ def test_robustness_without_com() -> None:
     """Without a CoM the robustness is not computed."""
     scene = dataclasses.replace(load_scene_reference("flat_double_support"), com=None)
     assert LiveAnalyzer().robustness(scene) == (None, "no com")
+
+
+def test_a_contact_drag_defers_the_wrench_check_and_a_com_drag_does_not() -> None:
+    """Mid-drag of a contact the verdict is pending; P(A, b) is kept, so a CoM move is checked."""
+    flat = load_scene_reference("flat_double_support")
+    analyzer = LiveAnalyzer()
+    moved = dataclasses.replace(flat, contacts=(
+        dataclasses.replace(flat.contacts[0], position=(0.05, 0.1, 0.0)), flat.contacts[1]))
+    dragging = analyzer.analyse(moved, live=True)
+    assert dragging.verdict is None and dragging.margin is not None
+    released = analyzer.analyse(moved)
+    assert released.verdict is Verdict.FEASIBLE
+    beyond = analyzer.analyse(moved.with_com((0.5, 0.0, 0.7)), live=True)
+    assert beyond.verdict is Verdict.INFEASIBLE
+    assert beyond.evaluation.wrench_set is released.evaluation.wrench_set

@@ -34,7 +34,9 @@ class SessionLike(Protocol):
 def status_markdown(analysis: LiveAnalysis, robustness: str) -> str:
     """The panel's numbers for one analysis, as Markdown (margin in mm, area in m^2)."""
     polygon = analysis.polygon
-    lines = [f"**Verdict:** {analysis.verdict.value}"]
+    verdict = ("pending (checked when the drag ends)" if analysis.verdict is None
+               else analysis.verdict.value)
+    lines = [f"**Verdict:** {verdict}"]
     if analysis.margin is not None:
         lines.append(f"**CoM margin:** {1000.0 * analysis.margin.distance:.1f} mm")
     else:

@@ -18,7 +18,7 @@ from balance.posture.scene_posture import contact_frame_name
 from balance.validate import ValidationSettings, prepare_validation
 from feasibility.verdict import Verdict
 from scenes import list_library, load_library_scene
-from scenes.evaluation import evaluate_scene
+from scenes.evaluation import AnalysisOptions, analyse
 
 EXPECTED_INFEASIBLE = frozenset({"infeasible-slope", "lean-too-far"})
 """Scenes meant to be infeasible: they may lack a posture, and must be predicted infeasible."""
@@ -42,7 +42,7 @@ def test_the_expected_infeasible_scenes_are_predicted_infeasible() -> None:
     names = {entry.name for entry in ENTRIES}
     assert names >= EXPECTED_INFEASIBLE
     for entry in ENTRIES:
-        verdict = evaluate_scene(load_library_scene(entry.name), robustness=False).verdict
+        verdict = analyse(load_library_scene(entry.name), AnalysisOptions(robustness=False)).verdict
         expected = Verdict.INFEASIBLE if entry.name in EXPECTED_INFEASIBLE else Verdict.FEASIBLE
         assert entry.expect == expected.value, entry.name
         assert verdict is expected, entry.name

@@ -27,7 +27,7 @@ def test_failures_become_failed_records(monkeypatch, job, error, message):
     def fail(*args, **kwargs):
         raise error
 
-    monkeypatch.setattr(scenes.evaluation, "evaluate_scene", fail)
+    monkeypatch.setattr(scenes.evaluation, "analyse", fail)
     outcome = run_scene_job(job)
     assert outcome.record["status"] == "failed" and outcome.record["error"] == message
     assert outcome.record["scene"] == "toe-off"
