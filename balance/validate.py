@@ -102,9 +102,16 @@ class ValidationSettings:
             raise InvalidInputError(f"sole_margin must be in [0, 0.05) m, got {self.sole_margin}")
 
 
-@dataclass
+@dataclass(frozen=True, kw_only=True)
 class PreparedRun:
-    """Everything :func:`validate_scene` builds before simulating (tests drive it directly)."""
+    """Everything :func:`validate_scene` builds before simulating (tests drive it directly).
+
+    Attributes:
+        scene, profile, robot, world, controller: what runs.
+        posture_residuals: task -> residual of the initial posture.
+        notes: decisions taken for this scene (scaling, held loads).
+        load_pushes: constant forces standing for held loads that are not a carried mass.
+    """
 
     scene: Scene
     profile: RobotProfile
@@ -112,7 +119,8 @@ class PreparedRun:
     world: World
     controller: McbController
     posture_residuals: Mapping[str, float]
-    notes: list[str]
+    notes: tuple[str, ...]
+    load_pushes: tuple[Push, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -233,9 +241,9 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     controller = McbController(robot, supports=supports, interactions=interactions,
                                com_target=robot.com(), base_rotation_target=robot.base_rotation(),
                                joint_targets=posture.q[7:], gains=gains, gravity=gravity)
-    prepared = PreparedRun(scene, profile, robot, world, controller, posture.residuals, notes)
-    prepared.extra_pushes = tuple(pushes)  # type: ignore[attr-defined]
-    return prepared
+    return PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
+                       controller=controller, posture_residuals=posture.residuals,
+                       notes=tuple(notes), load_pushes=tuple(pushes))
 
 
 def _sole_frame(contact, profile: RobotProfile):
@@ -325,7 +333,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     """
     settings = settings or ValidationSettings()
     prepared = prepare_validation(scene, settings)
-    pushes = (*settings.pushes, *getattr(prepared, "extra_pushes", ()))
+    pushes = (*settings.pushes, *prepared.load_pushes)
     for push in pushes:
         if push.body not in {prepared.world.model.body(i).name
                              for i in range(prepared.world.model.nbody)}:
@@ -340,8 +348,3 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     return ValidationReport(scene.name, prepared.profile.name, outcome, metrics, fmin,
                             dict(prepared.posture_residuals), tuple(notes), trajectory,
                             prepared.world.model)
-
-
-def with_settings(settings: ValidationSettings, **changes: object) -> ValidationSettings:
-    """Return a copy of `settings` with `changes` (keyword-only dataclass replace)."""
-    return dataclasses.replace(settings, **changes)

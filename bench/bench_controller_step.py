@@ -40,7 +40,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from balance.sim.harness import run  # noqa: E402
 from balance.validate import ValidationSettings, prepare_validation  # noqa: E402
 from scenes import load_library_scene  # noqa: E402
-from tests.balance.g1_scenes import (  # noqa: E402
+from scenes.g1_samples import (  # noqa: E402
     flat_feet_scene,
     hand_on_wall_scene,
     lift_box_scene,

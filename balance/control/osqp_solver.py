@@ -1,5 +1,8 @@
 """Optional OSQP adapter for the wrench QP (same interface as the Clarabel one; not the default).
 
+OSQP is not a runtime dependency of stancelab: it comes with the bench (and dev) dependency
+group, ``uv sync --group bench``.
+
 OSQP (ADMM, warm-started from the previous step) is offered because it can be several times
 faster per step; its answers are less exact (tolerances 1e-6 relative), which
 ``bench/bench_controller_step.py`` measures against Clarabel on the same runs.
@@ -11,11 +14,16 @@ from __future__ import annotations
 import time
 
 import numpy as np
-import osqp
 
 from balance.control.clarabel_solver import QpSolution, dense_pattern_matrices
 from balance.control.wrench_qp import WrenchQp
 from balance.exceptions import QpSolverError
+
+try:
+    import osqp
+except ModuleNotFoundError as exc:  # OSQP is in the bench and dev groups, not a runtime need
+    raise QpSolverError("qp_solver 'osqp' needs OSQP: uv sync --group bench",
+                        "ImportError") from exc
 
 __all__ = ["OsqpDenseQp", "OsqpWrenchSolver"]
 
@@ -48,7 +56,7 @@ class OsqpDenseQp:
                                np.array(b, float), verbose=False, eps_abs=tolerance,
                                eps_rel=tolerance, max_iter=max_iter, polishing=False,
                                warm_starting=True)
-        except Exception as exc:
+        except (ValueError, TypeError) as exc:
             raise QpSolverError(f"OSQP rejected the wrench QP: {exc}", "SetupError") from exc
         self._fresh = True
 

@@ -1,9 +1,9 @@
 """`ComJacobianWorkspace`: (3.20)-(3.23) for a fixed list of frames, refilled in place each step.
 
-The same quantities as :func:`balance.dynamics.com_jacobians.com_frame_jacobians` and
-:func:`~balance.dynamics.com_jacobians.com_coordinates_joint_inertia`, in preallocated arrays
-and read from one :meth:`RobotModel.update_dynamics` (no second kinematics pass), for the
-1 kHz controller. Shapes are fixed by the frame list.
+The same quantities as the straightforward reference the tests keep
+(tests/balance/dynamics/com_jacobians_reference.py), in preallocated arrays and read from one
+:meth:`RobotModel.update_dynamics` (no second kinematics pass), for the 1 kHz controller.
+Shapes are fixed by the frame list.
 """
 
 from __future__ import annotations
@@ -85,9 +85,9 @@ class ComJacobianWorkspace:
 
         Pinocchio's free-flyer velocity is in base axes, so M's base-linear rows are the linear
         momentum's: M[:3, :3] = m I and M[:3, 6:] = m R_b^T J_bc. The joint block of T^T M T
-        then reduces to M_qq = M_jj - m J_bc^T J_bc (the joint inertia with the CoM held;
-        :func:`~balance.dynamics.com_jacobians.com_coordinates_joint_inertia` forms T^T M T
-        itself, and the tests compare). The returned array is reused by the next call.
+        then reduces to M_qq = M_jj - m J_bc^T J_bc (the joint inertia with the CoM held; the
+        tests' reference forms T^T M T itself and compares). The returned array is reused by the
+        next call.
 
         With `lower_only` only the lower triangle is M_qq's (the upper one holds M_jj's), from
         one symmetric rank-3 update (BLAS dsyrk, ~4 against ~8 us): all that the Cholesky of

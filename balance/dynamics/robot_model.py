@@ -76,11 +76,11 @@ class RobotModel:
             if path.suffix.lower() == ".urdf":
                 return pin.buildModelFromUrdf(str(path), pin.JointModelFreeFlyer())
             return pin.buildModelFromMJCF(str(path), pin.JointModelFreeFlyer())
-        except Exception as exc:  # Pinocchio raises ValueError/RuntimeError with the reason
+        except (ValueError, RuntimeError, TypeError) as exc:  # Pinocchio's errors, with reason
             try:
                 if path.suffix.lower() != ".urdf":
                     return pin.buildModelFromMJCF(str(path))
-            except Exception:  # noqa: BLE001 - the first error is the one to report
+            except (ValueError, RuntimeError, TypeError):  # the first error is the one to report
                 pass
             raise RobotModelError(f"cannot build a Pinocchio model from {path}: {exc}") from exc
 

@@ -74,6 +74,6 @@ def load_spec_with_torque_motors(path: Path) -> tuple[mujoco.MjSpec, dict[str, f
         return spec, torque_motors_in_place(spec)
     try:
         spec = mujoco.MjSpec.from_file(str(path))
-    except Exception as exc:  # MuJoCo raises ValueError with the parser message
+    except ValueError as exc:  # MuJoCo's parser message
         raise RobotModelError(f"cannot read robot model {path}: {exc}") from exc
     return spec, torque_motors_in_place(spec)

@@ -168,9 +168,7 @@ def load_urdf_spec(urdf: Path, *, visual: bool = False) -> mujoco.MjSpec:
     """
     try:
         spec = mujoco.MjSpec.from_string(urdf_for_mujoco(urdf, visual=visual))
-    except RobotModelError:
-        raise
-    except Exception as exc:  # MuJoCo raises ValueError with the parser message
+    except ValueError as exc:  # MuJoCo's parser message
         raise RobotModelError(f"cannot read robot model {urdf}: {exc}") from exc
     roots = [body for body in spec.worldbody.bodies]
     if len(roots) != 1:

@@ -210,7 +210,7 @@ def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
         _add_load(spec, profile, k, load)
     try:
         model = spec.compile()
-    except Exception as exc:
+    except ValueError as exc:  # MuJoCo's compiler message
         raise SimulationError(f"the MuJoCo world of scene {scene.name!r} does not compile: "
                               f"{exc}") from exc
     data = mujoco.MjData(model)

@@ -11,7 +11,7 @@ from feasibility.polyhedra.minkowski_sum import (
     minkowski_sum,
     minkowski_sum_with_facets,
 )
-from feasibility.polyhedra.projection import affine_slice, project, project_h
+from feasibility.polyhedra.projection import affine_slice, project
 from feasibility.polyhedra.redundancy import canonical_h, implicit_equalities, prune_v
 from feasibility.polyhedra.v_polyhedron import VPolyhedron
 
@@ -36,7 +36,6 @@ __all__ = [
     "minkowski_sum_with_facets",
     "parse_cdd",
     "project",
-    "project_h",
     "prune_v",
     "v_to_h",
     "verify_pair",

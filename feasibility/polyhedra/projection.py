@@ -12,12 +12,12 @@ import numpy as np
 import numpy.typing as npt
 
 from feasibility.exceptions import PolyhedronError
-from feasibility.polyhedra.double_description import h_to_v, v_to_h
+from feasibility.polyhedra.double_description import h_to_v
 from feasibility.polyhedra.h_polyhedron import HPolyhedron
 from feasibility.polyhedra.v_polyhedron import VPolyhedron
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 
-__all__ = ["affine_slice", "project", "project_h"]
+__all__ = ["affine_slice", "project"]
 
 
 def project(
@@ -76,9 +76,3 @@ def affine_slice(
         raise PolyhedronError(f"Expected origin to have shape ({h.dim},) but got {x0.shape}")
     return HPolyhedron(h.A @ b_mat, h.b - h.A @ x0, h.A_eq @ b_mat, h.b_eq - h.A_eq @ x0,
                        dim=b_mat.shape[1])
-
-
-def project_h(h: HPolyhedron, matrix: npt.ArrayLike, offset: npt.ArrayLike | None = None, *,
-              tolerances: Tolerances = DEFAULT_TOLERANCES) -> HPolyhedron:
-    """Facets of the affine image {E x + f : x in P} (projection then V -> H)."""
-    return v_to_h(project(h, matrix, offset, tolerances=tolerances), tolerances=tolerances)

@@ -311,12 +311,6 @@ def _gap(a: SupportShot, b: SupportShot, *, wrap: bool) -> float:
     return math.hypot(px - ax - t * ex, py - ay - t * ey)
 
 
-def _distance_to_segment(x: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
-    ab = b - a
-    t = float(np.clip((x - a) @ ab / max(float(ab @ ab), 1e-300), 0.0, 1.0))
-    return float(np.linalg.norm(x - (a + t * ab)))
-
-
 def _shot_angle(p_a: np.ndarray, p_b: np.ndarray, lo: float, hi: float) -> float | None:
     """Angle of the edge's outward normal if strictly between lo and hi, else the bisector."""
     if hi - lo < 1e-12:

@@ -12,8 +12,8 @@ from balance.sim.pushes import Push
 from balance.validate import Outcome, ValidationSettings, validate_scene
 from feasibility.support_polygon import compute_support_polygon
 from scenes import load_library_scene
+from scenes.g1_samples import SOLE_X, flat_feet_scene
 from scenes.to_stance import scene_to_stance
-from tests.balance.g1_scenes import SOLE_X, flat_feet_scene
 
 
 @pytest.mark.parametrize(("com_x", "inside"), [(SOLE_X[1] - 0.02, True),

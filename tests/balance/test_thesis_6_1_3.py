@@ -11,7 +11,7 @@ import pytest
 from balance.sim.pushes import Push
 from balance.validate import ValidationSettings, validate_scene
 from feasibility.spatial import Transform
-from tests.balance.g1_scenes import (
+from scenes.g1_samples import (
     SOLE_X,
     SOLE_Y,
     flat_feet_scene,

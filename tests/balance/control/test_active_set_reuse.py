@@ -20,7 +20,7 @@ from balance.control.mcb_controller import McbController
 from balance.control.reduced_wrench_qp import ReducedWrenchQp
 from balance.robots import builtin_profile
 from balance.validate import ValidationSettings, prepare_validation
-from tests.balance.g1_scenes import hand_on_wall_scene, lift_box_scene
+from scenes.g1_samples import hand_on_wall_scene, lift_box_scene
 
 TIGHT = 1e-11
 #: the controller against interior-point solutions at TIGHT [N, N·m] (measured 6.2e-4 N). The

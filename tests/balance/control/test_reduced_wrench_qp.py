@@ -23,7 +23,7 @@ from balance.validate import ValidationSettings, prepare_validation
 from feasibility.contacts import PointContact
 from feasibility.contacts.friction_pyramid import PyramidSpec
 from feasibility.spatial import Transform
-from tests.balance.g1_scenes import hand_on_wall_scene, lift_box_scene
+from scenes.g1_samples import hand_on_wall_scene, lift_box_scene
 
 # Reference and reduced solutions at the same state agree to this [N, N·m]: both solvers stop at
 # a relative gap of 1e-9 on costs of ~1e5, which leaves the small-weight (Q_sup = 1e-3) part of

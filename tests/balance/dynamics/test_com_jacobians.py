@@ -5,9 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from balance.dynamics.com_jacobians import com_coordinates_joint_inertia, com_frame_jacobians
 from balance.dynamics.robot_model import RobotModel
 from balance.robots import builtin_profile
+from tests.balance.dynamics.com_jacobians_reference import (
+    com_coordinates_joint_inertia,
+    com_frame_jacobians,
+)
 
 FRAMES = ["left_foot", "right_foot", "right_hand"]
 

@@ -9,7 +9,7 @@ import pytest
 from balance.sim.contact_log import ContactLog
 from balance.sim.harness import measured_contact_wrenches
 from balance.validate import ValidationSettings, prepare_validation
-from tests.balance.g1_scenes import hand_on_wall_scene, lift_box_scene
+from scenes.g1_samples import hand_on_wall_scene, lift_box_scene
 
 
 @pytest.mark.parametrize("scene", [hand_on_wall_scene(), lift_box_scene()],

@@ -8,7 +8,7 @@ import weakref
 from balance.sim.frozen_gc import frozen_gc
 from balance.sim.harness import run
 from balance.validate import ValidationSettings, prepare_validation
-from tests.balance.g1_scenes import flat_feet_scene
+from scenes.g1_samples import flat_feet_scene
 
 
 class _Node:

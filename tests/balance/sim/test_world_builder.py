@@ -11,8 +11,8 @@ from balance.posture.scene_posture import contact_frame_name, solve_scene_postur
 from balance.robots import builtin_profile
 from balance.sim.world_builder import POINT_SURFACE_FRICTION, AttachedMass, SoftGround, build_world
 from scenes import load_library_scene
+from scenes.g1_samples import hand_on_wall_scene
 from scenes.scene import Scene
-from tests.balance.g1_scenes import hand_on_wall_scene
 from tests.balance.mujoco_geoms import body_geoms
 
 
@@ -82,7 +82,7 @@ def test_feet_on_each_others_surfaces_are_credited_by_body() -> None:
     import dataclasses
 
     from balance.validate import ValidationSettings, validate_scene
-    from tests.balance.g1_scenes import G1_MASS, feet
+    from scenes.g1_samples import G1_MASS, feet
 
     close = tuple(dataclasses.replace(c, position=(0.0, 0.06 if c.name == "left_foot" else -0.06,
                                                    0.0)) for c in feet())

@@ -1,4 +1,6 @@
-"""G1-scale versions of the thesis 6.1.3 scenes (TORO numbers scaled by mass 33.34 / 76.4).
+"""Sample scenes built in code: G1-scale versions of the thesis 6.1.3 experiments.
+
+TORO's numbers are scaled by the mass ratio 33.34 / 76.4; the tests and bench/ share these.
 
 Feet: the G1 sole rectangles (x in [-0.05, 0.12], y in [-0.025, 0.025] m) 0.2 m apart.
 """
@@ -24,9 +26,9 @@ SOLE_Y = (-0.025, 0.025)
 def feet(*, fmin: float = 0.0, friction: float = 0.7) -> tuple[SceneContact, SceneContact]:
     """Both feet flat on the ground at y = +-0.1 m."""
     return tuple(RectangleSceneContact(name=f"{side}_foot", link=f"{side}_foot",
-                              position=(0.0, y, 0.0), extent_x=SOLE_X, extent_y=SOLE_Y,
-                              friction=friction, pyramid=DEFAULT_PYRAMID, model="thesis",
-                              fmin=fmin)
+                                       position=(0.0, y, 0.0), extent_x=SOLE_X, extent_y=SOLE_Y,
+                                       friction=friction, pyramid=DEFAULT_PYRAMID,
+                                       model="thesis", fmin=fmin)
                  for side, y in (("left", 0.1), ("right", -0.1)))
 
 
@@ -37,11 +39,13 @@ def flat_feet_scene(com_x: float) -> Scene:
 
 
 def hand_on_wall_scene() -> Scene:
-    """Exp. 1: feet (fmin 50 N scaled) plus the right hand, a frictionless point contact
-    (3.44) on a wall to the right (normal +y), fmin 20 N scaled."""
+    """Exp. 1: feet (fmin 50 N scaled) plus the right hand on a wall to the right.
+
+    The hand is a frictionless point contact (3.44) with normal +y, fmin 20 N scaled.
+    """
     hand = PointSceneContact(name="right_hand", link="right_hand",
-                        position=(0.15, -0.33, 0.85), rpy=(-math.pi / 2, 0.0, 0.0),
-                        friction=0.0, pyramid=DEFAULT_PYRAMID, fmin=20.0 * SCALE)
+                             position=(0.15, -0.33, 0.85), rpy=(-math.pi / 2, 0.0, 0.0),
+                             friction=0.0, pyramid=DEFAULT_PYRAMID, fmin=20.0 * SCALE)
     return Scene(name="g1-hand-on-wall", contacts=(*feet(fmin=50.0 * SCALE, friction=0.5657),
                                                     hand),
                  mass=G1_MASS, com=(0.0, 0.0, 0.66), robot="g1")

@@ -1,4 +1,7 @@
-"""CoM-based task Jacobians (3.21)-(3.23): v_i = Ad_i v_c + J'_i q_dot, v_c = (x_c_dot; omega_b).
+"""Reference CoM-based task Jacobians (3.21)-(3.23): v_i = Ad_i v_c + J'_i q_dot.
+
+The straightforward formulas the tests hold the controller's ``ComJacobianWorkspace`` to
+(v_c = (x_c_dot; omega_b)).
 
 For frame i with world-aligned Jacobian J_i (joint part J_i^B), ``Ad_i = Ad(I, x_c - x_i)`` and
 ``J'_i = J_i^B - [J_bc; 0]`` where ``J_bc`` is the joint part of the CoM Jacobian (thesis-ch4-6a
