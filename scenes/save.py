@@ -6,7 +6,9 @@ the default), and nothing is written over an existing file unless the caller ask
 
 from __future__ import annotations
 
+import errno
 import os
+import stat
 import tempfile
 from pathlib import Path
 from typing import Any
@@ -105,18 +107,39 @@ def save_scene(scene: Scene, path: str | Path, *, overwrite: bool = False) -> Pa
 
 
 def write_text_atomically(target: Path, text: str) -> None:
-    """Write `text` to a temporary file beside `target`, then rename it over `target`.
+    """Write `text` (UTF-8) to `target` like :func:`write_bytes_atomically`."""
+    write_bytes_atomically(target, text.encode("utf-8"))
 
-    A reader never sees a half-written file and a failed write leaves nothing behind.
+
+def write_bytes_atomically(target: Path, data: bytes) -> None:
+    """Write `data` to a temporary file beside `target`, then rename it over `target`.
+
+    A reader never sees a half-written file and a failed write (a full disk) leaves nothing
+    behind. A new file gets mode 0644, a replaced one keeps its mode. A target that exists and
+    is a character device or a FIFO (``/dev/null``, ``/dev/stdout``, a pipe) is written
+    directly, never replaced by a regular file.
 
     Raises:
-        OSError: the file cannot be written (the temporary file is removed).
+        OSError: the file cannot be written (the temporary file is removed), or `target` is a
+            folder, a block device or a socket.
     """
+    try:
+        mode = target.stat().st_mode
+    except FileNotFoundError:
+        mode = None
+    if mode is not None and (stat.S_ISCHR(mode) or stat.S_ISFIFO(mode)):
+        with open(target, "wb") as handle:
+            handle.write(data)
+        return
+    if mode is not None and not stat.S_ISREG(mode):
+        what = "a folder" if stat.S_ISDIR(mode) else "not a regular file, device or FIFO"
+        raise OSError(errno.EINVAL, f"is {what}")
     tmp: str | None = None
     try:
         fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            handle.write(text)
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(data)
+        os.chmod(tmp, stat.S_IMODE(mode) if mode is not None else 0o644)
         os.replace(tmp, target)
     except OSError:
         if tmp is not None:

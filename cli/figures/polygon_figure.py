@@ -9,6 +9,7 @@ the nearest polygon edge labelled with the signed margin. No pyplot: figures are
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +18,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon as PolygonPatch
 
+from cli.output_files import write_bytes_output
 from feasibility.verdict import Verdict
 from scenes.evaluation import SceneEvaluation
 
@@ -150,7 +152,14 @@ def polygon_figure(evaluation: SceneEvaluation) -> Figure:
 
 
 def save_polygon_figure(evaluation: SceneEvaluation, path: Path) -> None:
-    """Write the figure to `path`; the format follows the suffix (.svg or .png)."""
+    """Write the figure to `path` atomically; the format follows the suffix (.svg or .png).
+
+    Raises:
+        CliInputError: the file cannot be written (a full disk): nothing is left behind.
+    """
     figure = polygon_figure(evaluation)
-    metadata = {"Date": None} if path.suffix.lower() == ".svg" else None
-    figure.savefig(path, metadata=metadata, dpi=150)
+    kind = path.suffix.lower().lstrip(".") or "svg"  # a device such as /dev/stdout
+    metadata = {"Date": None} if kind == "svg" else None
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format=kind, metadata=metadata, dpi=150)
+    write_bytes_output(path, buffer.getvalue())

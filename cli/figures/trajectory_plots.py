@@ -6,6 +6,7 @@ No pyplot: a plain ``matplotlib.figure.Figure`` so nothing global changes. Times
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 
 import numpy as np
@@ -13,6 +14,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from balance.sim.trajectory import Trajectory
+from cli.output_files import write_bytes_output
 
 __all__ = ["save_trajectory_plots", "trajectory_figure"]
 
@@ -54,7 +56,13 @@ def trajectory_figure(trajectory: Trajectory, *, title: str = "") -> Figure:
 
 
 def save_trajectory_plots(trajectory: Trajectory, path: Path, *, title: str = "") -> None:
-    """Write :func:`trajectory_figure` to `path` (format from the suffix: .png, .svg, .pdf)."""
+    """Write :func:`trajectory_figure` to `path` atomically (format: .png, .svg or .pdf).
+
+    Raises:
+        CliInputError: the file cannot be written (a full disk): nothing is left behind.
+    """
     figure = trajectory_figure(trajectory, title=title)
     FigureCanvasAgg(figure)
-    figure.savefig(path)
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format=path.suffix.lower().lstrip(".") or "png")
+    write_bytes_output(path, buffer.getvalue())

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import glob
 import re
-import shutil
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -21,6 +20,7 @@ from cli.report.cache import CACHE_DIRNAME, ResultCache, cache_key, code_fingerp
 from cli.report.cache import stancelab_version as _version
 from cli.report.executors import ExecutorName, check_executor_options, make_executor
 from cli.report.html_report import write_html_report
+from cli.report.output_folder import ReportFolder, check_report_folder, owned_files
 from cli.report.scene_job import JobSettings, SceneJob, SceneOutcome, failed_outcome, run_scene_job
 from cli.report.sweeps import load_variants
 from cli.report.tables import summarise, write_results_csv, write_results_json
@@ -73,26 +73,35 @@ class BatchResult:
     index: Path
 
 
-def expand_arguments(arguments: Sequence[str], *, exclude: Path | None = None
+def expand_arguments(arguments: Sequence[str], *, output: Path | None = None
                      ) -> list[tuple[str, Path | None, str | None]]:
     """Resolve scene arguments into files.
 
     Args:
         arguments: scene files, folders, globs or built-in names.
-        exclude: a folder whose files are never scenes (the report's own output).
+        output: the report folder: the files the report wrote there are skipped by folders
+            and globs; any other file inside it is refused as an input.
 
     Returns:
         ``(argument, file, error)`` per file found, in order and without repeats; ``file`` is
         None and ``error`` says why when an argument matched nothing.
+
+    Raises:
+        CliInputError: an input file lies inside the report folder.
     """
     found: list[tuple[str, Path | None, str | None]] = []
     seen: set[Path] = set()
-    skip = None if exclude is None else Path(exclude).resolve()
+    skip = None if output is None else Path(output).resolve()
+    written = set() if output is None else owned_files(output)
 
     def ours(path: Path) -> bool:
-        return skip is not None and path.resolve().is_relative_to(skip)
+        return path.resolve() in written
 
     def add(argument: str, path: Path) -> None:
+        if skip is not None and path.resolve().is_relative_to(skip):
+            raise CliInputError(str(path), f"lies inside the report folder {output}; move it "
+                                "out or choose another folder (a report never reads its own "
+                                "folder)")
         if path.resolve() not in seen:
             seen.add(path.resolve())
             found.append((argument, path, None))
@@ -101,7 +110,7 @@ def expand_arguments(arguments: Sequence[str], *, exclude: Path | None = None
         path = Path(argument)
         if path.is_dir():
             matches = sorted(p for p in path.rglob("*") if p.suffix.lower() in _SCENE_SUFFIXES
-                             and p.is_file() and CACHE_DIRNAME not in p.parts and not ours(p))
+                             and p.is_file() and not ours(p))
             if not matches:
                 found.append((argument, None, "folder has no .yaml, .yml or .json scene files"))
             for match in matches:
@@ -128,11 +137,11 @@ def _slug(text: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", text).strip("._") or "scene"
 
 
-def plan_jobs(arguments: Sequence[str], settings: JobSettings, *, exclude: Path | None = None
+def plan_jobs(arguments: Sequence[str], settings: JobSettings, *, output: Path | None = None
               ) -> tuple[list[SceneJob | SceneOutcome], list[str]]:
     """Load every scene (sweeps expanded) into jobs; unloadable inputs become failed outcomes.
 
-    `exclude` is passed to :func:`expand_arguments`.
+    `output` is passed to :func:`expand_arguments`.
 
     Returns:
         (entries in argument order: a job, or the failed outcome of an input; their ids).
@@ -149,7 +158,7 @@ def plan_jobs(arguments: Sequence[str], settings: JobSettings, *, exclude: Path 
         ids.append(candidate)
         return candidate
 
-    for argument, path, error in expand_arguments(arguments, exclude=exclude):
+    for argument, path, error in expand_arguments(arguments, output=output):
         if path is None:
             entries.append(failed_outcome(new_id(_slug(argument)), argument,
                                           f"{argument}: {error}"))
@@ -167,28 +176,14 @@ def plan_jobs(arguments: Sequence[str], settings: JobSettings, *, exclude: Path 
 
 
 def check_output_folder(output: Path) -> None:
-    """Refuse a report folder that is a file, or a non-empty folder that is not a report.
+    """Refuse a report folder that is a file, a folder that is not empty and not a report.
+
+    Also a report whose own folders are symbolic links (see :mod:`cli.report.output_folder`).
 
     Raises:
         CliInputError: naming the folder and the problem.
     """
-    if output.exists() and not output.is_dir():
-        raise CliInputError(str(output), "exists and is not a directory")
-    if output.is_dir() and any(output.iterdir()) and not (output / "results.json").is_file():
-        raise CliInputError(str(output), "is not empty and holds no earlier report "
-                            "(results.json); choose a new or empty folder")
-
-
-def _prepare_output(output: Path) -> None:
-    """Create the report folder (after :func:`check_output_folder`), clearing our old pages."""
-    check_output_folder(output)
-    try:
-        output.mkdir(parents=True, exist_ok=True)
-        for stale in ("figures", "scenes"):  # our own folders from an earlier run
-            shutil.rmtree(output / stale, ignore_errors=True)
-        (output / "figures").mkdir()
-    except OSError as exc:
-        raise CliInputError(str(output), f"cannot be written: {exc.strerror or exc}") from exc
+    check_report_folder(output)
 
 
 _FIGURE_ORDER = ("polygon", "posture", "validation", "margins")
@@ -199,13 +194,30 @@ def _figure_rank(name: str) -> tuple[int, str]:
     return (_FIGURE_ORDER.index(stem) if stem in _FIGURE_ORDER else len(_FIGURE_ORDER), name)
 
 
-def _write_figures(output: Path, outcome: SceneOutcome) -> dict[str, str]:
+def _write_figures(folder: ReportFolder, outcome: SceneOutcome) -> dict[str, str]:
     paths = {}
     for name, data in sorted(outcome.figures.items(), key=lambda item: _figure_rank(item[0])):
         relative = f"figures/{outcome.record['id']}-{name}"
-        (output / relative).write_bytes(data)
+        folder.write_bytes(relative, data)
         paths[name.rsplit(".", 1)[0]] = relative
     return paths
+
+
+_PAGES = ("results.csv", "results.json", "index.html")  # written last, in this order
+
+
+def _write_pages(folder: ReportFolder, records: list[dict[str, Any]]) -> Path:
+    """Write the scene pages, the tables and the index (each atomically, after the figures)."""
+    scene_pages = [f"scenes/{record['id']}.html" for record in records]
+    folder.claim([*scene_pages, *_PAGES])
+    summary = summarise(records)
+    output = folder.root
+    write_results_csv(output / "results.csv", records)
+    write_results_json(output / "results.json", records, version=_version())
+    index = write_html_report(output, records, summary)
+    figures = [path for record in records for path in record["figures"].values()]
+    folder.remove_stale([*figures, *scene_pages], under=("figures", "scenes"))
+    return index
 
 
 def _from_cache(entries: Sequence[SceneJob | SceneOutcome], cache: ResultCache, *,
@@ -250,8 +262,12 @@ def run_batch(arguments: Sequence[str], options: BatchOptions, *,
               on_progress: ProgressCallback | None = None) -> BatchResult:
     """Run the report over `arguments` and write it under ``options.output``.
 
-    Writes ``index.html``, ``scenes/<id>.html``, ``figures/<id>-<name>``, ``results.json``,
-    ``results.csv`` and the cache ``.cache/``.
+    Writes the marker and manifest first (:mod:`cli.report.output_folder`), the cache
+    ``.cache/`` as scenes finish, then ``figures/<id>-<name>``, ``scenes/<id>.html``,
+    ``results.csv``, ``results.json`` and ``index.html`` last, each atomically, and only then
+    deletes its own figures and pages of an earlier run that are no longer named. An
+    interrupted run leaves the earlier report readable and its finished scenes in the cache: a
+    rerun resumes from them.
 
     Args:
         arguments: scene files, folders, globs or built-in names.
@@ -267,9 +283,9 @@ def run_batch(arguments: Sequence[str], options: BatchOptions, *,
     check_output_folder(output)
     check_executor_options(options.executor, workers=options.workers,
                            scheduler=options.scheduler)
-    entries, _ = plan_jobs(arguments, options.settings, exclude=output)
-    _prepare_output(output)
-    cache = ResultCache(output / CACHE_DIRNAME)
+    entries, _ = plan_jobs(arguments, options.settings, output=output)
+    folder = ReportFolder.open(output, version=_version())
+    cache = ResultCache(output / CACHE_DIRNAME, folder=folder)
     outcomes, keys, to_run = _from_cache(entries, cache, use_cache=options.use_cache)
     total, done = len(entries), 0
     for position in sorted(outcomes):
@@ -288,10 +304,7 @@ def run_batch(arguments: Sequence[str], options: BatchOptions, *,
     records = []
     for position in range(total):
         outcome = outcomes[position]
-        outcome.record["figures"] = _write_figures(output, outcome)
+        outcome.record["figures"] = _write_figures(folder, outcome)
         records.append(outcome.record)
-    summary = summarise(records)
-    write_results_json(output / "results.json", records, version=_version())
-    write_results_csv(output / "results.csv", records)
-    index = write_html_report(output, records, summary)
-    return BatchResult(tuple(records), summary, index)
+    index = _write_pages(folder, records)
+    return BatchResult(tuple(records), summarise(records), index)

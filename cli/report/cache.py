@@ -14,10 +14,11 @@ import dataclasses
 import hashlib
 import importlib.metadata
 import json
-import os
-import tempfile
 from pathlib import Path
 
+from cli.exceptions import CliInputError
+from cli.output_files import write_bytes_atomically
+from cli.report.output_folder import ReportFolder
 from cli.report.scene_job import JobSettings, SceneOutcome
 
 __all__ = ["CACHE_DIRNAME", "ResultCache", "cache_key", "code_fingerprint", "stancelab_version"]
@@ -71,16 +72,21 @@ class ResultCache:
 
     Args:
         directory: the cache folder (created on the first write).
+        folder: the report folder holding it: entries are then written through it (claimed in
+            its manifest, never over a file or through a link it does not own).
     """
 
-    def __init__(self, directory: Path) -> None:
+    def __init__(self, directory: Path, *, folder: ReportFolder | None = None) -> None:
         self.directory = Path(directory)
+        self._folder = folder
 
     def _path(self, key: str) -> Path:
         return self.directory / f"{key}.json"
 
     def get(self, key: str) -> SceneOutcome | None:
         """Return the stored outcome of `key`, or None (missing or unreadable entry)."""
+        if self._path(key).is_symlink():
+            return None
         try:
             stored = json.loads(self._path(key).read_text(encoding="utf-8"))
             figures = {name: base64.b64decode(data) for name, data in stored["figures"].items()}
@@ -89,15 +95,23 @@ class ResultCache:
             return None
 
     def put(self, key: str, outcome: SceneOutcome) -> None:
-        """Store `outcome` under `key` (atomically: temporary file, then rename)."""
-        self.directory.mkdir(parents=True, exist_ok=True)
+        """Store `outcome` under `key` (atomically: temporary file, then rename).
+
+        Raises:
+            CliInputError: the entry cannot be written (a full disk), or the report folder
+                refuses it.
+        """
         document = {"record": outcome.record,
                     "figures": {name: base64.b64encode(data).decode("ascii")
                                 for name, data in outcome.figures.items()}}
-        fd, tmp = tempfile.mkstemp(dir=self.directory, prefix=".entry.", suffix=".tmp")
+        data = json.dumps(document).encode("utf-8")
+        if self._folder is not None:
+            relative = self._path(key).relative_to(self._folder.root).as_posix()
+            self._folder.write_bytes(relative, data)
+            return
         try:
-            with os.fdopen(fd, "w", encoding="utf-8") as handle:
-                json.dump(document, handle)
-            os.replace(tmp, self._path(key))
-        finally:
-            Path(tmp).unlink(missing_ok=True)
+            self.directory.mkdir(parents=True, exist_ok=True)
+            write_bytes_atomically(self._path(key), data)
+        except OSError as exc:
+            raise CliInputError(str(self._path(key)), f"cannot be written: "
+                                f"{exc.strerror or exc}") from exc

@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from cli.report.batch import BatchOptions, expand_arguments, run_batch
+from cli.report.output_folder import ReportFolder
 from cli.report.scene_job import JobSettings
 from scenes.library import library_path
 
@@ -17,11 +18,11 @@ def test_expand_folders_globs_names_and_misses(tmp_path: Path):
     (tmp_path / "sub").mkdir()
     for name in ("b.yaml", "a.yml", "sub/c.json", "notes.txt"):
         (tmp_path / name).write_text("x")
-    (tmp_path / "out").mkdir()
-    (tmp_path / "out" / "results.json").write_text("{}")  # the report's own output: skipped
+    out = tmp_path / "out"
+    ReportFolder.open(out, version="test").claim(["results.json"])
+    (out / "results.json").write_text("{}")  # the report's own output: skipped
     found = expand_arguments([str(tmp_path), str(tmp_path / "*.yaml"), "toe-off",
-                              str(tmp_path / "none*.yaml"), "no-such-scene"],
-                             exclude=tmp_path / "out")
+                              str(tmp_path / "none*.yaml"), "no-such-scene"], output=out)
     assert [(arg, p.name if p else None, err) for arg, p, err in found] == [
         (str(tmp_path), "a.yml", None), (str(tmp_path), "b.yaml", None),
         (str(tmp_path), "c.json", None),
