@@ -26,7 +26,13 @@ from rich.progress import (
 from cli.commands.check import Method, library_method
 from cli.console import print_note, stderr_console, stdout_console
 from cli.exit_codes import ExitCode
-from cli.report.batch import BatchOptions, BatchResult, check_output_folder, run_batch
+from cli.report.batch import (
+    BatchOptions,
+    BatchResult,
+    check_output_folder,
+    expand_arguments,
+    run_batch,
+)
 from cli.report.executors import check_executor_options
 from cli.report.scene_job import JobSettings
 
@@ -70,6 +76,7 @@ def run_with_progress(scenes: list[str], options: BatchOptions) -> BatchResult:
         CliInputError: see :func:`cli.report.batch.run_batch`.
     """
     check_output_folder(options.output)
+    expand_arguments(scenes, output=options.output)  # an input inside the folder: refused now
     check_executor_options(options.executor, workers=options.workers,
                            scheduler=options.scheduler)
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),

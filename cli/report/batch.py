@@ -20,7 +20,7 @@ from cli.report.cache import CACHE_DIRNAME, ResultCache, cache_key, code_fingerp
 from cli.report.cache import stancelab_version as _version
 from cli.report.executors import ExecutorName, check_executor_options, make_executor
 from cli.report.html_report import write_html_report
-from cli.report.output_folder import ReportFolder, check_report_folder, owned_files
+from cli.report.output_folder import PAGES, ReportFolder, check_report_folder, owned_files
 from cli.report.scene_job import JobSettings, SceneJob, SceneOutcome, failed_outcome, run_scene_job
 from cli.report.sweeps import load_variants
 from cli.report.tables import summarise, write_results_csv, write_results_json
@@ -203,13 +203,10 @@ def _write_figures(folder: ReportFolder, outcome: SceneOutcome) -> dict[str, str
     return paths
 
 
-_PAGES = ("results.csv", "results.json", "index.html")  # written last, in this order
-
-
 def _write_pages(folder: ReportFolder, records: list[dict[str, Any]]) -> Path:
     """Write the scene pages, the tables and the index (each atomically, after the figures)."""
     scene_pages = [f"scenes/{record['id']}.html" for record in records]
-    folder.claim([*scene_pages, *_PAGES])
+    folder.claim([*scene_pages, *PAGES])
     summary = summarise(records)
     output = folder.root
     write_results_csv(output / "results.csv", records)

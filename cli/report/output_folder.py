@@ -19,8 +19,8 @@ from pathlib import Path
 from cli.exceptions import CliInputError
 from cli.output_files import write_bytes_atomically
 
-__all__ = ["MANIFEST_NAME", "MARKER_NAME", "OWN_FOLDERS", "ReportFolder", "check_report_folder",
-           "owned_files"]
+__all__ = ["MANIFEST_NAME", "MARKER_NAME", "OWN_FOLDERS", "PAGES", "ReportFolder",
+           "check_report_folder", "owned_files"]
 
 MARKER_NAME = ".stancelab-report"
 """Marker file: ``{"format": 1, "stancelab": "<version>"}``."""
@@ -28,6 +28,8 @@ MANIFEST_NAME = ".stancelab-manifest"
 """Manifest: one relative path per line of each file the report wrote."""
 OWN_FOLDERS = ("figures", "scenes", ".cache")
 """Sub-folders a report writes into (each must be a real folder, never a link)."""
+PAGES = ("results.csv", "results.json", "index.html")
+"""The report's top-level files, written last and in this order."""
 
 _FORMAT = 1
 _MANIFEST_HEADER = "# files written by stancelab report (relative paths, one a line)\n"
@@ -99,7 +101,12 @@ def check_report_folder(root: Path) -> set[str]:
                                 "links in its folder")
         if sub.exists() and not sub.is_dir():
             raise CliInputError(str(sub), "exists and is not a directory")
-    return _read_manifest(root)
+    owned = _read_manifest(root)
+    for relative in sorted(owned | set(PAGES)):
+        if _is_link(root / relative):
+            raise CliInputError(str(root / relative), "is a symbolic link; a report never "
+                                "writes through links in its folder")
+    return owned
 
 
 def owned_files(root: Path) -> set[Path]:

@@ -170,10 +170,11 @@ def test_dask_cluster_gives_the_local_results(validated, tmp_path):
 
 
 def test_an_unrelated_non_empty_folder_is_refused(tmp_path):
-    """-o on a non-empty folder without results.json: exit 2 and one line, nothing written."""
+    """-o on a non-empty folder without the report marker: exit 2 and one line, nothing
+    written."""
     (tmp_path / "keep.txt").write_text("mine")
     result = _run("report", "toe-off", "-o", str(tmp_path))
     assert result.exit_code == 2
-    assert result.stderr == (f"error: {tmp_path}: is not empty and holds no earlier report "
-                             "(results.json); choose a new or empty folder\n")
+    assert result.stderr == (f"error: {tmp_path}: is not empty and holds no stancelab report "
+                             "(no .stancelab-report); choose a new or empty folder\n")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["keep.txt"]
