@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from feasibility.exceptions import StancelabError
 
-__all__ = ["CliInputError"]
+__all__ = ["CliInputError", "Interrupted"]
 
 
 class CliInputError(StancelabError):
@@ -21,3 +21,7 @@ class CliInputError(StancelabError):
         self.what = str(what)
         self.problem = str(problem)
         super().__init__(f"{self.what}: {self.problem}")
+
+
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C during a command, with the one line saying what was kept (exit status 130)."""

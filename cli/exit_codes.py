@@ -14,13 +14,15 @@ class ExitCode(enum.IntEnum):
 
     OK: feasible, or the command did its job. NEGATIVE: infeasible or uncertain (not shown
     feasible), or an empty polyhedron. BAD_INPUT: bad input or an IO error (one line on stderr,
-    no traceback). INTERNAL: a bug in stancelab (traceback on stderr).
+    no traceback). INTERNAL: a bug in stancelab (traceback on stderr). INTERRUPTED: Ctrl-C
+    (128 + SIGINT, the shell convention; one line on stderr).
     """
 
     OK = 0
     NEGATIVE = 1
     BAD_INPUT = 2
     INTERNAL = 101
+    INTERRUPTED = 130
 
 
 _VERDICT_CODES = {

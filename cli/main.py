@@ -1,8 +1,8 @@
 """The `stancelab` command: a Typer app with one thin module per command.
 
 Errors are handled here and only here: a :class:`~feasibility.exceptions.StancelabError` (bad
-input, IO, a numerical failure we detect) prints one line on stderr and exits 2; anything else is
-a bug in stancelab and exits 101 with its traceback.
+input, IO, a numerical failure we detect) prints one line on stderr and exits 2; Ctrl-C prints
+one line and exits 130; anything else is a bug in stancelab and exits 101 with its traceback.
 """
 
 from __future__ import annotations
@@ -32,6 +32,9 @@ class _StancelabGroup(TyperGroup):
         except StancelabError as exc:
             print_error(str(exc))
             raise typer.Exit(int(ExitCode.BAD_INPUT)) from None
+        except KeyboardInterrupt as exc:  # Ctrl-C; Interrupted says what was kept
+            print_error(str(exc) or "interrupted")
+            raise typer.Exit(int(ExitCode.INTERRUPTED)) from None
         except (typer.Exit, typer.Abort, TyperException):  # exits and usage errors (exit 2)
             raise
         except Exception as exc:  # a bug: keep the traceback, distinct exit code

@@ -25,6 +25,7 @@ from rich.progress import (
 
 from cli.commands.check import Method, library_method
 from cli.console import print_note, stderr_console, stdout_console
+from cli.exceptions import Interrupted
 from cli.exit_codes import ExitCode
 from cli.report.batch import (
     BatchOptions,
@@ -74,6 +75,7 @@ def run_with_progress(scenes: list[str], options: BatchOptions) -> BatchResult:
 
     Raises:
         CliInputError: see :func:`cli.report.batch.run_batch`.
+        Interrupted: Ctrl-C (the workers are stopped first).
     """
     check_output_folder(options.output)
     expand_arguments(scenes, output=options.output)  # an input inside the folder: refused now
@@ -81,17 +83,24 @@ def run_with_progress(scenes: list[str], options: BatchOptions) -> BatchResult:
                            scheduler=options.scheduler)
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
                TimeElapsedColumn(), TextColumn("left"), TimeRemainingColumn())
+    finished = [0]
     with Progress(*columns, console=stderr_console(), transient=False) as progress:
         task = progress.add_task("scenes", total=None)
 
         def on_progress(done: int, total: int, record: dict[str, Any]) -> None:
+            finished[0] = done
             progress.update(task, completed=done, total=total)
             for label, key in (("failed", "error"), ("validation failed", "validation_error")):
                 if record.get(key):
                     progress.console.print(f"{label}: {record[key]}", soft_wrap=True,
                                            markup=False, highlight=False)
 
-        result = run_batch(scenes, options, on_progress=on_progress)
+        try:
+            result = run_batch(scenes, options, on_progress=on_progress)
+        except KeyboardInterrupt:
+            raise Interrupted(f"interrupted after {finished[0]} scenes; the workers are "
+                              f"stopped, finished scenes are kept in {options.output}: rerun "
+                              "the same command to resume") from None
     print_note(f"wrote {options.output / 'results.json'} and {options.output / 'results.csv'}")
     return result
 
@@ -125,7 +134,8 @@ def report(
 ) -> None:
     """Analyse many scenes into a static HTML report with results.json and results.csv.
 
-    Exit status: 0 all scenes done, 1 some scene failed, 2 bad input.
+    Exit status: 0 all scenes done, 1 some scene failed, 2 bad input, 130 interrupted (rerun
+    to resume).
     """
     settings = JobSettings(method=library_method(method), robustness=robustness,
                            validate=validate, duration=duration, posture_image=images)

@@ -8,6 +8,7 @@ still done. Results come from the cache when the scene, the options and the code
 
 from __future__ import annotations
 
+import contextlib
 import glob
 import re
 from collections.abc import Callable, Iterator, Sequence
@@ -251,6 +252,9 @@ def _run_jobs(jobs: Sequence[SceneJob], options: BatchOptions
                 result = failed_outcome(job.id, job.file, f"worker lost: {result!r}",
                                         scene=job.scene.name, parameters=job.parameters)
             yield index, result
+    except (KeyboardInterrupt, GeneratorExit):  # Ctrl-C, or the caller stopped early
+        executor.abort()
+        raise
     finally:
         executor.close()
 
@@ -290,14 +294,15 @@ def run_batch(arguments: Sequence[str], options: BatchOptions, *,
         if on_progress is not None:
             on_progress(done, total, outcomes[position].record)
     jobs = [entries[p] for p in to_run]
-    for index, result in (_run_jobs(jobs, options) if jobs else ()):
-        position = to_run[index]
-        if result.record["status"] == "ok" and not result.record["validation_error"]:
-            cache.put(keys[position], result)
-        outcomes[position] = result
-        done += 1
-        if on_progress is not None:
-            on_progress(done, total, result.record)
+    with contextlib.closing(_run_jobs(jobs, options)) as finished:  # closing stops the workers
+        for index, result in finished if jobs else ():
+            position = to_run[index]
+            if result.record["status"] == "ok" and not result.record["validation_error"]:
+                cache.put(keys[position], result)
+            outcomes[position] = result
+            done += 1
+            if on_progress is not None:
+                on_progress(done, total, result.record)
     records = []
     for position in range(total):
         outcome = outcomes[position]

@@ -11,11 +11,13 @@ from __future__ import annotations
 
 import logging
 import multiprocessing
+import os
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from typing import Any, Literal, Protocol
 
 from cli.exceptions import CliInputError
+from cli.report.worker_lifetime import bind_to_parent
 
 __all__ = ["BatchExecutor", "DaskExecutor", "ExecutorName", "InlineExecutor",
            "ProcessExecutor", "check_executor_options", "make_executor"]
@@ -35,6 +37,10 @@ class BatchExecutor(Protocol):
         """Release the workers (and a cluster started for the batch)."""
         ...
 
+    def abort(self) -> None:
+        """Stop now (Ctrl-C): kill the running jobs, drop the queued ones, release the workers."""
+        ...
+
 
 class InlineExecutor:
     """Runs every job in this process, one after the other (``--workers 1``)."""
@@ -52,17 +58,22 @@ class InlineExecutor:
     def close(self) -> None:
         """Nothing to release."""
 
+    def abort(self) -> None:
+        """Nothing runs once the caller stops iterating."""
+
 
 class ProcessExecutor:
     """A ``concurrent.futures.ProcessPoolExecutor`` of `workers` spawned processes.
 
     Processes are spawned (not forked): the parent has threads (the progress bar) and loaded
-    OpenGL/BLAS state that a fork would copy half-initialised.
+    OpenGL/BLAS state that a fork would copy half-initialised. Workers ignore Ctrl-C and die
+    with this process (:func:`cli.report.worker_lifetime.bind_to_parent`).
     """
 
     def __init__(self, workers: int) -> None:
         self._pool = ProcessPoolExecutor(max_workers=workers,
-                                         mp_context=multiprocessing.get_context("spawn"))
+                                         mp_context=multiprocessing.get_context("spawn"),
+                                         initializer=bind_to_parent, initargs=(os.getpid(),))
 
     def map_unordered(self, fn: Callable[[Any], Any], items: Sequence[Any]
                       ) -> Iterator[tuple[int, Any]]:
@@ -74,6 +85,17 @@ class ProcessExecutor:
 
     def close(self) -> None:
         """Shut the pool down (cancelling jobs not started)."""
+        self._pool.shutdown(wait=True, cancel_futures=True)
+
+    def abort(self) -> None:
+        """Terminate the worker processes, then shut the pool down."""
+        # Python 3.14 has ProcessPoolExecutor.terminate_workers(); 3.11 only keeps the processes
+        # in this attribute
+        processes = list(getattr(self._pool, "_processes", {}).values())
+        for process in processes:
+            process.terminate()
+        for process in processes:
+            process.join(timeout=5)
         self._pool.shutdown(wait=True, cancel_futures=True)
 
 
@@ -96,6 +118,7 @@ class DaskExecutor:
             raise CliInputError("--executor dask", "needs Dask distributed: pip install "
                                 "'stancelab[cluster]'") from exc
         self._cluster = None
+        self._futures: list[Any] = []
         try:
             if scheduler is None:
                 self._cluster = LocalCluster(n_workers=workers, threads_per_worker=1,
@@ -115,12 +138,20 @@ class DaskExecutor:
         from distributed import as_completed as dask_as_completed
 
         futures = [self._client.submit(fn, item, pure=False) for item in items]
+        self._futures = futures
         index_of = {future.key: index for index, future in enumerate(futures)}
         for future in dask_as_completed(futures):
             try:
                 yield index_of[future.key], future.result()
             except Exception as exc:  # a lost worker or a failed task: that scene fails
                 yield index_of[future.key], exc
+
+    def abort(self) -> None:
+        """Cancel every job of the batch, then :meth:`close`."""
+        client = getattr(self, "_client", None)
+        if client is not None and self._futures:
+            client.cancel(self._futures, force=True)
+        self.close()
 
     def close(self) -> None:
         """Close the client, and the local cluster when this executor started one."""
