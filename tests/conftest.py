@@ -1,4 +1,4 @@
-"""Shared test configuration: hypothesis profiles and paths to the shared data."""
+"""Shared test configuration: hypothesis profiles and the path of the test data (tests/data/)."""
 
 from __future__ import annotations
 
@@ -18,5 +18,6 @@ settings.register_profile("dev", max_examples=300, deadline=None)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 REPO = Path(__file__).resolve().parents[1]
-SHARED = REPO.parent / "shared"
-CDD_DIR = SHARED / "data" / "cdd"
+DATA = REPO / "tests" / "data"
+"""Test data kept in the repository (each folder's README gives its provenance)."""
+CDD_DIR = DATA / "cdd"

@@ -18,7 +18,12 @@ from cli.exit_codes import ExitCode
 from cli.json_output import emit_text
 from cli.output_files import check_output_path, write_text_output
 from feasibility.exceptions import PolyhedronError
-from feasibility.polyhedra import HPolyhedron, format_cdd, h_to_v, parse_cdd, v_to_h
+from feasibility.polyhedra import HPolyhedron, VPolyhedron, format_cdd, h_to_v, parse_cdd, v_to_h
+from feasibility.polyhedra.upper_bound import max_generators
+
+MAX_OUTPUT_ROWS = 10**9
+"""Largest upper bound on the output's rows that convert attempts (the 8-cross polytope of
+cddlib's examples: 1.7e8; the 200-cube: 8.3e81)."""
 
 
 def _read(path: Path) -> str:
@@ -30,6 +35,20 @@ def _read(path: Path) -> str:
         raise CliInputError(str(path), "is a directory, not a cddlib file") from exc
     except (OSError, UnicodeDecodeError) as exc:
         raise CliInputError(str(path), f"cannot be read: {exc}") from exc
+
+
+def _check_output_bound(file: Path, source: HPolyhedron | VPolyhedron) -> None:
+    """Refuse a conversion whose output may exceed :data:`MAX_OUTPUT_ROWS` rows (McMullen)."""
+    if isinstance(source, HPolyhedron):
+        rows, what = source.A.shape[0] + 2 * source.A_eq.shape[0], "inequalities"
+    else:
+        rows = source.vertices.shape[0] + source.rays.shape[0] + 2 * source.lines.shape[0]
+        what = "generators"
+    bound = max_generators(rows, source.dim)
+    if bound > MAX_OUTPUT_ROWS:
+        raise CliInputError(str(file), f"the output may have up to {bound:.3g} rows (upper "
+                            f"bound theorem for {rows} {what} in dimension {source.dim}); "
+                            f"convert refuses inputs whose bound exceeds {MAX_OUTPUT_ROWS:.0e}")
 
 
 def convert(
@@ -58,14 +77,18 @@ def convert(
     except PolyhedronError as exc:
         raise CliInputError(str(file), str(exc)) from exc
     source = data.polyhedron
-    if isinstance(source, HPolyhedron):
-        result = h_to_v(source)
-        empty = result.is_empty
-        kind = "V-representation"
-    else:
-        result = v_to_h(source, cdd_convention=not canonical)
-        empty = source.is_empty
-        kind = "H-representation"
+    _check_output_bound(file, source)
+    try:
+        if isinstance(source, HPolyhedron):
+            result = h_to_v(source)
+            empty = result.is_empty
+            kind = "V-representation"
+        else:
+            result = v_to_h(source, cdd_convention=not canonical)
+            empty = source.is_empty
+            kind = "H-representation"
+    except PolyhedronError as exc:
+        raise CliInputError(str(file), f"cannot be converted: {exc}") from exc
     if canonical:
         result = canonical_layout(result)
     comment = f"{kind} of {file.name}, computed by stancelab convert (double description)"

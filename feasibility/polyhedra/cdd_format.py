@@ -4,11 +4,19 @@ An H row ``b a1 ... ad`` means ``b + a . x >= 0``; a V row ``1 v1 ... vd`` is a 
 ``0 r1 ... rd`` a ray. ``linearity k i1 ... ik`` lists the 1-based rows that are equalities (H)
 or lines (V). ``integer`` and ``rational`` entries (``p/q``) are read exactly into floats.
 
+Strict reading: a file holds one representation, exactly the declared number of rows (a row
+beyond them is an error, not dropped), at least two columns, and numbers of at most
+:data:`MAX_NUMBER_CHARS` characters and magnitude at most :data:`MAX_MAGNITUDE` (so that products
+and norms of the double description stay finite). A V file with no rows is the empty set. Every
+error names the line.
+
 This module parses and formats text only; reading and writing files is the caller's job.
 """
 
 from __future__ import annotations
 
+import math
+import re
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -18,7 +26,15 @@ from feasibility.exceptions import PolyhedronError
 from feasibility.polyhedra.h_polyhedron import HPolyhedron
 from feasibility.polyhedra.v_polyhedron import VPolyhedron
 
-__all__ = ["CddData", "format_cdd", "parse_cdd"]
+__all__ = ["MAX_MAGNITUDE", "MAX_NUMBER_CHARS", "CddData", "format_cdd", "parse_cdd"]
+
+MAX_NUMBER_CHARS = 1000
+"""Longest number token read (a float has 17 significant digits; more is not a float)."""
+MAX_MAGNITUDE = 1e100
+"""Largest |x| of an entry: squares and products of a few entries stay far from overflow."""
+
+_DECIMAL = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
+_RATIONAL = re.compile(r"([+-]?\d+)/(\d+)")
 
 
 @dataclass(frozen=True)
@@ -39,11 +55,31 @@ class CddData:
     vertex_free_cone: bool = False
 
 
+def _shown(token: str) -> str:
+    return repr(token) if len(token) <= 40 else f"{token[:20]!r}... ({len(token)} characters)"
+
+
 def _number(token: str, line_no: int) -> float:
+    """The float of a decimal or ``p/q`` token (exactly rounded)."""
+    if len(token) > MAX_NUMBER_CHARS:
+        raise PolyhedronError(f"line {line_no}: number {_shown(token)} is longer than "
+                              f"{MAX_NUMBER_CHARS} characters")
+    rational = _RATIONAL.fullmatch(token)
     try:
-        return float(Fraction(token))
-    except (ValueError, ZeroDivisionError) as exc:
-        raise PolyhedronError(f"line {line_no}: cannot read number {token!r}") from exc
+        if rational is not None:
+            value = float(Fraction(int(rational.group(1)), int(rational.group(2))))
+        elif _DECIMAL.fullmatch(token):
+            value = float(token)
+        else:
+            raise PolyhedronError(f"line {line_no}: cannot read number {_shown(token)}")
+    except ZeroDivisionError as exc:
+        raise PolyhedronError(f"line {line_no}: number {_shown(token)} divides by zero") from exc
+    except OverflowError:  # int/int too large for a float
+        value = math.inf
+    if not abs(value) <= MAX_MAGNITUDE:
+        raise PolyhedronError(f"line {line_no}: number {_shown(token)} is larger in magnitude "
+                              f"than {MAX_MAGNITUDE:g}, the most the conversion computes with")
+    return value
 
 
 @dataclass
@@ -74,23 +110,36 @@ def _read_matrix(lines: list[str], i: int, block: _Block) -> int:
         raise PolyhedronError(f"line {i}: 'begin' is not followed by a size line")
     header = lines[i].split()
     i += 1
-    try:
-        block.size = (int(header[0]), int(header[1]))
-    except (IndexError, ValueError) as exc:
-        raise PolyhedronError(f"line {i}: expected 'm n numbertype'") from exc
+    size_line = i
+    if len(header) < 2 or not all(t.isdigit() and len(t) <= 12 for t in header[:2]):
+        raise PolyhedronError(f"line {i}: expected 'm n numbertype' with counts m >= 0 and "
+                              f"n >= 2, got {_shown(lines[i - 1].strip())}")
+    block.size = (int(header[0]), int(header[1]))
+    if block.size[1] < 2:
+        raise PolyhedronError(f"line {i}: a matrix has at least 2 columns (the constant and one "
+                              f"coordinate), got {block.size[1]}")
     block.number_type = header[2].lower() if len(header) > 2 else "real"
     rows = []
     while len(rows) < block.size[0]:
         if i >= len(lines):
-            raise PolyhedronError(f"expected {block.size[0]} rows, found {len(rows)}")
+            raise PolyhedronError(f"line {size_line}: declares {block.size[0]} rows, the file "
+                                  f"holds {len(rows)}")
         tokens = lines[i].split()
         i += 1
         if not tokens:
             continue
+        if tokens[0].lower() == "end":
+            raise PolyhedronError(f"line {i}: 'end' after {len(rows)} rows; line {size_line} "
+                                  f"declares {block.size[0]}")
         if len(tokens) != block.size[1]:
             raise PolyhedronError(f"line {i}: expected {block.size[1]} numbers, got {len(tokens)}")
         rows.append(tuple(_number(t, i) for t in tokens))
     block.rows = tuple(rows)
+    while i < len(lines) and not lines[i].strip():
+        i += 1
+    if i < len(lines) and lines[i].strip().lower() != "end":
+        raise PolyhedronError(f"line {i + 1}: expected 'end' after the {block.size[0]} rows "
+                              f"declared on line {size_line}")
     return i
 
 
@@ -103,10 +152,12 @@ def _scan(text: str) -> _Block:
         raw = lines[i].strip()
         i += 1
         low = raw.lower()
-        if low.startswith("h-representation"):
-            block.kind = "H"
-        elif low.startswith("v-representation"):
-            block.kind = "V"
+        if low.startswith(("h-representation", "v-representation")):
+            kind = low[0].upper()
+            if block.kind is not None and block.kind != kind:
+                raise PolyhedronError(f"line {i}: a second representation ({raw.split()[0]}); "
+                                      "a file holds either H- or V-representation")
+            block.kind = kind
         elif low.startswith("linearity"):
             block.linearity = _read_linearity(raw, i)
         elif low == "begin":
@@ -143,6 +194,8 @@ def parse_cdd(text: str) -> CddData:
         b, a = matrix[:, 0], -matrix[:, 1:]  # b + A' x >= 0  <=>  (-A') x <= b
         poly = HPolyhedron(a[~lin], b[~lin], a[lin], b[lin], dim=d)  # b + A' x = 0 on lin
         return CddData(poly, block.number_type, block.comments)
+    if m == 0:  # no point and no ray: the empty set (not the cone {0})
+        return CddData(VPolyhedron.empty(d), block.number_type, block.comments)
     kind_col = matrix[:, 0]
     if np.any((kind_col != 0) & (kind_col != 1)):
         raise PolyhedronError("V rows must start with 1 (point) or 0 (ray)")

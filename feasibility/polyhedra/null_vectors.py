@@ -25,6 +25,8 @@ __all__ = ["certify_rays", "svd_null_vectors"]
 _EPS = float(np.finfo(float).eps)
 _NEWTON_STEPS = 4  # at most; each squares the relative residual of an isolated null vector
 _SLACK = 4.0  # a residual within this factor of its rounding level takes no Newton step
+_CHUNK = 1 << 23  # numbers in one temporary of outer products or row stacks (64 MiB)
+_MATMUL_DIM = 32  # from this dimension on, Gram matrices by batched products of row stacks
 
 
 def svd_null_vectors(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray
@@ -76,6 +78,43 @@ def _sigma_lower(gram: np.ndarray, rays: np.ndarray, sizes: np.ndarray
     return inv, np.sqrt(np.maximum(lam, 0.0))
 
 
+def _grams(outer: np.ndarray, rows: np.ndarray, ray_idx: np.ndarray, row_idx: np.ndarray,
+           starts: np.ndarray, sizes: np.ndarray) -> np.ndarray:
+    """W_Z^T W_Z of each ray, shape (k, dim, dim), over groups of rays of :data:`_CHUNK` numbers.
+
+    Below :data:`_MATMUL_DIM` as sums of the rows' outer products (`outer`, shape (m, dim^2));
+    above it as one batched product of the zero-padded row stacks. The outer products of every
+    incidence at once would be k |Z| dim^2 numbers, 12 GiB for the 200-simplex.
+    """
+    k, dim = sizes.shape[0], rows.shape[1]
+    counts = sizes.astype(np.intp)
+    ends = starts + counts
+    gram = np.empty((k, dim, dim))
+    if dim < _MATMUL_DIM:
+        per_incidence = dim * dim
+    else:
+        width = max(int(counts.max()), 1)
+        slot = np.arange(ray_idx.size) - np.repeat(starts, counts)
+    first = 0
+    while first < k:
+        if dim < _MATMUL_DIM:
+            budget = starts[first] + max(_CHUNK // per_incidence, 1)
+            last = max(int(np.searchsorted(ends, budget, side="right")), first + 1)
+        else:
+            last = min(k, first + max(_CHUNK // (width * dim), 1))
+        lo, hi = starts[first], ends[last - 1]
+        if dim < _MATMUL_DIM:
+            gram[first:last] = np.add.reduceat(outer.take(row_idx[lo:hi], axis=0),
+                                               starts[first:last] - lo, axis=0
+                                               ).reshape(-1, dim, dim)
+        else:
+            stack = np.zeros((last - first, width, dim))
+            stack[ray_idx[lo:hi] - first, slot[lo:hi]] = rows[lo:hi]
+            gram[first:last] = np.matmul(stack.transpose(0, 2, 1), stack)
+        first = last
+    return gram
+
+
 def certify_rays(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray, outer: np.ndarray
                  ) -> tuple[np.ndarray, np.ndarray]:
     """Return the rays, moved onto null(W_Z) where needed, and their forward error bounds.
@@ -101,7 +140,7 @@ def certify_rays(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray, oute
     rows = work.take(row_idx, axis=0)
     sizes = np.bincount(ray_idx, minlength=k).astype(float)
     starts = np.cumsum(sizes, dtype=np.intp) - sizes.astype(np.intp)
-    gram = np.add.reduceat(outer.take(row_idx, axis=0), starts, axis=0).reshape(k, dim, dim)
+    gram = _grams(outer, rows, ray_idx, row_idx, starts, sizes)
     rounding = 1.01 * dim * _EPS * np.sqrt(sizes)
     rays = rays.copy()
     rho, residual = _residuals(rays, ray_idx, rows, k)

@@ -12,7 +12,7 @@ from typer.testing import CliRunner, Result
 CLI_ENV = {"COLUMNS": "80", "NO_COLOR": "1", "TERM": "dumb", "FORCE_COLOR": None,
            "CLICOLOR_FORCE": None, "LINES": None}
 GOLDEN = Path(__file__).resolve().parent / "golden"
-CDD_DIR = Path(__file__).resolve().parents[3] / "shared" / "data" / "cdd"
+CDD_DIR = Path(__file__).resolve().parents[1] / "data" / "cdd"
 
 
 @pytest.fixture
@@ -39,7 +39,5 @@ def redact(tmp_path: Path) -> Callable[[str], str]:
 
 @pytest.fixture
 def cdd_dir() -> Path:
-    """The cddlib example corpus (with exact answers in its README)."""
-    if not CDD_DIR.is_dir():
-        pytest.skip(f"cdd corpus not found at {CDD_DIR}")
+    """The cddlib example corpus in tests/data/cdd (with exact answers in its README)."""
     return CDD_DIR

@@ -1,7 +1,7 @@
 """Every file of cddlib's example corpus converts to exactly the counts of its README.
 
 The README's answers were computed by cddlib in exact rational arithmetic; see
-../shared/data/cdd/README.md for the counting conventions (cddlib omits the origin of a
+tests/data/cdd/README.md for the counting conventions (cddlib omits the origin of a
 homogeneous cone, counts lines among rays, and counts facets without the trivial 1 >= 0).
 """
 
