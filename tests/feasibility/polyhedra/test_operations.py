@@ -161,7 +161,7 @@ def test_cdd_text_round_trip(poly) -> None:
 
 @pytest.mark.parametrize(("text", "message"), [
     ("begin\n 1 2 real\n 1 1\nend\n", "no 'H-representation'"),
-    ("H-representation\nbegin\n 2 3 real\n 1 1 1\nend\n", "line 5: expected 3 numbers, got 1"),
+    ("H-representation\nbegin\n 2 3 real\n 1 1 1\nend\n", "line 5: 'end' after 1 rows; line 3"),
     ("H-representation\nbegin\n 1 2 real\n 1 x\nend\n", "line 4: cannot read number 'x'"),
     ("V-representation\nbegin\n 1 2 real\n 2 1\nend\n", "V rows must start with 1"),
     ("H-representation\nlinearity 1 5\nbegin\n 1 2 real\n 1 1\nend\n", "linearity row 5"),
