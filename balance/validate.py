@@ -114,9 +114,18 @@ class ValidationSettings:
             raise InvalidInputError(f"sole_margin must be in [0, 0.05) m, got {self.sole_margin}")
 
 
-@dataclass
+@dataclass(frozen=True, kw_only=True)
 class PreparedRun:
-    """Everything :func:`validate_scene` builds before simulating (tests drive it directly)."""
+    """Everything :func:`validate_scene` builds before simulating (tests drive it directly).
+
+    Attributes:
+        scene, profile, robot, world, controller: what runs.
+        posture_residuals: task -> residual of the initial posture.
+        notes: decisions taken for this scene (scaling, held loads).
+        load_pushes: constant forces standing for held loads that are not a carried mass.
+        contacts: the feasibility contacts the controller constrains (clipped, sole margin
+            applied): the reduced MPC's P(A, b).
+    """
 
     scene: Scene
     profile: RobotProfile
@@ -124,9 +133,9 @@ class PreparedRun:
     world: World
     controller: McbController
     posture_residuals: Mapping[str, float]
-    notes: list[str]
+    notes: tuple[str, ...]
+    load_pushes: tuple[Push, ...] = ()
     contacts: tuple = ()
-    """The feasibility contacts the controller constrains (clipped, sole margin applied)."""
 
 
 @dataclass(frozen=True)
@@ -254,14 +263,17 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
             controller, effective, reduced=settings.controller == "li-mpc-reduced",
             com_preview=preview, gravity=gravity, timestep=settings.timestep)
         notes.append(f"controller {settings.controller} (thesis 8.2)")
-    prepared = PreparedRun(scene, profile, robot, world, controller, posture.residuals, notes,
-                           tuple(effective))
+    if settings.controller == "lipm-mpc":
+        notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos")
+    prepared = PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
+                           controller=controller, posture_residuals=posture.residuals,
+                           notes=tuple(notes), load_pushes=tuple(pushes),
+                           contacts=tuple(effective))
     if settings.controller == "lipm-mpc":
         from balance.control.lipm_validation import lipm_validation_controller
 
-        prepared.world, prepared.controller = lipm_validation_controller(prepared, controller)
-        notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos")
-    prepared.extra_pushes = tuple(pushes)  # type: ignore[attr-defined]
+        lipm_world, lipm = lipm_validation_controller(prepared, controller)
+        prepared = dataclasses.replace(prepared, world=lipm_world, controller=lipm)
     return prepared
 
 
@@ -352,7 +364,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     """
     settings = settings or ValidationSettings()
     prepared = prepare_validation(scene, settings)
-    pushes = (*settings.pushes, *getattr(prepared, "extra_pushes", ()))
+    pushes = (*settings.pushes, *prepared.load_pushes)
     for push in pushes:
         if push.body not in {prepared.world.model.body(i).name
                              for i in range(prepared.world.model.nbody)}:
@@ -383,8 +395,3 @@ def _step_schedule(step: ComStep, controller: McbController,
             inner(t, ctl)
 
     return schedule
-
-
-def with_settings(settings: ValidationSettings, **changes: object) -> ValidationSettings:
-    """Return a copy of `settings` with `changes` (keyword-only dataclass replace)."""
-    return dataclasses.replace(settings, **changes)

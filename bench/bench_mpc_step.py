@@ -40,7 +40,7 @@ from balance.control.mpc_setup import ComStep, stance_wrench_rows  # noqa: E402
 from balance.sim.blas_threads import single_threaded_blas  # noqa: E402
 from balance.sim.harness import run  # noqa: E402
 from balance.validate import ValidationSettings, prepare_validation  # noqa: E402
-from tests.balance.g1_scenes import hands_on_front_wall_scene  # noqa: E402
+from scenes.g1_samples import hands_on_front_wall_scene  # noqa: E402
 
 REPEATS = 5
 DURATION = 1.0

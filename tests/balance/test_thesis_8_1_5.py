@@ -15,7 +15,7 @@ import pytest
 from balance.control.lipm_setup import LipmSettings, hand_push_schedule, lipm_setup
 from balance.sim.position_harness import run_lipm
 from balance.validate import ValidationSettings, prepare_validation
-from tests.balance.g1_scenes import hands_on_front_wall_scene
+from scenes.g1_samples import hands_on_front_wall_scene
 
 FEET = ("left_foot", "right_foot")
 HANDS = ("left_hand", "right_hand")

@@ -15,7 +15,7 @@ from balance.control.locked_inertia_mpc import LockedInertiaMpc, MpcSettings
 from balance.control.mpc_setup import ComStep, stance_wrench_rows
 from balance.sim.harness import run
 from balance.validate import ValidationSettings, prepare_validation
-from tests.balance.g1_scenes import hands_on_front_wall_scene
+from scenes.g1_samples import hands_on_front_wall_scene
 
 STEP = ComStep((0.05, 0.0, 0.0), 1.0)
 SETTINGS = MpcSettings(point_default=6.5, resolve_every=10)

@@ -10,7 +10,7 @@ from balance.control.mpc_setup import ComStep
 from balance.validate import ValidationSettings, validate_scene
 from feasibility.exceptions import InvalidInputError
 from scenes import load_library_scene
-from tests.balance.g1_scenes import flat_feet_scene
+from scenes.g1_samples import flat_feet_scene
 
 
 @pytest.mark.parametrize(("text", "message"), [
