@@ -253,14 +253,17 @@ class LockedInertiaMpc:
             return build_cqp_mpc(**common)
         return build_reduced_cqp_mpc(**common, wrench_set=self.wrench_set, com=kin.com.copy())
 
+    def _read_state(self, qpos: npt.ArrayLike, qvel: npt.ArrayLike) -> None:
+        """Convert the MuJoCo state, update M(q) and the kinematics workspace (as the MCB)."""
+        mujoco_to_pinocchio_state(qpos, qvel, self._q, self._v)
+        self.robot.update_dynamics(self._q, self._v)
+        self._kinematics.update()
+
     def step(self, qpos: npt.ArrayLike, qvel: npt.ArrayLike) -> McbStep:
         """Return the torques for MuJoCo state (qpos, qvel); advances the controller's clock."""
         start = time.perf_counter()
-        robot, kin = self.robot, self._kinematics
-        q, v = self._q, self._v
-        mujoco_to_pinocchio_state(qpos, qvel, q, v)
-        robot.update_dynamics(q, v)
-        kin.update()
+        self._read_state(qpos, qvel)
+        robot, kin, q, v = self.robot, self._kinematics, self._q, self._v
         if self.com_preview is not None:
             self.com_target = self.target_at(self.time)
         t_qp = time.perf_counter()
