@@ -19,6 +19,13 @@ from pydantic import ValidationError
 from feasibility.contacts import PyramidSpec
 from feasibility.exceptions import InvalidInputError
 from scenes.exceptions import SceneError
+from scenes.input_limits import (
+    MAX_DEPTH,
+    MAX_INT_DIGITS,
+    LimitError,
+    check_document,
+    read_text_file,
+)
 from scenes.pymanoid_json import is_pymanoid_stance, pymanoid_to_scene_data
 from scenes.robot_registry import read_robot_model, resolve_robot
 from scenes.scene import DEFAULT_GRAVITY, DEFAULT_PYRAMID, Scene, SceneContact, SceneLoad
@@ -26,21 +33,58 @@ from scenes.schema import ContactModel, SceneModel
 from scenes.to_stance import scene_to_stance
 from scenes.validation_errors import describe_value, first_problem
 
-__all__ = ["load_scene", "scene_from_data", "scene_from_text"]
+__all__ = ["load_scene", "read_scene_document", "scene_from_data", "scene_from_text"]
+
+
+_MERGE_TAG = "tag:yaml.org,2002:merge"
 
 
 class _SceneYamlLoader(yaml.SafeLoader):
-    """Safe loader that rejects duplicate keys and reads YAML 1.2 floats such as ``1e3``."""
+    """Safe loader for scene files (limits from :mod:`scenes.input_limits`).
+
+    Rejects duplicate and non-scalar keys, nesting deeper than MAX_DEPTH and integers longer
+    than MAX_INT_DIGITS; accepts merge keys (``<<: *base``); reads YAML 1.2 floats (``1e3``).
+    """
+
+    _depth = 0
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        """Compose one node, refusing nesting deeper than MAX_DEPTH."""
+        self._depth += 1
+        try:
+            if self._depth > MAX_DEPTH:
+                mark = self.peek_event().start_mark
+                raise _YamlLimitError(mark, f"nested more than {MAX_DEPTH} levels deep")
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+    def construct_yaml_int(self, node: yaml.ScalarNode) -> int:
+        """An integer of at most MAX_INT_DIGITS digits."""
+        digits = sum(c.isdigit() for c in str(node.value))
+        if digits > MAX_INT_DIGITS:
+            raise _YamlLimitError(node.start_mark, f"an integer of {digits} digits; at most "
+                                  f"{MAX_INT_DIGITS}")
+        return int(super().construct_yaml_int(node))
 
     def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:  # noqa: FBT001, FBT002 (PyYAML's signature)
         seen: dict[Any, int] = {}
         for key_node, _ in node.value:
+            if key_node.tag == _MERGE_TAG:
+                continue  # merged keys may be overridden; flatten_mapping resolves them
+            if not isinstance(key_node, yaml.ScalarNode):
+                raise _YamlLimitError(key_node.start_mark, "a key must be a name, not a "
+                                      f"{'list' if key_node.id == 'sequence' else 'mapping'}")
             key = self.construct_object(key_node, deep=deep)
             line = key_node.start_mark.line + 1
             if key in seen:
                 raise _DuplicateKeyError(key, line, key_node.start_mark.column + 1, seen[key])
             seen[key] = line
+        self.flatten_mapping(node)
         return super().construct_mapping(node, deep=deep)
+
+
+_SceneYamlLoader.add_constructor("tag:yaml.org,2002:int", _SceneYamlLoader.construct_yaml_int)
 
 
 _SceneYamlLoader.add_implicit_resolver(
@@ -48,6 +92,22 @@ _SceneYamlLoader.add_implicit_resolver(
     re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
     list("-+0123456789"),
 )
+
+
+class _YamlLimitError(yaml.YAMLError):
+    def __init__(self, mark: Any, problem: str) -> None:
+        super().__init__(problem)
+        self.problem_mark, self.problem = mark, problem
+
+
+class _JsonIntegerTooLong(ValueError):
+    pass
+
+
+def _json_int(text: str) -> int:
+    if len(text.lstrip("-")) > MAX_INT_DIGITS:
+        raise _JsonIntegerTooLong(len(text.lstrip("-")))
+    return int(text)
 
 
 class _DuplicateKeyError(Exception):
@@ -80,17 +140,32 @@ def load_scene(path: str | Path, *, build_stance: bool = True) -> Scene:
 
 def _read_text(path: Path, file: str) -> str:
     try:
-        return path.read_text(encoding="utf-8")
-    except FileNotFoundError as exc:
-        raise SceneError(file, "", "file not found") from exc
-    except IsADirectoryError as exc:
-        raise SceneError(file, "", "is a directory, not a scene file") from exc
-    except PermissionError as exc:
-        raise SceneError(file, "", "permission denied") from exc
-    except UnicodeDecodeError as exc:
-        raise SceneError(file, "", f"is not UTF-8 text (byte {exc.start})") from exc
-    except OSError as exc:
-        raise SceneError(file, "", f"cannot be read: {exc.strerror or exc}") from exc
+        return read_text_file(path, what="scene file")
+    except InvalidInputError as exc:
+        raise SceneError(file, "", str(exc)) from None
+
+
+def read_scene_document(path: str | Path) -> Any:
+    """Read a scene file into its raw document (YAML, or JSON by suffix), not yet validated.
+
+    The reading limits apply (:mod:`scenes.input_limits`): a regular file of bounded size,
+    bounded nesting and values, scalar and unique keys.
+
+    Raises:
+        SceneError: the file cannot be read or parsed, or exceeds a limit.
+    """
+    file, path = str(path), Path(path)
+    text = _read_text(path, file)
+    data = _parse_json(text, file) if path.suffix.lower() == ".json" else _parse_yaml(text, file)
+    _check_limits(data, file)
+    return data
+
+
+def _check_limits(data: Any, file: str) -> None:
+    try:
+        check_document(data)
+    except LimitError as exc:
+        raise SceneError(file, exc.field, exc.problem) from None
 
 
 def scene_from_text(
@@ -127,6 +202,10 @@ def _parse_yaml(text: str, file: str) -> Any:
     except _DuplicateKeyError as exc:
         raise SceneError(file, f"line {exc.line}, column {exc.column}",
                          f"duplicate key {exc.key!r} (first at line {exc.first_line})") from exc
+    except _YamlLimitError as exc:
+        mark = exc.problem_mark
+        raise SceneError(file, f"line {mark.line + 1}, column {mark.column + 1}",
+                         exc.problem) from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
@@ -139,10 +218,15 @@ def _parse_yaml(text: str, file: str) -> Any:
 
 def _parse_json(text: str, file: str) -> Any:
     try:
-        return json.loads(text)
+        return json.loads(text, parse_int=_json_int)
     except json.JSONDecodeError as exc:
         raise SceneError(file, f"line {exc.lineno}, column {exc.colno}",
                          f"invalid JSON: {exc.msg}") from exc
+    except _JsonIntegerTooLong as exc:
+        raise SceneError(file, "", f"an integer of {exc.args[0]} digits; at most "
+                         f"{MAX_INT_DIGITS}") from None
+    except RecursionError:  # the C decoder's own depth limit, far beyond MAX_DEPTH
+        raise SceneError(file, "", f"nested more than {MAX_DEPTH} levels deep") from None
 
 
 def scene_from_data(
@@ -156,6 +240,7 @@ def scene_from_data(
     if not isinstance(data, dict):
         raise SceneError(file, "", "a scene must be a mapping with keys such as name and "
                          f"contacts, got {describe_value(data)}")
+    _check_limits(data, file)
     try:
         model = SceneModel.model_validate(data)
     except ValidationError as exc:

@@ -17,6 +17,7 @@ from types import MappingProxyType
 from typing import Literal
 
 from feasibility.exceptions import InvalidInputError
+from scenes.input_limits import RANGES, read_text_file
 
 __all__ = [
     "EXTRA_ROBOTS",
@@ -28,6 +29,8 @@ __all__ = [
     "robot_names",
 ]
 
+MAX_ROBOT_FILE_BYTES = 50 * 1024 * 1024
+"""Largest robot model file read [bytes] (meshes are separate files)."""
 _MENAGERIE = "mujoco/playground/assets/mujoco_menagerie"
 
 ROBOTS: Mapping[str, str] = MappingProxyType({
@@ -159,7 +162,8 @@ def read_robot_model(path: Path) -> RobotModelInfo:
     root = _parse(path)
     if root.tag == "robot":
         links = root.findall("link")
-        mass = sum(float(m.get("value", "0")) for m in root.findall("link/inertial/mass"))
+        mass = sum(_mass(m.get("value", "0"), path, f"<mass value> of link {ln.get('name')!r}")
+                   for ln in links for m in ln.findall("inertial/mass"))
         return RobotModelInfo(path, "urdf", mass, frozenset(ln.get("name", "") for ln in links))
     if root.tag != "mujoco":
         raise InvalidInputError(
@@ -170,7 +174,7 @@ def read_robot_model(path: Path) -> RobotModelInfo:
     for model_root in _with_includes(root, path.parent, depth=0):
         for body in model_root.iter("body"):
             frames.add(body.get("name", ""))
-            mass += _mjcf_body_mass(body)
+            mass += _mjcf_body_mass(body, path)
         frames.update(site.get("name", "") for site in model_root.iter("site"))
     frames.discard("")
     return RobotModelInfo(path, "mjcf", mass, frozenset(frames))
@@ -178,7 +182,11 @@ def read_robot_model(path: Path) -> RobotModelInfo:
 
 def _parse(path: Path) -> ET.Element:
     try:
-        return ET.parse(path).getroot()
+        text = read_text_file(path, max_bytes=MAX_ROBOT_FILE_BYTES, what="robot file")
+    except InvalidInputError as exc:
+        raise InvalidInputError(f"robot file {path.name!r}: {exc}") from None
+    try:
+        return ET.fromstring(text)
     except ET.ParseError as exc:
         raise InvalidInputError(f"robot file {path.name!r} is not valid XML: {exc}") from exc
     except OSError as exc:
@@ -196,8 +204,23 @@ def _with_includes(root: ET.Element, directory: Path, depth: int) -> list[ET.Ele
     return roots
 
 
-def _mjcf_body_mass(body: ET.Element) -> float:
+def _mass(text: str, path: Path, where: str) -> float:
+    """A mass attribute [kg]: a finite number >= 0 (the sum is checked by the scene)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise InvalidInputError(f"robot file {path.name!r}: {where} must be a number, got "
+                                f"{text[:40]!r}") from None
+    if not 0.0 <= value <= RANGES["mass"][1]:
+        raise InvalidInputError(f"robot file {path.name!r}: {where} must be between 0 and "
+                                f"{RANGES['mass'][1]:g} kg, got {text[:40]}")
+    return value
+
+
+def _mjcf_body_mass(body: ET.Element, path: Path) -> float:
+    name = body.get("name")
     inertial = body.find("inertial")
     if inertial is not None:
-        return float(inertial.get("mass", "0"))
-    return sum(float(geom.get("mass", "0")) for geom in body.findall("geom"))
+        return _mass(inertial.get("mass", "0"), path, f"<inertial mass> of body {name!r}")
+    return sum(_mass(geom.get("mass", "0"), path, f"<geom mass> of body {name!r}")
+               for geom in body.findall("geom"))

@@ -17,24 +17,25 @@ from cli.exceptions import CliInputError
 from cli.exit_codes import ExitCode
 from cli.json_output import emit_text
 from cli.output_files import check_output_path, write_text_output
-from feasibility.exceptions import PolyhedronError
+from feasibility.exceptions import InvalidInputError, PolyhedronError
 from feasibility.polyhedra import HPolyhedron, VPolyhedron, format_cdd, h_to_v, parse_cdd, v_to_h
 from feasibility.polyhedra.upper_bound import max_generators
+from scenes.input_limits import read_text_file
 
 MAX_OUTPUT_ROWS = 10**9
 """Largest upper bound on the output's rows that convert attempts (the 8-cross polytope of
 cddlib's examples: 1.7e8; the 200-cube: 8.3e81)."""
 
 
+MAX_INPUT_BYTES = 100 * 1024 * 1024
+"""Largest cddlib file read [bytes]."""
+
+
 def _read(path: Path) -> str:
     try:
-        return path.read_text(encoding="utf-8")
-    except FileNotFoundError as exc:
-        raise CliInputError(str(path), "file not found") from exc
-    except IsADirectoryError as exc:
-        raise CliInputError(str(path), "is a directory, not a cddlib file") from exc
-    except (OSError, UnicodeDecodeError) as exc:
-        raise CliInputError(str(path), f"cannot be read: {exc}") from exc
+        return read_text_file(path, max_bytes=MAX_INPUT_BYTES, what="cddlib file")
+    except InvalidInputError as exc:
+        raise CliInputError(str(path), str(exc)) from None
 
 
 def _check_output_bound(file: Path, source: HPolyhedron | VPolyhedron) -> None:

@@ -15,17 +15,19 @@ has no ``expect`` (the author's expectation is for the unswept scene).
 
 from __future__ import annotations
 
+import copy
 import itertools
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from scenes import load_scene, scene_from_data
 from scenes.exceptions import SceneError
+from scenes.load import read_scene_document
 from scenes.scene import Scene
 
 __all__ = ["MAX_VARIANTS", "SWEEP_PARAMETERS", "SceneVariant", "expand_sweep", "load_variants"]
@@ -96,6 +98,9 @@ def _values(name: str, spec: Any, file: str) -> list[Any]:
         values = spec["values"]
         if not isinstance(values, list) or not values:
             raise SceneError(file, f"{where}.values", "must be a non-empty list")
+        if len(values) > MAX_VARIANTS:
+            raise SceneError(file, f"{where}.values", f"must have at most {MAX_VARIANTS} "
+                             f"values, got {len(values)}")
         return [_point(v, size, f"{where}.values[{i}]", file) for i, v in enumerate(values)]
     if keys != {"from", "to", "steps"}:
         raise SceneError(file, where, "must have either 'values' or all of 'from', 'to', "
@@ -103,6 +108,8 @@ def _values(name: str, spec: Any, file: str) -> list[Any]:
     steps = spec["steps"]
     if isinstance(steps, bool) or not isinstance(steps, int) or steps < 2:
         raise SceneError(file, f"{where}.steps", f"must be an integer >= 2, got {steps!r}")
+    if steps > MAX_VARIANTS:  # refused before a single point is made
+        raise SceneError(file, f"{where}.steps", f"must be at most {MAX_VARIANTS}, got {steps}")
     start = np.atleast_1d(_point(spec["from"], size, f"{where}.from", file))
     stop = np.atleast_1d(_point(spec["to"], size, f"{where}.to", file))
     points = [start + (stop - start) * k / (steps - 1) for k in range(steps)]
@@ -132,13 +139,13 @@ def expand_sweep(data: dict[str, Any], sweep: Any, *, file: str) -> list[tuple[d
             raise SceneError(file, f"sweep.{name}", "is not a sweepable parameter; choose from "
                              + ", ".join(sorted(SWEEP_PARAMETERS)))
     axes = {name: _values(name, spec, file) for name, spec in sweep.items()}
-    count = int(np.prod([len(v) for v in axes.values()]))
+    count = math.prod(len(v) for v in axes.values())
     if count > MAX_VARIANTS:
         raise SceneError(file, "sweep", f"expands into {count} variants, more than "
                          f"{MAX_VARIANTS}")
     variants = []
     for combination in itertools.product(*axes.values()):
-        document = yaml.safe_load(yaml.safe_dump(data))  # a deep copy of plain data
+        document = copy.deepcopy(data)  # plain data, its size bounded by scenes.input_limits
         document.pop("expect", None)
         parameters = dict(zip(axes, combination, strict=True))
         for name, value in parameters.items():
@@ -148,13 +155,17 @@ def expand_sweep(data: dict[str, Any], sweep: Any, *, file: str) -> list[tuple[d
 
 
 def _raw_sweep(path: Path) -> tuple[dict[str, Any], Any] | None:
-    """The document and its sweep when `path` is YAML with a top-level ``sweep`` key, else None."""
+    """The document and its sweep when `path` is YAML with a top-level ``sweep`` key, else None.
+
+    The file is read as :func:`scenes.load_scene` reads it (same limits, duplicate keys and
+    YAML 1.2 numbers such as ``3e1``).
+
+    Raises:
+        SceneError: the file cannot be read or parsed, or exceeds a limit.
+    """
     if path.suffix.lower() == ".json":
         return None
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, yaml.YAMLError):
-        return None  # load_scene reports these with its own messages
+    data = read_scene_document(path)
     if not isinstance(data, dict) or "sweep" not in data:
         return None
     sweep = data.pop("sweep")
