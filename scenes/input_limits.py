@@ -116,7 +116,8 @@ def _check_number(value: int | float, where: str) -> None:
     if isinstance(value, float) and not math.isfinite(value):
         return  # the schema says "must be a finite number"
     if abs(value) > high:
-        shown = (f"{float(value):g}" if abs(value) < 1e300 else  # never str() of a huge int
+        shown = (f"{float(value):g}" if isinstance(value, float) or abs(value) < 1e300
+                 else  # never str() of a huge int
                  f"an integer of about {int(value.bit_length() * math.log10(2))} digits")
         raise LimitError(where, f"must be at most {high:g}{unit} in magnitude (the documented "
                          f"limit), got {shown}")
@@ -126,7 +127,7 @@ def _check_number(value: int | float, where: str) -> None:
 
 
 def _walk(data: Any) -> None:
-    """Depth, value count, keys and numbers of the whole document (iteratively)."""
+    """Depth, value count, keys and numbers of the whole document (iteratively, in order)."""
     stack: list[tuple[Any, str, int]] = [(data, "", 1)]
     seen = 0
     while stack:
@@ -138,12 +139,13 @@ def _walk(data: Any) -> None:
         if isinstance(value, dict | list) and depth > MAX_DEPTH:
             raise LimitError(where, f"nested more than {MAX_DEPTH} levels deep")
         if isinstance(value, dict):
-            for key, item in value.items():
+            for key, item in reversed(value.items()):
                 if not isinstance(key, str | int | float | bool) and key is not None:
                     raise LimitError(where, f"a key must be a name, got {describe_value(key)}")
                 stack.append((item, _path(where, key), depth + 1))
         elif isinstance(value, list):
-            stack.extend((item, _path(where, i), depth + 1) for i, item in enumerate(value))
+            stack.extend((value[i], _path(where, i), depth + 1)
+                         for i in range(len(value) - 1, -1, -1))
         elif isinstance(value, int | float) and not isinstance(value, bool):
             _check_number(value, where)
 
@@ -191,6 +193,6 @@ def check_document(data: Any) -> None:
     Raises:
         LimitError: the field ("" for the whole file) and the problem.
     """
-    _walk(data)
     if isinstance(data, dict):
-        _check_counts(data)
+        _check_counts(data)  # first: the counts name the size that drives the work
+    _walk(data)
