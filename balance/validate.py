@@ -44,6 +44,9 @@ from scenes.to_stance import contact_from_scene
 __all__ = ["Outcome", "PreparedRun", "ValidationReport", "ValidationSettings",
            "clip_to_robot_sole", "prepare_validation", "robot_scene", "validate_scene"]
 
+MAX_DURATION = 3600.0
+"""Longest validation [s] of simulated time (an hour; the default is 5 s)."""
+
 DEFAULT_ROBOT = "g1"
 
 
@@ -94,8 +97,9 @@ class ValidationSettings:
     schedule: Callable[[float, McbController], None] | None = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
-        if not self.duration > 0.0:
-            raise InvalidInputError(f"duration must be > 0, got {self.duration}")
+        if not 0.0 < self.duration <= MAX_DURATION:
+            raise InvalidInputError(f"duration must be > 0 and at most {MAX_DURATION:g} s "
+                                    f"(simulated), got {self.duration}")
         if not 0.0 < self.timestep <= 0.01:
             raise InvalidInputError(f"timestep must be in (0, 0.01] s, got {self.timestep}")
         if not 0.0 <= self.sole_margin < 0.05:

@@ -1,7 +1,8 @@
 """The `stancelab` command: a Typer app with one thin module per command.
 
 Errors are handled here and only here: a :class:`~feasibility.exceptions.StancelabError` (bad
-input, IO, a numerical failure we detect) prints one line on stderr and exits 2; Ctrl-C prints
+input, IO, a numerical failure we detect) and a usage error print one line on stderr and exit 2;
+Ctrl-C prints
 one line and exits 130; anything else is a bug in stancelab and exits 101 with its traceback.
 """
 
@@ -12,6 +13,7 @@ import traceback
 from typing import Any
 
 import typer
+from typer._click.exceptions import NoArgsIsHelpError, UsageError
 from typer.core import TyperGroup
 from typer.exceptions import TyperException
 
@@ -23,12 +25,33 @@ from feasibility.exceptions import StancelabError
 __all__ = ["app", "main"]
 
 
+def _usage_error(exc: TyperException) -> typer.Exit:
+    """Print a usage error (unknown option, missing argument) as one line; the exit to raise."""
+    context = getattr(exc, "ctx", None)
+    where = context.command_path if context is not None else "stancelab"
+    print_error(f"{where}: {exc.format_message().rstrip('.')} (see '{where} -h')")
+    return typer.Exit(getattr(exc, "exit_code", int(ExitCode.BAD_INPUT)))
+
+
 class _StancelabGroup(TyperGroup):
     """Command group that turns our exceptions into exit codes (the single handler)."""
+
+    def make_context(self, info_name: Any, args: Any, parent: Any = None, **extra: Any) -> Any:
+        """Parse the top-level arguments; a usage error is one line (exit 2)."""
+        try:
+            return super().make_context(info_name, args, parent=parent, **extra)
+        except NoArgsIsHelpError:
+            raise
+        except UsageError as exc:
+            raise _usage_error(exc) from None
 
     def invoke(self, ctx: Any) -> Any:
         try:
             return super().invoke(ctx)
+        except NoArgsIsHelpError:
+            raise
+        except UsageError as exc:  # a command's unknown option, missing or bad argument
+            raise _usage_error(exc) from None
         except StancelabError as exc:
             print_error(str(exc))
             raise typer.Exit(int(ExitCode.BAD_INPUT)) from None

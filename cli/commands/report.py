@@ -25,7 +25,7 @@ from rich.progress import (
 
 from cli.commands.check import Method, library_method
 from cli.console import print_note, stderr_console, stdout_console
-from cli.exceptions import Interrupted
+from cli.exceptions import CliInputError, Interrupted
 from cli.exit_codes import ExitCode
 from cli.report.batch import (
     BatchOptions,
@@ -137,6 +137,11 @@ def report(
     Exit status: 0 all scenes done, 1 some scene failed, 2 bad input, 130 interrupted (rerun
     to resume).
     """
+    from balance.validate import MAX_DURATION  # lazily: the simulator stack is heavy
+
+    if not 0.0 < duration <= MAX_DURATION:
+        raise CliInputError("--duration", f"must be > 0 and at most {MAX_DURATION:g} s, got "
+                            f"{duration}")
     settings = JobSettings(method=library_method(method), robustness=robustness,
                            validate=validate, duration=duration, posture_image=images)
     options = BatchOptions(output=output, settings=settings,

@@ -131,6 +131,10 @@ class DaskExecutor:
             self.close()
             raise CliInputError("--scheduler", f"cannot reach the Dask scheduler {scheduler!r}: "
                                 f"{exc}") from exc
+        except ValueError as exc:  # distributed's address parsing
+            self.close()
+            raise CliInputError("--scheduler", f"{scheduler!r} is not a Dask scheduler address "
+                                f"such as tcp://HOST:8786 ({exc})") from exc
 
     def map_unordered(self, fn: Callable[[Any], Any], items: Sequence[Any]
                       ) -> Iterator[tuple[int, Any]]:
@@ -166,12 +170,30 @@ def check_executor_options(name: ExecutorName, *, workers: int, scheduler: str |
     """Check the options of :func:`make_executor` without starting anything.
 
     Raises:
-        CliInputError: `workers` < 1, or a scheduler address without the Dask executor.
+        CliInputError: `workers` < 1, a scheduler address without the Dask executor, or one
+            that is not an address.
     """
     if workers < 1:
         raise CliInputError("--workers", f"must be >= 1, got {workers}")
     if name != "dask" and scheduler is not None:
         raise CliInputError("--scheduler", "needs --executor dask")
+    if scheduler is not None:
+        _check_scheduler_address(scheduler)
+
+
+def _check_scheduler_address(address: str) -> None:
+    """Refuse a malformed Dask address before anything starts (no connection is made)."""
+    try:
+        from distributed.comm.addressing import parse_address, parse_host_port
+    except ImportError:
+        return  # DaskExecutor reports the missing extra
+    try:
+        scheme, location = parse_address(address)
+        if scheme in ("tcp", "tls"):
+            parse_host_port(location)
+    except ValueError as exc:  # distributed's address parsing
+        raise CliInputError("--scheduler", f"{address!r} is not a Dask scheduler address such "
+                            f"as tcp://HOST:8786 ({exc})") from exc
 
 
 def make_executor(name: ExecutorName, *, workers: int, scheduler: str | None) -> BatchExecutor:
