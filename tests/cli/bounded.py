@@ -27,20 +27,27 @@ CASE_CPU_S = 10
 """CPU seconds each command may use (the faults fixed here took minutes before)."""
 
 
-def _limit_memory(megabytes: int) -> None:
+def _limits(megabytes: int, file_size: int | None) -> None:
     limit = megabytes * 1024 * 1024
     resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+    if file_size is not None:  # writes past it fail with EFBIG, like ENOSPC on a full disk
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (file_size, file_size))
 
 
 def run_bounded(cases: list[list[str]], *, memory_mb: int = MEMORY_MB,
-                cpu_s: int = CASE_CPU_S, cwd: Path | None = None) -> list[dict[str, Any]]:
-    """Run each argument list as ``stancelab ARGS`` in one child; return their results."""
+                cpu_s: int = CASE_CPU_S, file_size: int | None = None,
+                cwd: Path | None = None) -> list[dict[str, Any]]:
+    """Run each argument list as ``stancelab ARGS`` in one child; return their results.
+
+    `file_size` [bytes] caps every file the child writes (a full disk).
+    """
     env = {k: v for k, v in {**os.environ, **CLI_ENV}.items() if v is not None}
     env["PYTHONPATH"] = str(REPO)
     child = subprocess.run(
         [sys.executable, "-m", "tests.cli.bounded", str(cpu_s)],
         input=json.dumps(cases), capture_output=True, text=True, env=env, cwd=cwd or REPO,
-        preexec_fn=lambda: _limit_memory(memory_mb), timeout=120 + 30 * len(cases),
+        preexec_fn=lambda: _limits(memory_mb, file_size), timeout=120 + 30 * len(cases),
         check=False)
     if child.returncode != 0:
         raise AssertionError(f"the bounded runner died ({child.returncode}): {child.stderr}")
