@@ -23,7 +23,7 @@ from rich.progress import (
     TimeRemainingColumn,
 )
 
-from cli.commands.check import Method, library_method
+from cli.commands.check import MethodOption, polygon_method
 from cli.console import print_note, stderr_console, stdout_console
 from cli.exceptions import CliInputError, Interrupted
 from cli.exit_codes import ExitCode
@@ -36,6 +36,7 @@ from cli.report.batch import (
 )
 from cli.report.executors import check_executor_options
 from cli.report.scene_job import JobSettings
+from feasibility.support_polygon.polygon_method import PolygonMethod
 
 __all__ = ["Executor", "report", "run_with_progress", "summary_lines"]
 
@@ -123,8 +124,7 @@ def report(
     scheduler: Annotated[str | None, typer.Option(
         "--scheduler", help="Dask scheduler address (default: a local cluster of --workers "
         "processes).")] = None,
-    method: Annotated[Method, typer.Option(
-        "--method", help="Support polygon method (bretl = ray shooting).")] = Method.SLICE,
+    method: MethodOption = PolygonMethod.SLICE.value,
     robustness: Annotated[bool, typer.Option(
         "--robustness/--no-robustness", help="Solve the robustness SOCP.")] = True,
     images: Annotated[bool, typer.Option(
@@ -142,7 +142,7 @@ def report(
     if not 0.0 < duration <= MAX_DURATION:
         raise CliInputError("--duration", f"must be > 0 and at most {MAX_DURATION:g} s, got "
                             f"{duration}")
-    settings = JobSettings(method=library_method(method), robustness=robustness,
+    settings = JobSettings(method=polygon_method(method), robustness=robustness,
                            validate=validate, duration=duration, posture_image=images)
     options = BatchOptions(output=output, settings=settings,
                            workers=_default_workers() if workers is None else workers,
