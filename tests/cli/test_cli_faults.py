@@ -28,9 +28,8 @@ CASES = [
      "error: stancelab: No such command 'nosuch' (see 'stancelab -h')\n"),
     ("unknown_top_option", ["--bogus"],
      "error: stancelab: No such option: --bogus (see 'stancelab -h')\n"),
-    ("bad_choice", ["check", "toe-off", "--method", "nope"],
-     "error: stancelab check: Invalid value for '--method': Value error, 'nope' is not one of "
-     "'slice', 'bretl', 'lp' (see 'stancelab check -h')\n"),
+    ("bad_method", ["check", "toe-off", "--method", "nope"],
+     "error: --method: must be one of slice, ray_shooting, lp, got 'nope'\n"),
     ("bad_float", ["validate", "toe-off", "--duration", "soon"],
      "error: stancelab validate: Invalid value for '--duration': Input should be a valid "
      "number, unable to parse string as a number (see 'stancelab validate -h')\n"),
