@@ -45,6 +45,9 @@ from scenes.scene import Scene
 __all__ = ["Outcome", "PreparedRun", "ValidationReport", "ValidationSettings",
            "clip_to_robot_sole", "prepare_validation", "robot_scene", "validate_scene"]
 
+MAX_DURATION = 3600.0
+"""Longest validation [s] of simulated time (an hour; the default is 5 s)."""
+
 DEFAULT_ROBOT = "g1"
 CONTROLLERS = ("mcb", "li-mpc", "li-mpc-reduced", "lipm-mpc")
 """The balancing controllers `validate` runs (docs/controllers.md says when to pick which)."""
@@ -106,8 +109,9 @@ class ValidationSettings:
         if self.controller not in CONTROLLERS:
             raise InvalidInputError(f"--controller must be one of {', '.join(CONTROLLERS)}, got "
                                     f"{self.controller!r}")
-        if not self.duration > 0.0:
-            raise InvalidInputError(f"duration must be > 0, got {self.duration}")
+        if not 0.0 < self.duration <= MAX_DURATION:
+            raise InvalidInputError(f"duration must be > 0 and at most {MAX_DURATION:g} s "
+                                    f"(simulated), got {self.duration}")
         if not 0.0 < self.timestep <= 0.01:
             raise InvalidInputError(f"timestep must be in (0, 0.01] s, got {self.timestep}")
         if not 0.0 <= self.sole_margin < 0.05:
