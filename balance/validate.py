@@ -27,7 +27,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from balance.control.gains import McbGains
-from balance.control.mcb_controller import InteractionTask, McbController, SupportTask
+from balance.control.mcb_controller import (
+    InteractionTask,
+    McbController,
+    McbOptions,
+    SupportTask,
+)
 from balance.dynamics.robot_model import RobotModel
 from balance.posture.scene_posture import contact_frame_name, solve_scene_posture
 from balance.robots import resolve_profile
@@ -48,12 +53,25 @@ DEFAULT_ROBOT = "g1"
 
 
 class Outcome(enum.Enum):
-    """How a validation run ended."""
+    """How a validation run ended (an enum with a message table, like the feasibility verdict)."""
 
     PASSED = "passed"
     FELL = "fell"
     SLIPPED = "slipped"
     QP_INFEASIBLE = "qp_infeasible"
+
+    @property
+    def message(self) -> str:
+        """One-line human explanation of the outcome."""
+        return _OUTCOME_MESSAGES[self]
+
+
+_OUTCOME_MESSAGES = {
+    Outcome.PASSED: "passed: the robot held the stance, no contact slipped",
+    Outcome.FELL: "fell: the CoM left its set point (or did not return to it)",
+    Outcome.SLIPPED: "slipped: a support moved more than the slip tolerance",
+    Outcome.QP_INFEASIBLE: "qp infeasible: the controller found no admissible contact wrenches",
+}
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -240,7 +258,8 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     gains = settings.gains or profile.gains
     controller = McbController(robot, supports=supports, interactions=interactions,
                                com_target=robot.com(), base_rotation_target=robot.base_rotation(),
-                               joint_targets=posture.q[7:], gains=gains, gravity=gravity)
+                               joint_targets=posture.q[7:],
+                               options=McbOptions(gains=gains, gravity=gravity))
     return PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
                        controller=controller, posture_residuals=posture.residuals,
                        notes=tuple(notes), load_pushes=tuple(pushes))

@@ -30,6 +30,7 @@ Run: .venv/bin/python bench/bench_controller_step.py [REPEATS]
 
 from __future__ import annotations
 
+import dataclasses
 import sys
 from pathlib import Path
 
@@ -56,10 +57,9 @@ VARIANTS = (("clarabel-ref", "clarabel", "reference", False),
 
 def _run(scene, solver: str, formulation: str, reuse: bool):  # noqa: FBT001
     prepared = prepare_validation(scene, ValidationSettings())
-    controller = prepared.controller
-    controller.qp_solver = solver
-    controller.formulation = formulation
-    controller.active_set_reuse = reuse
+    controller = prepared.controller.with_options(dataclasses.replace(
+        prepared.controller.options, qp_solver=solver, formulation=formulation,
+        active_set_reuse=reuse))
     first = controller.step(prepared.world.data.qpos, prepared.world.data.qvel)
     controller._solver = None  # noqa: SLF001 - rebuild inside the timed run
     trajectory = run(prepared.world, controller, duration=DURATION)

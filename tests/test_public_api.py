@@ -16,7 +16,26 @@ PACKAGES = [
     "feasibility.stance",
     "feasibility.support_polygon",
     "scenes",
+    "scenes.contacts",
+    "balance",
 ]
+
+
+@pytest.mark.parametrize("name", ["feasibility", "scenes", "balance"])
+def test_each_package_has_the_version_and_a_lazy_door(name: str) -> None:
+    """``pkg.__version__`` is the installed version; importing a package loads no solver."""
+    import subprocess
+    import sys
+
+    from feasibility import __version__
+
+    module = importlib.import_module(name)
+    assert module.__version__ == __version__ != ""
+    code = (f"import sys, {name}; heavy = {{'clarabel', 'cvxpy', 'mujoco', 'pinocchio'}}; "
+            "print(sorted(heavy & set(sys.modules)))")
+    loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            check=True).stdout.strip()
+    assert loaded == "[]", f"import {name} loads {loaded}"
 
 
 @pytest.mark.parametrize("name", PACKAGES)

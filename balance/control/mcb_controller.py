@@ -37,6 +37,7 @@ from balance.control.clarabel_solver import (
 from balance.control.compliance import CartesianCompliance, StackedCompliances
 from balance.control.gains import McbGains
 from balance.control.null_space import NullSpaceTorque, posture_torque
+from balance.control.qp_status import QpStatus
 from balance.control.reduced_wrench_qp import ReducedWrenchQp
 from balance.control.support_reduction import SupportReduction
 from balance.control.torque_screening import TorqueScreenedSolver, default_cost_scale
@@ -47,7 +48,56 @@ from balance.dynamics.robot_model import RobotModel
 from feasibility.contacts import Contact
 from feasibility.spatial import Transform
 
-__all__ = ["InteractionTask", "McbController", "McbStep", "SupportTask"]
+__all__ = ["FAST_CLARABEL", "InteractionTask", "McbController", "McbOptions", "McbStep",
+           "SupportTask"]
+
+FAST_CLARABEL = ClarabelOptions(equilibrate=False, iterative_refinement=False,
+                                max_step_fraction=0.995)
+"""The reduced cQP's Clarabel settings: its rows are unit-scaled and its variables in newtons,
+so equilibration (kept from the first problem) only adds iterations, and the KKT solves are
+accurate enough without refinement (bench/bench_controller_step.py compares the result with the
+reference formulation); steps of 0.995 of the way to the cone boundary (Clarabel: 0.99) on the
+scaled cost (bench/README.md has the iteration counts)."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class McbOptions:
+    """How an :class:`McbController` solves: gains, gravity and the cQP's solver choices.
+
+    Attributes:
+        gains: every gain and weight.
+        gravity: |g| [m/s^2].
+        qp_solver: "clarabel" (default, interior point) or "osqp" (optional, warm-started
+            ADMM; needs the bench dependency group).
+        formulation: "reduced" (default: equalities substituted, torque rows screened; the
+            same solution) or "reference" (the cQP exactly as :func:`build_wrench_qp` writes
+            it).
+        torque_slots: the most joints whose torque rows the reduced cQP holds: those at or
+            above `torque_hold_ratio` of their limit at the last step (every other joint is
+            checked at the solution and added when it binds; see
+            :class:`TorqueScreenedSolver`).
+        torque_hold_ratio: |tau_j| / tau_max,j from which a joint's rows are held.
+        clarabel_options: Clarabel's settings for the reduced cQP (its tolerance is
+            ``gains.qp_tolerance``); the full-row fallback and the reference formulation use
+            Clarabel's robust defaults (equilibration, iterative refinement).
+        lifted: the reduced cQP in its lifted form (CoM residual as 6 variables and equality
+            rows, block-diagonal P; see :mod:`balance.control.reduced_wrench_qp`); default:
+            when it has more than 12 variables, where it solves faster. The same solution.
+        active_set_reuse: (Clarabel, reduced formulation) first solve each step's cQP with
+            the last solution's active rows as equalities and keep that solution when the
+            KKT conditions certify it (:class:`ActiveSetReuse`): the same solution in 0-1
+            interior-point iterations while the active set holds; the screened QP otherwise.
+    """
+
+    gains: McbGains
+    gravity: float = 9.81
+    qp_solver: Literal["clarabel", "osqp"] = "clarabel"
+    formulation: Literal["reduced", "reference"] = "reduced"
+    torque_slots: int = 4
+    torque_hold_ratio: float = 0.8
+    clarabel_options: ClarabelOptions = FAST_CLARABEL
+    lifted: bool | None = None
+    active_set_reuse: bool = True
 
 
 @dataclass(frozen=True)
@@ -117,7 +167,8 @@ class McbStep:
         wrenches: F_opt (psi, 6) [N, N·m], world axes about each task frame (supports first).
         com_wrench: w = m g0 + F_c^cpl (6,) at the CoM, world axes.
         delta_c: Ad^T F - w (6,) (6.10).
-        qp_status: Clarabel status; qp_solved: whether F_opt is this step's solution.
+        qp_status: the cQP's :class:`QpStatus`; qp_solved: whether F_opt is this step's
+            solution.
         energy: V_c^K + V_int^K [J] (6.23, potential part).
         time_dynamics: kinematics, compliances, torques [s]; time_qp: the cQP's assembly,
             update and solve [s]; time_total: [s].
@@ -127,7 +178,7 @@ class McbStep:
     wrenches: np.ndarray
     com_wrench: np.ndarray
     delta_c: np.ndarray
-    qp_status: str
+    qp_status: QpStatus
     qp_solved: bool
     energy: float
     time_dynamics: float
@@ -145,47 +196,15 @@ class McbController:
         com_target: x_c,d [m], world frame.
         base_rotation_target: R_c,d = R_b,d (3, 3).
         joint_targets: q_d (n,) [rad] of the null-space posture controller.
-        gains: every gain and weight.
-        gravity: |g| [m/s^2].
-        qp_solver: "clarabel" (default, interior point) or "osqp" (optional, warm-started ADMM).
-        formulation: "reduced" (default: equalities substituted, torque rows screened; the same
-            solution) or "reference" (the cQP exactly as :func:`build_wrench_qp` writes it).
-        torque_slots: the most joints whose torque rows the reduced cQP holds: those at or
-            above `torque_hold_ratio` of their limit at the last step (every other joint is
-            checked at the solution and added when it binds; see
-            :class:`TorqueScreenedSolver`).
-        torque_hold_ratio: |tau_j| / tau_max,j from which a joint's rows are held.
-        clarabel_options: Clarabel's settings for the reduced cQP (its tolerance is
-            ``gains.qp_tolerance``); the full-row fallback and the reference formulation use
-            Clarabel's robust defaults (equilibration, iterative refinement).
-        lifted: the reduced cQP in its lifted form (CoM residual as 6 variables and equality
-            rows, block-diagonal P; see :mod:`balance.control.reduced_wrench_qp`); default:
-            when it has more than 12 variables, where it solves faster. The same solution.
-        active_set_reuse: (Clarabel, reduced formulation) first solve each step's cQP with
-            the last solution's active rows as equalities and keep that solution when the
-            KKT conditions certify it (:class:`ActiveSetReuse`): the same solution in 0-1
-            interior-point iterations while the active set holds; the screened QP otherwise.
+        options: gains, gravity and the solver choices (:class:`McbOptions`).
     """
-
-    #: The reduced cQP's Clarabel settings: its rows are unit-scaled and its variables in
-    #: newtons, so equilibration (kept from the first problem) only adds iterations, and the
-    #: KKT solves are accurate enough without refinement (bench/bench_controller_step.py
-    #: compares the result with the reference formulation). Steps of 0.995 of the way to the
-    #: cone boundary (Clarabel: 0.99) on the scaled cost: G1 at 10 states, mean iterations
-    #: box 5.8 -> 5.4, feet 4 -> 3, hand on a wall 5 -> 5, each closer to a 1e-12 solve
-    #: (0.999 saves more but leaves 1.5e-2 N on the wall).
-    FAST_CLARABEL = ClarabelOptions(equilibrate=False, iterative_refinement=False,
-                                    max_step_fraction=0.995)
 
     def __init__(self, robot: RobotModel, *, supports: Sequence[SupportTask],
                  interactions: Sequence[InteractionTask] = (), com_target: npt.ArrayLike,
                  base_rotation_target: npt.ArrayLike, joint_targets: npt.ArrayLike,
-                 gains: McbGains, gravity: float = 9.81,
-                 qp_solver: Literal["clarabel", "osqp"] = "clarabel",
-                 formulation: Literal["reduced", "reference"] = "reduced",
-                 torque_slots: int = 4, torque_hold_ratio: float = 0.8,
-                 clarabel_options: ClarabelOptions | None = None,
-                 lifted: bool | None = None, active_set_reuse: bool = True) -> None:
+                 options: McbOptions) -> None:
+        self.options = options
+        gains, gravity = options.gains, options.gravity
         self.robot = robot
         self.supports = tuple(supports)
         self.interactions = list(interactions)
@@ -216,16 +235,10 @@ class McbController:
         self._q_sup = np.tile(gains.q_sup, n_sup)
         self._q_int = np.tile(gains.q_int, n_int)
         self._tau_max = gains.torque_limit_fraction * robot.torque_limits
-        self.qp_solver = qp_solver
-        self.formulation = formulation
-        self.torque_slots = torque_slots
-        self.torque_hold_ratio = torque_hold_ratio
-        self.clarabel_options = clarabel_options or self.FAST_CLARABEL
-        self.active_set_reuse = active_set_reuse
         self._kinematics = ComJacobianWorkspace(robot, self.frames)
         self._reduced = ReducedWrenchQp([s.reduction() for s in self.supports], n_int,
                                         q_com=gains.q_com, q_sup=self._q_sup, q_int=self._q_int,
-                                        torque_limits=self._tau_max, lifted=lifted)
+                                        torque_limits=self._tau_max, lifted=options.lifted)
         self._stacked_rows = [s.stacked_rows() for s in self.supports]
         self._solver: TorqueScreenedSolver | ClarabelWrenchSolver | None = None
         self._last = np.zeros(6 * (n_sup + n_int))
@@ -235,6 +248,13 @@ class McbController:
         self._v = np.zeros(robot.model.nv)
         self._null_space = NullSpaceTorque(6 * (n_sup + n_int), robot.n_joints)
         self._neg_torque_limits = -robot.torque_limits
+
+    def with_options(self, options: McbOptions) -> McbController:
+        """A new controller for the same robot, tasks and current set points, with `options`."""
+        return McbController(self.robot, supports=self.supports, interactions=self.interactions,
+                             com_target=self.com_target,
+                             base_rotation_target=self.base_rotation_target,
+                             joint_targets=self.joint_targets, options=options)
 
     @property
     def com_target(self) -> np.ndarray:
@@ -313,7 +333,7 @@ class McbController:
         np.add(compliance[1:], self._feedforward, out=self._f_int_rows)
         w = self.gravity_wrench + compliance[0]
         t_qp = time.perf_counter()
-        if self.formulation == "reference":
+        if self.options.formulation == "reference":
             solution, wrenches = self._distribute_reference(w)
         else:
             solution, wrenches = self._distribute_reduced(w)
@@ -332,7 +352,8 @@ class McbController:
         np.maximum(tau, self._neg_torque_limits, out=tau)
         end = time.perf_counter()
         return McbStep(tau, wrenches.reshape(-1, 6).copy(), w,
-                       kin.wrench_map @ wrenches - w, solution.status, solution.solved,
+                       kin.wrench_map @ wrenches - w, QpStatus.from_solver(solution.status),
+                       solution.solved,
                        energy, end - start - t_qp, t_qp, end - start)
 
     def _distribute_reduced(self, w: np.ndarray) -> tuple[QpSolution, np.ndarray]:
@@ -347,12 +368,13 @@ class McbController:
 
     def _screened_solver(self) -> TorqueScreenedSolver:
         """Build the reduced cQP's solver: fast settings, robust full-row fallback."""
-        if self.qp_solver == "osqp":
+        options = self.options
+        if options.qp_solver == "osqp":
             from balance.control.osqp_solver import OsqpDenseQp
 
-            return TorqueScreenedSolver(self._reduced, OsqpDenseQp, slots=self.torque_slots,
-                                        hold_ratio=self.torque_hold_ratio)
-        fast = dataclasses.replace(self.clarabel_options, tolerance=self.gains.qp_tolerance)
+            return TorqueScreenedSolver(self._reduced, OsqpDenseQp, slots=options.torque_slots,
+                                        hold_ratio=options.torque_hold_ratio)
+        fast = dataclasses.replace(options.clarabel_options, tolerance=self.gains.qp_tolerance)
         robust = ClarabelOptions(tolerance=self.gains.qp_tolerance)
 
         def screened(p, q, a, b, **pattern):
@@ -369,10 +391,10 @@ class McbController:
 
         scale = default_cost_scale(self._reduced)
         reuse = ActiveSetReuse(self._reduced, equality, cost_scale=scale) \
-            if self.active_set_reuse else None
+            if options.active_set_reuse else None
         return TorqueScreenedSolver(self._reduced, screened, full_factory=full,
-                                    slots=self.torque_slots,
-                                    hold_ratio=self.torque_hold_ratio, cost_scale=scale,
+                                    slots=options.torque_slots,
+                                    hold_ratio=options.torque_hold_ratio, cost_scale=scale,
                                     reuse=reuse)
 
     def _distribute_reference(self, w: np.ndarray) -> tuple[QpSolution, np.ndarray]:
@@ -391,7 +413,7 @@ class McbController:
             q_com=self.gains.q_com, q_sup=self._q_sup, q_int=self._q_int,
             torque_limits=self._tau_max)
         if self._solver is None or isinstance(self._solver, TorqueScreenedSolver):
-            if self.qp_solver == "osqp":
+            if self.options.qp_solver == "osqp":
                 from balance.control.osqp_solver import OsqpWrenchSolver
 
                 self._solver = OsqpWrenchSolver(qp)  # type: ignore[assignment]

@@ -47,7 +47,7 @@ def default_cost_scale(qp: ReducedWrenchQp) -> float:
     of the cost; at scale 1 it sits near Clarabel's absolute gap tolerance. Scaled by 1e3 the
     minimiser is the same, Clarabel resolves that term and needs fewer interior-point
     iterations. G1, 10 states of a 0.6 s run, the controller's settings
-    (``McbController.FAST_CLARABEL``), scale 1 -> 1e3: max |F - F_1e-12| hand on a wall
+    (``mcb_controller.FAST_CLARABEL``), scale 1 -> 1e3: max |F - F_1e-12| hand on a wall
     2.9e-3 -> 1.2e-4 N, box 4.1e-6 -> 1.9e-6 N, feet 6.1e-6 -> 7.2e-9 N; mean iterations
     7.1 -> 5.0, 9.5 -> 5.4, 5.0 -> 3.0 (scaled down it needs more: bench/README.md).
     """

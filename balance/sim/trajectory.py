@@ -6,6 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from balance.control.qp_status import QpStatus
+
 __all__ = ["Trajectory"]
 
 
@@ -26,7 +28,7 @@ class Trajectory:
         torques: (T, n) [N·m] commanded.
         torque_limits: (n,) [N·m].
         qp_solved: (T,) bool.
-        qp_status: (T,) status names.
+        qp_status: (T,) :class:`~balance.control.qp_status.QpStatus` of each step.
         step_time: (T, 3) [s]: dynamics, QP, simulation.
         qpos: (T', nq) MuJoCo configurations every `qpos_every` steps (for video).
         qpos_every: stride of `qpos`.
@@ -45,7 +47,7 @@ class Trajectory:
     torques: np.ndarray
     torque_limits: np.ndarray
     qp_solved: np.ndarray
-    qp_status: tuple[str, ...]
+    qp_status: tuple[QpStatus, ...]
     step_time: np.ndarray
     qpos: np.ndarray
     qpos_every: int

@@ -12,13 +12,13 @@ from __future__ import annotations
 import base64
 import dataclasses
 import hashlib
-import importlib.metadata
 import json
 import os
 import tempfile
 from pathlib import Path
 
 from cli.report.scene_job import JobSettings, SceneOutcome
+from feasibility.version import __version__
 
 __all__ = ["CACHE_DIRNAME", "ResultCache", "cache_key", "code_fingerprint", "stancelab_version"]
 
@@ -31,11 +31,8 @@ _ROOT = Path(__file__).resolve().parents[2]
 
 
 def stancelab_version() -> str:
-    """The installed stancelab version, or "0+unknown" when it is not installed."""
-    try:
-        return importlib.metadata.version("stancelab")
-    except importlib.metadata.PackageNotFoundError:
-        return "0+unknown"
+    """The installed stancelab version (``feasibility.__version__``; "0+unknown" if none)."""
+    return __version__
 
 
 def code_fingerprint(root: Path = _ROOT) -> str:

@@ -17,9 +17,9 @@ from scenes.contacts.scene_contact import DEFAULT_PYRAMID, ContactKind, SceneCon
 
 __all__ = [
     "CONTACT_KINDS",
+    "ContactKind",
     "DEFAULT_PYRAMID",
     "DEFAULT_RECTANGLE_MODEL",
-    "ContactKind",
     "PointSceneContact",
     "PolygonSceneContact",
     "RectangleModel",

@@ -65,11 +65,8 @@ def _prepared(scene):
 
 
 def _interior_point_twin(controller: McbController) -> McbController:
-    return McbController(controller.robot, supports=controller.supports,
-                         interactions=controller.interactions, com_target=controller.com_target,
-                         base_rotation_target=controller.base_rotation_target,
-                         joint_targets=controller.joint_targets, gains=controller.gains,
-                         active_set_reuse=False)
+    return controller.with_options(dataclasses.replace(controller.options,
+                                                       active_set_reuse=False))
 
 
 @pytest.mark.parametrize("scene", [hand_on_wall_scene(), lift_box_scene()],

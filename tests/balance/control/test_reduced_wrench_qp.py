@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from balance.control.clarabel_solver import ClarabelDenseQp, ClarabelOptions
-from balance.control.mcb_controller import McbController
+from balance.control.mcb_controller import FAST_CLARABEL, McbController, McbOptions
 from balance.control.support_reduction import SupportReduction
 from balance.control.torque_screening import _ScreenedQp, default_cost_scale
 from balance.exceptions import QpSolverError
@@ -65,11 +65,7 @@ def _states(scene, seconds: float):
 
 
 def _twin(controller: McbController, **options) -> McbController:
-    return McbController(controller.robot, supports=controller.supports,
-                         interactions=controller.interactions, com_target=controller.com_target,
-                         base_rotation_target=controller.base_rotation_target,
-                         joint_targets=controller.joint_targets, gains=controller.gains,
-                         **options)
+    return controller.with_options(dataclasses.replace(controller.options, **options))
 
 
 @pytest.mark.parametrize("scene", [hand_on_wall_scene(), lift_box_scene()],
@@ -117,7 +113,7 @@ def test_scaled_cost_resolves_the_distribution_in_fewer_iterations() -> None:
     controller, states = _states(hand_on_wall_scene(), 0.2)
     rq = controller._reduced  # noqa: SLF001 - refilled by each step
     assert default_cost_scale(rq) == pytest.approx(1e3)
-    fast = dataclasses.replace(McbController.FAST_CLARABEL, tolerance=1e-9)
+    fast = dataclasses.replace(FAST_CLARABEL, tolerance=1e-9)
     errors, iterations = {1.0: [], 1e3: []}, {1.0: 0, 1e3: 0}
     for qpos in states:
         controller.step(qpos, np.zeros(qpos.shape[0] - 1))
@@ -148,7 +144,8 @@ def test_anisotropic_support_weights_and_the_reference_agree() -> None:
     reduced = McbController(controller.robot, supports=controller.supports,
                             com_target=controller.com_target,
                             base_rotation_target=controller.base_rotation_target,
-                            joint_targets=controller.joint_targets, gains=gains)
+                            joint_targets=controller.joint_targets,
+                            options=McbOptions(gains=gains))
     assert reduced._reduced._gram is None  # noqa: SLF001 - the per-step path is the one tested
     reference = _twin(reduced, formulation="reference")
     for qpos in states:
