@@ -4,7 +4,7 @@ VENV := .venv
 UV := $(shell command -v uv 2>/dev/null || echo $(HOME)/.local/bin/uv)
 export UV_PROJECT_ENVIRONMENT := $(VENV)
 
-.PHONY: setup test demo lint bench clean
+.PHONY: setup test demo lint bench docs clean
 
 $(VENV)/.synced: pyproject.toml uv.lock
 	@command -v uv >/dev/null 2>&1 || [ -x "$(UV)" ] || $(PYTHON) -m pip install --user --quiet uv
@@ -37,6 +37,10 @@ bench: setup
 	fi
 	$(UV) sync --frozen --python $(PYTHON) --group bench
 	$(VENV)/bin/python bench/run_all.py
+
+# API reference pages from the docstrings (pdoc, offline): docs/api/index.html.
+docs: setup
+	$(VENV)/bin/python docs/build_api.py docs/api
 
 clean:
 	rm -rf $(VENV)

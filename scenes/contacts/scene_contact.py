@@ -8,8 +8,6 @@ Consumers ask the contact (:attr:`has_area`, :meth:`outline_in_contact_frame`,
 :meth:`model_name`), never its ``kind`` tag, which exists for files and tables.
 """
 
-from __future__ import annotations
-
 import math
 from abc import ABC, abstractmethod
 from collections.abc import Iterator
