@@ -31,13 +31,11 @@ active when within `active_tolerance` of its bound; when the active rows at x ar
 every other row has at least that slack, so primal feasibility needs no further test; otherwise
 the rows are checked against `primal_tolerance`. The equality QP is solved with iterative
 refinement: its rows of W then hold to ~2e-11 in 0 iterations (without it, Clarabel's static
-regularisation left ~5e-9 and took one iteration; box, 16 against 27 us).
+regularisation left ~5e-9 and took one iteration).
 
-Measured on the G1 (0.6 s with a shove and, on the wall, the CoM moving toward the hand;
-tests/balance/control/test_active_set_reuse.py): 98-99 % of the steps certified; each
-certified solution meets the full cQP's KKT conditions, evaluated independently in numpy, to
-a relative stationarity residual of 6.5e-12. One Clarabel call at a fixed state, interior point
--> equality QP: feet 28 -> 3 us, box 88 -> 23 us, ladder 78 -> 6 us.
+tests/balance/control/test_active_set_reuse.py holds each certified solution to the full cQP's
+KKT conditions, evaluated independently in numpy; the share of certified steps and the time
+per call are in bench/README.md.
 """
 
 from __future__ import annotations

@@ -157,7 +157,7 @@ class ClarabelDenseQp:
         """Replace the values (same shapes; `p`, `a` or `b` None: that part unchanged).
 
         The first call after construction is a no-op. Only what changes is passed on: an
-        update of A costs Clarabel ~7 us of the ~21 us of a full one (G1, 40 x 34).
+        update of A alone costs Clarabel a third of a full one (bench/README.md).
         """
         if self._fresh:
             self._fresh = False

@@ -22,11 +22,8 @@ cost is
     Q_c^(1/2) H x - y = 0,
 
 whose P = blkdiag(T^T Q T, I) is block diagonal (constant for isotropic support weights): the
-interior-point KKT systems factor with less fill. The minimiser's x is the same. Measured on
-the G1 (the controller's QP phase, scaled cost, torque rows of the joints near their limit;
-dense -> lifted): two feet (12 variables) 56 -> 58 us, two feet and a point contact (13)
-76 -> 77 us, feet and knees (18) 77 -> 78 us, the ladder's feet and palms (18, two wrist rows
-held) 159 -> 132 us, holding a box (24) 165 -> 130 us.
+interior-point KKT systems factor with less fill. The minimiser's x is the same. Which form
+is faster depends on the size (bench/README.md, dense against lifted on the G1).
 """
 
 from __future__ import annotations
@@ -40,8 +37,8 @@ from balance.control.support_reduction import SupportReduction
 
 __all__ = ["ReducedWrenchQp"]
 
-#: Above this many reduced variables the lifted form is the default (measured on the G1, see
-#: the module docstring: dense is ahead by 1-2 us at 12 variables, lifted by 30 us from 18 on).
+#: Above this many reduced variables the lifted form is the default (measured on the G1:
+#: bench/README.md).
 LIFT_ABOVE = 12
 
 

@@ -11,7 +11,7 @@ tolerances. When more joints than slots bind, or the screened solve fails withou
 infeasibility, the step falls back to a second solver with all 2 n rows (its own, robust,
 settings). Each number k of held joints has its own solver of fixed shape, built on first use;
 with no joint near its limit (the G1 standing: every |tau_j| < 0.3 tau_max,j) the QP has no
-torque row at all (feet only, one Clarabel solve ~67 -> ~38 us).
+torque row at all (timings: bench/README.md).
 
 With `reuse` (the controller's default on Clarabel) each step first tries the last
 solution's active set as equalities (:class:`ActiveSetReuse`); the screened interior-point
@@ -19,8 +19,7 @@ solve runs only when that is not certified, and sets the next step's active set.
 
 Each held joint's two rows are written with one slack s_j = B_j x / |B_j| (an equality row)
 and two bounds on s_j alone: the same constraints, with one dense row per joint instead of two
-(the KKT systems factor with less fill: the G1 holding a box, one Clarabel solve ~125 -> ~105
-us, feet only ~70 -> ~66 us).
+(the KKT systems factor with less fill; timings: bench/README.md).
 """
 
 from __future__ import annotations
@@ -46,10 +45,7 @@ def default_cost_scale(qp: ReducedWrenchQp) -> float:
     (6.12), which alone fixes the distribution inside the null space of the CoM map, is ~1e-3
     of the cost; at scale 1 it sits near Clarabel's absolute gap tolerance. Scaled by 1e3 the
     minimiser is the same, Clarabel resolves that term and needs fewer interior-point
-    iterations. G1, 10 states of a 0.6 s run, the controller's settings
-    (``mcb_controller.FAST_CLARABEL``), scale 1 -> 1e3: max |F - F_1e-12| hand on a wall
-    2.9e-3 -> 1.2e-4 N, box 4.1e-6 -> 1.9e-6 N, feet 6.1e-6 -> 7.2e-9 N; mean iterations
-    7.1 -> 5.0, 9.5 -> 5.4, 5.0 -> 3.0 (scaled down it needs more: bench/README.md).
+    iterations (the errors and iteration counts on the G1 are in bench/README.md).
     """
     weights = np.concatenate([qp.q_com, qp.weights])
     positive = weights[weights > 0.0]

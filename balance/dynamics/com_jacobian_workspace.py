@@ -90,7 +90,7 @@ class ComJacobianWorkspace:
         next call.
 
         With `lower_only` only the lower triangle is M_qq's (the upper one holds M_jj's), from
-        one symmetric rank-3 update (BLAS dsyrk, ~4 against ~8 us): all that the Cholesky of
+        one symmetric rank-3 update (BLAS dsyrk, half the work): all that the Cholesky of
         :class:`~balance.control.null_space.NullSpaceTorque` reads. A new array.
         """
         if lower_only:

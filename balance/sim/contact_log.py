@@ -7,8 +7,9 @@ stand partly on its neighbour's surface.) Forces are (normal, tangent 1, tangent
 contact's frame, as ``mj_contactForce`` gives them; with elliptic cones (the worlds Stancelab
 builds) they are the contacts' constraint forces in ``efc_force`` themselves.
 
-:class:`ContactLog` copies the few contact arrays of each step (about 10 us) and computes every
-step's wrenches in one vectorised pass after the run, instead of about 45 numpy calls per step.
+:class:`ContactLog` copies the few contact arrays of each step and computes every step's
+wrenches in one vectorised pass after the run, instead of about 45 numpy calls per step
+(timings: bench/README.md).
 """
 
 from __future__ import annotations

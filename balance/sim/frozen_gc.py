@@ -1,12 +1,11 @@
 """Keep Python's full garbage collections out of the 1 kHz loop.
 
-With a robot model, MuJoCo and the solvers loaded a process tracks ~85 000 container objects,
-and a collection of the oldest generation walks all of them: 28-32 ms with the G1 loaded (a
-2-core VM), 30 control steps. CPython starts one on its own after enough younger collections;
-single steps of 18-22 ms, the size of such a collection, showed up in two of four 2.5 s runs
-with pushes (none in the same runs since). :func:`frozen_gc` moves every object that
-exists when the loop starts into CPython's permanent generation (``gc.freeze``), which no
-collection walks; the objects the loop creates are collected as usual. On exit the frozen
+With a robot model, MuJoCo and the solvers loaded a process tracks tens of thousands of
+container objects, and a collection of the oldest generation walks all of them: tens of
+control steps (bench/README.md has the figures). CPython starts one on its own after enough
+younger collections, and a single step then takes that long. :func:`frozen_gc` moves every
+object that exists when the loop starts into CPython's permanent generation (``gc.freeze``),
+which no collection walks; the objects the loop creates are collected as usual. On exit the frozen
 objects return to the oldest generation (``gc.unfreeze``).
 """
 
