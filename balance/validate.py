@@ -141,7 +141,7 @@ class PreparedRun:
     load_pushes: tuple[Push, ...] = ()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class ValidationReport:
     """The verdict and the metrics of a validation run.
 
@@ -364,6 +364,8 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     notes = list(prepared.notes)
     outcome = _outcome(metrics, trajectory, settings, notes)
     fmin = {c.name: c.fmin for c in scene.contacts}
-    return ValidationReport(scene.name, prepared.profile.name, outcome, metrics, fmin,
-                            dict(prepared.posture_residuals), tuple(notes), trajectory,
-                            prepared.world.model)
+    return ValidationReport(scene=scene.name, robot=prepared.profile.name, outcome=outcome,
+                            metrics=metrics, fmin=fmin,
+                            posture_residuals=dict(prepared.posture_residuals),
+                            notes=tuple(notes), trajectory=trajectory,
+                            model=prepared.world.model)

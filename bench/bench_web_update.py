@@ -1,8 +1,9 @@
 """Server-side latency of a gizmo move in `stancelab web` (goal: median under 20 ms, 4 contacts).
 
 A real app is started on 127.0.0.1 (free port) and one tab is connected over its websocket, so
-the measured path is the app's own: ``Session.on_gizmo`` -> pure edit -> stance with the
-per-contact cache -> ray-shooting polygon -> CoM margin -> the polygon and marker handles
+the measured path is the app's own: ``Session.on_gizmo`` -> pure edit -> stance (each scene
+contact keeps its feasibility contact) -> ray-shooting polygon -> CoM margin (the wrench check
+waits for the drag's end, as in the app) -> the polygon and marker handles
 updated (messages queued to the browser) and the panel's position field refreshed. The first
 contact moves around a 2 cm circle, one move per sample (30 per second, as a drag sends them);
 robustness (a background SOCP, started when a drag ends) is off for the "session" rows and on
@@ -77,7 +78,7 @@ def _pure(scene, moves) -> dict[str, float]:
     samples = []
     for edit in moves:
         start = time.perf_counter()
-        analyzer.analyse(apply_edit(scene, edit))
+        analyzer.analyse(apply_edit(scene, edit), live=True)  # mid-drag, as a gizmo move is
         samples.append(time.perf_counter() - start)
     return _stats(samples)
 

@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
+from dataclasses import InitVar, dataclass, field
 
 import mujoco
 import numpy as np
 
 from balance.control.mcb_controller import McbController
+from balance.control.qp_status import QpStatus
 from balance.exceptions import SimulationError
 from balance.sim.blas_threads import single_threaded_blas
 from balance.sim.contact_log import ContactLog, contact_forces_local, support_wrenches
@@ -57,38 +59,60 @@ def run(world: World, controller: McbController, *, duration: float,
     model = world.model
     steps = int(round(duration / world.timestep))
     names = tuple(s.name for s in controller.supports)
-    psi = len(controller.frames)
-    n = controller.robot.n_joints
     body_ids = {p.body: model.body(p.body).id for p in pushes}
-    rec_t = np.zeros(steps)
-    rec_com = np.zeros((steps, 3))
-    rec_target = np.zeros((steps, 3))
-    rec_pos = np.zeros((steps, len(names), 3))
-    rec_rot = np.zeros((steps, len(names), 3, 3))
-    rec_cmd = np.zeros((steps, psi, 6))
-    log = ContactLog(model)
-    rec_tau = np.zeros((steps, n))
-    rec_ok = np.zeros(steps, dtype=bool)
-    rec_status: list[str] = []
-    rec_time = np.zeros((steps, 3))
-    rec_qpos = []
-    normals = None
+    records = _Records(steps=steps, n_supports=len(names), n_tasks=len(controller.frames),
+                       n_joints=controller.robot.n_joints, log=ContactLog(model))
     start_wall = time.perf_counter()
     with single_threaded_blas(), frozen_gc():
-        normals = _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, names,
-                        (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, log, rec_tau,
-                         rec_ok, rec_status, rec_time, rec_qpos))
-    rec_meas = log.wrenches(world.support_ids(names), rec_pos)  # every step's, at once
-    wall = time.perf_counter() - start_wall
-    return Trajectory(rec_t, rec_com, rec_target, names, rec_pos, rec_rot, rec_cmd, rec_meas,
-                      normals if normals is not None else np.zeros((len(names), 3)), rec_tau,
-                      controller.robot.torque_limits.copy(), rec_ok, tuple(rec_status),
-                      rec_time, np.array(rec_qpos), qpos_every, wall)
+        normals = _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids,
+                        len(names), records)
+    measured = records.log.wrenches(world.support_ids(names), records.positions)  # at once
+    return Trajectory(
+        time=records.time, com=records.com, com_target=records.com_target,
+        support_names=names, frame_positions=records.positions,
+        frame_rotations=records.rotations, commanded=records.commanded, measured=measured,
+        normals=normals if normals is not None else np.zeros((len(names), 3)),
+        torques=records.torques, torque_limits=controller.robot.torque_limits.copy(),
+        qp_solved=records.qp_solved, qp_status=tuple(records.qp_status),
+        step_time=records.step_time, qpos=np.array(records.qpos), qpos_every=qpos_every,
+        wall_time=time.perf_counter() - start_wall)
 
 
-def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, names, records):
-    (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, log, rec_tau, rec_ok,
-     rec_status, rec_time, rec_qpos) = records
+@dataclass
+class _Records:
+    """The run's preallocated per-step buffers (T steps), filled by :func:`_loop`."""
+
+    steps: InitVar[int]
+    n_supports: InitVar[int]
+    n_tasks: InitVar[int]
+    n_joints: InitVar[int]
+    log: ContactLog
+    time: np.ndarray = field(init=False)
+    com: np.ndarray = field(init=False)
+    com_target: np.ndarray = field(init=False)
+    positions: np.ndarray = field(init=False)
+    rotations: np.ndarray = field(init=False)
+    commanded: np.ndarray = field(init=False)
+    torques: np.ndarray = field(init=False)
+    qp_solved: np.ndarray = field(init=False)
+    step_time: np.ndarray = field(init=False)
+    qp_status: list[QpStatus] = field(init=False, default_factory=list)
+    qpos: list[np.ndarray] = field(init=False, default_factory=list)
+
+    def __post_init__(self, steps: int, n_supports: int, n_tasks: int, n_joints: int) -> None:
+        self.time = np.zeros(steps)
+        self.com = np.zeros((steps, 3))
+        self.com_target = np.zeros((steps, 3))
+        self.positions = np.zeros((steps, n_supports, 3))
+        self.rotations = np.zeros((steps, n_supports, 3, 3))
+        self.commanded = np.zeros((steps, n_tasks, 6))
+        self.torques = np.zeros((steps, n_joints))
+        self.qp_solved = np.zeros(steps, dtype=bool)
+        self.step_time = np.zeros((steps, 3))
+
+
+def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, n_sup,  # noqa: PLR0913
+          records: _Records):
     model, data = world.model, world.data
     normals = None
     for k in range(steps):
@@ -107,20 +131,19 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, name
         if not np.all(np.isfinite(data.qpos)):
             raise SimulationError(f"the simulation diverged at t = {t:.3f} s")
         kinematics = controller.kinematics  # the robot state this step's control used
-        positions = kinematics.positions[:len(names)]
-        rec_rot[k] = kinematics.rotations[:len(names)]
+        records.rotations[k] = kinematics.rotations[:n_sup]
         if normals is None:
-            normals = kinematics.rotations[:len(names), :, 2].copy()
-        rec_t[k] = t
-        rec_com[k] = kinematics.com
-        rec_target[k] = controller.com_target
-        rec_pos[k] = positions
-        rec_cmd[k] = out.wrenches
-        log.record(k, data)  # measured wrenches: after the run (ContactLog)
-        rec_tau[k] = out.torques
-        rec_ok[k] = out.qp_solved
-        rec_status.append(out.qp_status)
-        rec_time[k] = (out.time_dynamics, out.time_qp, t_sim)
+            normals = kinematics.rotations[:n_sup, :, 2].copy()
+        records.time[k] = t
+        records.com[k] = kinematics.com
+        records.com_target[k] = controller.com_target
+        records.positions[k] = kinematics.positions[:n_sup]
+        records.commanded[k] = out.wrenches
+        records.log.record(k, data)  # measured wrenches: after the run (ContactLog)
+        records.torques[k] = out.torques
+        records.qp_solved[k] = out.qp_solved
+        records.qp_status.append(out.qp_status)
+        records.step_time[k] = (out.time_dynamics, out.time_qp, t_sim)
         if k % qpos_every == 0:
-            rec_qpos.append(data.qpos.copy())
+            records.qpos.append(data.qpos.copy())
     return normals

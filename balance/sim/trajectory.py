@@ -11,7 +11,7 @@ from balance.control.qp_status import QpStatus
 __all__ = ["Trajectory"]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Trajectory:
     """Per-step records of a harness run (T steps).
 

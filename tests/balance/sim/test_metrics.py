@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from balance.control.qp_status import QpStatus
 from balance.sim.metrics import compute_metrics
 from balance.sim.trajectory import Trajectory
 
@@ -22,11 +23,12 @@ def _trajectory() -> Trajectory:
     commanded[:, :, 2] = 101.0
     step = np.full((1000, 3), 1e-4)
     rotations = np.broadcast_to(np.eye(3), (1000, 2, 3, 3))
-    return Trajectory(t, com, np.zeros((1000, 3)), ("a", "b"), positions, rotations, commanded,
-                      measured,
-                      np.array([[0, 0, 1.0], [0, 0, 1.0]]), np.full((1000, 2), 5.0),
-                      np.array([10.0, 20.0]), np.ones(1000, dtype=bool), ("Solved",) * 1000,
-                      step, np.zeros((50, 3)), 20, 2.0)
+    return Trajectory(time=t, com=com, com_target=np.zeros((1000, 3)), support_names=("a", "b"),
+                      frame_positions=positions, frame_rotations=rotations, commanded=commanded,
+                      measured=measured, normals=np.array([[0, 0, 1.0], [0, 0, 1.0]]),
+                      torques=np.full((1000, 2), 5.0), torque_limits=np.array([10.0, 20.0]),
+                      qp_solved=np.ones(1000, dtype=bool), qp_status=(QpStatus.SOLVED,) * 1000,
+                      step_time=step, qpos=np.zeros((50, 3)), qpos_every=20, wall_time=2.0)
 
 
 def test_metrics_known_answers() -> None:
