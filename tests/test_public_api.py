@@ -2,23 +2,25 @@
 
 from __future__ import annotations
 
+import ast
 import importlib
 import inspect
 
 import pytest
 
 from feasibility.exceptions import StancelabError
+from tests.conftest import REPO
 
-PACKAGES = [
-    "feasibility",
-    "feasibility.polyhedra",
-    "feasibility.contacts",
-    "feasibility.stance",
-    "feasibility.support_polygon",
-    "scenes",
-    "scenes.contacts",
-    "balance",
-]
+
+def _documented_packages() -> list[str]:
+    """The facades the API reference documents: docs/build_api.py's MODULES."""
+    tree = ast.parse((REPO / "docs" / "build_api.py").read_text())
+    (modules,) = [node.value for node in tree.body if isinstance(node, ast.AnnAssign | ast.Assign)
+                  and "MODULES" in ast.unparse(node)]
+    return list(ast.literal_eval(modules))
+
+
+PACKAGES = _documented_packages()
 
 
 @pytest.mark.parametrize("name", ["feasibility", "scenes", "balance"])
