@@ -25,7 +25,6 @@ from scenes.contacts import (
 from scenes.contacts.rectangle_scene_contact import extent_of_size, size_problem
 from scenes.exceptions import SceneError
 from scenes.scene import Scene, SceneLoad
-from scenes.to_stance import scene_to_stance
 
 __all__ = [
     "AddContact",
@@ -302,7 +301,7 @@ def apply_edit(scene: Scene, edit: Edit) -> Scene | EditRejected:
     """
     try:
         edited = _apply(scene, edit)
-        scene_to_stance(edited)
+        _ = edited.stance  # built once: the live analysis uses this one
     except SceneError as exc:
         return EditRejected(_problem(exc))
     except KeyError as exc:

@@ -16,7 +16,6 @@ import numpy as np
 from feasibility.exceptions import InvalidInputError, StancelabError
 from feasibility.stance import build_stance_wrench_set
 from scenes.scene import Scene
-from scenes.to_stance import scene_to_stance
 from web.cone_slice import ConeSlice, slice_wrench_set
 
 __all__ = ["SLICE_CHOICES", "SLICE_LENGTH", "ConeSlicePanel", "compute_scene_slice"]
@@ -40,7 +39,7 @@ def compute_scene_slice(scene: Scene, kind: str) -> tuple[ConeSlice, float]:
     """
     if scene.com is None:
         raise InvalidInputError("the wrench slice needs a CoM; set one in the Stance panel")
-    stance = scene_to_stance(scene)
+    stance = scene.stance
     weight = scene.mass * float(np.linalg.norm(scene.gravity))
     wrench_set = build_stance_wrench_set(stance)
     required = stance.required_contact_wrench(scene.com)
