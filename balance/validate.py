@@ -27,7 +27,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from balance.control.gains import McbGains
-from balance.control.mcb_controller import InteractionTask, McbController, SupportTask
+from balance.control.mcb_controller import (
+    InteractionTask,
+    McbController,
+    McbOptions,
+    SupportTask,
+)
 from balance.control.mpc_setup import ComStep, locked_inertia_controller
 from balance.dynamics.robot_model import RobotModel
 from balance.posture.scene_posture import contact_frame_name, solve_scene_posture
@@ -54,12 +59,25 @@ CONTROLLERS = ("mcb", "li-mpc", "li-mpc-reduced", "lipm-mpc")
 
 
 class Outcome(enum.Enum):
-    """How a validation run ended."""
+    """How a validation run ended (an enum with a message table, like the feasibility verdict)."""
 
     PASSED = "passed"
     FELL = "fell"
     SLIPPED = "slipped"
     QP_INFEASIBLE = "qp_infeasible"
+
+    @property
+    def message(self) -> str:
+        """One-line human explanation of the outcome."""
+        return _OUTCOME_MESSAGES[self]
+
+
+_OUTCOME_MESSAGES = {
+    Outcome.PASSED: "passed: the robot held the stance, no contact slipped",
+    Outcome.FELL: "fell: the CoM left its set point (or did not return to it)",
+    Outcome.SLIPPED: "slipped: a support moved more than the slip tolerance",
+    Outcome.QP_INFEASIBLE: "qp infeasible: the controller found no admissible contact wrenches",
+}
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -142,7 +160,7 @@ class PreparedRun:
     contacts: tuple = ()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class ValidationReport:
     """The verdict and the metrics of a validation run.
 
@@ -259,7 +277,8 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     gains = settings.gains or profile.gains
     controller = McbController(robot, supports=supports, interactions=interactions,
                                com_target=robot.com(), base_rotation_target=robot.base_rotation(),
-                               joint_targets=posture.q[7:], gains=gains, gravity=gravity)
+                               joint_targets=posture.q[7:],
+                               options=McbOptions(gains=gains, gravity=gravity))
     if settings.controller in ("li-mpc", "li-mpc-reduced"):
         preview = (settings.com_step.preview(controller.com_target)
                    if settings.com_step is not None else None)
@@ -383,9 +402,11 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     notes = list(prepared.notes)
     outcome = _outcome(metrics, trajectory, settings, notes)
     fmin = {c.name: c.fmin for c in scene.contacts}
-    return ValidationReport(scene.name, prepared.profile.name, outcome, metrics, fmin,
-                            dict(prepared.posture_residuals), tuple(notes), trajectory,
-                            prepared.world.model)
+    return ValidationReport(scene=scene.name, robot=prepared.profile.name, outcome=outcome,
+                            metrics=metrics, fmin=fmin,
+                            posture_residuals=dict(prepared.posture_residuals),
+                            notes=tuple(notes), trajectory=trajectory,
+                            model=prepared.world.model)
 
 
 def _step_schedule(step: ComStep, controller: McbController,
