@@ -22,7 +22,7 @@ from feasibility.contacts import Contact
 from feasibility.exceptions import InvalidInputError
 from feasibility.stance import Stance, build_stance_wrench_set
 
-__all__ = ["ComStep", "locked_inertia_controller", "stance_wrench_rows"]
+__all__ = ["ComStep", "locked_inertia_controller", "stance_wrench_rows", "validation_settings"]
 
 TORO_MASS = 76.4
 """[kg]: the thesis's robot; its 15 N default hand force (8.2.2) is scaled by mass."""
@@ -93,12 +93,29 @@ def stance_wrench_rows(contacts: Sequence[Contact], mass: float, gravity: float
     return np.asarray(wrench_set.h.A, float), np.asarray(wrench_set.h.b, float)
 
 
+def validation_settings(mass: float, *, reduced: bool, timestep: float) -> MpcSettings:
+    """Return `validate`'s MPC settings: N = 10, T = 50 ms, the hand default scaled by mass.
+
+    Re-solve rates (the thesis re-solved every 1 ms; neither variant is real time here, see
+    bench/README.md): the full MPC every 10 ms, F[0] held between; the reduced one every
+    T = 50 ms, its first step's distribution re-solved every step against the last plan
+    (``first_step_between``).
+    """
+    base = MpcSettings()
+    every = base.period if reduced else 0.01
+    return dataclasses.replace(base, point_default=TORO_HAND_DEFAULT * mass / TORO_MASS,
+                               resolve_every=max(1, round(every / timestep)),
+                               first_step_between=reduced)
+
+
 def locked_inertia_controller(template: McbController, contacts: Sequence[Contact], *,
                               reduced: bool, settings: MpcSettings | None = None,
                               com_preview: Callable[[float], np.ndarray] | None = None,
                               gravity: float = 9.81, timestep: float = 0.001
                               ) -> LockedInertiaMpc:
     """Return the 8.2 MPC on `template`'s supports, set points and gains.
+
+    `settings` default: :func:`validation_settings`.
 
     `contacts` are the feasibility contacts the supports were built from (the reduced variant's
     P(A, b)). Interaction tasks are not part of 8.2 (psi_int = 0).
@@ -111,8 +128,7 @@ def locked_inertia_controller(template: McbController, contacts: Sequence[Contac
                                 "support; this scene has interaction tasks (held loads)")
     robot = template.robot
     if settings is None:
-        settings = dataclasses.replace(
-            MpcSettings(), point_default=TORO_HAND_DEFAULT * robot.mass / TORO_MASS)
+        settings = validation_settings(robot.mass, reduced=reduced, timestep=timestep)
     wrench_set = stance_wrench_rows(contacts, robot.mass, gravity) if reduced else None
     return LockedInertiaMpc(robot, supports=template.supports,
                             com_target=template.com_target.copy(),

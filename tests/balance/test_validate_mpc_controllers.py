@@ -57,3 +57,19 @@ def test_lipm_mpc_follows_a_com_step_on_flat_feet() -> None:
     np.testing.assert_allclose(tr.com_target[-1, 0] - tr.com_target[0, 0], 0.02, atol=1e-9)
     assert abs(tr.com[-1, 0] - tr.com_target[-1, 0]) < 0.005
     assert report.metrics.slip_max < 0.002
+
+
+def test_reduced_mpc_through_validate_follows_a_com_step() -> None:
+    """`validate --controller li-mpc-reduced --com-step 0.03,0,0@0.6` on the front-wall stance
+    (the reduced MPC every 50 ms, its first step every 1 ms): the CoM is within 1 cm of the new
+    set point at 1.8 s, every step solved, and the run passes."""
+    from scenes.g1_samples import hands_on_front_wall_scene
+
+    settings = ValidationSettings(controller="li-mpc-reduced", duration=1.8,
+                                  com_step=ComStep((0.03, 0.0, 0.0), 0.6))
+    report = validate_scene(hands_on_front_wall_scene(), settings=settings)
+    tr = report.trajectory
+    assert report.passed, report.outcome
+    assert tr.qp_solved.all()
+    assert np.linalg.norm(tr.com[-1] - tr.com_target[-1]) < 0.01
+    assert "controller li-mpc-reduced (thesis 8.2)" in report.notes
