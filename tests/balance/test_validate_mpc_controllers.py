@@ -73,3 +73,14 @@ def test_reduced_mpc_through_validate_follows_a_com_step() -> None:
     assert tr.qp_solved.all()
     assert np.linalg.norm(tr.com[-1] - tr.com_target[-1]) < 0.01
     assert "controller li-mpc-reduced (thesis 8.2)" in report.notes
+
+
+def test_locked_inertia_mpc_refuses_held_loads() -> None:
+    """8.2 treats every end effector as a support: a scene whose load the hands hold
+    (interaction tasks) is refused in one line."""
+    from scenes.g1_samples import lift_box_scene
+
+    with pytest.raises(InvalidInputError, match="every end effector as a support") as info:
+        validate_scene(lift_box_scene(), settings=ValidationSettings(controller="li-mpc",
+                                                                     duration=0.1))
+    assert "\n" not in str(info.value)
