@@ -29,6 +29,7 @@ import numpy as np
 from balance.control.gains import McbGains
 from balance.control.mcb_controller import InteractionTask, McbController, SupportTask
 from balance.control.mpc_setup import ComStep, locked_inertia_controller
+from balance.controller_names import CONTROLLERS
 from balance.dynamics.robot_model import RobotModel
 from balance.posture.scene_posture import contact_frame_name, solve_scene_posture
 from balance.robots import resolve_profile
@@ -46,8 +47,6 @@ __all__ = ["Outcome", "PreparedRun", "ValidationReport", "ValidationSettings",
            "clip_to_robot_sole", "prepare_validation", "robot_scene", "validate_scene"]
 
 DEFAULT_ROBOT = "g1"
-CONTROLLERS = ("mcb", "li-mpc", "li-mpc-reduced", "lipm-mpc")
-"""The balancing controllers `validate` runs (docs/controllers.md says when to pick which)."""
 
 
 class Outcome(enum.Enum):

@@ -116,6 +116,9 @@ def report(
         "prediction versus physics).")] = False,
     duration: Annotated[float, typer.Option(
         "--duration", help="Simulated time of each validation [s].")] = 5.0,
+    controller: Annotated[str, typer.Option(
+        "--controller", help="Balancing controller of the validations: mcb, li-mpc, "
+        "li-mpc-reduced or lipm-mpc (docs/controllers.md).")] = "mcb",
     workers: Annotated[int | None, typer.Option(
         "--workers", help="Scenes run in parallel (default: the CPU count).")] = None,
     executor: Annotated[Executor, typer.Option(
@@ -138,7 +141,8 @@ def report(
     to resume).
     """
     settings = JobSettings(method=polygon_method(method), robustness=robustness,
-                           validate=validate, duration=duration, posture_image=images)
+                           validate=validate, duration=duration, posture_image=images,
+                           controller=controller)
     options = BatchOptions(output=output, settings=settings,
                            workers=_default_workers() if workers is None else workers,
                            executor=executor.value, scheduler=scheduler, use_cache=cache)

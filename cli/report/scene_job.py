@@ -15,6 +15,7 @@ import traceback
 from dataclasses import dataclass, field
 from typing import Any
 
+from balance.controller_names import CONTROLLERS
 from cli.report.tables import json_ready
 from feasibility.exceptions import InvalidInputError, StancelabError
 from feasibility.support_polygon.polygon_method import PolygonMethod
@@ -37,6 +38,7 @@ class JobSettings:
         robustness: solve the force-robustness SOCP.
         validate: run the MuJoCo validation (balance.validate.validate_scene).
         duration: simulated time of a validation [s].
+        controller: the balancing controller of the validation (docs/controllers.md).
         posture_image: render the 3D posture image (MuJoCo, EGL).
     """
 
@@ -45,11 +47,15 @@ class JobSettings:
     validate: bool = False
     duration: float = 5.0
     posture_image: bool = True
+    controller: str = "mcb"
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "method", PolygonMethod.parse(self.method))
         if not self.duration > 0.0:
             raise InvalidInputError(f"duration must be > 0 s, got {self.duration}")
+        if self.controller not in CONTROLLERS:
+            raise InvalidInputError(f"--controller must be one of {', '.join(CONTROLLERS)}, "
+                                    f"got {self.controller!r}")
 
 
 @dataclass(frozen=True)
@@ -187,8 +193,8 @@ def _validation(job: SceneJob, evaluation: Any, record: dict[str, Any],
     from cli.report.margin_plot import margin_plot_png
 
     try:
-        report = validate_scene(job.scene,
-                                settings=ValidationSettings(duration=job.settings.duration))
+        report = validate_scene(job.scene, settings=ValidationSettings(
+            duration=job.settings.duration, controller=job.settings.controller))
     except StancelabError as exc:
         record["validation_error"] = " ".join(str(exc).split())
         return

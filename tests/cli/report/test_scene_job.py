@@ -50,3 +50,16 @@ def test_settings_are_checked():
         JobSettings(method="x")
     with pytest.raises(ValueError, match=r"duration must be > 0 s, got 0.0"):
         JobSettings(duration=0.0)
+
+
+def test_report_validates_with_the_chosen_controller():
+    """`report --validate --controller X`: an unknown controller is refused when the settings
+    are made; li-mpc-reduced runs the validation of a feet-only scene (its note in the record)."""
+    with pytest.raises(ValueError, match="--controller must be one of mcb, li-mpc"):
+        JobSettings(controller="hmcb")
+    settings = JobSettings(robustness=False, posture_image=False, validate=True, duration=0.2,
+                           controller="li-mpc-reduced")
+    scene = load_library_scene("flat_double_support")
+    outcome = run_scene_job(SceneJob("flat", "flat.yaml", {}, scene, settings))
+    assert outcome.record["status"] == "ok", outcome.record
+    assert "controller li-mpc-reduced (thesis 8.2)" in outcome.record["validation"]["notes"]
