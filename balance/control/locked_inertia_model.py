@@ -12,7 +12,7 @@ multiplies by G, the reduced one keeps W as its variable.
 
 State zeta = (x_c, phi, x_c_dot, omega) (12,), omega the locked body's angular velocity
 I_c^-1 L_c (:func:`average_angular_velocity`; the pelvis rate omega_b also holds the internal
-motion the model drops, and fed back it destabilised the G1 within 10 ms of a set-point step);
+motion the model drops: fed back, the G1 pitched at 8 rad/s 10 ms after a set-point step and fell);
 phi = log(R_b R_ref^T) (3,) is the rotation vector
 of the base relative to a reference orientation (world axes), phi_dot = J_l(phi)^-1 omega
 (Phi' of (8.21)); singular only at a 180 deg error, not at pitch +-90 deg as the thesis's RPY
