@@ -241,6 +241,8 @@ class LockedInertiaMpc:
         weight = robot.mass * self.gravity
         # u_d[l + i] (i = 0..N-1): the equilibrium at the set point of step l + i
         points = np.vstack([self.target_at(self.time), targets[:-1]])
+        if plan is not None:  # the first-step problem regularises step l only
+            points = points[:1]
         defaults = static_default(positions, rotations, points, weight, self._q_u,
                                   self._point_normals)
         basis = SupportWrenchBasis.at(self._reductions, rotations)
