@@ -34,6 +34,7 @@ from balance.control.mcb_controller import (
     SupportTask,
 )
 from balance.control.mpc_setup import ComStep, locked_inertia_controller
+from balance.controller_names import CONTROLLERS
 from balance.dynamics.robot_model import RobotModel
 from balance.posture.scene_posture import contact_frame_name, solve_scene_posture
 from balance.robots import resolve_profile
@@ -54,8 +55,6 @@ MAX_DURATION = 3600.0
 """Longest validation [s] of simulated time (an hour; the default is 5 s)."""
 
 DEFAULT_ROBOT = "g1"
-CONTROLLERS = ("mcb", "li-mpc", "li-mpc-reduced", "lipm-mpc")
-"""The balancing controllers `validate` runs (docs/controllers.md says when to pick which)."""
 
 
 class Outcome(enum.Enum):
