@@ -22,13 +22,15 @@ test: setup
 		sudo=$$([ "$$(id -u)" -eq 0 ] || echo sudo); \
 		$$sudo apt-get update && $$sudo apt-get install -y chromium; \
 	fi
+	$(VENV)/bin/ruff check feasibility scenes balance cli web tests bench
+	$(VENV)/bin/mypy
 	$(VENV)/bin/python -m pytest -q -p no:cacheprovider
 
 demo: setup
 	$(VENV)/bin/python -m cli.demo --report report
 
 lint: setup
-	$(VENV)/bin/ruff check feasibility scenes balance cli web tests
+	$(VENV)/bin/ruff check feasibility scenes balance cli web tests bench
 
 bench: setup
 	@if command -v dpkg >/dev/null 2>&1 && ! dpkg -s libcdd-dev libgmp-dev >/dev/null 2>&1; then \
