@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import enum
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -39,6 +40,26 @@ class LpResult:
     objective: float | None
     ineq_duals: np.ndarray | None = None
 
+    def solution(self) -> np.ndarray:
+        """The primal solution x, shape (n,), of an OPTIMAL result.
+
+        Raises:
+            SolverError: the LP is infeasible or unbounded: there is no solution to read.
+        """
+        if self.x is None:
+            raise SolverError(f"the LP is {self.status.value}: it has no solution")
+        return self.x
+
+    def optimum(self) -> float:
+        """The optimal value c^T x of an OPTIMAL result.
+
+        Raises:
+            SolverError: the LP is infeasible or unbounded.
+        """
+        if self.objective is None:
+            raise SolverError(f"the LP is {self.status.value}: it has no optimum")
+        return self.objective
+
 
 _HIGHS_STATUS = {0: LpStatus.OPTIMAL, 2: LpStatus.INFEASIBLE, 3: LpStatus.UNBOUNDED}
 
@@ -50,7 +71,7 @@ def solve_lp(
     b_ub: npt.ArrayLike | None = None,
     A_eq: npt.ArrayLike | None = None,  # noqa: N803
     b_eq: npt.ArrayLike | None = None,
-    bounds: list[tuple[float | None, float | None]] | tuple[float | None, float | None] = (
+    bounds: Sequence[tuple[float | None, float | None]] | tuple[float | None, float | None] = (
         None,
         None,
     ),

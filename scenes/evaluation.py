@@ -222,7 +222,7 @@ def _analyse(scene: Scene, options: AnalysisOptions, wrench_set: StanceWrenchSet
     verdict: Verdict | None = None
     checked = options.wrench_check and wrench_set is not None
     if com is not None:
-        if checked:
+        if checked and wrench_set is not None:
             required = stance.required_contact_wrench(com)
             com_check = _timed(timings, "com", lambda: check_com_wrench(
                 wrench_set, required, tolerances=tolerances))
@@ -231,7 +231,7 @@ def _analyse(scene: Scene, options: AnalysisOptions, wrench_set: StanceWrenchSet
         if options.robustness:
             robust_value, robust_status = _timed(timings, "robustness", lambda: robustness_at(
                 stance, com, tolerances=tolerances))
-        if checked and options.load_capacities:
+        if checked and wrench_set is not None and options.load_capacities:
             loads = _timed(timings, "loads", lambda: load_capacities(
                 wrench_set, stance, com, tolerances=tolerances))
     else:

@@ -23,7 +23,7 @@ SOLE_X = (-0.05, 0.12)
 SOLE_Y = (-0.025, 0.025)
 
 
-def feet(*, fmin: float = 0.0, friction: float = 0.7) -> tuple[SceneContact, SceneContact]:
+def feet(*, fmin: float = 0.0, friction: float = 0.7) -> tuple[SceneContact, ...]:
     """Both feet flat on the ground at y = +-0.1 m."""
     return tuple(RectangleSceneContact(name=f"{side}_foot", link=f"{side}_foot",
                                        position=(0.0, y, 0.0), extent_x=SOLE_X, extent_y=SOLE_Y,

@@ -166,7 +166,8 @@ def _check_counts(data: dict[str, Any]) -> None:
         if count is not None and count > LIMITS[key]:
             raise LimitError(key, f"at most {LIMITS[key]} {key} (the documented limit), got "
                              f"{count}")
-    contacts = data.get("contacts") if isinstance(data.get("contacts"), list) else []
+    listed = data.get("contacts")
+    contacts: list[Any] = listed if isinstance(listed, list) else []
     generators = 0
     for index, contact in enumerate(contacts):
         if not isinstance(contact, dict):

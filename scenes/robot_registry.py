@@ -105,7 +105,7 @@ def _extra_model(name: str) -> Path:
 
     extra = EXTRA_ROBOTS[name]
     try:
-        path = Path(metadata.distribution(extra.distribution).locate_file(extra.file))
+        path = Path(str(metadata.distribution(extra.distribution).locate_file(extra.file)))
     except metadata.PackageNotFoundError:
         raise InvalidInputError(extra.install_hint(name)) from None
     if not path.is_file():

@@ -99,8 +99,8 @@ class Scene:
 
     def with_com(self, com: npt.ArrayLike) -> Scene:
         """Return a copy with another CoM [m], world frame, shape (3,)."""
-        values = np.asarray(com, dtype=float).ravel()
-        return dataclasses.replace(self, com=tuple(float(v) for v in values))
+        x, y, z = (float(v) for v in np.asarray(com, dtype=float).reshape(3))
+        return dataclasses.replace(self, com=(x, y, z))
 
     def contact(self, name: str) -> SceneContact:
         """Return the contact called `name` (KeyError listing the names when there is none)."""

@@ -119,7 +119,7 @@ def _read_matrix(lines: list[str], i: int, block: _Block) -> int:
         raise PolyhedronError(f"line {i}: a matrix has at least 2 columns (the constant and one "
                               f"coordinate), got {block.size[1]}")
     block.number_type = header[2].lower() if len(header) > 2 else "real"
-    rows = []
+    rows: list[tuple[float, ...]] = []
     while len(rows) < block.size[0]:
         if i >= len(lines):
             raise PolyhedronError(f"line {size_line}: declares {block.size[0]} rows, the file "

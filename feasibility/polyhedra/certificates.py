@@ -106,9 +106,9 @@ def verify_pair(
     for label, block, is_ineq in blocks:
         if block.size and block.max() > worst:
             worst = float(block.max())
-            i, j = np.unravel_index(int(np.argmax(block)), block.shape)
-            worst_gen = (label, int(i))
-            worst_row = int(j) if is_ineq else -1
+            gen, row = np.unravel_index(int(np.argmax(block)), block.shape)
+            worst_gen = (label, int(gen))
+            worst_row = int(row) if is_ineq else -1
     worst = max(worst, 0.0)
 
     dim = affine_dimension(v, tolerances.rank)
@@ -154,5 +154,5 @@ def _lp_directions(h: HPolyhedron, v: VPolyhedron, rng: np.random.Generator, cou
             continue
         best_v = float(np.max(v.vertices @ c))
         mismatches += int(res.status is not LpStatus.OPTIMAL
-                          or abs(-res.objective - best_v) > 1e3 * tol * scale)
+                          or abs(-res.optimum() - best_v) > 1e3 * tol * scale)
     return mismatches

@@ -58,5 +58,5 @@ def chebyshev_center(h: HPolyhedron) -> ChebyshevBall:
                         b_ub=h.b if a.shape[0] else None,
                         A_eq=h.A_eq if h.n_equalities else None,
                         b_eq=h.b_eq if h.n_equalities else None)
-        return ChebyshevBall(res2.x, float("inf"))
-    return ChebyshevBall(res.x[:d], float(res.x[d]))
+        return ChebyshevBall(res2.solution(), float("inf"))
+    return ChebyshevBall(res.solution()[:d], float(res.solution()[d]))

@@ -87,9 +87,9 @@ def _insertion_order(work: np.ndarray, start: np.ndarray) -> np.ndarray:
     directions = np.random.default_rng(0).normal(size=(work.shape[1], min(4 * rest.size, 4096))).T
     winners = np.empty(directions.shape[0], dtype=np.intp)
     block = max(1, _SMALL_PRODUCT // section_t.size)  # products that BLAS runs on one thread
-    for start in range(0, directions.shape[0], block):
-        scores = directions[start : start + block] @ section_t
-        winners[start : start + block] = np.argmax(scores, axis=1)
+    for lo in range(0, directions.shape[0], block):
+        scores = directions[lo : lo + block] @ section_t
+        winners[lo : lo + block] = np.argmax(scores, axis=1)
     _, first = np.unique(winners, return_index=True)
     likely = rest[~low][winners[np.sort(first)]]
     ordered = np.concatenate([rest[low], likely])

@@ -97,7 +97,7 @@ def _minimise(work: np.ndarray, s: np.ndarray, q: np.ndarray, basis: np.ndarray
     """
     basis = basis.copy()
     degenerate = 0
-    inverse = table = None
+    inverse = table = np.empty((0, 0))  # set at pivots == 0
     for pivots in range(50 * work.shape[0]):
         if pivots % _REFRESH == 0:
             try:

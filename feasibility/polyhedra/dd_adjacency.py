@@ -39,7 +39,7 @@ def word_count(n_rows: int) -> int:
     return max(1, (n_rows + 63) // 64)
 
 
-def mark_row(words: np.ndarray, rays: np.ndarray, row: int) -> None:
+def mark_row(words: np.ndarray, rays: np.ndarray | slice, row: int) -> None:
     """Add inserted row `row` to the zero sets of `rays` (indices into `words`), in place."""
     words[rays, row >> 6] |= np.uint64(1 << (row & 63))
 

@@ -62,6 +62,6 @@ def h_contains_h(outer: HPolyhedron, inner: HPolyhedron, *,
         res = solve_lp(-a, A_ub=inner.A, b_ub=inner.b, A_eq=inner.A_eq, b_eq=inner.b_eq)
         if res.status is LpStatus.INFEASIBLE:
             return True  # the empty set is contained in everything
-        if res.status is LpStatus.UNBOUNDED or -res.objective > b + tolerances.verify:
+        if res.status is LpStatus.UNBOUNDED or -res.optimum() > b + tolerances.verify:
             return False
     return True

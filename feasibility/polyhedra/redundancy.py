@@ -45,7 +45,7 @@ def implicit_equalities(h: HPolyhedron, *, tolerances: Tolerances = DEFAULT_TOLE
         )
         if res.status is LpStatus.INFEASIBLE:
             return None
-        t_star = float(res.x[-1])
+        t_star = float(res.solution()[-1])
         if t_star < -tolerances.verify:
             return None
         if t_star > tolerances.verify:
@@ -98,7 +98,7 @@ def canonical_h(h: HPolyhedron, *, tolerances: Tolerances = DEFAULT_TOLERANCES) 
             A_eq=a_eq if a_eq.shape[0] else None,
             b_eq=b_eq if a_eq.shape[0] else None,
         )
-        if res.status is LpStatus.OPTIMAL and -res.objective <= b[i] + tolerances.verify:
+        if res.status is LpStatus.OPTIMAL and -res.optimum() <= b[i] + tolerances.verify:
             keep[i] = False
     return HPolyhedron(a[keep], b[keep], a_eq, b_eq, dim=h.dim)
 

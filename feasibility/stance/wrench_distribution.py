@@ -113,7 +113,10 @@ def build_contact_constraints(stance: Stance) -> ContactConstraints:
     n = len(stance.contacts)
     points = np.array([c.position for c in stance.contacts])
     g = contact_map(points, np.zeros(3))  # block i = Ad(I, -x_i)^T: about x_i -> about origin
-    ub_blocks, eq_blocks, b_ub, b_eq = [], [], [], []
+    ub_blocks: list[np.ndarray] = []
+    eq_blocks: list[np.ndarray] = []
+    b_ub: list[np.ndarray] = []
+    b_eq: list[np.ndarray] = []
     ub_labels: list[str] = []
     eq_labels: list[str] = []
     ub_contact: list[int] = []

@@ -92,7 +92,8 @@ class _Oracle:
         self.count = 0
 
     def _solve(self, cost: np.ndarray, a_ub: np.ndarray, b_ub: np.ndarray, a_eq: np.ndarray,
-               b_eq: np.ndarray, bounds: list) -> np.ndarray | None:
+               b_eq: np.ndarray, bounds: list[tuple[float | None, float | None]]
+               ) -> np.ndarray | None:
         self.count += 1
         res = solve_lp(cost, A_ub=a_ub, b_ub=b_ub, A_eq=a_eq, b_eq=b_eq, bounds=bounds)
         if res.status is LpStatus.INFEASIBLE:

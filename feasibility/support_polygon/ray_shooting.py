@@ -42,8 +42,8 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
-from typing import Literal
+from collections.abc import Callable, Sequence
+from typing import Any, Literal
 
 import numpy as np
 
@@ -148,7 +148,7 @@ def compute(
         face = _FaceLp(stance, centre=centre, box=clip_box)
         hint = face.feasible()
         support = face.support
-    extras: dict = {"lp_backend": lp_backend, "path": "lp"}
+    extras: dict[str, Any] = {"lp_backend": lp_backend, "path": "lp"}
     if hint is None:
         extras["lps"] = 1
         return SupportPolygon(PolygonKind.EMPTY, np.zeros((0, 2)), method="ray_shooting",
@@ -232,7 +232,7 @@ def finish_polygon(
     box: float,
     method: str,
     start: float,
-    extras: dict,
+    extras: dict[str, Any],
     ordered: bool = False,
 ) -> SupportPolygon:
     """Return the :class:`SupportPolygon` of the convex hull of boundary points.
@@ -382,7 +382,7 @@ def _distances_to_neighbours(pts: np.ndarray) -> np.ndarray:
     return np.sqrt(np.einsum("ij,ij->i", rel, rel))
 
 
-def _left(o, a, p) -> float:
+def _left(o: Sequence[float], a: Sequence[float], p: Sequence[float]) -> float:
     """(a - o) x (p - o) for 2-D points (sequences of 2 floats): > 0 when o -> a -> p turns left."""
     return (a[0] - o[0]) * (p[1] - o[1]) - (a[1] - o[1]) * (p[0] - o[0])
 

@@ -60,11 +60,10 @@ def polygon_from_h2(h2: HPolyhedron, *, centre: np.ndarray, method: str, seconds
                               clip_box=CLIP_BOX_HALF_WIDTH)
     verts = ccw_order(v.vertices)
     kind = {1: PolygonKind.POINT, 2: PolygonKind.SEGMENT}.get(verts.shape[0], PolygonKind.BOUNDED)
-    a, b = (canon.A, canon.b) if kind is PolygonKind.BOUNDED else (None, None)
     if kind is PolygonKind.BOUNDED:
         minimal = canonical_h(h2, tolerances=tolerances)
-        a, b = minimal.A, minimal.b
-    return SupportPolygon(kind, verts, a, b, method, seconds)
+        return SupportPolygon(kind, verts, minimal.A, minimal.b, method, seconds)
+    return SupportPolygon(kind, verts, None, None, method, seconds)
 
 
 def ccw_order(points: np.ndarray) -> np.ndarray:

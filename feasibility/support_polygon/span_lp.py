@@ -36,7 +36,9 @@ _ZERO_COST / |r_j| rad late, which leaves the points LP vertices.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import cast
 
 import numpy as np
 
@@ -65,6 +67,9 @@ _NO_TURN = 1e-9
 _NO_TURN times the edge length of the segment joining its neighbours, and is not recorded."""
 
 _TWO_PI = 2.0 * math.pi
+
+Tableau = tuple[np.ndarray, np.ndarray]
+"""A simplex state: (basis, tableau)."""
 
 
 @dataclass(frozen=True)
@@ -119,7 +124,7 @@ class SpanLp:
         `state` is a shot's state or None for :attr:`state`; the shot's [lo, hi] is the exact
         range of directions for which its basis stays optimal.
         """
-        basis, t = state if state is not None else self.state
+        basis, t = cast(Tableau, state) if state is not None else self._balanced()  # ours
         m = basis.shape[0]
         basis = basis.copy()
         t = np.vstack([t, math.cos(angle) * t[m] + math.sin(angle) * t[m + 1]])  # + d's costs
@@ -143,7 +148,7 @@ class SpanLp:
             NumericalError: if a ratio test finds no row (unbounded despite the box) or the walk
                 does not close within its pivot limit.
         """
-        basis, state = self.state
+        basis, state = self._balanced()
         basis = basis.copy()
         m, n = basis.shape[0], state.shape[1] - 1
         full = np.empty((m + 3, n + 1))  # the tableau and a row of ones, never pivoted
@@ -199,7 +204,13 @@ class SpanLp:
         """The CoM [m] of a tableau: the cost rows' right-hand sides are T x (see _build)."""
         return np.array([t[m, -1] + self._offset[0], t[m + 1, -1] + self._offset[1]])
 
-    def _phase_one(self, t: np.ndarray, basis: np.ndarray) -> tuple | None:
+    def _balanced(self) -> Tableau:
+        """The feasible tableau; NumericalError when nothing balances (state None)."""
+        if self.state is None:
+            raise NumericalError("no CoM balances this stance: there is no support polygon")
+        return self.state
+
+    def _phase_one(self, t: np.ndarray, basis: np.ndarray) -> Tableau | None:
         """(basis, tableau) feasible for A x = b, x >= 0 and optimal for d = +x, or None.
 
         Rows without a slack start with an (unstored) artificial. The last two tableau rows are
@@ -220,7 +231,7 @@ class SpanLp:
             entries[basis[basis < n]] = 0.0
             j = int(entries.argmax())
             if entries[j] > 1e-9:  # pivot it out (degenerate)
-                pivot(t, basis, r, j)
+                pivot(t, basis, int(r), j)
                 self.pivots += 1
             else:  # the row is a combination of the others: drop it
                 rows[r] = False
@@ -232,7 +243,7 @@ class SpanLp:
 
 
 def _generators(stance: Stance, centre: tuple[float, float], inv_weight: float,
-                w0: np.ndarray) -> tuple[np.ndarray, list]:
+                w0: np.ndarray) -> tuple[np.ndarray, list[tuple[int, int, float]]]:
     """[W | w0] about p = (centre, 0), world axes, per unit weight, shape (6, n + 1), convexity.
 
     Vertex columns are wrenches times `inv_weight` (1 / (m|g_z|)), ray and line columns are
@@ -244,7 +255,11 @@ def _generators(stance: Stance, centre: tuple[float, float], inv_weight: float,
     moved to p), all contacts in one batched product.
     """
     px, py = centre
-    local, maps, counts, convexity, n = [], [], [], [], 0
+    local: list[np.ndarray] = []
+    maps: list[tuple[tuple[float, ...], ...]] = []
+    counts: list[int] = []
+    convexity: list[tuple[int, int, float]] = []
+    n = 0
     for contact in stance.contacts:
         span = contact.span_matrix()
         pose = contact.transform_contact_to_world
@@ -309,7 +324,7 @@ def _build(stance: Stance, centre: tuple[float, float],
     (b00, b01), (b10, b11) = b[3], b[4]
     det = (b00 * b11 - b01 * b10) * inv_weight
     m00, m01, m10, m11 = b11 / det, -b01 / det, -b10 / det, b00 / det  # M^-1 per unit weight
-    rows = []  # each structural row of the tableau as a combination of the rows of [W | w0]
+    rows: list[Sequence[float]] = []  # each tableau row as a combination of those of [W | w0]
     for index in (0, 1, 2, 5):  # equalities: W_k - B_k M^-1 W_xy = w0_k - B_k M^-1 w0_xy
         b0, b1 = b[index][0] * inv_weight, b[index][1] * inv_weight
         row = [0.0, 0.0, 0.0, -(b0 * m00 + b1 * m10), -(b0 * m01 + b1 * m11), 0.0]

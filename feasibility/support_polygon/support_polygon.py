@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -58,7 +59,7 @@ class SupportPolygon:
     method: str = ""
     seconds: float = 0.0
     clip_box: float | None = None
-    extras: dict = field(default_factory=dict, compare=False)
+    extras: dict[str, Any] = field(default_factory=dict, compare=False)
 
     @property
     def empty(self) -> bool:
