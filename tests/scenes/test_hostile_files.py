@@ -14,21 +14,8 @@ import pytest
 
 from scenes.input_limits import LIMITS, MAX_DEPTH, MAX_FILE_BYTES
 from tests.cli.bounded import run_bounded
+from tests.scenes.test_bad_input import BASE, LOAD, POINT, POLYGON
 
-BASE = """\
-name: t
-mass: 30.0
-com: [0.0, 0.0, 0.7]
-contacts:
-  - name: left_foot
-    type: rectangle
-    position: [0.0, 0.1, 0.0]
-    size: [0.2, 0.07]
-    friction: 0.7
-"""
-POINT = BASE.replace("type: rectangle", "type: point").replace("    size: [0.2, 0.07]\n", "")
-POLYGON = BASE.replace("type: rectangle", "type: polygon")
-LOAD = "loads:\n  - {name: box, point: [0, 0, 1], wrench: [0, 0, -10, 0, 0, 0]}\n"
 URDF = """<robot name="r"><link name="base"><inertial><mass value="{mass}"/></inertial></link>
 </robot>"""
 MJCF = """<mujoco><worldbody><body name="torso"><inertial pos="0 0 0" mass="{mass}"
@@ -137,18 +124,17 @@ CASES = [
         "friction: 0.7", "friction: 0.7\n    pyramid: {kind: outer, edges: 32}"),
      f"contacts: 1024 friction-pyramid generators in all (contact points x pyramid edges), "
      f"more than the documented limit of {LIMITS['generators']}"),
-    ("urdf_mass_text", "s.yaml", lambda p: _with_robot(p, URDF.format(mass="heavy")),
-     "robot: robot file 'robot.urdf': <mass value> of link 'base' must be a number, got "
-     "'heavy'"),
-    ("urdf_mass_nan", "s.yaml", lambda p: _with_robot(p, URDF.format(mass="nan")),
-     "robot: robot file 'robot.urdf': <mass value> of link 'base' must be between 0 and "
-     "1e+06 kg, got nan"),
-    ("mjcf_mass_negative", "s.yaml", lambda p: _with_robot(p, MJCF.format(mass="-5")),
-     "robot: robot file 'robot.xml': <inertial mass> of body 'torso' must be between 0 and "
-     "1e+06 kg, got -5"),
-    ("mjcf_mass_1e308", "s.yaml", lambda p: _with_robot(p, MJCF.format(mass="1e308")),
-     "robot: robot file 'robot.xml': <inertial mass> of body 'torso' must be between 0 and "
-     "1e+06 kg, got 1e308"),
+    *[(f"{kind}_mass_{name}", "s.yaml",
+       lambda p, xml=xml, mass=mass: _with_robot(p, xml.format(mass=mass)),
+       f"robot: robot file {file!r}: {what} must be {problem}")
+      for kind, xml, file, what in (
+          ("urdf", URDF, "robot.urdf", "<mass value> of link 'base'"),
+          ("mjcf", MJCF, "robot.xml", "<inertial mass> of body 'torso'"))
+      for name, mass, problem in (
+          ("text", "heavy", "a number, got 'heavy'"),
+          ("nan", "nan", "between 0 and 1e+06 kg, got nan"),
+          ("negative", "-5", "between 0 and 1e+06 kg, got -5"),
+          ("1e308", "1e308", "between 0 and 1e+06 kg, got 1e308"))],
 ]
 
 
