@@ -71,7 +71,7 @@ app = typer.Typer(
     cls=_StancelabGroup,
     help="Contact feasibility of multi-contact humanoid stances: support polygons, contact "
     "wrench cones and cddlib conversions.\n\nExit status: 0 feasible/ok, 1 infeasible, "
-    "2 bad input, 101 internal error.",
+    "2 bad input, 101 internal error, 130 interrupted (Ctrl-C).",
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
