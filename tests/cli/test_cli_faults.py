@@ -47,6 +47,8 @@ CASES = [
      "(missing port number in address 'garbage')\n"),
     ("report_workers_0", ["report", "toe-off", "-o", "{tmp}/r3", "--workers", "0"],
      "error: --workers: must be >= 1, got 0\n"),
+    ("convert_dev_zero", ["convert", "/dev/zero"],
+     "error: /dev/zero: is not a regular file (a device, FIFO or socket); give a cddlib file\n"),
 ]
 DEVICE_CASES = [
     ("convert_dev_full", ["convert", CUBE, "-o", "/dev/full"],
