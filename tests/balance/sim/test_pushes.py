@@ -23,7 +23,8 @@ def test_impulse_and_force_forms() -> None:
 
 @pytest.mark.parametrize(("text", "match"), [
     ("pelvis:1,2,3", "must look like"), ("pelvis@1:1,2", "3 finite numbers"),
-    ("pelvis@1:1,2,3/0", "duration must be a finite number > 0"), ("pelvis@-1:1,2,3", "start must be a finite number >= 0"),
+    ("pelvis@1:1,2,3/0", "duration must be a finite number > 0"),
+    ("pelvis@-1:1,2,3", "start must be a finite number >= 0"),
 ])
 def test_bad_pushes_raise(text: str, match: str) -> None:
     """Malformed push strings raise InvalidInputError saying what is wrong."""
