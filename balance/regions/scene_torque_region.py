@@ -96,7 +96,7 @@ def scene_torque_region(scene: Scene, *, robot: str | None = None, limit_fractio
                                                              for c in scene.contacts]))
             com_target = np.array([scene.com[0], scene.com[1], height])
     scale *= load_factor
-    loads = tuple(dataclasses.replace(ld, wrench=tuple(float(w) for w in scale * np.array(ld.wrench)))
+    loads = tuple(dataclasses.replace(ld, wrench=tuple((scale * np.array(ld.wrench)).tolist()))
                   for ld in scene.loads)
     frames = [contact_frame_name(c) for c in scene.contacts]
     held = _held_load(dataclasses.replace(scene, loads=loads), profile, set(frames), notes, 1.0)

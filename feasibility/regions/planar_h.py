@@ -24,8 +24,9 @@ from feasibility.support_polygon.support_polygon import (
 
 __all__ = ["polygon_of_h2"]
 
-ZERO_NORMAL = 1e-12
-"""Rows whose normal is below this (relative to the largest row norm) have no direction."""
+ZERO_NORMAL = 1e-9
+"""Rows whose normal is below this (relative to the largest row norm) have no direction: the
+slices of P leave rows of round-off size (1e-13 against 30) from facets on f_x, f_y, tau_z."""
 
 
 def polygon_of_h2(h2: HPolyhedron, *, centre: np.ndarray, tol: float, method: str, start: float,
@@ -36,17 +37,21 @@ def polygon_of_h2(h2: HPolyhedron, *, centre: np.ndarray, tol: float, method: st
         h2: rows on (x, y) [m].
         centre: clipping box centre [m], shape (2,).
         tol: merge tolerance [m] (``margin_band``).
-        method, start, extras: recorded on the result (``start`` from ``time.perf_counter()``).
+        method: the method name recorded on the result.
+        start: ``time.perf_counter()`` at the start of the computation.
+        extras: recorded on the result.
         box: clipping box half-width [m].
 
     Returns:
         A :class:`SupportPolygon`: EMPTY, POINT, SEGMENT, BOUNDED or (touching the box)
         UNBOUNDED, vertices ccw.
     """
+    biggest = max([float(np.linalg.norm(m, axis=1).max()) for m in (h2.A, h2.A_eq) if m.size]
+                  + [1e-300])
     rows = []
     for a, b, slack in ((h2.A, h2.b, 0.0), (h2.A_eq, h2.b_eq, tol), (-h2.A_eq, -h2.b_eq, tol)):
         norms = np.linalg.norm(a, axis=1)
-        flat = norms <= ZERO_NORMAL * max(1.0, float(np.abs(b).max()) if b.size else 1.0)
+        flat = norms <= ZERO_NORMAL * biggest
         if np.any(b[flat] < -tol):  # 0 <= b < 0 (an equality 0 = b != 0 fails on one side)
             return _empty(method, start, extras)
         keep = ~flat  # equalities are loosened by tol, so that clipping keeps the segment

@@ -48,7 +48,7 @@ class WarmLp:
         lp.a_matrix_.index_ = sparse.indices
         lp.a_matrix_.value_ = sparse.data
         self._highs = highspy._Highs()  # the binding: highspy.Highs() prints a banner on stdout
-        self._highs.setOptionValue("output_flag", False)
+        self._highs.setOptionValue("output_flag", False)  # noqa: FBT003 (a C++ binding)
         self._highs.passModel(lp)
         self._n = n
         self._all = np.arange(n, dtype=np.int32)

@@ -8,7 +8,12 @@ import pytest
 
 from feasibility.contacts import RectangleContact
 from feasibility.contacts.friction_pyramid import PyramidSpec
-from feasibility.regions import AcceleratedStance, AccelerationBox, acceleration_region, robust_region
+from feasibility.regions import (
+    AcceleratedStance,
+    AccelerationBox,
+    acceleration_region,
+    robust_region,
+)
 from feasibility.spatial import Transform
 from feasibility.stance import Stance, build_stance_wrench_set
 from feasibility.support_polygon import PolygonKind, lp_oracle_margin, ray_shooting
@@ -71,7 +76,8 @@ def test_robust_region_is_the_polygon_eroded_by_the_shifts(half: float, vertical
 
 
 def _hull_area(v: np.ndarray) -> float:
-    return 0.5 * float(np.dot(v[:, 0], np.roll(v[:, 1], -1)) - np.dot(v[:, 1], np.roll(v[:, 0], -1)))
+    x, y = v[:, 0], v[:, 1]
+    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
 
 
 def test_a_zero_box_is_the_static_polygon() -> None:
