@@ -11,6 +11,8 @@ from cli.console import stdout_console
 from cli.exceptions import CliInputError
 from cli.exit_codes import exit_code_for
 from cli.json_output import emit_json, evaluation_to_json
+from cli.region_options import region_request
+from cli.region_report import compute_regions, print_regions, regions_to_json
 from cli.text_output import print_evaluation
 from scenes import load_scene_reference
 from scenes.evaluation import evaluate_scene
@@ -62,17 +64,47 @@ def check(
     robustness: Annotated[
         bool, typer.Option("--robustness/--no-robustness", help="Solve the robustness SOCP.")
     ] = True,
+    acceleration: Annotated[
+        str | None, typer.Option("--acceleration", help="Region for one CoM acceleration "
+                                 "AX,AY,AZ [m/s^2] at the CoM's height.")
+    ] = None,
+    accel_box: Annotated[
+        str | None, typer.Option("--accel-box", help="Robust region for every CoM acceleration "
+                                 "with |a_k| <= A (or AX,AY,AZ half-widths) [m/s^2].")
+    ] = None,
+    heights: Annotated[
+        str | None, typer.Option("--heights", help="3-D region for CoM heights Z1:Z2[:N] [m] "
+                                 "(N sections), holding --accel-box/--acceleration.")
+    ] = None,
+    zmp: Annotated[
+        bool, typer.Option("--zmp", help="ZMP support area for the CoM.")
+    ] = False,
+    torque_limits: Annotated[
+        bool, typer.Option("--torque-limits", help="Torque-limited region of the scene's robot "
+                           "(default g1) at its solved posture.")
+    ] = False,
+    torque_fraction: Annotated[
+        float, typer.Option("--torque-fraction", help="Fraction of each joint's torque limit "
+                            "for --torque-limits.")
+    ] = 1.0,
 ) -> None:
     """Check a stance: contacts, wrench cone, support polygon, CoM margin, loads.
 
-    Exit status: 0 feasible, 1 infeasible (or uncertain), 2 bad input.
+    The region options add regions beyond the static polygon (docs/regions.md); the exit
+    status stays the static verdict's. Exit status: 0 feasible, 1 infeasible (or uncertain),
+    2 bad input.
     """
+    request = region_request(acceleration=acceleration, accel_box=accel_box, heights=heights,
+                             zmp=zmp, torque_limits=torque_limits,
+                             torque_fraction=torque_fraction)
     loaded = load_scene_reference(scene)
     if com is not None:
         loaded = loaded.with_com(parse_com(com))
     evaluation = evaluate_scene(loaded, method=library_method(method), robustness=robustness)
+    regions = compute_regions(evaluation, request)
     if as_json:
-        emit_json(evaluation_to_json(evaluation))
+        emit_json({**evaluation_to_json(evaluation), **regions_to_json(regions)})
     else:
         print_evaluation(stdout_console(), evaluation)
+        print_regions(stdout_console(), regions)
     raise typer.Exit(int(exit_code_for(evaluation.verdict)))

@@ -46,7 +46,7 @@ def zmp_support_area(
     Args:
         stance: contacts, mass, gravity, loads.
         com: CoM [m], world frame, shape (3,), above the plane.
-        plane_height: z0 [m]; default the mean contact height.
+        plane_height: z0 [m]; default the lowest contact height (the ground).
         vertical_acceleration: a_z [m/s^2] of the CoM.
         wrench_set: the stance's P(A, b) if already built.
         tolerances: numerical thresholds.
@@ -59,7 +59,7 @@ def zmp_support_area(
     c = np.asarray(com, dtype=float).ravel()
     if c.shape != (3,) or not np.all(np.isfinite(c)):
         raise InvalidInputError(f"com must be three finite numbers [m], got {c.tolist()}")
-    z0 = (float(np.mean([ct.position[2] for ct in stance.contacts])) if plane_height is None
+    z0 = (float(min(ct.position[2] for ct in stance.contacts)) if plane_height is None
           else float(plane_height))
     if not c[2] > z0:
         raise InvalidInputError(f"the CoM height {c[2]:g} m must be above the ZMP plane {z0:g} m")
