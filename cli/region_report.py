@@ -35,8 +35,8 @@ from feasibility.support_polygon import SupportPolygon
 from scenes.evaluation import SceneEvaluation
 from scenes.to_stance import scene_to_stance
 
-__all__ = ["RegionResults", "compute_regions", "print_regions", "region_layers",
-           "regions_to_json"]
+__all__ = ["RegionResults", "compute_regions", "draw_region_layers", "print_regions",
+           "region_layers", "regions_to_json"]
 
 
 @dataclass
@@ -207,3 +207,14 @@ def region_layers(results: RegionResults) -> list[tuple[str, SupportPolygon]]:
     if results.zmp is not None:
         layers.append(("ZMP support area", results.zmp))
     return layers
+
+
+def draw_region_layers(ax: Any, results: RegionResults) -> None:
+    """Draw the regions of `results` on a top-view axes, torque-limited edges labelled."""
+    from cli.figures.regions_layer import draw_regions
+
+    layers = region_layers(results)
+    torque = next((k for k, (label, _) in enumerate(layers) if label.startswith("torque")),
+                  None)
+    draw_regions(ax, layers, results.torque.region.binding if torque is not None else None,
+                 torque)

@@ -115,13 +115,17 @@ def report(
         "--images/--no-images", help="Render the 3D posture image (MuJoCo, EGL).")] = True,
     cache: Annotated[bool, typer.Option(
         "--cache/--no-cache", help="Reuse results of unchanged scenes.")] = True,
+    regions: Annotated[bool, typer.Option(
+        "--regions/--no-regions", help="Add the robust (|a| <= 1 m/s^2) and torque-limited "
+        "regions and their nested-regions figure.")] = False,
 ) -> None:
     """Analyse many scenes into a static HTML report with results.json and results.csv.
 
     Exit status: 0 all scenes done, 1 some scene failed, 2 bad input.
     """
     settings = JobSettings(method=library_method(method), robustness=robustness,
-                           validate=validate, duration=duration, posture_image=images)
+                           validate=validate, duration=duration, posture_image=images,
+                           regions=regions)
     options = BatchOptions(output=output, settings=settings,
                            workers=_default_workers() if workers is None else workers,
                            executor=executor.value, scheduler=scheduler, use_cache=cache)

@@ -123,12 +123,20 @@ def _stance_box(evaluation: SceneEvaluation, pad: float = 0.5) -> tuple[np.ndarr
     return stacked.min(axis=0) - pad, stacked.max(axis=0) + pad
 
 
-def polygon_figure(evaluation: SceneEvaluation) -> Figure:
-    """Return the top-view figure of one evaluation (world x-y [m], equal aspect)."""
+def polygon_figure(evaluation: SceneEvaluation, regions: object = None) -> Figure:
+    """Return the top-view figure of one evaluation (world x-y [m], equal aspect).
+
+    `regions` (a :class:`cli.region_report.RegionResults`) adds the nested regions' outlines
+    (:mod:`cli.figures.regions_layer`).
+    """
     figure = Figure(figsize=(6.0, 5.0), layout="constrained")
     FigureCanvasAgg(figure)
     ax = figure.add_subplot()
     _draw_polygon(ax, evaluation)
+    if regions is not None:
+        from cli.region_report import draw_region_layers
+
+        draw_region_layers(ax, regions)
     _draw_contacts(ax, evaluation)
     _draw_loads(ax, evaluation)
     _draw_com(ax, evaluation)
@@ -149,8 +157,8 @@ def polygon_figure(evaluation: SceneEvaluation) -> Figure:
     return figure
 
 
-def save_polygon_figure(evaluation: SceneEvaluation, path: Path) -> None:
+def save_polygon_figure(evaluation: SceneEvaluation, path: Path, regions: object = None) -> None:
     """Write the figure to `path`; the format follows the suffix (.svg or .png)."""
-    figure = polygon_figure(evaluation)
+    figure = polygon_figure(evaluation, regions)
     metadata = {"Date": None} if path.suffix.lower() == ".svg" else None
     figure.savefig(path, metadata=metadata, dpi=150)

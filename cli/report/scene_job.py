@@ -37,6 +37,8 @@ class JobSettings:
         validate: run the MuJoCo validation (balance.validate.validate_scene).
         duration: simulated time of a validation [s].
         posture_image: render the 3D posture image (MuJoCo, EGL).
+        regions: add the robust region (|a_k| <= ``REPORT_ACCEL_BOX``, at the CoM) and the
+            torque-limited region to the record and draw them in "regions.svg".
     """
 
     method: Literal["slice", "ray_shooting", "lp"] = "slice"
@@ -44,6 +46,7 @@ class JobSettings:
     validate: bool = False
     duration: float = 5.0
     posture_image: bool = True
+    regions: bool = False
 
     def __post_init__(self) -> None:
         if self.method not in ("slice", "ray_shooting", "lp"):
@@ -155,11 +158,34 @@ def _run(job: SceneJob) -> SceneOutcome:
     record = _base_record(job.id, job.file, job.scene.name, job.parameters)
     record["check"] = evaluation_to_json(evaluation)
     figures = {"polygon.svg": _svg_bytes(polygon_figure(evaluation))}
+    if settings.regions:
+        _regions(evaluation, record, figures)
     if settings.posture_image:
         _posture_image(job.scene, figures, record["notes"])
     if settings.validate:
         _validation(job, evaluation, record, figures)
     return SceneOutcome(record, figures)
+
+
+REPORT_ACCEL_BOX = 1.0
+"""Half-width [m/s^2] of the CoM acceleration box of a report's robust region."""
+
+
+def _regions(evaluation: Any, record: dict[str, Any], figures: dict[str, bytes]) -> None:
+    """Robust and torque-limited regions into the record's check and "regions.svg"."""
+    from cli.figures.polygon_figure import polygon_figure
+    from cli.region_options import RegionRequest
+    from cli.region_report import compute_regions, regions_to_json
+    from feasibility.regions import AccelerationBox
+
+    box = AccelerationBox.cube(REPORT_ACCEL_BOX) if evaluation.com is not None else None
+    try:
+        regions = compute_regions(evaluation, RegionRequest(box=box, torque_limits=True))
+    except StancelabError as exc:
+        record["notes"].append(f"no torque-limited region: {exc}")
+        regions = compute_regions(evaluation, RegionRequest(box=box))
+    record["check"].update(regions_to_json(regions))
+    figures["regions.svg"] = _svg_bytes(polygon_figure(evaluation, regions))
 
 
 def _svg_bytes(figure: Any) -> bytes:
