@@ -15,6 +15,7 @@ PACKAGES = [
     "feasibility.contacts",
     "feasibility.stance",
     "feasibility.support_polygon",
+    "feasibility.regions",
     "scenes",
 ]
 

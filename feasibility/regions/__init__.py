@@ -13,17 +13,32 @@ from feasibility.regions.gravito_inertial import (
     gravito_inertial_affine,
     gravito_inertial_affine_3d,
 )
+from feasibility.regions.height_region import HeightRegion, height_region
 from feasibility.regions.robust_region import (
     AccelerationBox,
     acceleration_region,
     robust_region,
 )
+from feasibility.regions.torque_region import (
+    ConstrainedRegion,
+    WrenchRows,
+    constrained_margin,
+    constrained_region,
+)
+from feasibility.regions.zmp_area import zmp_support_area
 
 __all__ = [
     "AcceleratedStance",
     "AccelerationBox",
+    "ConstrainedRegion",
+    "HeightRegion",
+    "WrenchRows",
     "acceleration_region",
+    "constrained_margin",
+    "constrained_region",
     "gravito_inertial_affine",
     "gravito_inertial_affine_3d",
+    "height_region",
     "robust_region",
+    "zmp_support_area",
 ]
