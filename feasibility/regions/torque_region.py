@@ -14,9 +14,9 @@ contained in the static polygon (which has the same rows but R).
 
 The projection is computed by Bretl-Lall ray shooting (:func:`shoot_polygon`, the static
 polygon's refinement, to ``margin_band``) on one face-form LP held warm by HiGHS
-(:class:`~feasibility.regions.warm_lp.WarmLp`). For each edge of the result one more LP (its
-outward normal as the direction) gives the rows whose duals are non-zero there: the joints that
-bind on that edge. :func:`constrained_margin` is the per-CoM LP oracle (cold HiGHS solves
+(:class:`~feasibility.regions.warm_lp.WarmLp`). The LP along an edge's outward normal gives
+the rows whose duals are non-zero there: the joints that bind on that edge (the refinement
+shoots along every edge's normal; an edge it did not is solved once more). :func:`constrained_margin` is the per-CoM LP oracle (cold HiGHS solves
 through :func:`feasibility.lp.solve_lp`), the independent reference the tests use.
 """
 
@@ -172,28 +172,42 @@ def constrained_region(
                                  seconds=time.perf_counter() - start, extras={"lps": 1})
         return ConstrainedRegion(polygon, (), lp.solves)
 
+    labels = np.array(rows.groups + ("",), dtype=object)
+    owner = np.full(a_ub.shape[0], len(rows.groups))
+    owner[extra] = np.flatnonzero(keep[len(keep) - rows.A.shape[0]:])
+    shots: list[tuple[np.ndarray, tuple[str, ...]]] = []  # (direction, binding groups)
+
+    def bound(direction: np.ndarray, duals: np.ndarray) -> tuple[str, ...]:
+        hits = owner[(np.abs(duals[:a_ub.shape[0]]) > BINDING_DUAL) & extra]
+        groups = tuple(sorted({str(labels[j]) for j in hits}))
+        shots.append((direction, groups))
+        return groups
+
     def support(angle: float, _hint: object) -> SupportShot:
-        found = solve(np.array([math.cos(angle), math.sin(angle)]))
+        direction = np.array([math.cos(angle), math.sin(angle)])
+        found = solve(direction)
         if found is None:
             raise NumericalError("a support LP of a feasible region came back infeasible")
+        bound(direction, found[1])
         return SupportShot(point=found[0][n6:].copy(), lo=angle, hi=angle, state=None)
 
     points, _ = shoot_polygon(support, tol=tolerances.margin_band)
     extras: dict = {}
     polygon = finish_polygon(points, tol=tolerances.margin_band, centre=centre, box=clip_box,
                              method=method, start=start, extras=extras)
-    labels = np.array(rows.groups + ("",), dtype=object)
-    owner = np.full(a_ub.shape[0], len(rows.groups))
-    owner[extra] = np.flatnonzero(keep[len(keep) - rows.A.shape[0]:])
     binding = []
     v = polygon.vertices
     if v.shape[0] >= 3:
         for i in range(v.shape[0]):
             edge = v[(i + 1) % v.shape[0]] - v[i]
-            found = solve(np.array([edge[1], -edge[0]]) / np.hypot(edge[0], edge[1]))
-            duals = np.abs(found[1][:a_ub.shape[0]]) if found is not None else np.zeros(0)
-            hits = owner[(duals > BINDING_DUAL) & extra] if duals.size else np.zeros(0, int)
-            binding.append(tuple(sorted({str(labels[j]) for j in hits})))
+            normal = np.array([edge[1], -edge[0]]) / np.hypot(edge[0], edge[1])
+            # the shot along this edge's normal already has its duals (the refinement shoots
+            # along every edge's normal); else one more LP
+            done = next((groups for d, groups in shots if d @ normal > 1.0 - 1e-12), None)
+            if done is None:
+                found = solve(normal)
+                done = bound(normal, found[1]) if found is not None else ()
+            binding.append(done)
     extras["lps"] = lp.solves
     polygon = SupportPolygon(polygon.kind, polygon.vertices, polygon.A, polygon.b, method,
                              time.perf_counter() - start, polygon.clip_box, extras)

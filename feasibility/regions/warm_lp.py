@@ -49,6 +49,9 @@ class WarmLp:
         lp.a_matrix_.value_ = sparse.data
         self._highs = highspy._Highs()  # the binding: highspy.Highs() prints a banner on stdout
         self._highs.setOptionValue("output_flag", False)  # noqa: FBT003 (a C++ binding)
+        # a new objective keeps the last basis primal feasible: primal simplex, no presolve
+        self._highs.setOptionValue("presolve", "off")
+        self._highs.setOptionValue("simplex_strategy", 4)
         self._highs.passModel(lp)
         self._n = n
         self._all = np.arange(n, dtype=np.int32)
