@@ -7,7 +7,8 @@
   rows are built once, outside the timing.
 - robust region (every CoM acceleration with |a_k| <= 0.5 m/s^2, CoM at 0.9 m) of the polygon
   benchmark's scenes, from scratch (P(A, b) built inside) and given P, against the static
-  polygon by ``slice`` (which builds P the same way) and by ``ray_shooting``.
+  polygon by ``slice`` (which builds P the same way) and by ``ray_shooting``; and by walking
+  each of the box's 8 corners (``source="walk"``) against one static walk.
 
 Times are the minimum over repeats, methods interleaved per round. Goals (bench/README.md):
 torque region of the 4-contact G1 stance < 50 ms; robust polygon <= 2x the static polygon.
@@ -102,6 +103,7 @@ def run_robust(*, repeat: int = 7) -> list[dict]:
             "robust (builds P)": lambda s=stance: robust_region(s, BOX, height=HEIGHT),
             "robust (given P)": lambda s=stance, w=ws: robust_region(s, BOX, height=HEIGHT,
                                                                      wrench_set=w),
+            "robust (walk)": lambda s=stance: robust_region(s, BOX, height=HEIGHT, source="walk"),
             "static slice": lambda s=stance: slicing.compute(s),
             "static ray_shooting": lambda s=stance: ray_shooting.compute(s),
         }
@@ -124,19 +126,23 @@ def report(torque: list[dict], notes: list[str], robust: list[dict]) -> str:
                      f"{r['area'] / r['static area']:>11.3f}")
     lines += ["", f"Robust region, |a_k| <= {BOX.upper[0]:g} m/s^2 at z = {HEIGHT} m "
               "(min over repeats, ms)",
-              f"{'scene':<20} {'robust':>8} {'robust|P':>8} {'slice':>8} {'walk':>8} "
-              f"{'robust/slice':>12}"]
+              f"{'scene':<20} {'robust':>8} {'robust|P':>8} {'slice':>8} {'r.walk':>8} "
+              f"{'walk':>8} {'robust/slice':>12} {'r.walk/walk':>11}"]
     for r in robust:
         lines.append(f"{r['scene']:<20} {1e3 * r['robust (builds P)']:>8.2f} "
                      f"{1e3 * r['robust (given P)']:>8.2f} {1e3 * r['static slice']:>8.2f} "
-                     f"{1e3 * r['static ray_shooting']:>8.2f} "
-                     f"{r['robust (builds P)'] / r['static slice']:>12.2f}")
+                     f"{1e3 * r['robust (walk)']:>8.2f} {1e3 * r['static ray_shooting']:>8.2f} "
+                     f"{r['robust (builds P)'] / r['static slice']:>12.2f} "
+                     f"{r['robust (walk)'] / r['static ray_shooting']:>11.2f}")
     four = next(r for r in torque if r["contacts"] == 4)
     worst = max(r["robust (builds P)"] / r["static slice"] for r in robust)
+    walk = max(r["robust (walk)"] / r["static ray_shooting"] for r in robust)
     lines += ["", f"goal torque region, 4-contact G1 < 50 ms: {1e3 * four['torque region']:.1f} "
               f"ms: {'MET' if four['torque region'] < 0.05 else 'MISSED'}",
               f"goal robust polygon <= 2x static (slice, both build P): worst {worst:.2f}x: "
-              f"{'MET' if worst <= 2.0 else 'MISSED'}"]
+              f"{'MET' if worst <= 2.0 else 'MISSED'}",
+              f"goal robust polygon <= 2x static (walks, {len(BOX.corners())} corners vs one "
+              f"walk): worst {walk:.2f}x: {'MET' if walk <= 2.0 else 'MISSED'}"]
     return "\n".join(lines)
 
 

@@ -3,7 +3,7 @@
 The stacked slices of the robust and height regions have many (mostly redundant) rows; the
 double description with LP pruning that :func:`feasibility.support_polygon.slicing.polygon_from_h2`
 runs costs seconds on them, while clipping the square of half-width ``clip_box`` by each
-half-plane (Sutherland-Hodgman, :func:`polygon_from_halfplanes`) costs O(rows x vertices).
+half-plane (Sutherland-Hodgman, :func:`clip_square`) costs O(rows x vertices).
 Rows are scaled to unit normals first; a row with a zero normal is vacuous (b >= 0) or empties
 the set. The boundary then goes through :func:`finish_polygon` (the ray-shooting clean-up), so
 vertices within ``margin_band`` of their neighbours' segment merge.
@@ -19,10 +19,9 @@ from feasibility.support_polygon.support_polygon import (
     CLIP_BOX_HALF_WIDTH,
     PolygonKind,
     SupportPolygon,
-    polygon_from_halfplanes,
 )
 
-__all__ = ["polygon_of_h2"]
+__all__ = ["clip_square", "polygon_of_h2"]
 
 ZERO_NORMAL = 1e-9
 """Rows whose normal is below this (relative to the largest row norm) have no direction: the
@@ -58,7 +57,7 @@ def polygon_of_h2(h2: HPolyhedron, *, centre: np.ndarray, tol: float, method: st
         rows.append((a[keep] / norms[keep, None], b[keep] / norms[keep] + slack))
     a = np.vstack([r[0] for r in rows])
     b = np.concatenate([r[1] for r in rows])
-    vertices = polygon_from_halfplanes(a, b, box=box, centre=np.asarray(centre, float))
+    vertices = clip_square(a, b, box=box, centre=np.asarray(centre, float))
     if vertices.shape[0] == 0:
         return _empty(method, start, extras)
     return finish_polygon(vertices, tol=tol, centre=centre, box=box, method=method, start=start,
@@ -70,3 +69,43 @@ def _empty(method: str, start: float, extras: dict) -> SupportPolygon:
 
     return SupportPolygon(PolygonKind.EMPTY, np.zeros((0, 2)), method=method,
                           seconds=time.perf_counter() - start, extras=extras)
+
+
+def clip_square(a: np.ndarray, b: np.ndarray, *, box: float, centre: np.ndarray,
+                tol: float = 1e-12) -> np.ndarray:
+    """Vertices (ccw) of {p : a p <= b} in the square |p - centre| <= box, unit rows `a`.
+
+    As :func:`feasibility.support_polygon.support_polygon.polygon_from_halfplanes`, with the
+    rows sorted most restrictive first (smallest offset from `centre`) and a row that cuts no
+    vertex skipped by one product: the stacked slices are mostly redundant, and the polygon is
+    small after the first few rows.
+    """
+    order = np.argsort(b - a @ centre)
+    poly = centre + box * np.array([[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]])
+    for k in order.tolist():
+        if poly.shape[0] == 0:
+            break
+        if float((poly @ a[k]).max()) > b[k] + tol:
+            poly = _cut(poly, a[k], b[k], tol)
+    return poly
+
+
+def _cut(poly: np.ndarray, normal: np.ndarray, offset: float, tol: float) -> np.ndarray:
+    """One Sutherland-Hodgman step: the part of a convex ccw polygon with normal . p <= offset."""
+    values = poly @ normal - offset
+    out = []
+    k = poly.shape[0]
+    for i in range(k):
+        vc, vn = values[i], values[(i + 1) % k]
+        if vc <= tol:
+            out.append(poly[i])
+        if (vc < -tol and vn > tol) or (vc > tol and vn < -tol):
+            out.append(poly[i] + (vc / (vc - vn)) * (poly[(i + 1) % k] - poly[i]))
+    if not out:
+        return np.zeros((0, 2))
+    pts = np.array(out)
+    keep = np.r_[True, np.linalg.norm(np.diff(pts, axis=0), axis=1) > 1e-12]
+    pts = pts[keep]
+    if pts.shape[0] > 1 and np.linalg.norm(pts[0] - pts[-1]) <= 1e-12:
+        pts = pts[:-1]
+    return pts

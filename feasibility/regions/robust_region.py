@@ -98,15 +98,45 @@ def stacked_slices(stance: Stance, wrench_set: StanceWrenchSet, accelerations: n
                         np.concatenate(b_eq), dim=2), np.concatenate(owner))
 
 
+def walked_slices(stance: Stance, accelerations: np.ndarray, height: float,
+                  tolerances: Tolerances) -> tuple[HPolyhedron, np.ndarray] | None:
+    """The same rows from each acceleration's own region by the span-LP walk (no P(A, b)).
+
+    Each corner's region is :func:`~feasibility.support_polygon.ray_shooting.compute` on the
+    :class:`AcceleratedStance` (``closed_form=False``); its edges' half-planes are stacked.
+    Returns None if a corner's region is not a polygon with area (the caller slices P).
+    """
+    from feasibility.regions.gravito_inertial import AcceleratedStance
+    from feasibility.support_polygon import ray_shooting
+    from feasibility.support_polygon.support_polygon import PolygonKind
+
+    a_rows, b_rows, owner = [], [], []
+    for k, acc in enumerate(accelerations):
+        polygon = ray_shooting.compute(AcceleratedStance(stance, acc, height),
+                                       tolerances=tolerances, closed_form=False)
+        if polygon.kind is not PolygonKind.BOUNDED:
+            return None
+        a_rows.append(polygon.A)
+        b_rows.append(polygon.b)
+        owner.append(np.full(polygon.b.shape[0], k))
+    return HPolyhedron(np.vstack(a_rows), np.concatenate(b_rows)), np.concatenate(owner)
+
+
 def _region(stance: Stance, accelerations: np.ndarray, height: float,
             wrench_set: StanceWrenchSet | None, tolerances: Tolerances,
-            method: str) -> SupportPolygon:
+            method: str, source: str = "slice") -> SupportPolygon:
     start = time.perf_counter()
-    ws = wrench_set if wrench_set is not None else build_stance_wrench_set(
-        stance, tolerances=tolerances)
+    walked = (walked_slices(stance, accelerations, height, tolerances)
+              if source == "walk" and wrench_set is None else None)
+    ws = None
+    if walked is None:
+        ws = wrench_set if wrench_set is not None else build_stance_wrench_set(
+            stance, tolerances=tolerances)
     built = time.perf_counter()
-    h2, owner = stacked_slices(stance, ws, accelerations, height)
-    extras: dict = {"accelerations": accelerations, "height": float(height)}
+    h2, owner = walked if walked is not None else stacked_slices(stance, ws, accelerations,
+                                                                 height)
+    extras: dict = {"accelerations": accelerations, "height": float(height),
+                    "source": "walk" if walked is not None else "slice"}
     polygon = polygon_of_h2(h2, centre=clip_box_centre(stance), tol=tolerances.margin_band,
                             method=method, start=start, extras=extras)
     extras["binding_acceleration"] = _binding(polygon, h2, owner, accelerations)
@@ -161,12 +191,20 @@ def robust_region(
     height: float,
     wrench_set: StanceWrenchSet | None = None,
     tolerances: Tolerances = DEFAULT_TOLERANCES,
+    source: str = "slice",
 ) -> SupportPolygon:
     """CoM (x, y) [m], world frame, balanced for every CoM acceleration in `box` (module doc).
+
+    `source` ``"slice"`` slices P(A, b) (built unless given); ``"walk"`` walks each corner's
+    region with the span LP instead (no P; faster when P is not at hand), falling back to the
+    slices when a corner's region has no area. Both give the same polygon (the tests check).
 
     Returns:
         A :class:`SupportPolygon`, method ``"robust"``; ``extras`` holds ``"accelerations"``
         (the box corners, (k, 3)), ``"height"``, ``"binding_acceleration"`` (per edge, vertex i
-        to i + 1, the corner whose slice gives that edge, or None) and the step timings.
+        to i + 1, the corner whose slice gives that edge, or None), ``"source"`` and the step
+        timings.
     """
-    return _region(stance, box.corners(), height, wrench_set, tolerances, "robust")
+    if source not in ("slice", "walk"):
+        raise InvalidInputError(f"source must be 'slice' or 'walk', got {source!r}")
+    return _region(stance, box.corners(), height, wrench_set, tolerances, "robust", source)

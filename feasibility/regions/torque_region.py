@@ -16,8 +16,9 @@ The projection is computed by Bretl-Lall ray shooting (:func:`shoot_polygon`, th
 polygon's refinement, to ``margin_band``) on one face-form LP held warm by HiGHS
 (:class:`~feasibility.regions.warm_lp.WarmLp`). The LP along an edge's outward normal gives
 the rows whose duals are non-zero there: the joints that bind on that edge (the refinement
-shoots along every edge's normal; an edge it did not is solved once more). :func:`constrained_margin` is the per-CoM LP oracle (cold HiGHS solves
-through :func:`feasibility.lp.solve_lp`), the independent reference the tests use.
+shoots along every edge's normal; an edge it did not is solved once more).
+:func:`constrained_margin` is the per-CoM LP oracle (cold HiGHS solves through
+:func:`feasibility.lp.solve_lp`), the independent reference the tests use.
 """
 
 from __future__ import annotations
@@ -115,6 +116,24 @@ def _scaled(stance: Stance, rows: WrenchRows, tolerances: Tolerances):
     return cons, a / norms[:, None], b / norms, extra, flat
 
 
+def _lifted_lp(stance: Stance, cons, a_ub: np.ndarray, b_ub: np.ndarray, centre: np.ndarray,
+               clip_box: float) -> WarmLp:
+    """The face-form LP on (F, c_xy): rows, then equalities, then G F - B c = w0; c in the box."""
+    n6 = a_ub.shape[1]
+    w0, b_mat = stance.required_contact_wrench_affine()
+    k_eq = cons.A_eq.shape[0]
+    a = np.zeros((a_ub.shape[0] + k_eq + 6, n6 + 2))
+    a[:a_ub.shape[0], :n6] = a_ub
+    a[a_ub.shape[0]:a_ub.shape[0] + k_eq, :n6] = cons.A_eq
+    a[a_ub.shape[0] + k_eq:, :n6] = cons.contact_map
+    a[a_ub.shape[0] + k_eq:, n6:] = -b_mat
+    lo = np.concatenate([np.full(a_ub.shape[0], -np.inf), cons.b_eq, w0])
+    hi = np.concatenate([b_ub, cons.b_eq, w0])
+    col_lo = np.r_[np.full(n6, -np.inf), centre - clip_box]
+    col_hi = np.r_[np.full(n6, np.inf), centre + clip_box]
+    return WarmLp(a, lo, hi, col_lo, col_hi)
+
+
 def constrained_region(
     stance: Stance,
     rows: WrenchRows,
@@ -149,18 +168,7 @@ def constrained_region(
     keep = ~flat
     a_ub, b_ub, extra = a_ub[keep], b_ub[keep], extra[keep]
     n6 = a_ub.shape[1]
-    w0, b_mat = stance.required_contact_wrench_affine()
-    k_eq = cons.A_eq.shape[0]
-    a = np.zeros((a_ub.shape[0] + k_eq + 6, n6 + 2))
-    a[:a_ub.shape[0], :n6] = a_ub
-    a[a_ub.shape[0]:a_ub.shape[0] + k_eq, :n6] = cons.A_eq
-    a[a_ub.shape[0] + k_eq:, :n6] = cons.contact_map
-    a[a_ub.shape[0] + k_eq:, n6:] = -b_mat
-    lo = np.concatenate([np.full(a_ub.shape[0], -np.inf), cons.b_eq, w0])
-    hi = np.concatenate([b_ub, cons.b_eq, w0])
-    col_lo = np.r_[np.full(n6, -np.inf), centre - clip_box]
-    col_hi = np.r_[np.full(n6, np.inf), centre + clip_box]
-    lp = WarmLp(a, lo, hi, col_lo, col_hi)
+    lp = _lifted_lp(stance, cons, a_ub, b_ub, centre, clip_box)
     cost = np.zeros(n6 + 2)
 
     def solve(direction: np.ndarray):

@@ -120,3 +120,13 @@ def test_robust_region_agrees_with_the_lp_oracle_within_1mm(name: str) -> None:
         outside = [lp_oracle_margin(s, mid + 1e-3 * normal).margin for s in views]
         assert min(inside) > 0.0
         assert min(outside) < 0.0
+
+
+@pytest.mark.parametrize("name", ["slope_and_wall", "knee_foot_hand", "two_hands_on_walls"])
+def test_walked_corners_give_the_sliced_robust_region(name: str) -> None:
+    """The corners' regions by the span-LP walk, intersected, equal the slices of P (1e-6 m)."""
+    stance, box = TILTED_SCENES[name](), AccelerationBox.cube(0.5)
+    sliced = robust_region(stance, box, height=0.9)
+    walked = robust_region(stance, box, height=0.9, source="walk")
+    assert walked.extras["source"] == "walk"
+    assert hausdorff(walked.vertices, sliced.vertices) < 1e-6
