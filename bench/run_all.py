@@ -15,7 +15,12 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from bench import bench_cwc_conversion, bench_support_polygon, bench_web_update  # noqa: E402
+from bench import (  # noqa: E402
+    bench_cwc_conversion,
+    bench_regions,
+    bench_support_polygon,
+    bench_web_update,
+)
 
 
 def _verdict(*, met: bool) -> str:
@@ -54,6 +59,9 @@ def main() -> None:
         print("goal polygon: not measured (pypoman missing)")
     print()
     print(bench_web_update.report(bench_web_update.run()))
+    print()
+    torque, notes = bench_regions.run_torque()
+    print(bench_regions.report(torque, notes, bench_regions.run_robust()))
 
 
 if __name__ == "__main__":
