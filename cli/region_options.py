@@ -3,18 +3,39 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Annotated
 
 import numpy as np
+import typer
 
 from cli.exceptions import CliInputError
 from feasibility.exceptions import InvalidInputError
 from feasibility.regions import AccelerationBox
 
-__all__ = ["RegionRequest", "parse_acceleration", "parse_accel_box", "parse_heights",
-           "region_request"]
+__all__ = ["AccelBoxOption", "AccelerationOption", "HeightsOption", "RegionRequest",
+           "TorqueFractionOption", "TorqueLimitsOption", "ZmpOption", "parse_accel_box",
+           "parse_acceleration", "parse_heights", "region_request"]
 
 DEFAULT_SECTIONS = 5
 """Sections drawn and reported for ``--heights Z1:Z2`` without a count."""
+
+
+AccelerationOption = Annotated[str | None, typer.Option(
+    "--acceleration", help="Region for one CoM acceleration AX,AY,AZ [m/s^2] at the CoM's "
+    "height.")]
+AccelBoxOption = Annotated[str | None, typer.Option(
+    "--accel-box", help="Robust region for every CoM acceleration with |a_k| <= A (or AX,AY,AZ "
+    "half-widths) [m/s^2].")]
+HeightsOption = Annotated[str | None, typer.Option(
+    "--heights", help="3-D region for CoM heights Z1:Z2[:N] [m] (N sections), holding "
+    "--accel-box/--acceleration.")]
+ZmpOption = Annotated[bool, typer.Option("--zmp", help="ZMP support area for the CoM.")]
+TorqueLimitsOption = Annotated[bool, typer.Option(
+    "--torque-limits", help="Torque-limited region of the scene's robot (default g1) at its "
+    "solved posture.")]
+TorqueFractionOption = Annotated[float, typer.Option(
+    "--torque-fraction", help="Fraction of each joint's torque limit for --torque-limits.")]
+"""The region options as `check` and `polygon` declare them (docs/regions.md)."""
 
 
 @dataclass(frozen=True)

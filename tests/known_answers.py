@@ -341,3 +341,21 @@ def robustness_four_points() -> tuple[Stance, np.ndarray, float]:
     contacts = [_point(f"p{k}", (x, y, 0.0), friction=0.3) for k, (x, y) in enumerate(corners)]
     rho = 54.0 * G * np.sin(np.arctan(0.3)) / 4
     return Stance(contacts, mass=54.0), np.array([0.0, 0.0, 0.9]), rho
+
+
+def edge_probes(vertices: np.ndarray, delta: float = 1e-3, min_edge: float = 5e-3):
+    """Yield (inside, outside) points `delta` [m] either side of each edge's midpoint.
+
+    Edges shorter than `min_edge` [m] are skipped (their midpoint is within a few delta of a
+    vertex, where the 1 mm test says nothing about the edge).
+    """
+    k = vertices.shape[0]
+    for i in range(k):
+        a, b = vertices[i], vertices[(i + 1) % k]
+        edge = b - a
+        length = float(np.linalg.norm(edge))
+        if length < min_edge:
+            continue
+        normal = np.array([edge[1], -edge[0]]) / length
+        mid = 0.5 * (a + b)
+        yield mid - delta * normal, mid + delta * normal

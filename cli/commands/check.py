@@ -11,7 +11,15 @@ from cli.console import stdout_console
 from cli.exceptions import CliInputError
 from cli.exit_codes import exit_code_for
 from cli.json_output import emit_json, evaluation_to_json
-from cli.region_options import region_request
+from cli.region_options import (
+    AccelBoxOption,
+    AccelerationOption,
+    HeightsOption,
+    TorqueFractionOption,
+    TorqueLimitsOption,
+    ZmpOption,
+    region_request,
+)
 from cli.region_report import compute_regions, print_regions, regions_to_json
 from cli.text_output import print_evaluation
 from scenes import load_scene_reference
@@ -64,29 +72,12 @@ def check(
     robustness: Annotated[
         bool, typer.Option("--robustness/--no-robustness", help="Solve the robustness SOCP.")
     ] = True,
-    acceleration: Annotated[
-        str | None, typer.Option("--acceleration", help="Region for one CoM acceleration "
-                                 "AX,AY,AZ [m/s^2] at the CoM's height.")
-    ] = None,
-    accel_box: Annotated[
-        str | None, typer.Option("--accel-box", help="Robust region for every CoM acceleration "
-                                 "with |a_k| <= A (or AX,AY,AZ half-widths) [m/s^2].")
-    ] = None,
-    heights: Annotated[
-        str | None, typer.Option("--heights", help="3-D region for CoM heights Z1:Z2[:N] [m] "
-                                 "(N sections), holding --accel-box/--acceleration.")
-    ] = None,
-    zmp: Annotated[
-        bool, typer.Option("--zmp", help="ZMP support area for the CoM.")
-    ] = False,
-    torque_limits: Annotated[
-        bool, typer.Option("--torque-limits", help="Torque-limited region of the scene's robot "
-                           "(default g1) at its solved posture.")
-    ] = False,
-    torque_fraction: Annotated[
-        float, typer.Option("--torque-fraction", help="Fraction of each joint's torque limit "
-                            "for --torque-limits.")
-    ] = 1.0,
+    acceleration: AccelerationOption = None,
+    accel_box: AccelBoxOption = None,
+    heights: HeightsOption = None,
+    zmp: ZmpOption = False,
+    torque_limits: TorqueLimitsOption = False,
+    torque_fraction: TorqueFractionOption = 1.0,
 ) -> None:
     """Check a stance: contacts, wrench cone, support polygon, CoM margin, loads.
 

@@ -12,7 +12,14 @@ from cli.console import print_note
 from cli.exit_codes import exit_code_for
 from cli.figures.polygon_figure import save_polygon_figure
 from cli.output_files import check_output_path
-from cli.region_options import region_request
+from cli.region_options import (
+    AccelBoxOption,
+    AccelerationOption,
+    TorqueFractionOption,
+    TorqueLimitsOption,
+    ZmpOption,
+    region_request,
+)
 from cli.region_report import compute_regions
 from scenes import load_scene_reference
 from scenes.evaluation import evaluate_scene
@@ -34,27 +41,17 @@ def polygon(
     force: Annotated[
         bool, typer.Option("--force", help="Overwrite an existing output file.")
     ] = False,
-    acceleration: Annotated[
-        str | None, typer.Option("--acceleration", help="Also draw the region for one CoM "
-                                 "acceleration AX,AY,AZ [m/s^2].")
-    ] = None,
-    accel_box: Annotated[
-        str | None, typer.Option("--accel-box", help="Also draw the robust region for "
-                                 "|a_k| <= A (or AX,AY,AZ) [m/s^2].")
-    ] = None,
-    zmp: Annotated[bool, typer.Option("--zmp", help="Also draw the ZMP support area.")] = False,
-    torque_limits: Annotated[
-        bool, typer.Option("--torque-limits", help="Also draw the torque-limited region.")
-    ] = False,
-    torque_fraction: Annotated[
-        float, typer.Option("--torque-fraction", help="Fraction of each joint's torque limit.")
-    ] = 1.0,
+    acceleration: AccelerationOption = None,
+    accel_box: AccelBoxOption = None,
+    zmp: ZmpOption = False,
+    torque_limits: TorqueLimitsOption = False,
+    torque_fraction: TorqueFractionOption = 1.0,
 ) -> None:
     """Draw contacts, support polygon, CoM and margin, seen from above.
 
     With region options the nested regions (robust, one acceleration, torque-limited, ZMP) are
-    outlined over the static polygon. Exit status: 0 feasible, 1 infeasible (the figure is
-    written either way), 2 bad input.
+    outlined over the static polygon (the options as for `check`). Exit status: 0 feasible,
+    1 infeasible (the figure is written either way), 2 bad input.
     """
     request = region_request(acceleration=acceleration, accel_box=accel_box, zmp=zmp,
                              torque_limits=torque_limits, torque_fraction=torque_fraction)

@@ -9,7 +9,7 @@ import pytest
 from balance.regions import scene_torque_region, static_torques
 from feasibility.regions.torque_region import constrained_margin
 from scenes import load_scene_reference
-from tests.known_answers import hausdorff
+from tests.known_answers import edge_probes, hausdorff
 
 
 @pytest.fixture(scope="module")
@@ -55,14 +55,9 @@ def test_lp_oracle_agrees_within_1mm(name: str) -> None:
     result = scene_torque_region(load_scene_reference(name), limit_fraction=0.5)
     v = result.region.polygon.vertices
     assert v.shape[0] >= 3
-    for i in range(v.shape[0]):
-        edge = v[(i + 1) % v.shape[0]] - v[i]
-        if np.linalg.norm(edge) < 5e-3:
-            continue
-        normal = np.array([edge[1], -edge[0]]) / np.linalg.norm(edge)
-        mid = 0.5 * (v[i] + v[(i + 1) % v.shape[0]])
-        assert constrained_margin(result.stance, result.rows, mid - 1e-3 * normal) > 0.0
-        assert constrained_margin(result.stance, result.rows, mid + 1e-3 * normal) < 0.0
+    for inside, outside in edge_probes(v):
+        assert constrained_margin(result.stance, result.rows, inside) > 0.0
+        assert constrained_margin(result.stance, result.rows, outside) < 0.0
 
 
 def test_torque_rows_match_the_static_torques(wall) -> None:

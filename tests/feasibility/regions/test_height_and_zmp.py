@@ -12,7 +12,7 @@ from feasibility.regions.zmp_area import zmp_support_area
 from feasibility.stance import build_stance_wrench_set
 from feasibility.support_polygon import PolygonKind, lp_oracle_margin, ray_shooting
 from tests.feasibility.regions.test_robust_region import G, _flat_feet, _hull, _hull_area
-from tests.known_answers import TILTED_SCENES, hausdorff
+from tests.known_answers import TILTED_SCENES, edge_probes, hausdorff
 
 
 def test_static_balance_over_heights_is_a_prism() -> None:
@@ -80,11 +80,6 @@ def test_zmp_area_agrees_with_the_lp_oracle() -> None:
         acc = np.r_[(com[:2] - p) * G / (com[2] - z0), 0.0]
         return lp_oracle_margin(AcceleratedStance(stance, acc, com[2]), com[:2]).margin
 
-    for i in range(v.shape[0]):
-        edge = v[(i + 1) % v.shape[0]] - v[i]
-        if np.linalg.norm(edge) < 5e-3:
-            continue
-        normal = np.array([edge[1], -edge[0]]) / np.linalg.norm(edge)
-        mid = 0.5 * (v[i] + v[(i + 1) % v.shape[0]])
-        assert margin(mid - 1e-3 * normal) > 0.0
-        assert margin(mid + 1e-3 * normal) < 0.0
+    for inside, outside in edge_probes(v):
+        assert margin(inside) > 0.0
+        assert margin(outside) < 0.0

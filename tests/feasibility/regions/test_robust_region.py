@@ -18,7 +18,7 @@ from feasibility.spatial import Transform
 from feasibility.stance import Stance, build_stance_wrench_set
 from feasibility.support_polygon import PolygonKind, lp_oracle_margin, ray_shooting
 from feasibility.support_polygon.support_polygon import polygon_from_halfplanes
-from tests.known_answers import TILTED_SCENES, hausdorff, hull_ccw
+from tests.known_answers import TILTED_SCENES, edge_probes, hausdorff, hull_ccw
 
 G = 9.81
 OUTER4 = PyramidSpec(kind="outer", edges=4)  # faces |f_x|, |f_y| <= mu f_z: axis-aligned
@@ -110,16 +110,11 @@ def test_robust_region_agrees_with_the_lp_oracle_within_1mm(name: str) -> None:
     assert region.kind is PolygonKind.BOUNDED
     views = [AcceleratedStance(stance, a, height) for a in box.corners()]
     v = region.vertices
-    for i in range(v.shape[0]):
-        edge = v[(i + 1) % v.shape[0]] - v[i]
-        if np.linalg.norm(edge) < 5e-3:
-            continue
-        normal = np.array([edge[1], -edge[0]]) / np.linalg.norm(edge)
-        mid = 0.5 * (v[i] + v[(i + 1) % v.shape[0]])
-        inside = [lp_oracle_margin(s, mid - 1e-3 * normal).margin for s in views]
-        outside = [lp_oracle_margin(s, mid + 1e-3 * normal).margin for s in views]
-        assert min(inside) > 0.0
-        assert min(outside) < 0.0
+    for inside, outside in edge_probes(v):
+        inside_m = [lp_oracle_margin(s, inside).margin for s in views]
+        outside_m = [lp_oracle_margin(s, outside).margin for s in views]
+        assert min(inside_m) > 0.0
+        assert min(outside_m) < 0.0
 
 
 @pytest.mark.parametrize("name", ["slope_and_wall", "knee_foot_hand", "two_hands_on_walls"])
