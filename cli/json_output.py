@@ -15,7 +15,9 @@ margin) are written as null. Keys of `check` (see :func:`evaluation_to_json`):
 - ``contacts``: per contact ``name``, ``type``, ``link``, ``friction``, ``pyramid`` {``kind``,
   ``edges``, ``default``}, ``model``, ``fmin`` [N], ``fmax`` [N], ``faces``, ``generators``;
 - ``loads``: per load ``name``, ``carried``, ``factor`` (largest carried multiple, or null);
-- ``timings``: seconds per step.
+- ``timings``: seconds per step;
+- with the region options, ``acceleration_region``, ``robust_region``, ``height_region``,
+  ``zmp_area``, ``torque_region`` (keys in :mod:`cli.region_report`, docs/regions.md).
 """
 
 from __future__ import annotations

@@ -50,3 +50,15 @@ def test_settings_are_checked():
         JobSettings(method="x")
     with pytest.raises(ValueError, match=r"duration must be > 0 s, got 0.0"):
         JobSettings(duration=0.0)
+
+
+def test_regions_add_their_keys_and_figure():
+    """--regions: the record's check has robust_region and torque_region, and regions.svg."""
+    scene = load_library_scene("flat_double_support")
+    settings = JobSettings(robustness=False, posture_image=False, regions=True)
+    outcome = run_scene_job(SceneJob("flat", "flat_double_support", {}, scene, settings))
+    assert outcome.record["status"] == "ok", outcome.record["error"]
+    check = outcome.record["check"]
+    assert check["robust_region"]["area"] < check["support_polygon"]["area"]
+    assert check["torque_region"]["robot"] == "g1"
+    assert b"<svg" in outcome.figures["regions.svg"]
