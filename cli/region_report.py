@@ -8,8 +8,9 @@
   ``vertices``, ``area``, ``kind``, ``com_margin``, ``binding_acceleration`` (per edge, vertex
   i to i + 1, the box corner that gives it, or null);
 - ``height_region`` (``--heights``): ``heights`` [z1, z2], ``accelerations`` (held for),
-  ``vertices`` [[x, y, z], ...] of the 3-D polytope, ``sections`` [{``height``, ``vertices``,
-  ``area``, ``kind``}];
+  ``vertices`` [[x, y, z], ...] of the 3-D polytope (empty with ``vertices_error`` set when the
+  enumeration is numerically ambiguous), ``sections`` [{``height``, ``vertices``, ``area``,
+  ``kind``}];
 - ``zmp_area`` (``--zmp``): ``plane_height`` [m], ``vertices``, ``area``, ``kind``;
 - ``torque_region`` (``--torque-limits``): ``robot``, ``limit_fraction``, ``vertices``,
   ``area``, ``kind``, ``com_margin``, ``static_area`` (the same robot stance's static polygon),
@@ -128,7 +129,7 @@ def regions_to_json(results: RegionResults) -> dict[str, Any]:
         h = results.heights
         out["height_region"] = {
             "heights": [h.sections[0][0], h.sections[-1][0]], "accelerations": h.accelerations,
-            "vertices": h.vertices,
+            "vertices": h.vertices, "vertices_error": h.vertices_error,
             "sections": [{"height": z, "vertices": p.vertices, "area": float(p.area),
                           "kind": p.kind.value} for z, p in h.sections]}
     if results.zmp is not None:
@@ -191,7 +192,10 @@ def print_regions(console: Console, results: RegionResults) -> None:
         for z, polygon in results.heights.sections:
             table.add_row(f"{z:.3f}", polygon.kind.value, f"{polygon.area:.4f}")
         console.print(table)
-        console.print(f"3-D region: {results.heights.vertices.shape[0]} vertices")
+        h = results.heights
+        console.print(f"3-D region: {h.vertices.shape[0]} vertices" if h.vertices_error is None
+                      else f"3-D region: vertices not enumerated ({h.vertices_error})",
+                      soft_wrap=True)
 
 
 def region_layers(results: RegionResults) -> list[tuple[str, SupportPolygon]]:
@@ -206,6 +210,9 @@ def region_layers(results: RegionResults) -> list[tuple[str, SupportPolygon]]:
                        results.torque.region.polygon))
     if results.zmp is not None:
         layers.append(("ZMP support area", results.zmp))
+    if results.heights is not None:
+        layers.extend((f"section z = {z:.2f} m", polygon)
+                      for z, polygon in results.heights.sections)
     return layers
 
 

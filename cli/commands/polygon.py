@@ -15,6 +15,7 @@ from cli.output_files import check_output_path
 from cli.region_options import (
     AccelBoxOption,
     AccelerationOption,
+    HeightsOption,
     TorqueFractionOption,
     TorqueLimitsOption,
     ZmpOption,
@@ -43,18 +44,21 @@ def polygon(
     ] = False,
     acceleration: AccelerationOption = None,
     accel_box: AccelBoxOption = None,
+    heights: HeightsOption = None,
     zmp: ZmpOption = False,
     torque_limits: TorqueLimitsOption = False,
     torque_fraction: TorqueFractionOption = 1.0,
 ) -> None:
     """Draw contacts, support polygon, CoM and margin, seen from above.
 
-    With region options the nested regions (robust, one acceleration, torque-limited, ZMP) are
-    outlined over the static polygon (the options as for `check`). Exit status: 0 feasible,
-    1 infeasible (the figure is written either way), 2 bad input.
+    With region options the nested regions (robust, one acceleration, torque-limited, ZMP, and
+    the sections over --heights) are outlined over the static polygon (options as for
+    `check`). Exit status: 0 feasible, 1 infeasible (the figure is written either way), 2 bad
+    input.
     """
-    request = region_request(acceleration=acceleration, accel_box=accel_box, zmp=zmp,
-                             torque_limits=torque_limits, torque_fraction=torque_fraction)
+    request = region_request(acceleration=acceleration, accel_box=accel_box, heights=heights,
+                             zmp=zmp, torque_limits=torque_limits,
+                             torque_fraction=torque_fraction)
     loaded = load_scene_reference(scene)
     inputs = [Path(loaded.file)] if Path(loaded.file).exists() else []
     check_output_path(output, force=force, inputs=inputs, suffixes=(".svg", ".png"))

@@ -14,12 +14,13 @@ prism over the static polygon: heights matter once the CoM must accelerate sidew
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 
 import numpy as np
 
-from feasibility.exceptions import InvalidInputError
+from feasibility.exceptions import InvalidInputError, NumericalError
 from feasibility.polyhedra.double_description import h_to_v
 from feasibility.polyhedra.h_polyhedron import HPolyhedron
 from feasibility.polyhedra.projection import affine_slice
@@ -44,6 +45,8 @@ class HeightRegion:
         sections: (height [m], polygon in world x-y [m]) at each requested height.
         accelerations: the accelerations [m/s^2] it holds for, shape (j, 3).
         seconds: wall time [s].
+        vertices_error: why the vertices could not be enumerated (a numerically ambiguous
+            double description), else None; the sections are exact either way.
     """
 
     h: HPolyhedron
@@ -51,6 +54,7 @@ class HeightRegion:
     sections: tuple[tuple[float, SupportPolygon], ...]
     accelerations: np.ndarray
     seconds: float
+    vertices_error: str | None = None
 
 
 def height_region(
@@ -104,9 +108,24 @@ def height_region(
         cuts.append((float(z), polygon_of_h2(h2, centre=centre, tol=tolerances.margin_band,
                                              method="height_section",
                                              start=time.perf_counter(), extras={})))
-    v = h_to_v(_pruned(h3), tolerances=tolerances)
-    vertices = v.vertices if not v.is_empty else np.zeros((0, 3))
-    return HeightRegion(h3, vertices, tuple(cuts), acc, time.perf_counter() - start)
+    vertices, error = _vertices(h3, tolerances)
+    return HeightRegion(h3, vertices, tuple(cuts), acc, time.perf_counter() - start, error)
+
+
+VERTEX_TOLERANCES = {"zero": 1e-10, "ambiguous": 1e-9}
+"""Incidence thresholds of the 3-D vertex enumeration: the corners of a box stack planes that
+pass within 1e-12 (relative) of one vertex, inside the default ambiguity band; here a plane
+within 1e-10 of a vertex (1e-10 m on a metre-sized region) goes through it."""
+
+
+def _vertices(h3: HPolyhedron, tolerances: Tolerances) -> tuple[np.ndarray, str | None]:
+    """The polytope's vertices by our double description, or none and the reason it failed."""
+    loose = dataclasses.replace(tolerances, **VERTEX_TOLERANCES)
+    try:
+        v = h_to_v(_pruned(h3), tolerances=loose)
+    except NumericalError as exc:
+        return np.zeros((0, 3)), str(exc)
+    return (v.vertices if not v.is_empty else np.zeros((0, 3))), None
 
 
 def _pruned(h3: HPolyhedron) -> HPolyhedron:
