@@ -1,7 +1,12 @@
-"""The torque-limited region against MuJoCo: a G1 whose joints deliver a fifth of their rated
-torque (motors clamped at 0.2 tau_max, the controller's torque rows (6.14) at 0.95 of that)
-stands with its CoM 2 cm inside the region at fraction 0.2 and fails with it inside the static
-polygon but outside that region (the ankle pitch and hip joints saturate)."""
+"""The torque-limited region against MuJoCo.
+
+- A G1 whose joints deliver a fifth of their rated torque (motors clamped at 0.2 tau_max, the
+  controller's torque rows (6.14) at 0.95 of that) stands with its CoM 2 cm inside the region at
+  fraction 0.2 and fails with it inside the static polygon but outside that region (the ankle
+  pitch and hip joints saturate).
+- The real G1 holding the lift-box load x 1 (region = static polygon) holds; x 1.6 (region
+  empty, static margin 7 cm) saturates a joint and falls.
+"""
 
 from __future__ import annotations
 
@@ -14,7 +19,7 @@ from balance.regions import scene_torque_region
 from balance.robots import resolve_profile
 from balance.sim.harness import run
 from balance.sim.metrics import compute_metrics
-from balance.validate import ValidationSettings, prepare_validation
+from balance.validate import ValidationSettings, prepare_validation, validate_scene
 from scenes import load_scene_reference
 
 FRACTION = 0.2
@@ -55,3 +60,27 @@ def test_weak_joints_fail_outside_the_torque_region_and_hold_inside(x: float, ho
         assert saturated < 0.95  # every joint keeps a reserve
     else:
         assert saturated >= 0.999  # some joint sits at its (reduced) limit
+
+
+@pytest.mark.parametrize(("factor", "holds"), [(1.0, True), (1.6, False)])
+def test_a_box_the_arms_cannot_hold_falls_with_the_com_inside_the_static_polygon(factor, holds):
+    """Real G1 limits, the lift-box scene with its box x 1 and x 1.6: the static polygon keeps
+    the CoM inside by > 7 cm either way, the torque-limited region is the static polygon at x 1
+    and empty at x 1.6 (the held box alone saturates the arms); x 1 holds, x 1.6 saturates a
+    joint and falls."""
+    base = load_scene_reference("lift_box")
+    loads = tuple(dataclasses.replace(ld, wrench=tuple((factor * np.array(ld.wrench)).tolist()))
+                  for ld in base.loads)
+    scene = dataclasses.replace(base, loads=loads)
+    region = scene_torque_region(scene)
+    com = np.array(scene.com[:2])
+    assert region.static.signed_distance(com) > 0.07
+    assert region.region.polygon.empty is not holds
+    if holds:
+        assert region.region.polygon.signed_distance(com) > 0.07
+    report = validate_scene(scene, settings=ValidationSettings(duration=DURATION))
+    saturated = float(np.max(np.abs(report.trajectory.torques)
+                             / report.trajectory.torque_limits))
+    assert report.passed is holds, report.outcome
+    if not holds:
+        assert saturated >= 0.999
