@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from cli.commands.check import Method, library_method, parse_com
+from cli.commands.check import MethodOption, parse_com, polygon_method
 from cli.console import print_note
 from cli.exit_codes import exit_code_for
 from cli.figures.polygon_figure import save_polygon_figure
@@ -22,8 +22,9 @@ from cli.region_options import (
     region_request,
 )
 from cli.region_report import compute_regions
+from feasibility.support_polygon.polygon_method import PolygonMethod
 from scenes import load_scene_reference
-from scenes.evaluation import evaluate_scene
+from scenes.evaluation import AnalysisOptions, analyse
 
 
 def polygon(
@@ -36,9 +37,7 @@ def polygon(
         str | None,
         typer.Option("--com", help="CoM X,Y,Z [m] to show instead of the scene's."),
     ] = None,
-    method: Annotated[
-        Method, typer.Option("--method", help="Support polygon method (bretl = ray shooting).")
-    ] = Method.SLICE,
+    method: MethodOption = PolygonMethod.SLICE.value,
     force: Annotated[
         bool, typer.Option("--force", help="Overwrite an existing output file.")
     ] = False,
@@ -59,12 +58,13 @@ def polygon(
     request = region_request(acceleration=acceleration, accel_box=accel_box, heights=heights,
                              zmp=zmp, torque_limits=torque_limits,
                              torque_fraction=torque_fraction)
+    options = AnalysisOptions(method=polygon_method(method), robustness=False)
     loaded = load_scene_reference(scene)
     inputs = [Path(loaded.file)] if Path(loaded.file).exists() else []
     check_output_path(output, force=force, inputs=inputs, suffixes=(".svg", ".png"))
     if com is not None:
         loaded = loaded.with_com(parse_com(com))
-    evaluation = evaluate_scene(loaded, method=library_method(method), robustness=False)
+    evaluation = analyse(loaded, options)
     regions = compute_regions(evaluation, request) if request.any else None
     save_polygon_figure(evaluation, output, regions)
     print_note(f"wrote {output}")

@@ -23,12 +23,20 @@ from rich.progress import (
     TimeRemainingColumn,
 )
 
-from cli.commands.check import Method, library_method
+from cli.commands.check import MethodOption, polygon_method
 from cli.console import print_note, stderr_console, stdout_console
+from cli.exceptions import Interrupted
 from cli.exit_codes import ExitCode
-from cli.report.batch import BatchOptions, BatchResult, check_output_folder, run_batch
+from cli.report.batch import (
+    BatchOptions,
+    BatchResult,
+    check_output_folder,
+    expand_arguments,
+    run_batch,
+)
 from cli.report.executors import check_executor_options
 from cli.report.scene_job import JobSettings
+from feasibility.support_polygon.polygon_method import PolygonMethod
 
 __all__ = ["Executor", "report", "run_with_progress", "summary_lines"]
 
@@ -68,23 +76,32 @@ def run_with_progress(scenes: list[str], options: BatchOptions) -> BatchResult:
 
     Raises:
         CliInputError: see :func:`cli.report.batch.run_batch`.
+        Interrupted: Ctrl-C (the workers are stopped first).
     """
     check_output_folder(options.output)
+    expand_arguments(scenes, output=options.output)  # an input inside the folder: refused now
     check_executor_options(options.executor, workers=options.workers,
                            scheduler=options.scheduler)
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
                TimeElapsedColumn(), TextColumn("left"), TimeRemainingColumn())
+    finished = [0]
     with Progress(*columns, console=stderr_console(), transient=False) as progress:
         task = progress.add_task("scenes", total=None)
 
         def on_progress(done: int, total: int, record: dict[str, Any]) -> None:
+            finished[0] = done
             progress.update(task, completed=done, total=total)
             for label, key in (("failed", "error"), ("validation failed", "validation_error")):
                 if record.get(key):
                     progress.console.print(f"{label}: {record[key]}", soft_wrap=True,
                                            markup=False, highlight=False)
 
-        result = run_batch(scenes, options, on_progress=on_progress)
+        try:
+            result = run_batch(scenes, options, on_progress=on_progress)
+        except KeyboardInterrupt:
+            raise Interrupted(f"interrupted after {finished[0]} scenes; the workers are "
+                              f"stopped, finished scenes are kept in {options.output}: rerun "
+                              "the same command to resume") from None
     print_note(f"wrote {options.output / 'results.json'} and {options.output / 'results.csv'}")
     return result
 
@@ -107,8 +124,7 @@ def report(
     scheduler: Annotated[str | None, typer.Option(
         "--scheduler", help="Dask scheduler address (default: a local cluster of --workers "
         "processes).")] = None,
-    method: Annotated[Method, typer.Option(
-        "--method", help="Support polygon method (bretl = ray shooting).")] = Method.SLICE,
+    method: MethodOption = PolygonMethod.SLICE.value,
     robustness: Annotated[bool, typer.Option(
         "--robustness/--no-robustness", help="Solve the robustness SOCP.")] = True,
     images: Annotated[bool, typer.Option(
@@ -121,9 +137,10 @@ def report(
 ) -> None:
     """Analyse many scenes into a static HTML report with results.json and results.csv.
 
-    Exit status: 0 all scenes done, 1 some scene failed, 2 bad input.
+    Exit status: 0 all scenes done, 1 some scene failed, 2 bad input, 130 interrupted (rerun
+    to resume).
     """
-    settings = JobSettings(method=library_method(method), robustness=robustness,
+    settings = JobSettings(method=polygon_method(method), robustness=robustness,
                            validate=validate, duration=duration, posture_image=images,
                            regions=regions)
     options = BatchOptions(output=output, settings=settings,
