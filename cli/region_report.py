@@ -15,7 +15,8 @@
 - ``torque_region`` (``--torque-limits``): ``robot``, ``limit_fraction``, ``vertices``,
   ``area``, ``kind``, ``com_margin``, ``static_area`` (the same robot stance's static polygon),
   ``edges`` [{``from``, ``to``, ``binding``: [joint, ...]}], ``binding_joints`` (all edges),
-  ``posture_residuals``, ``notes``, ``seconds``.
+  ``posture_residuals``, ``notes``, ``seconds``; or only ``error`` (the one-line reason) when
+  the robot's posture for the scene cannot be solved.
 """
 
 from __future__ import annotations
@@ -51,6 +52,7 @@ class RegionResults:
     heights: HeightRegion | None = None
     zmp: SupportPolygon | None = None
     torque: Any = None  # balance.regions.SceneTorqueRegion
+    torque_error: str | None = None
     timings: dict[str, float] = field(default_factory=dict)
 
 
@@ -65,7 +67,9 @@ def compute_regions(evaluation: SceneEvaluation, request: RegionRequest) -> Regi
 
     Raises:
         CliInputError: a region needs the CoM and the scene has none.
-        RobotModelError, PostureUnreachable: from the torque-limited region's posture.
+
+    A posture that cannot be reached or a robot model that cannot be built leaves the torque
+    region out, with the reason in ``torque_error``.
     """
     results = RegionResults(request, evaluation.com)
     if not request.any:
@@ -92,10 +96,14 @@ def compute_regions(evaluation: SceneEvaluation, request: RegionRequest) -> Regi
         _height(evaluation, "--zmp")
         results.zmp = zmp_support_area(stance, evaluation.com, wrench_set=ws)
     if request.torque_limits:
+        from balance.exceptions import PostureUnreachable, RobotModelError
         from balance.regions import scene_torque_region
 
-        results.torque = scene_torque_region(evaluation.scene,
-                                             limit_fraction=request.torque_fraction)
+        try:
+            results.torque = scene_torque_region(evaluation.scene,
+                                                 limit_fraction=request.torque_fraction)
+        except (PostureUnreachable, RobotModelError) as exc:  # the static results still stand
+            results.torque_error = " ".join(str(exc).split())
     return results
 
 
@@ -136,6 +144,8 @@ def regions_to_json(results: RegionResults) -> dict[str, Any]:
         out["zmp_area"] = {"plane_height": results.zmp.extras.get("plane_height"),
                            "vertices": results.zmp.vertices, "area": float(results.zmp.area),
                            "kind": results.zmp.kind.value}
+    if results.torque_error is not None:
+        out["torque_region"] = {"error": results.torque_error}
     if results.torque is not None:
         t = results.torque
         polygon, v = t.region.polygon, t.region.polygon.vertices
@@ -176,14 +186,22 @@ def print_regions(console: Console, results: RegionResults) -> None:
         note = ", ".join(joints) if joints else "no joint binds"
         rows.append((f"torque-limited ({t.robot}, x{results.request.torque_fraction:g})",
                      t.region.polygon, _margin(t.region.polygon, com), note))
+    if results.torque_error is not None:
+        rows.append(("torque-limited", None, None, results.torque_error))
     if rows:
         table = Table(title="Regions", box=None, pad_edge=False, padding=(0, 1))
         for header in ("region", "kind", "area m^2", "CoM margin", "binds"):
             table.add_column(header)
         for label, polygon, margin, note in rows:
+            if polygon is None:
+                table.add_row(label, "-", "-", "-", note)
+                continue
             table.add_row(label, polygon.kind.value, f"{polygon.area:.4f}", _fmt(margin, "m"),
                           note)
         console.print(table)
+        if results.torque is not None:
+            for note in results.torque.notes:
+                console.print(f"torque-limited region: {note}", soft_wrap=True)
     if results.heights is not None:
         table = Table(title="Sections over CoM heights", box=None, pad_edge=False,
                       padding=(0, 1))

@@ -56,3 +56,14 @@ def test_bad_region_values_exit_2_with_one_line(run_cli, args, what):
     assert result.exit_code == 2
     assert what in result.stderr and len(result.stderr.strip().splitlines()) == 1
     assert "Traceback" not in result.output
+
+
+def test_an_unreachable_posture_leaves_the_static_results(run_cli):
+    """hand-on-wall with the CoM 30 cm toward the wall: the G1 cannot reach that posture; the
+    torque region is an error line, the static analysis and its exit status stand."""
+    result = run_cli("check", "hand_on_wall", "--json", "--no-robustness", "--com",
+                     "0.03,-0.3,0.66", "--torque-limits")
+    doc = json.loads(result.stdout)
+    assert result.exit_code == (0 if doc["feasible"] else 1)
+    assert "posture unreachable" in doc["torque_region"]["error"]
+    assert "vertices" not in doc["torque_region"]
