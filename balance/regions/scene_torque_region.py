@@ -83,6 +83,9 @@ def scene_torque_region(scene: Scene, *, robot: str | None = None, limit_fractio
     name = robot or scene.robot or DEFAULT_ROBOT
     profile = resolve_profile(name)
     model = RobotModel(profile)
+    gravity = model.model.gravity  # g(q) with the scene's gravity, as the stance has it
+    gravity.linear = np.asarray(scene.gravity, dtype=float)
+    model.model.gravity = gravity
     scale, com_target = 1.0, None
     if (scene.robot is None and robot is None and not scene.mass_from_robot
             and abs(scene.mass - model.mass) > 0.05 * model.mass):

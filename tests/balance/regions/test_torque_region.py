@@ -60,9 +60,12 @@ def test_lp_oracle_agrees_within_1mm(name: str) -> None:
         assert constrained_margin(result.stance, result.rows, outside) < 0.0
 
 
-def test_torque_rows_match_the_static_torques(wall) -> None:
-    """The rows are tau_max -+ tau(F): for random wrenches R F + tau(F) terms close (1e-9)."""
-    rng = np.random.default_rng(0)
+def test_static_torques_match_pinocchio_rnea_with_external_forces(wall) -> None:
+    """tau(F) = g_a - sum J_i,a^T S_i F_i equals Pinocchio's RNEA at (q, 0, 0) with F applied
+    as external forces on the contact frames' joints (an independent path), 1e-9 N·m; and the
+    rows are tau_max -+ tau(F)."""
+    import pinocchio as pin
+
     from balance.dynamics.robot_model import RobotModel
     from balance.posture.scene_posture import contact_frame_name
     from balance.robots import resolve_profile
@@ -71,9 +74,20 @@ def test_torque_rows_match_the_static_torques(wall) -> None:
     robot.update(wall.q)
     scene = load_scene_reference("hand_on_wall")
     frames = [contact_frame_name(c) for c in scene.contacts]
-    f = rng.normal(size=wall.rows.A.shape[1]) * 50.0
+    f = np.random.default_rng(0).normal(size=wall.rows.A.shape[1]) * 50.0
     tau = static_torques(robot, wall.stance, frames, f, held=wall.held)
-    n = tau.shape[0]
-    limits = robot.torque_limits
+    model, data = robot.model, robot.data
+    fext = [pin.Force.Zero() for _ in range(model.njoints)]
+    wrenches = [(c.position, f[6 * i:6 * i + 6]) for i, c in enumerate(wall.stance.contacts)]
+    wrenches += [(robot.frame_position(h), w) for h, w in wall.held.items()]
+    frame_of = dict(zip([c.name for c in wall.stance.contacts], frames, strict=True))
+    owners = [frame_of[c.name] for c in wall.stance.contacts] + list(wall.held)
+    for (point, w), frame in zip(wrenches, owners, strict=True):
+        joint = model.frames[robot.frame_id(frame)].parentJoint
+        at_origin = pin.Force(w[:3], w[3:] + np.cross(point, w[:3]))  # about the world origin
+        fext[joint] += data.oMi[joint].actInv(at_origin)
+    rnea = pin.rnea(model, data, wall.q, np.zeros(model.nv), np.zeros(model.nv), fext)
+    assert np.allclose(tau, rnea[6:], atol=1e-9)
+    n, limits = tau.shape[0], robot.torque_limits
     assert np.allclose(wall.rows.A[:n] @ f - wall.rows.b[:n], tau - limits, atol=1e-9)
     assert np.allclose(wall.rows.A[n:] @ f - wall.rows.b[n:], -tau - limits, atol=1e-9)
