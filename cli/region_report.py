@@ -76,13 +76,15 @@ def compute_regions(evaluation: SceneEvaluation, request: RegionRequest) -> Regi
         return results
     stance = scene_to_stance(evaluation.scene)
     ws = evaluation.wrench_set
+    source = "slice" if ws is not None else "walk"  # without P at hand, walk each corner
     if request.acceleration is not None:
         results.acceleration = acceleration_region(
             stance, request.acceleration, height=_height(evaluation, "--acceleration"),
-            wrench_set=ws)
+            wrench_set=ws, source=source)
     if request.box is not None:
         results.robust = robust_region(stance, request.box,
-                                       height=_height(evaluation, "--accel-box"), wrench_set=ws)
+                                       height=_height(evaluation, "--accel-box"), wrench_set=ws,
+                                       source=source)
     if request.heights is not None:
         z1, z2, n = request.heights
         if request.box is not None:

@@ -166,6 +166,7 @@ def acceleration_region(
     height: float,
     wrench_set: StanceWrenchSet | None = None,
     tolerances: Tolerances = DEFAULT_TOLERANCES,
+    source: str = "slice",
 ) -> SupportPolygon:
     """CoM (x, y) [m], world frame, balanced while the CoM accelerates at `acceleration`.
 
@@ -175,13 +176,21 @@ def acceleration_region(
         height: CoM height z [m], world frame (the torque of m a depends on it).
         wrench_set: the stance's P(A, b) if already built.
         tolerances: numerical thresholds.
+        source: ``"slice"`` (slice P) or ``"walk"`` (the span-LP walk, no P), as for
+            :func:`robust_region`.
 
     Returns:
         A :class:`SupportPolygon`, method ``"acceleration"``; ``extras`` holds
         ``"accelerations"`` (1, 3), ``"height"`` and the step timings.
     """
     acc = as_acceleration(acceleration)[None, :]
-    return _region(stance, acc, height, wrench_set, tolerances, "acceleration")
+    _check_source(source)
+    return _region(stance, acc, height, wrench_set, tolerances, "acceleration", source)
+
+
+def _check_source(source: str) -> None:
+    if source not in ("slice", "walk"):
+        raise InvalidInputError(f"source must be 'slice' or 'walk', got {source!r}")
 
 
 def robust_region(
@@ -205,6 +214,5 @@ def robust_region(
         to i + 1, the corner whose slice gives that edge, or None), ``"source"`` and the step
         timings.
     """
-    if source not in ("slice", "walk"):
-        raise InvalidInputError(f"source must be 'slice' or 'walk', got {source!r}")
+    _check_source(source)
     return _region(stance, box.corners(), height, wrench_set, tolerances, "robust", source)
