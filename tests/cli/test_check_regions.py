@@ -33,7 +33,11 @@ def test_region_keys_and_their_nesting(run_cli):
     robust = doc["robust_region"]
     assert 0.0 < robust["area"] < doc["support_polygon"]["area"]
     assert len(robust["binding_acceleration"]) == len(robust["vertices"])
-    assert [s["height"] for s in doc["height_region"]["sections"]] == [0.6, 0.8, 1.0]
+    heights = doc["height_region"]
+    assert [s["height"] for s in heights["sections"]] == [0.6, 0.8, 1.0]
+    assert heights["vertices_error"] is None and len(heights["vertices"]) >= 8
+    z = np.array(heights["vertices"])[:, 2]
+    assert z.min() == pytest.approx(0.6) and z.max() == pytest.approx(1.0)
     torque = doc["torque_region"]
     assert torque["robot"] == "g1" and len(torque["edges"]) == len(torque["vertices"])
     assert torque["area"] <= torque["static_area"] + 1e-9
