@@ -129,11 +129,18 @@ def polygon_figure(evaluation: SceneEvaluation, regions: object = None) -> Figur
     """Return the top-view figure of one evaluation (world x-y [m], equal aspect).
 
     `regions` (a :class:`cli.region_report.RegionResults`) adds the nested regions' outlines
-    (:mod:`cli.figures.regions_layer`).
+    (:mod:`cli.figures.regions_layer`) and, with heights, a 3-D view of the region over them
+    (:mod:`cli.figures.polytope_view`) on the right.
     """
-    figure = Figure(figsize=(6.0, 5.0), layout="constrained")
+    heights = getattr(regions, "heights", None)
+    figure = Figure(figsize=(11.0, 5.0) if heights is not None else (6.0, 5.0),
+                    layout="constrained")
     FigureCanvasAgg(figure)
-    ax = figure.add_subplot()
+    ax = figure.add_subplot(1, 2 if heights is not None else 1, 1)
+    if heights is not None:
+        from cli.figures.polytope_view import add_polytope_axes
+
+        add_polytope_axes(figure, heights, (1, 2, 2))
     _draw_polygon(ax, evaluation)
     if regions is not None:
         from cli.region_report import draw_region_layers

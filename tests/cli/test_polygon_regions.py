@@ -19,3 +19,18 @@ def test_polygon_figure_outlines_the_regions(run_cli, tmp_path):
         assert f"{label}" in svg
         assert f"{doc[key]['area']:.4f}" in svg
     assert "wrist_yaw" in svg  # the torque-limited edges name their joints
+
+
+def test_heights_add_the_sections_and_a_3d_view(run_cli, tmp_path):
+    """--heights: each section is outlined with its area and the 3-D view names its vertices."""
+    path = tmp_path / "heights.svg"
+    result = run_cli("polygon", "stairs_with_handrail", "-o", path, "--method", "ray_shooting",
+                     "--accel-box", "0.8", "--heights", "0.6:1.0:3")
+    assert result.exit_code == 0, result.output
+    svg = path.read_text()
+    doc = json.loads(run_cli("check", "stairs_with_handrail", "--json", "--no-robustness",
+                             "--method", "ray_shooting", "--accel-box", "0.8", "--heights",
+                             "0.6:1.0:3").stdout)
+    for section in doc["height_region"]["sections"]:
+        assert f"section z = {section['height']:.2f} m: {section['area']:.4f}" in svg
+    assert f"CoM region over heights: {len(doc['height_region']['vertices'])} vertices" in svg
