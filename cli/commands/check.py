@@ -6,19 +6,11 @@ from typing import Annotated
 
 import typer
 
+from cli import region_options as ro
 from cli.console import stdout_console
 from cli.exceptions import CliInputError
 from cli.exit_codes import exit_code_for
 from cli.json_output import emit_json, evaluation_to_json
-from cli.region_options import (
-    AccelBoxOption,
-    AccelerationOption,
-    HeightsOption,
-    TorqueFractionOption,
-    TorqueLimitsOption,
-    ZmpOption,
-    region_request,
-)
 from cli.region_report import compute_regions, print_regions, regions_to_json
 from cli.text_output import print_evaluation
 from feasibility.exceptions import InvalidInputError
@@ -73,12 +65,12 @@ def check(
     robustness: Annotated[
         bool, typer.Option("--robustness/--no-robustness", help="Solve the robustness SOCP.")
     ] = True,
-    acceleration: AccelerationOption = None,
-    accel_box: AccelBoxOption = None,
-    heights: HeightsOption = None,
-    zmp: ZmpOption = False,
-    torque_limits: TorqueLimitsOption = False,
-    torque_fraction: TorqueFractionOption = 1.0,
+    acceleration: ro.AccelerationOption = None,
+    accel_box: ro.AccelBoxOption = None,
+    heights: ro.HeightsOption = None,
+    zmp: ro.ZmpOption = False,
+    torque_limits: ro.TorqueLimitsOption = False,
+    torque_fraction: ro.TorqueFractionOption = 1.0,
 ) -> None:
     """Check a stance: contacts, wrench cone, support polygon, CoM margin, loads.
 
@@ -86,9 +78,9 @@ def check(
     status stays the static verdict's. Exit status: 0 feasible, 1 infeasible (or uncertain),
     2 bad input.
     """
-    request = region_request(acceleration=acceleration, accel_box=accel_box, heights=heights,
-                             zmp=zmp, torque_limits=torque_limits,
-                             torque_fraction=torque_fraction)
+    request = ro.region_request(acceleration=acceleration, accel_box=accel_box,
+                                heights=heights, zmp=zmp, torque_limits=torque_limits,
+                                torque_fraction=torque_fraction)
     options = AnalysisOptions(method=polygon_method(method), robustness=robustness)
     loaded = load_scene_reference(scene)
     if com is not None:

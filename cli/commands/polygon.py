@@ -7,20 +7,12 @@ from typing import Annotated
 
 import typer
 
+from cli import region_options as ro
 from cli.commands.check import MethodOption, parse_com, polygon_method
 from cli.console import print_note
 from cli.exit_codes import exit_code_for
 from cli.figures.polygon_figure import save_polygon_figure
 from cli.output_files import check_output_path
-from cli.region_options import (
-    AccelBoxOption,
-    AccelerationOption,
-    HeightsOption,
-    TorqueFractionOption,
-    TorqueLimitsOption,
-    ZmpOption,
-    region_request,
-)
 from cli.region_report import compute_regions
 from feasibility.support_polygon.polygon_method import PolygonMethod
 from scenes import load_scene_reference
@@ -41,12 +33,12 @@ def polygon(
     force: Annotated[
         bool, typer.Option("--force", help="Overwrite an existing output file.")
     ] = False,
-    acceleration: AccelerationOption = None,
-    accel_box: AccelBoxOption = None,
-    heights: HeightsOption = None,
-    zmp: ZmpOption = False,
-    torque_limits: TorqueLimitsOption = False,
-    torque_fraction: TorqueFractionOption = 1.0,
+    acceleration: ro.AccelerationOption = None,
+    accel_box: ro.AccelBoxOption = None,
+    heights: ro.HeightsOption = None,
+    zmp: ro.ZmpOption = False,
+    torque_limits: ro.TorqueLimitsOption = False,
+    torque_fraction: ro.TorqueFractionOption = 1.0,
 ) -> None:
     """Draw contacts, support polygon, CoM and margin, seen from above.
 
@@ -55,9 +47,9 @@ def polygon(
     `check`). Exit status: 0 feasible, 1 infeasible (the figure is written either way), 2 bad
     input.
     """
-    request = region_request(acceleration=acceleration, accel_box=accel_box, heights=heights,
-                             zmp=zmp, torque_limits=torque_limits,
-                             torque_fraction=torque_fraction)
+    request = ro.region_request(acceleration=acceleration, accel_box=accel_box,
+                                heights=heights, zmp=zmp, torque_limits=torque_limits,
+                                torque_fraction=torque_fraction)
     options = AnalysisOptions(method=polygon_method(method), robustness=False)
     loaded = load_scene_reference(scene)
     inputs = [Path(loaded.file)] if Path(loaded.file).exists() else []
