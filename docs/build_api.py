@@ -19,6 +19,7 @@ MODULES = (
     "feasibility.contacts",
     "feasibility.stance",
     "feasibility.support_polygon",
+    "feasibility.regions",
     "scenes",
     "scenes.contacts",
     "balance",

@@ -63,3 +63,15 @@ def test_report_validates_with_the_chosen_controller():
     outcome = run_scene_job(SceneJob("flat", "flat.yaml", {}, scene, settings))
     assert outcome.record["status"] == "ok", outcome.record
     assert "controller li-mpc-reduced (thesis 8.2)" in outcome.record["validation"]["notes"]
+
+
+def test_regions_add_their_keys_and_figure():
+    """--regions: the record's check has robust_region and torque_region, and regions.svg."""
+    scene = load_library_scene("flat_double_support")
+    settings = JobSettings(robustness=False, posture_image=False, regions=True)
+    outcome = run_scene_job(SceneJob("flat", "flat_double_support", {}, scene, settings))
+    assert outcome.record["status"] == "ok", outcome.record["error"]
+    check = outcome.record["check"]
+    assert check["robust_region"]["area"] < check["support_polygon"]["area"]
+    assert check["torque_region"]["robot"] == "g1"
+    assert b"<svg" in outcome.figures["regions.svg"]
