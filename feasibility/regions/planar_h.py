@@ -11,6 +11,8 @@ vertices within ``margin_band`` of their neighbours' segment merge.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from feasibility.polyhedra.h_polyhedron import HPolyhedron
@@ -29,7 +31,7 @@ slices of P leave rows of round-off size (1e-13 against 30) from facets on f_x, 
 
 
 def polygon_of_h2(h2: HPolyhedron, *, centre: np.ndarray, tol: float, method: str, start: float,
-                  extras: dict, box: float = CLIP_BOX_HALF_WIDTH) -> SupportPolygon:
+                  extras: dict[str, Any], box: float = CLIP_BOX_HALF_WIDTH) -> SupportPolygon:
     """Return the polygon of a 2-D H-form (world x-y [m]) clipped to the box around `centre`.
 
     Args:
@@ -64,7 +66,7 @@ def polygon_of_h2(h2: HPolyhedron, *, centre: np.ndarray, tol: float, method: st
                           extras=extras, ordered=True)
 
 
-def _empty(method: str, start: float, extras: dict) -> SupportPolygon:
+def _empty(method: str, start: float, extras: dict[str, Any]) -> SupportPolygon:
     import time
 
     return SupportPolygon(PolygonKind.EMPTY, np.zeros((0, 2)), method=method,

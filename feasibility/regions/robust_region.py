@@ -25,6 +25,7 @@ from __future__ import annotations
 import itertools
 import time
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -114,7 +115,7 @@ def walked_slices(stance: Stance, accelerations: np.ndarray, height: float,
     for k, acc in enumerate(accelerations):
         polygon = ray_shooting.compute(AcceleratedStance(stance, acc, height),
                                        tolerances=tolerances, closed_form=False)
-        if polygon.kind is not PolygonKind.BOUNDED:
+        if polygon.kind is not PolygonKind.BOUNDED or polygon.A is None or polygon.b is None:
             return None
         a_rows.append(polygon.A)
         b_rows.append(polygon.b)
@@ -128,14 +129,15 @@ def _region(stance: Stance, accelerations: np.ndarray, height: float,
     start = time.perf_counter()
     walked = (walked_slices(stance, accelerations, height, tolerances)
               if source == "walk" and wrench_set is None else None)
-    ws = None
     if walked is None:
         ws = wrench_set if wrench_set is not None else build_stance_wrench_set(
             stance, tolerances=tolerances)
-    built = time.perf_counter()
-    h2, owner = walked if walked is not None else stacked_slices(stance, ws, accelerations,
-                                                                 height)
-    extras: dict = {"accelerations": accelerations, "height": float(height),
+        built = time.perf_counter()
+        h2, owner = stacked_slices(stance, ws, accelerations, height)
+    else:
+        built = time.perf_counter()
+        h2, owner = walked
+    extras: dict[str, Any] = {"accelerations": accelerations, "height": float(height),
                     "source": "walk" if walked is not None else "slice"}
     polygon = polygon_of_h2(h2, centre=clip_box_centre(stance), tol=tolerances.margin_band,
                             method=method, start=start, extras=extras)

@@ -26,6 +26,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -34,7 +35,7 @@ from feasibility.exceptions import InvalidInputError, NumericalError
 from feasibility.lp import LpStatus, solve_lp
 from feasibility.regions.warm_lp import WarmLp
 from feasibility.stance.stance import Stance
-from feasibility.stance.wrench_distribution import build_contact_constraints
+from feasibility.stance.wrench_distribution import ContactConstraints, build_contact_constraints
 from feasibility.support_polygon.ray_shooting import (
     CLIP_BOX_HALF_WIDTH,
     clip_box_centre,
@@ -97,7 +98,8 @@ class ConstrainedRegion:
     lps: int
 
 
-def _scaled(stance: Stance, rows: WrenchRows, tolerances: Tolerances):
+def _scaled(stance: Stance, rows: WrenchRows, tolerances: Tolerances
+            ) -> tuple[ContactConstraints, np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None:
     """Contact and extra rows on F, each scaled to unit norm on (f, tau / L); and the rest."""
     cons = build_contact_constraints(stance)
     n6 = 6 * cons.n_contacts
@@ -116,8 +118,8 @@ def _scaled(stance: Stance, rows: WrenchRows, tolerances: Tolerances):
     return cons, a / norms[:, None], b / norms, extra, flat
 
 
-def _lifted_lp(stance: Stance, cons, a_ub: np.ndarray, b_ub: np.ndarray, centre: np.ndarray,
-               clip_box: float) -> WarmLp:
+def _lifted_lp(stance: Stance, cons: ContactConstraints, a_ub: np.ndarray, b_ub: np.ndarray,
+               centre: np.ndarray, clip_box: float) -> WarmLp:
     """The face-form LP on (F, c_xy): rows, then equalities, then G F - B c = w0; c in the box."""
     n6 = a_ub.shape[1]
     w0, b_mat = stance.required_contact_wrench_affine()
@@ -171,7 +173,7 @@ def constrained_region(
     lp = _lifted_lp(stance, cons, a_ub, b_ub, centre, clip_box)
     cost = np.zeros(n6 + 2)
 
-    def solve(direction: np.ndarray):
+    def solve(direction: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
         cost[n6:] = -direction
         return lp.solve(cost)
 
@@ -200,7 +202,7 @@ def constrained_region(
         return SupportShot(point=found[0][n6:].copy(), lo=angle, hi=angle, state=None)
 
     points, _ = shoot_polygon(support, tol=tolerances.margin_band)
-    extras: dict = {}
+    extras: dict[str, Any] = {}
     polygon = finish_polygon(points, tol=tolerances.margin_band, centre=centre, box=clip_box,
                              method=method, start=start, extras=extras)
     binding = []

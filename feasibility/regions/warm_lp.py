@@ -47,7 +47,7 @@ class WarmLp:
         lp.a_matrix_.start_ = sparse.indptr
         lp.a_matrix_.index_ = sparse.indices
         lp.a_matrix_.value_ = sparse.data
-        self._highs = highspy._Highs()  # the binding: highspy.Highs() prints a banner on stdout
+        self._highs = highspy._Highs()  # type: ignore[attr-defined]  # the binding: highspy.Highs() prints a banner on stdout
         self._highs.setOptionValue("output_flag", False)  # noqa: FBT003 (a C++ binding)
         # a new objective keeps the last basis primal feasible: primal simplex, no presolve
         self._highs.setOptionValue("presolve", "off")
