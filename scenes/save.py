@@ -110,11 +110,25 @@ def write_text_atomically(target: Path, text: str) -> None:
     write_bytes_atomically(target, text.encode("utf-8"))
 
 
+def _new_file_mode() -> int:
+    """0o666 less the process umask: the mode ``open()`` gives a new file."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("Umask:"):
+                return 0o666 & ~int(line.split()[1], 8)
+    except (OSError, ValueError):
+        pass
+    mask = os.umask(0o022)  # elsewhere: read it by setting it, and put it back at once
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
 def write_bytes_atomically(target: Path, data: bytes) -> None:
     """Write `data` to a temporary file beside `target`, then rename it over `target`.
 
     A reader never sees a half-written file and a failed write (a full disk) leaves nothing
-    behind. A new file gets mode 0644, a replaced one keeps its mode. A target that exists and
+    behind. A new file gets the mode ``open()`` would give it (0666 less the umask), a replaced
+    one keeps its mode. A target that exists and
     is a character device or a FIFO (``/dev/null``, ``/dev/stdout``, a pipe) is written
     directly, never replaced by a regular file.
 
@@ -138,7 +152,7 @@ def write_bytes_atomically(target: Path, data: bytes) -> None:
         fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
         with os.fdopen(fd, "wb") as handle:
             handle.write(data)
-        os.chmod(tmp, stat.S_IMODE(mode) if mode is not None else 0o644)
+        os.chmod(tmp, stat.S_IMODE(mode) if mode is not None else _new_file_mode())
         os.replace(tmp, target)
     except OSError:
         if tmp is not None:

@@ -29,3 +29,24 @@ def test_write_is_atomic_and_leaves_no_temporary(tmp_path):
     write_text_output(target, "hello\n")
     assert target.read_text() == "hello\n"
     assert [p.name for p in tmp_path.iterdir()] == ["out.txt"]
+
+
+def test_atomic_writes_keep_modes_like_open(tmp_path):
+    """A new file gets open()'s mode (0666 less the umask), a replaced file keeps its own."""
+    import os
+    import stat
+
+    from cli.output_files import write_bytes_output
+
+    probe = tmp_path / "probe"
+    probe.write_bytes(b"")
+    new = tmp_path / "new.svg"
+    write_bytes_output(new, b"<svg/>")
+    assert stat.S_IMODE(new.stat().st_mode) == stat.S_IMODE(probe.stat().st_mode)
+    private = tmp_path / "private.svg"
+    private.write_bytes(b"old")
+    os.chmod(private, 0o600)
+    write_bytes_output(private, b"new")
+    assert private.read_bytes() == b"new"
+    assert stat.S_IMODE(private.stat().st_mode) == 0o600
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["new.svg", "private.svg", "probe"]
