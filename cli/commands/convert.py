@@ -79,6 +79,7 @@ def convert(
         raise CliInputError(str(file), str(exc)) from exc
     source = data.polyhedron
     _check_output_bound(file, source)
+    result: HPolyhedron | VPolyhedron
     try:
         if isinstance(source, HPolyhedron):
             result = h_to_v(source)

@@ -36,7 +36,7 @@ def _kill_with_parent() -> bool:
         libc = ctypes.CDLL(None, use_errno=True)
     except OSError:
         return False
-    return libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0) == 0
+    return bool(libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0) == 0)
 
 
 def bind_to_parent(parent_pid: int) -> None:
