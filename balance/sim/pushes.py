@@ -34,9 +34,9 @@ class Push:
     def __init__(self, body: str, *, start: float, duration: float,
                  force: npt.ArrayLike | None = None, impulse: npt.ArrayLike | None = None) -> None:
         if not 0.0 < duration < math.inf:
-            raise InvalidInputError(f"push duration must be > 0 and finite, got {duration}")
+            raise InvalidInputError(f"push duration must be a finite number > 0, got {duration}")
         if not 0.0 <= start < math.inf:
-            raise InvalidInputError(f"push start must be >= 0 and finite, got {start}")
+            raise InvalidInputError(f"push start must be a finite number >= 0, got {start}")
         if (force is None) == (impulse is None):
             raise InvalidInputError("a push needs exactly one of force and impulse")
         value = np.array(force if force is not None else impulse, dtype=float).reshape(-1)
