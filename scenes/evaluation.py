@@ -220,20 +220,20 @@ def _analyse(scene: Scene, options: AnalysisOptions, wrench_set: StanceWrenchSet
     robust_value, robust_status = None, "no com" if com is None else "skipped"
     loads: tuple[LoadCapacity, ...] = ()
     verdict: Verdict | None = None
-    checked = options.wrench_check and wrench_set is not None
+    checked = wrench_set if options.wrench_check else None
     if com is not None:
-        if checked:
+        if checked is not None:
             required = stance.required_contact_wrench(com)
             com_check = _timed(timings, "com", lambda: check_com_wrench(
-                wrench_set, required, tolerances=tolerances))
+                checked, required, tolerances=tolerances))
             verdict = com_check.verdict
         margin = com_margin(polygon, com, tolerances=tolerances)
         if options.robustness:
             robust_value, robust_status = _timed(timings, "robustness", lambda: robustness_at(
                 stance, com, tolerances=tolerances))
-        if checked and options.load_capacities:
+        if checked is not None and options.load_capacities:
             loads = _timed(timings, "loads", lambda: load_capacities(
-                wrench_set, stance, com, tolerances=tolerances))
+                checked, stance, com, tolerances=tolerances))
     else:
         verdict = Verdict.INFEASIBLE if polygon.empty else Verdict.FEASIBLE
     timings["total"] = time.perf_counter() - start

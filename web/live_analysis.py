@@ -64,7 +64,8 @@ class LiveAnalyzer:
     """
 
     def __init__(self, *, method: PolygonMethod | str = PolygonMethod.RAY_SHOOTING) -> None:
-        self.options = AnalysisOptions(method=method, robustness=False, load_capacities=False)
+        self.options = AnalysisOptions(method=PolygonMethod.parse(method), robustness=False,
+                                       load_capacities=False)
         self._wrench_sets: dict[tuple[SceneContact, ...], StanceWrenchSet] = {}
 
     @property

@@ -9,7 +9,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from feasibility.contacts import PointContact
-from scenes.contacts.scene_contact import SceneContact
+from scenes.contacts.scene_contact import ContactKind, SceneContact
 
 __all__ = ["PointSceneContact"]
 
@@ -18,7 +18,7 @@ __all__ = ["PointSceneContact"]
 class PointSceneContact(SceneContact):
     """A contact at the frame origin; friction 0 means a normal force only (3.44)."""
 
-    kind: ClassVar = "point"
+    kind: ClassVar[ContactKind] = "point"
     has_area: ClassVar[bool] = False
     geometry_keys: ClassVar[tuple[str, ...]] = ()
 

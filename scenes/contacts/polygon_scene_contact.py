@@ -10,7 +10,7 @@ import numpy as np
 
 from feasibility.contacts import PolygonContact
 from scenes.checks import polygon_problem
-from scenes.contacts.scene_contact import SceneContact
+from scenes.contacts.scene_contact import ContactKind, SceneContact
 
 __all__ = ["PolygonSceneContact"]
 
@@ -23,7 +23,7 @@ class PolygonSceneContact(SceneContact):
         vertices: ((x, y), ...) [m], contact frame, counter-clockwise seen from the normal.
     """
 
-    kind: ClassVar = "polygon"
+    kind: ClassVar[ContactKind] = "polygon"
     has_area: ClassVar[bool] = True
     geometry_keys: ClassVar[tuple[str, ...]] = ("vertices",)
 

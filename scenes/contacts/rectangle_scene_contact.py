@@ -11,7 +11,7 @@ import numpy as np
 
 from feasibility.contacts import RectangleContact
 from scenes.checks import fmt, fmt_list
-from scenes.contacts.scene_contact import SceneContact
+from scenes.contacts.scene_contact import ContactKind, SceneContact
 
 __all__ = ["DEFAULT_RECTANGLE_MODEL", "RectangleModel", "RectangleSceneContact",
            "extent_of_size", "size_problem"]
@@ -51,7 +51,7 @@ class RectangleSceneContact(SceneContact):
             pyramid at each corner, Caron et al. 2015); resolved from the default when loaded.
     """
 
-    kind: ClassVar = "rectangle"
+    kind: ClassVar[ContactKind] = "rectangle"
     has_area: ClassVar[bool] = True
     geometry_keys: ClassVar[tuple[str, ...]] = ("size", "extent", "model")
 
