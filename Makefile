@@ -4,7 +4,7 @@ VENV := .venv
 UV := $(shell command -v uv 2>/dev/null || echo $(HOME)/.local/bin/uv)
 export UV_PROJECT_ENVIRONMENT := $(VENV)
 
-.PHONY: setup test demo lint bench clean
+.PHONY: setup test demo lint bench docs clean
 
 $(VENV)/.synced: pyproject.toml uv.lock
 	@command -v uv >/dev/null 2>&1 || [ -x "$(UV)" ] || $(PYTHON) -m pip install --user --quiet uv
@@ -22,13 +22,15 @@ test: setup
 		sudo=$$([ "$$(id -u)" -eq 0 ] || echo sudo); \
 		$$sudo apt-get update && $$sudo apt-get install -y chromium; \
 	fi
+	$(VENV)/bin/ruff check feasibility scenes balance cli web tests bench
+	$(VENV)/bin/mypy
 	$(VENV)/bin/python -m pytest -q -p no:cacheprovider
 
 demo: setup
 	$(VENV)/bin/python -m cli.demo --report report
 
 lint: setup
-	$(VENV)/bin/ruff check feasibility scenes balance cli web tests
+	$(VENV)/bin/ruff check feasibility scenes balance cli web tests bench
 
 bench: setup
 	@if command -v dpkg >/dev/null 2>&1 && ! dpkg -s libcdd-dev libgmp-dev >/dev/null 2>&1; then \
@@ -37,6 +39,10 @@ bench: setup
 	fi
 	$(UV) sync --frozen --python $(PYTHON) --group bench
 	$(VENV)/bin/python bench/run_all.py
+
+# API reference pages from the docstrings (pdoc, offline): docs/api/index.html.
+docs: setup
+	$(VENV)/bin/python docs/build_api.py docs/api
 
 clean:
 	rm -rf $(VENV)

@@ -2,7 +2,7 @@
 
 Goals (issue 18, goal 1): P(A, b) (``build_stance_wrench_set``: force limits fmin > 0 and fmax
 included) within 2x the time of the contact wrench cone of the same contacts alone (the same
-call with fmin = 0 and no fmax), and within 50 ms for 4 contacts; ``evaluate_scene`` with its
+call with fmin = 0 and no fmax), and within 50 ms for 4 contacts; ``analyse`` with its
 default method (the whole `check` analysis: P(A, b), polygon, (3.51) check, robustness SOCP,
 loads) within 1.5x the time of the ray-shooting polygon plus P(A, b). Inputs: every library
 scene and seeded random 1-8 contact stances (rectangles with fmin > 0 and fmax, points,
@@ -89,7 +89,7 @@ def _inputs():
 
 def run(*, rounds: int = 3) -> list[dict]:
     """One row per input: times [ms] of the cone, P(A, b), ray shooting and the default path."""
-    from scenes.evaluation import evaluate_scene
+    from scenes.evaluation import AnalysisOptions, analyse
 
     rows = []
     for label, stance, cone_stance, scene in _inputs():
@@ -99,7 +99,7 @@ def run(*, rounds: int = 3) -> list[dict]:
             row["P"] = _best(lambda s=stance: build_stance_wrench_set(s), rounds)
             row["ray"] = _best(lambda s=stance: compute_support_polygon(s), rounds)
             if scene is not None:
-                row["default"] = _best(lambda s=scene: evaluate_scene(s), rounds)
+                row["default"] = _best(lambda s=scene: analyse(s, AnalysisOptions()), rounds)
         except Exception as exc:  # noqa: BLE001 (a benchmark row records any failure)
             row["error"] = f"{type(exc).__name__}: {exc}"
         rows.append(row)
@@ -109,7 +109,7 @@ def run(*, rounds: int = 3) -> list[dict]:
 def report(rows: list[dict]) -> str:
     """The table: times [ms] and the two ratios of goal 1."""
     lines = ["P(A, b) and check's default path (min over rounds, ms; P/cone = P(A, b) over the "
-             "cone of the same contacts without force limits; default/(ray+P) = evaluate_scene "
+             "cone of the same contacts without force limits; default/(ray+P) = analyse "
              "over ray shooting + P(A, b))",
              f"{'input':26s} {'n':>2s} {'cone':>8s} {'P(A,b)':>8s} {'P/cone':>7s} {'ray':>7s} "
              f"{'default':>8s} {'def/(ray+P)':>11s}"]

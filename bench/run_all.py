@@ -18,6 +18,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from bench import (  # noqa: E402
     bench_cwc_conversion,
     bench_pipeline,
+    bench_regions,
     bench_report,
     bench_small_polyhedra,
     bench_startup,
@@ -62,6 +63,9 @@ def main() -> None:
         print("goal polygon: not measured (pypoman missing)")
     print()
     print(bench_web_update.report(bench_web_update.run()))
+    print()
+    torque, notes = bench_regions.run_torque()
+    print(bench_regions.report(torque, notes, bench_regions.run_robust()))
     print()
     small, skip = bench_small_polyhedra.run()
     print(bench_small_polyhedra.report(small, skip))

@@ -2,28 +2,40 @@
 
 from __future__ import annotations
 
-import enum
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
+from cli import region_options as ro
 from cli.exceptions import CliInputError
 
+if TYPE_CHECKING:
+    from feasibility.support_polygon.polygon_method import PolygonMethod
 
-class Method(enum.StrEnum):
-    """Support polygon methods as named on the command line."""
+DEFAULT_METHOD = "ray_shooting"
+"""The default ``--method`` of check, polygon and report (docs/support-polygon.md)."""
 
-    SLICE = "slice"
-    BRETL = "bretl"
-    LP = "lp"
+MethodOption = Annotated[str, typer.Option(
+    "--method", metavar="slice|ray_shooting|lp",
+    help="Support polygon method: ray_shooting (Bretl & Lall, the default; the old name bretl "
+         "is still accepted), slice (the thesis pipeline, the cross-check) or lp (the "
+         "reference).")]
+"""The ``--method`` option of check, polygon and report: the library's own spelling."""
 
 
-_LIBRARY_METHOD = {Method.SLICE: "slice", Method.BRETL: "ray_shooting", Method.LP: "lp"}
+def polygon_method(text: str) -> PolygonMethod:
+    """Parse ``--method`` (:meth:`PolygonMethod.parse`: ``bretl`` is an alias of ray_shooting).
 
+    Raises:
+        CliInputError: no method has that name.
+    """
+    from feasibility.exceptions import InvalidInputError
+    from feasibility.support_polygon.polygon_method import PolygonMethod
 
-def library_method(method: Method) -> str:
-    """The feasibility library's name of a command-line method (bretl -> ray_shooting)."""
-    return _LIBRARY_METHOD[method]
+    try:
+        return PolygonMethod.parse(text)
+    except InvalidInputError as exc:
+        raise CliInputError("--method", str(exc).removeprefix("method ")) from exc
 
 
 def parse_com(text: str) -> tuple[float, float, float]:
@@ -49,31 +61,44 @@ def check(
         str | None,
         typer.Option("--com", help="CoM X,Y,Z [m] to evaluate instead of the scene's."),
     ] = None,
-    method: Annotated[
-        Method, typer.Option("--method", help="Support polygon method (bretl = ray shooting).")
-    ] = Method.BRETL,
+    method: MethodOption = DEFAULT_METHOD,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
     robustness: Annotated[
         bool, typer.Option("--robustness/--no-robustness", help="Solve the robustness SOCP.")
     ] = True,
+    acceleration: ro.AccelerationOption = None,
+    accel_box: ro.AccelBoxOption = None,
+    heights: ro.HeightsOption = None,
+    zmp: ro.ZmpOption = False,
+    torque_limits: ro.TorqueLimitsOption = False,
+    torque_fraction: ro.TorqueFractionOption = 1.0,
 ) -> None:
     """Check a stance: contacts, wrench cone, support polygon, CoM margin, loads.
 
-    Exit status: 0 feasible, 1 infeasible (or uncertain), 2 bad input.
+    The region options add regions beyond the static polygon (docs/regions.md); the exit
+    status stays the static verdict's. Exit status: 0 feasible, 1 infeasible (or uncertain),
+    2 bad input.
     """
     from cli.console import stdout_console
     from cli.exit_codes import exit_code_for
     from cli.json_output import emit_json, evaluation_to_json
+    from cli.region_report import compute_regions, print_regions, regions_to_json
     from cli.text_output import print_evaluation
     from scenes import load_scene_reference
-    from scenes.evaluation import evaluate_scene
+    from scenes.evaluation import AnalysisOptions, analyse
 
+    request = ro.region_request(acceleration=acceleration, accel_box=accel_box,
+                                heights=heights, zmp=zmp, torque_limits=torque_limits,
+                                torque_fraction=torque_fraction)
+    options = AnalysisOptions(method=polygon_method(method), robustness=robustness)
     loaded = load_scene_reference(scene)
     if com is not None:
         loaded = loaded.with_com(parse_com(com))
-    evaluation = evaluate_scene(loaded, method=library_method(method), robustness=robustness)
+    evaluation = analyse(loaded, options)
+    regions = compute_regions(evaluation, request)
     if as_json:
-        emit_json(evaluation_to_json(evaluation))
+        emit_json({**evaluation_to_json(evaluation), **regions_to_json(regions)})
     else:
         print_evaluation(stdout_console(), evaluation)
+        print_regions(stdout_console(), regions)
     raise typer.Exit(int(exit_code_for(evaluation.verdict)))

@@ -7,22 +7,49 @@ GPL or native dependency. Nothing is written over the input; an existing ``-o`` 
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from cli.exceptions import CliInputError
 
+if TYPE_CHECKING:
+    from feasibility.polyhedra import HPolyhedron, VPolyhedron
+
+MAX_OUTPUT_ROWS = 10**9
+"""Largest upper bound on the output's rows that convert attempts (the 8-cross polytope of
+cddlib's examples: 1.7e8; the 200-cube: 8.3e81)."""
+
+
+MAX_INPUT_BYTES = 100 * 1024 * 1024
+"""Largest cddlib file read [bytes]."""
+
 
 def _read(path: Path) -> str:
+    from feasibility.exceptions import InvalidInputError
+    from scenes.input_limits import read_text_file
+
     try:
-        return path.read_text(encoding="utf-8")
-    except FileNotFoundError as exc:
-        raise CliInputError(str(path), "file not found") from exc
-    except IsADirectoryError as exc:
-        raise CliInputError(str(path), "is a directory, not a cddlib file") from exc
-    except (OSError, UnicodeDecodeError) as exc:
-        raise CliInputError(str(path), f"cannot be read: {exc}") from exc
+        return read_text_file(path, max_bytes=MAX_INPUT_BYTES, what="cddlib file")
+    except InvalidInputError as exc:
+        raise CliInputError(str(path), str(exc)) from None
+
+
+def _check_output_bound(file: Path, source: HPolyhedron | VPolyhedron) -> None:
+    """Refuse a conversion whose output may exceed :data:`MAX_OUTPUT_ROWS` rows (McMullen)."""
+    from feasibility.polyhedra import HPolyhedron
+    from feasibility.polyhedra.upper_bound import max_generators
+
+    if isinstance(source, HPolyhedron):
+        rows, what = source.A.shape[0] + 2 * source.A_eq.shape[0], "inequalities"
+    else:
+        rows = source.vertices.shape[0] + source.rays.shape[0] + 2 * source.lines.shape[0]
+        what = "generators"
+    bound = max_generators(rows, source.dim)
+    if bound > MAX_OUTPUT_ROWS:
+        raise CliInputError(str(file), f"the output may have up to {bound:.3g} rows (upper "
+                            f"bound theorem for {rows} {what} in dimension {source.dim}); "
+                            f"convert refuses inputs whose bound exceeds {MAX_OUTPUT_ROWS:.0e}")
 
 
 def convert(
@@ -59,14 +86,19 @@ def convert(
     except PolyhedronError as exc:
         raise CliInputError(str(file), str(exc)) from exc
     source = data.polyhedron
-    if isinstance(source, HPolyhedron):
-        result = h_to_v(source)
-        empty = result.is_empty
-        kind = "V-representation"
-    else:
-        result = v_to_h(source, cdd_convention=not canonical)
-        empty = source.is_empty
-        kind = "H-representation"
+    _check_output_bound(file, source)
+    result: HPolyhedron | VPolyhedron
+    try:
+        if isinstance(source, HPolyhedron):
+            result = h_to_v(source)
+            empty = result.is_empty
+            kind = "V-representation"
+        else:
+            result = v_to_h(source, cdd_convention=not canonical)
+            empty = source.is_empty
+            kind = "H-representation"
+    except PolyhedronError as exc:
+        raise CliInputError(str(file), f"cannot be converted: {exc}") from exc
     if canonical:
         result = canonical_layout(result)
     comment = f"{kind} of {file.name}, computed by stancelab convert (double description)"

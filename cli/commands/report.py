@@ -15,7 +15,8 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from cli.commands.check import Method, library_method
+from cli.commands.check import DEFAULT_METHOD, MethodOption, polygon_method
+from cli.exceptions import CliInputError, Interrupted
 
 if TYPE_CHECKING:
     from cli.report.batch import BatchOptions, BatchResult
@@ -58,6 +59,7 @@ def run_with_progress(scenes: list[str], options: BatchOptions) -> BatchResult:
 
     Raises:
         CliInputError: see :func:`cli.report.batch.run_batch`.
+        Interrupted: Ctrl-C (the workers are stopped first).
     """
     from rich.progress import (
         BarColumn,
@@ -69,25 +71,33 @@ def run_with_progress(scenes: list[str], options: BatchOptions) -> BatchResult:
     )
 
     from cli.console import print_note, stderr_console
-    from cli.report.batch import check_output_folder, run_batch
+    from cli.report.batch import check_output_folder, expand_arguments, run_batch
     from cli.report.executors import check_executor_options
 
     check_output_folder(options.output)
+    expand_arguments(scenes, output=options.output)  # an input inside the folder: refused now
     check_executor_options(options.executor, workers=options.workers,
                            scheduler=options.scheduler)
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
                TimeElapsedColumn(), TextColumn("left"), TimeRemainingColumn())
+    finished = [0]
     with Progress(*columns, console=stderr_console(), transient=False) as progress:
         task = progress.add_task("scenes", total=None)
 
         def on_progress(done: int, total: int, record: dict[str, Any]) -> None:
+            finished[0] = done
             progress.update(task, completed=done, total=total)
             for label, key in (("failed", "error"), ("validation failed", "validation_error")):
                 if record.get(key):
                     progress.console.print(f"{label}: {record[key]}", soft_wrap=True,
                                            markup=False, highlight=False)
 
-        result = run_batch(scenes, options, on_progress=on_progress)
+        try:
+            result = run_batch(scenes, options, on_progress=on_progress)
+        except KeyboardInterrupt:
+            raise Interrupted(f"interrupted after {finished[0]} scenes; the workers are "
+                              f"stopped, finished scenes are kept in {options.output}: rerun "
+                              "the same command to resume") from None
     print_note(f"wrote {options.output / 'results.json'} and {options.output / 'results.csv'}")
     return result
 
@@ -102,6 +112,9 @@ def report(
         "prediction versus physics).")] = False,
     duration: Annotated[float, typer.Option(
         "--duration", help="Simulated time of each validation [s].")] = 5.0,
+    controller: Annotated[str, typer.Option(
+        "--controller", help="Balancing controller of the validations: mcb, li-mpc, "
+        "li-mpc-reduced or lipm-mpc (docs/controllers.md).")] = "mcb",
     workers: Annotated[int | None, typer.Option(
         "--workers", help="Scenes run in parallel (default: the CPU count).")] = None,
     executor: Annotated[Executor, typer.Option(
@@ -110,26 +123,34 @@ def report(
     scheduler: Annotated[str | None, typer.Option(
         "--scheduler", help="Dask scheduler address (default: a local cluster of --workers "
         "processes).")] = None,
-    method: Annotated[Method, typer.Option(
-        "--method", help="Support polygon method (bretl = ray shooting).")] = Method.BRETL,
+    method: MethodOption = DEFAULT_METHOD,
     robustness: Annotated[bool, typer.Option(
         "--robustness/--no-robustness", help="Solve the robustness SOCP.")] = True,
     images: Annotated[bool, typer.Option(
         "--images/--no-images", help="Render the 3D posture image (MuJoCo, EGL).")] = True,
     cache: Annotated[bool, typer.Option(
         "--cache/--no-cache", help="Reuse results of unchanged scenes.")] = True,
+    regions: Annotated[bool, typer.Option(
+        "--regions/--no-regions", help="Add the robust (|a| <= 1 m/s^2) and torque-limited "
+        "regions and their nested-regions figure.")] = False,
 ) -> None:
     """Analyse many scenes into a static HTML report with results.json and results.csv.
 
-    Exit status: 0 all scenes done, 1 some scene failed, 2 bad input.
+    Exit status: 0 all scenes done, 1 some scene failed, 2 bad input, 130 interrupted (rerun
+    to resume).
     """
+    from balance.validate import MAX_DURATION  # lazily: the simulator stack is heavy
     from cli.console import stdout_console
     from cli.exit_codes import ExitCode
     from cli.report.batch import BatchOptions
     from cli.report.scene_job import JobSettings
 
-    settings = JobSettings(method=library_method(method), robustness=robustness,
-                           validate=validate, duration=duration, posture_image=images)
+    if not 0.0 < duration <= MAX_DURATION:
+        raise CliInputError("--duration", f"must be > 0 and at most {MAX_DURATION:g} s, got "
+                            f"{duration}")
+    settings = JobSettings(method=polygon_method(method), robustness=robustness,
+                           validate=validate, duration=duration, posture_image=images,
+                           controller=controller, regions=regions)
     options = BatchOptions(output=output, settings=settings,
                            workers=_default_workers() if workers is None else workers,
                            executor=executor.value, scheduler=scheduler, use_cache=cache)

@@ -10,7 +10,7 @@ import numpy as np
 
 from feasibility.contacts import PolygonContact
 from scenes.checks import polygon_problem
-from scenes.contacts.scene_contact import SceneContact
+from scenes.contacts.scene_contact import ContactKind, SceneContact
 
 __all__ = ["PolygonSceneContact"]
 
@@ -23,7 +23,7 @@ class PolygonSceneContact(SceneContact):
         vertices: ((x, y), ...) [m], contact frame, counter-clockwise seen from the normal.
     """
 
-    kind: ClassVar = "polygon"
+    kind: ClassVar[ContactKind] = "polygon"
     has_area: ClassVar[bool] = True
     geometry_keys: ClassVar[tuple[str, ...]] = ("vertices",)
 
@@ -33,7 +33,7 @@ class PolygonSceneContact(SceneContact):
         """The vertices [m], contact frame, shape (k, 2), counter-clockwise."""
         return np.array(self.vertices, dtype=float)
 
-    def to_contact(self) -> PolygonContact:
+    def _build_contact(self) -> PolygonContact:
         """The feasibility :class:`PolygonContact` (see :meth:`SceneContact.to_contact`)."""
         return PolygonContact(self.name, self.transform_contact_to_world, vertices=self.vertices,
                               **self._common_contact_arguments())

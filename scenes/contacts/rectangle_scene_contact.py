@@ -11,7 +11,7 @@ import numpy as np
 
 from feasibility.contacts import RectangleContact
 from scenes.checks import fmt, fmt_list
-from scenes.contacts.scene_contact import SceneContact
+from scenes.contacts.scene_contact import ContactKind, SceneContact
 
 __all__ = ["DEFAULT_RECTANGLE_MODEL", "RectangleModel", "RectangleSceneContact",
            "extent_of_size", "size_problem"]
@@ -51,7 +51,7 @@ class RectangleSceneContact(SceneContact):
             pyramid at each corner, Caron et al. 2015); resolved from the default when loaded.
     """
 
-    kind: ClassVar = "rectangle"
+    kind: ClassVar[ContactKind] = "rectangle"
     has_area: ClassVar[bool] = True
     geometry_keys: ClassVar[tuple[str, ...]] = ("size", "extent", "model")
 
@@ -89,7 +89,7 @@ class RectangleSceneContact(SceneContact):
         (x0, x1), (y0, y1) = self.extent_x, self.extent_y
         return np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], dtype=float)
 
-    def to_contact(self) -> RectangleContact:
+    def _build_contact(self) -> RectangleContact:
         """The feasibility :class:`RectangleContact` (see :meth:`SceneContact.to_contact`)."""
         return RectangleContact(self.name, self.transform_contact_to_world,
                                 extent_x=self.extent_x, extent_y=self.extent_y, model=self.model,
