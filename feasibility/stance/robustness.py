@@ -33,7 +33,6 @@ import enum
 import time
 from dataclasses import dataclass
 
-import clarabel
 import numpy as np
 import numpy.typing as npt
 
@@ -169,6 +168,8 @@ def _solve_socp(*, basis: list[np.ndarray], mu: np.ndarray, total: np.ndarray,
     A x + s = b with s in (zero cone: equilibrium, 6 rows) x (nonnegative cone: fmin, fmax
     rows) x (one 3-D second-order cone per force point: s = (mu f_n - rho sqrt(1 + mu^2), f_t)).
     """
+    import clarabel  # loaded by the first robustness query: `import feasibility` loads no solver
+
     k = mu.shape[0]
     n = 3 * k + 1
     normal_rows = per_contact @ basis[2]
