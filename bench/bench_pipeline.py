@@ -23,6 +23,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from bench.goals import goal_line  # noqa: E402
 from bench.scenes import INNER4  # noqa: E402
 from feasibility.contacts import PointContact, PolygonContact, RectangleContact  # noqa: E402
 from feasibility.spatial import Transform  # noqa: E402
@@ -133,18 +134,16 @@ def goal_lines(rows: list[dict]) -> list[str]:
     paths = [r["default"] / (r["ray"] + r["P"]) for r in ok if "default" in r]
     failed = len(rows) - len(ok)
     return [
-        f"goal P(A, b) <= {RATIO_GOAL}x the cone alone: worst {max(ratios):.2f}x, median "
-        f"{float(np.median(ratios)):.2f}x over {len(ok)} stances ({failed} failed): "
-        f"{'MET' if max(ratios) <= RATIO_GOAL and not failed else 'MISSED'}",
-        f"goal P(A, b) <= {FOUR_CONTACT_MS:.0f} ms for 4 contacts: worst {max(four):.1f} ms: "
-        f"{'MET' if max(four) <= FOUR_CONTACT_MS else 'MISSED'}",
-        f"goal check's default path <= {DEFAULT_PATH_GOAL}x ray shooting + P(A, b): worst "
-        f"{max(paths):.2f}x on the library: "
-        f"{'MET' if max(paths) <= DEFAULT_PATH_GOAL else 'MISSED'}",
+        goal_line(f"P(A, b) <= {RATIO_GOAL}x the cone alone: worst {max(ratios):.2f}x, median "
+                  f"{float(np.median(ratios)):.2f}x over {len(ok)} stances ({failed} failed)",
+                  met=max(ratios) <= RATIO_GOAL and not failed),
+        goal_line(f"P(A, b) <= {FOUR_CONTACT_MS:.0f} ms for 4 contacts: worst {max(four):.1f} ms",
+                  met=max(four) <= FOUR_CONTACT_MS),
+        goal_line(f"check's default path <= {DEFAULT_PATH_GOAL}x ray shooting + P(A, b): worst "
+                  f"{max(paths):.2f}x on the library", met=max(paths) <= DEFAULT_PATH_GOAL),
     ]
 
 
 if __name__ == "__main__":
     table = run()
-    print(report(table))
-    print("\n".join(goal_lines(table)))
+    print(report(table), *goal_lines(table), sep="\n")

@@ -21,6 +21,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from bench import peers  # noqa: E402
+from bench.goals import goal_line  # noqa: E402
 from feasibility.polyhedra import HPolyhedron, VPolyhedron, h_to_v, v_to_h  # noqa: E402
 
 GOAL = 2.0
@@ -89,13 +90,12 @@ def goal_lines(rows: list[dict]) -> list[str]:
     if not rows:
         return ["goal small polyhedra: not measured (pycddlib missing)"]
     worst = max(rows, key=lambda r: r["ratio"])
-    return [f"goal small polyhedra, ours/cdd <= {GOAL} on d-cubes and cross-polytopes "
+    text = (f"small polyhedra, ours/cdd <= {GOAL} on d-cubes and cross-polytopes "
             f"3-{max(r['dim'] for r in rows)}-D: worst {worst['ratio']:.1f} ({worst['family']} "
-            f"{worst['direction']} {worst['dim']}-D): "
-            f"{'MET' if worst['ratio'] <= GOAL else 'MISSED'}"]
+            f"{worst['direction']} {worst['dim']}-D)")
+    return [goal_line(text, met=worst["ratio"] <= GOAL)]
 
 
 if __name__ == "__main__":
     table, skip = run()
-    print(report(table, skip))
-    print("\n".join(goal_lines(table)))
+    print(report(table, skip), *goal_lines(table), sep="\n")

@@ -22,13 +22,16 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+
+from bench.goals import goal_line  # noqa: E402
+
 BIN = Path(sys.executable).parent
 HELP_GOAL_S = 0.3
 CHECK_GOAL_S = 1.0
 
 
 def _library_names() -> list[str]:
-    sys.path.insert(0, str(REPO))
     from scenes import list_library
 
     return [entry.name for entry in list_library()]
@@ -88,17 +91,15 @@ def goal_lines(rows: list[dict]) -> list[str]:
     checks = [r for r in rows if r["command"].startswith("stancelab check")]
     worst = max(checks, key=lambda r: r["wall"])
     base = next(r for r in rows if r["command"] == "python -c pass")
-    return [
-        f"goal start-up, `stancelab --help` < {HELP_GOAL_S} s: {help_row['wall']:.2f} s wall "
-        f"({help_row['cpu']:.2f} s CPU; `python -c pass` {base['wall']:.2f} s): "
-        f"{'MET' if help_row['wall'] < HELP_GOAL_S else 'MISSED'}",
-        f"goal start-up, `stancelab check SCENE` < {CHECK_GOAL_S} s on {len(checks)} library "
-        f"scenes: worst {worst['wall']:.2f} s wall ({worst['command'].split()[-1]}; "
-        f"{worst['cpu']:.2f} s CPU): {'MET' if worst['wall'] < CHECK_GOAL_S else 'MISSED'}",
-    ]
+    help_text = (f"start-up, `stancelab --help` < {HELP_GOAL_S} s: {help_row['wall']:.2f} s "
+                 f"wall ({help_row['cpu']:.2f} s CPU; `python -c pass` {base['wall']:.2f} s)")
+    check_text = (f"start-up, `stancelab check SCENE` < {CHECK_GOAL_S} s on {len(checks)} "
+                  f"library scenes: worst {worst['wall']:.2f} s wall "
+                  f"({worst['command'].split()[-1]}; {worst['cpu']:.2f} s CPU)")
+    return [goal_line(help_text, met=help_row["wall"] < HELP_GOAL_S),
+            goal_line(check_text, met=worst["wall"] < CHECK_GOAL_S)]
 
 
 if __name__ == "__main__":
     table = run()
-    print(report(table))
-    print("\n".join(goal_lines(table)))
+    print(report(table), *goal_lines(table), sep="\n")
