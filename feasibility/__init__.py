@@ -39,7 +39,6 @@ from feasibility.exceptions import (
 from feasibility.lazy_exports import lazy_exports
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 from feasibility.verdict import Verdict
-from feasibility.version import __version__
 
 _LAZY = {
     "ExternalLoad": "feasibility.stance.stance",
@@ -54,6 +53,7 @@ _LAZY = {
     "SupportPolygon": "feasibility.support_polygon.support_polygon",
     "Transform": "feasibility.spatial",
     "VPolyhedron": "feasibility.polyhedra.v_polyhedron",
+    "__version__": "feasibility.version",  # reads the package metadata: not for `--help`
     "build_stance_wrench_set": "feasibility.stance.wrench_set",
     "check_com_wrench": "feasibility.stance.com_wrench_check",
     "com_margin": "feasibility.support_polygon.margins",
