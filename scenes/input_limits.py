@@ -36,7 +36,7 @@ LIMITS = {
     "loads": 64,
     "vertices": 32,
     "edges": 32,
-    "generators": 512,
+    "generators": 256,
 }
 """Counts: contacts, loads, vertices of one polygon, edges of one friction pyramid, and the
 friction-pyramid generators of the whole stance (sum over contacts of points x edges, with 4
