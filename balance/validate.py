@@ -33,6 +33,8 @@ from balance.control.mcb_controller import (
     McbOptions,
     SupportTask,
 )
+from balance.control.mpc_setup import ComStep, locked_inertia_controller
+from balance.controller_names import CONTROLLERS
 from balance.dynamics.robot_model import RobotModel
 from balance.posture.scene_posture import contact_frame_name, solve_scene_posture
 from balance.robots import resolve_profile
@@ -48,6 +50,9 @@ from scenes.scene import Scene
 
 __all__ = ["Outcome", "PreparedRun", "ValidationReport", "ValidationSettings",
            "clip_to_robot_sole", "prepare_validation", "robot_scene", "validate_scene"]
+
+MAX_DURATION = 3600.0
+"""Longest validation [s] of simulated time (an hour; the default is 5 s)."""
 
 DEFAULT_ROBOT = "g1"
 
@@ -94,6 +99,10 @@ class ValidationSettings:
         schedule: schedule(t, controller) before each step (moving set points).
         sole_margin: the controller's rectangle contacts are shrunk by this [m] on each side
             (CoP kept off the sole's edge; see the module docstring).
+        controller: "mcb" (6.1), "li-mpc" (8.2, the locked-inertia cQP-MPC),
+            "li-mpc-reduced" (8.2.2, later steps' resultant in P(A, b)) or "lipm-mpc" (8.1, the
+            LIPM MPC with a momentum observer on position-actuated legs); docs/controllers.md.
+        com_step: a step in the CoM set point (the MPCs preview it over their horizon).
     """
 
     duration: float = 5.0
@@ -110,10 +119,16 @@ class ValidationSettings:
     timestep: float = 0.001
     sole_margin: float = 0.005
     schedule: Callable[[float, McbController], None] | None = field(default=None, compare=False)
+    controller: str = "mcb"
+    com_step: ComStep | None = None
 
     def __post_init__(self) -> None:
-        if not self.duration > 0.0:
-            raise InvalidInputError(f"duration must be > 0, got {self.duration}")
+        if self.controller not in CONTROLLERS:
+            raise InvalidInputError(f"--controller must be one of {', '.join(CONTROLLERS)}, got "
+                                    f"{self.controller!r}")
+        if not 0.0 < self.duration <= MAX_DURATION:
+            raise InvalidInputError(f"duration must be > 0 and at most {MAX_DURATION:g} s "
+                                    f"(simulated), got {self.duration}")
         if not 0.0 < self.timestep <= 0.01:
             raise InvalidInputError(f"timestep must be in (0, 0.01] s, got {self.timestep}")
         if not 0.0 <= self.sole_margin < 0.05:
@@ -129,6 +144,8 @@ class PreparedRun:
         posture_residuals: task -> residual of the initial posture.
         notes: decisions taken for this scene (scaling, held loads).
         load_pushes: constant forces standing for held loads that are not a carried mass.
+        contacts: the feasibility contacts the controller constrains (clipped, sole margin
+            applied): the reduced MPC's P(A, b).
     """
 
     scene: Scene
@@ -139,6 +156,7 @@ class PreparedRun:
     posture_residuals: Mapping[str, float]
     notes: tuple[str, ...]
     load_pushes: tuple[Push, ...] = ()
+    contacts: tuple = ()
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -251,18 +269,34 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         raise InvalidInputError(f"soft contacts {sorted(unknown)} are not contacts of the scene")
     world = build_world(scene, profile, posture.qpos, frame_of=frame_of, soft=soft,
                         attached=attached, timestep=settings.timestep)
-    supports = [SupportTask.from_contact(_effective_contact(c, profile, notes,
-                                                            settings.sole_margin),
-                                         frame_of[c.name])
-                for c in scene.contacts]
+    effective = [_effective_contact(c, profile, notes, settings.sole_margin)
+                 for c in scene.contacts]
+    supports = [SupportTask.from_contact(contact, frame_of[c.name])
+                for contact, c in zip(effective, scene.contacts, strict=True)]
     gains = settings.gains or profile.gains
     controller = McbController(robot, supports=supports, interactions=interactions,
                                com_target=robot.com(), base_rotation_target=robot.base_rotation(),
                                joint_targets=posture.q[7:],
                                options=McbOptions(gains=gains, gravity=gravity))
-    return PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
-                       controller=controller, posture_residuals=posture.residuals,
-                       notes=tuple(notes), load_pushes=tuple(pushes))
+    if settings.controller in ("li-mpc", "li-mpc-reduced"):
+        preview = (settings.com_step.preview(controller.com_target)
+                   if settings.com_step is not None else None)
+        controller = locked_inertia_controller(  # type: ignore[assignment]
+            controller, effective, reduced=settings.controller == "li-mpc-reduced",
+            com_preview=preview, gravity=gravity, timestep=settings.timestep)
+        notes.append(f"controller {settings.controller} (thesis 8.2)")
+    if settings.controller == "lipm-mpc":
+        notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos")
+    prepared = PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
+                           controller=controller, posture_residuals=posture.residuals,
+                           notes=tuple(notes), load_pushes=tuple(pushes),
+                           contacts=tuple(effective))
+    if settings.controller == "lipm-mpc":
+        from balance.control.lipm_validation import lipm_validation_controller
+
+        lipm_world, lipm = lipm_validation_controller(prepared, controller)
+        prepared = dataclasses.replace(prepared, world=lipm_world, controller=lipm)
+    return prepared
 
 
 def _sole_frame(contact, profile: RobotProfile):
@@ -357,8 +391,11 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
         if push.body not in {prepared.world.model.body(i).name
                              for i in range(prepared.world.model.nbody)}:
             raise InvalidInputError(f"push body {push.body!r} is not a body of the robot")
+    schedule = settings.schedule
+    if settings.com_step is not None and settings.controller in ("mcb", "lipm-mpc"):
+        schedule = _step_schedule(settings.com_step, prepared.controller, schedule)
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
-                     pushes=pushes, schedule=settings.schedule)
+                     pushes=pushes, schedule=schedule)
     metrics = compute_metrics(trajectory, settle=settings.settle,
                               fall_distance=settings.fall_distance)
     notes = list(prepared.notes)
@@ -369,3 +406,16 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                             posture_residuals=dict(prepared.posture_residuals),
                             notes=tuple(notes), trajectory=trajectory,
                             model=prepared.world.model)
+
+
+def _step_schedule(step: ComStep, controller: McbController,
+                   inner: Callable[[float, McbController], None] | None):
+    """Return schedule(t, controller) applying `step` to the MCB's set point (then `inner`)."""
+    target = step.preview(controller.com_target)
+
+    def schedule(t: float, ctl: McbController) -> None:
+        ctl.set_com_target(target(t))
+        if inner is not None:
+            inner(t, ctl)
+
+    return schedule

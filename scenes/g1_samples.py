@@ -23,7 +23,7 @@ SOLE_X = (-0.05, 0.12)
 SOLE_Y = (-0.025, 0.025)
 
 
-def feet(*, fmin: float = 0.0, friction: float = 0.7) -> tuple[SceneContact, SceneContact]:
+def feet(*, fmin: float = 0.0, friction: float = 0.7) -> tuple[SceneContact, ...]:
     """Both feet flat on the ground at y = +-0.1 m."""
     return tuple(RectangleSceneContact(name=f"{side}_foot", link=f"{side}_foot",
                                        position=(0.0, y, 0.0), extent_x=SOLE_X, extent_y=SOLE_Y,
@@ -58,3 +58,19 @@ def lift_box_scene() -> Scene:
                  mass=G1_MASS, com=(0.0, 0.0, 0.66), robot="g1",
                  loads=(SceneLoad(name="box", point=(0.3, 0.0, 0.8),
                                   wrench=(0.0, 0.0, -box, 0.0, 0.0, 0.0)),))
+
+
+def hands_on_front_wall_scene() -> Scene:
+    """8.2.2 (TORO in front of a wall), G1 scale.
+
+    Feet (fmin 50 N scaled) and the backs of both hands as frictionless point contacts (3.44)
+    on a wall 30 cm in front (normal -x), 85 cm up, fmin 0.
+    """
+    hands = tuple(PointSceneContact(name=f"{side}_hand", link=f"{side}_hand",
+                                    position=(0.30, sign * 0.2, 0.85),
+                                    rpy=(0.0, -math.pi / 2, 0.0), friction=0.0,
+                                    pyramid=DEFAULT_PYRAMID, fmin=0.0)
+                  for side, sign in (("left", 1.0), ("right", -1.0)))
+    return Scene(name="g1-hands-on-front-wall",
+                 contacts=(*feet(fmin=50.0 * SCALE, friction=0.5657), *hands),
+                 mass=G1_MASS, com=(0.0, 0.0, 0.66), robot="g1")

@@ -125,12 +125,27 @@ def _stance_box(evaluation: SceneEvaluation, pad: float = 0.5) -> tuple[np.ndarr
     return stacked.min(axis=0) - pad, stacked.max(axis=0) + pad
 
 
-def polygon_figure(evaluation: SceneEvaluation) -> Figure:
-    """Return the top-view figure of one evaluation (world x-y [m], equal aspect)."""
-    figure = Figure(figsize=(6.0, 5.0), layout="constrained")
+def polygon_figure(evaluation: SceneEvaluation, regions: object = None) -> Figure:
+    """Return the top-view figure of one evaluation (world x-y [m], equal aspect).
+
+    `regions` (a :class:`cli.region_report.RegionResults`) adds the nested regions' outlines
+    (:mod:`cli.figures.regions_layer`) and, with heights, a 3-D view of the region over them
+    (:mod:`cli.figures.polytope_view`) on the right.
+    """
+    heights = getattr(regions, "heights", None)
+    figure = Figure(figsize=(11.0, 5.0) if heights is not None else (6.0, 5.0),
+                    layout="constrained")
     FigureCanvasAgg(figure)
-    ax = figure.add_subplot()
+    ax = figure.add_subplot(1, 2 if heights is not None else 1, 1)
+    if heights is not None:
+        from cli.figures.polytope_view import add_polytope_axes
+
+        add_polytope_axes(figure, heights, (1, 2, 2))
     _draw_polygon(ax, evaluation)
+    if regions is not None:
+        from cli.region_report import draw_region_layers
+
+        draw_region_layers(ax, regions)
     _draw_contacts(ax, evaluation)
     _draw_loads(ax, evaluation)
     _draw_com(ax, evaluation)
@@ -151,13 +166,15 @@ def polygon_figure(evaluation: SceneEvaluation) -> Figure:
     return figure
 
 
-def save_polygon_figure(evaluation: SceneEvaluation, path: Path) -> None:
+def save_polygon_figure(evaluation: SceneEvaluation, path: Path, regions: object = None) -> None:
     """Write the figure to `path` atomically; the format follows the suffix (.svg or .png).
+
+    `regions` as for :func:`polygon_figure`.
 
     Raises:
         CliInputError: the file cannot be written (a full disk): nothing is left behind.
     """
-    figure = polygon_figure(evaluation)
+    figure = polygon_figure(evaluation, regions)
     kind = path.suffix.lower().lstrip(".") or "svg"  # a device such as /dev/stdout
     metadata = {"Date": None} if kind == "svg" else None
     buffer = io.BytesIO()

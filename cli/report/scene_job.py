@@ -15,6 +15,7 @@ import traceback
 from dataclasses import dataclass, field
 from typing import Any
 
+from balance.controller_names import CONTROLLERS
 from cli.report.tables import json_ready
 from feasibility.exceptions import InvalidInputError, StancelabError
 from feasibility.support_polygon.polygon_method import PolygonMethod
@@ -37,7 +38,10 @@ class JobSettings:
         robustness: solve the force-robustness SOCP.
         validate: run the MuJoCo validation (balance.validate.validate_scene).
         duration: simulated time of a validation [s].
+        controller: the balancing controller of the validation (docs/controllers.md).
         posture_image: render the 3D posture image (MuJoCo, EGL).
+        regions: add the robust region (|a_k| <= ``REPORT_ACCEL_BOX``, at the CoM) and the
+            torque-limited region to the record and draw them in "regions.svg".
     """
 
     method: PolygonMethod = PolygonMethod.SLICE
@@ -45,11 +49,16 @@ class JobSettings:
     validate: bool = False
     duration: float = 5.0
     posture_image: bool = True
+    controller: str = "mcb"
+    regions: bool = False
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "method", PolygonMethod.parse(self.method))
         if not self.duration > 0.0:
             raise InvalidInputError(f"duration must be > 0 s, got {self.duration}")
+        if self.controller not in CONTROLLERS:
+            raise InvalidInputError(f"--controller must be one of {', '.join(CONTROLLERS)}, "
+                                    f"got {self.controller!r}")
 
 
 @dataclass(frozen=True)
@@ -154,11 +163,34 @@ def _run(job: SceneJob) -> SceneOutcome:
     record = _base_record(job.id, job.file, job.scene.name, job.parameters)
     record["check"] = evaluation_to_json(evaluation)
     figures = {"polygon.svg": _svg_bytes(polygon_figure(evaluation))}
+    if settings.regions:
+        _regions(evaluation, record, figures)
     if settings.posture_image:
         _posture_image(job.scene, figures, record["notes"])
     if settings.validate:
         _validation(job, evaluation, record, figures)
     return SceneOutcome(record, figures)
+
+
+REPORT_ACCEL_BOX = 1.0
+"""Half-width [m/s^2] of the CoM acceleration box of a report's robust region."""
+
+
+def _regions(evaluation: Any, record: dict[str, Any], figures: dict[str, bytes]) -> None:
+    """Robust and torque-limited regions into the record's check and "regions.svg"."""
+    from cli.figures.polygon_figure import polygon_figure
+    from cli.region_options import RegionRequest
+    from cli.region_report import compute_regions, regions_to_json
+    from feasibility.regions import AccelerationBox
+
+    box = AccelerationBox.cube(REPORT_ACCEL_BOX) if evaluation.com is not None else None
+    try:
+        regions = compute_regions(evaluation, RegionRequest(box=box, torque_limits=True))
+    except StancelabError as exc:
+        record["notes"].append(f"no torque-limited region: {exc}")
+        regions = compute_regions(evaluation, RegionRequest(box=box))
+    record["check"].update(regions_to_json(regions))
+    figures["regions.svg"] = _svg_bytes(polygon_figure(evaluation, regions))
 
 
 def _svg_bytes(figure: Any) -> bytes:
@@ -187,8 +219,8 @@ def _validation(job: SceneJob, evaluation: Any, record: dict[str, Any],
     from cli.report.margin_plot import margin_plot_png
 
     try:
-        report = validate_scene(job.scene,
-                                settings=ValidationSettings(duration=job.settings.duration))
+        report = validate_scene(job.scene, settings=ValidationSettings(
+            duration=job.settings.duration, controller=job.settings.controller))
     except StancelabError as exc:
         record["validation_error"] = " ".join(str(exc).split())
         return
