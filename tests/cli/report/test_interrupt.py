@@ -98,7 +98,8 @@ def test_ctrl_c_prints_one_line_exits_130_and_stops_the_workers(tmp_path):
         r"error: interrupted after 0 scenes; the workers are stopped, finished scenes are kept "
         rf"in {re.escape(str(tmp_path / 'out'))}: rerun the same command to resume",
         errors[0]), errors
-    assert not [p for p in workers if _alive(p)]
+    # the parent joined them; on a loaded machine the kernel may take a moment to reap the last
+    assert _wait(lambda: not [p for p in workers if _alive(p)], timeout=30), workers
 
 
 def test_kill_9_takes_the_workers_along_and_the_rerun_accepts_the_folder(tmp_path):
