@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import enum
 from collections.abc import Sequence
+from typing import Any
 from dataclasses import dataclass
 
 import highspy
@@ -75,7 +76,7 @@ _HIGHS_STATUS = {
 }
 
 
-Bounds = list[tuple[float | None, float | None]] | tuple[float | None, float | None]
+Bounds = Sequence[tuple[float | None, float | None]] | tuple[float | None, float | None]
 
 
 def _column_bounds(bounds: Bounds, n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -151,7 +152,7 @@ def solve_lp(
 
 
 def _solved_highs(c: np.ndarray, a: np.ndarray, row_lower: np.ndarray, row_upper: np.ndarray,
-                  col_lower: np.ndarray, col_upper: np.ndarray) -> highspy._Highs:
+                  col_lower: np.ndarray, col_upper: np.ndarray) -> Any:
     """Pass the LP to a fresh, silent HiGHS (dual simplex, as linprog) and run it."""
     csc = dense_to_csc(a)
     lp = highspy.HighsLp()
@@ -162,7 +163,7 @@ def _solved_highs(c: np.ndarray, a: np.ndarray, row_lower: np.ndarray, row_upper
     lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = lp.num_col_, lp.num_row_
     lp.a_matrix_.start_, lp.a_matrix_.index_ = csc.indptr, csc.indices
     lp.a_matrix_.value_ = csc.data
-    highs = highspy._Highs()  # the bare solver: highspy.Highs adds callbacks we do not use
+    highs = highspy._Highs()  # type: ignore[attr-defined]  # the bare solver: highspy.Highs adds callbacks we do not use
     highs.setOptionValue("output_flag", False)  # noqa: FBT003 (a positional-only binding)
     highs.setOptionValue("simplex_strategy", 1)  # dual simplex, as scipy's linprog asks
     if highs.passModel(lp) == highspy.HighsStatus.kError:
