@@ -40,13 +40,13 @@ _CAMERA = {"type": "ViewerCameraMessage", "wxyz": [1.0, 0.0, 0.0, 0.0],
 
 
 @contextlib.contextmanager
-def _tab(port: int):
+def _tab(app):
     import msgspec
     import viser
     from websockets.sync.client import connect
 
-    with connect(f"ws://127.0.0.1:{port}", subprotocols=[f"viser-v{viser.__version__}"],
-                 max_size=None) as ws:
+    with connect(app.websocket_url, subprotocols=[f"viser-v{viser.__version__}"],
+                 origin=app.origin, max_size=None) as ws:
         ws.send(msgspec.msgpack.encode(_CAMERA))
         yield ws
 
@@ -84,10 +84,10 @@ def _pure(scene, moves) -> dict[str, float]:
 
 def _through_session(name: str, moves, *, robustness: bool) -> dict[str, float]:
     settings = ServerSettings(port=0, robustness=robustness, show_robot=False,
-                              light_graphics=True)
+                              graphics="light")
     app = start_app(name, settings=settings)
     try:
-        with _tab(app.port):
+        with _tab(app):
             (session,) = app.wait_for_sessions(1)
             samples = []
             for index, edit in enumerate(moves):

@@ -7,6 +7,12 @@ interrupted.
 
 from __future__ import annotations
 
+import asyncio
+import contextlib
+import errno
+import io
+import logging
+import socket
 import sys
 import threading
 import time
@@ -14,8 +20,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TextIO
 
+from feasibility.exceptions import InvalidInputError
 from scenes import load_scene_reference
 from scenes.scene import Scene
+from web.camera import frame_scene
+from web.files import save_folder
+from web.guard import POLICY_VIOLATION, ConnectionGuard, OneLineLogs, app_url, new_token
 from web.robot_meshes import RobotMeshCache
 from web.session import Session
 from web.settings import ServerSettings
@@ -30,11 +40,13 @@ class AppContext:
     Attributes:
         settings: the server settings.
         scene: the scene each new tab starts from.
+        folder: the one folder Load and Save as use.
         meshes: robot meshes, loaded once.
     """
 
     settings: ServerSettings
     scene: Scene
+    folder: Path
     meshes: RobotMeshCache = field(default_factory=RobotMeshCache)
 
 
@@ -49,23 +61,62 @@ class WebApp:
     def __init__(self, scene: Scene, *, settings: ServerSettings) -> None:
         import viser
 
-        self.context = AppContext(settings, scene)
-        self.server = viser.ViserServer(host=settings.host, port=settings.port, verbose=False)
+        self.context = AppContext(settings, scene, save_folder(scene, settings.save_dir))
+        self.token = new_token()
+        if settings.exact_port and settings.port != 0:
+            _check_port_free(settings.host, settings.port)
+        self._quiet = OneLineLogs()
+        for name in _NOISY_LOGGERS:
+            logging.getLogger(name).addFilter(self._quiet)
+        with contextlib.redirect_stdout(io.StringIO()):  # Viser's banner has no token
+            self.server = viser.ViserServer(host=settings.host, port=settings.port,
+                                            verbose=False)
+        self._websock = self.server._websock_server  # noqa: SLF001 - the admission hook
+        self.guard = ConnectionGuard(self.token, settings.host, self.port)
+        self._websock.on_client_connect(self._admit)
+        if settings.exact_port and settings.port not in (0, self.port):
+            self.stop()
+            raise InvalidInputError(_busy(settings.port))
         self.server.gui.configure_theme(control_width="large", dark_mode=False,
                                          show_share_button=False)
         if settings.light_graphics:
             self.server.scene.configure_default_lights(enabled=True, cast_shadow=False)
             self.server.scene.configure_environment_map(None)
             self.server.scene.add_light_ambient("/ambient", intensity=1.5)
-        self.server.initial_camera.position = (1.0, -1.35, 0.95)
-        self.server.initial_camera.look_at = (0.05, 0.0, 0.42)
+        position, look_at = frame_scene(scene)
+        self.server.initial_camera.position = position
+        self.server.initial_camera.look_at = look_at
         self._sessions: dict[int, Session] = {}
         self._lock = threading.Lock()
         self.errors: list[str] = []
+        self.refused: list[str] = []
         self.server.on_client_connect(self._connect)
         self.server.on_client_disconnect(self._disconnect)
 
+    def _refusal(self, client_id: int) -> str | None:
+        connection = self._websock._live_connections.get(client_id)  # noqa: SLF001
+        if connection is None or connection.request is None:
+            return "no request"
+        return self.guard.refusal(connection.request.path, connection.request.headers)
+
+    async def _admit(self, conn: Any) -> None:
+        """First connect callback of every socket: close a refused one before it gets data."""
+        reason = self._refusal(conn.client_id)
+        if reason is not None:
+            connection = self._websock._live_connections.get(conn.client_id)  # noqa: SLF001
+            self.refused.append(reason)
+            if connection is not None:
+                await connection.close(POLICY_VIOLATION, "forbidden")
+
     def _connect(self, client: Any) -> None:
+        reason = self._refusal(client.client_id)
+        if reason is not None:  # a socket that raced the admission hook at start-up
+            self.refused.append(reason)
+            connection = self._websock._live_connections.get(client.client_id)  # noqa: SLF001
+            loop = self._websock._background_event_loop  # noqa: SLF001
+            if connection is not None and loop is not None:
+                asyncio.run_coroutine_threadsafe(connection.close(POLICY_VIOLATION), loop)
+            return
         try:
             session = Session(client, self.context)
         except Exception as exc:  # a session that cannot start must not take the server down
@@ -87,8 +138,18 @@ class WebApp:
 
     @property
     def url(self) -> str:
-        """The address to open in a browser."""
-        return f"http://{self.context.settings.host}:{self.port}"
+        """The address to open in a browser (the page, with the per-launch token)."""
+        return app_url(self.context.settings.host, self.port, self.token)
+
+    @property
+    def websocket_url(self) -> str:
+        """The websocket address a tab connects to (with the token)."""
+        return self.url.partition("?websocket=")[2]
+
+    @property
+    def origin(self) -> str:
+        """The page's origin, the one the websocket accepts."""
+        return self.url.partition("/?")[0]
 
     @property
     def sessions(self) -> dict[int, Session]:
@@ -112,6 +173,29 @@ class WebApp:
         for session in self.sessions.values():
             session.close()
         self.server.stop()
+        for name in _NOISY_LOGGERS:
+            logging.getLogger(name).removeFilter(self._quiet)
+
+
+_NOISY_LOGGERS = ("websockets.server", "websockets", "asyncio")
+
+
+def _busy(port: int) -> str:
+    return (f"port {port} is in use (another stancelab web?); choose another with --port, "
+            "or --port 0 for any free port")
+
+
+def _check_port_free(host: str, port: int) -> None:
+    """Raise InvalidInputError when `port` cannot be bound on `host` (Viser would take another)."""
+    family = socket.AF_INET6 if ":" in host else socket.AF_INET
+    with socket.socket(family, socket.SOCK_STREAM) as probe:
+        probe.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        try:
+            probe.bind((host, port))
+        except OSError as exc:
+            if exc.errno == errno.EADDRINUSE:
+                raise InvalidInputError(_busy(port)) from exc
+            raise InvalidInputError(f"cannot listen on {host}:{port}: {exc.strerror}") from exc
 
 
 def start_app(scene: Scene | str | Path, *, settings: ServerSettings) -> WebApp:
@@ -129,21 +213,23 @@ def start_app(scene: Scene | str | Path, *, settings: ServerSettings) -> WebApp:
 
 
 def run_app(scene_path: str | Path, *, settings: ServerSettings,
-            out: TextIO | None = None) -> None:
+            out: TextIO | None = None, stop: threading.Event | None = None) -> None:
     """Serve the app until interrupted (Ctrl-C), printing the URL first.
 
     Args:
         scene_path: scene file or built-in scene name the tabs start from.
         settings: server settings (127.0.0.1 by default).
         out: where the URL line goes (stderr by default).
+        stop: set it to stop serving (the command sets it on SIGTERM).
     """
+    stop = stop or threading.Event()
     app = start_app(scene_path, settings=settings)
     stream = out or sys.stderr
-    print(f"stancelab web: {app.context.scene.name} at {app.url} (Ctrl-C stops)",  # noqa: T201
-          file=stream, flush=True)
+    print(f"stancelab web: {app.context.scene.name} at {app.url} (Ctrl-C stops)\n"  # noqa: T201
+          f"stancelab web: Load and Save as use {app.context.folder}", file=stream, flush=True)
     try:
-        while True:
-            time.sleep(0.5)
+        while not stop.wait(0.5):
+            pass
     except KeyboardInterrupt:
         pass
     finally:

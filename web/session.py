@@ -78,7 +78,8 @@ class Session:
         self.validation_panel = ValidationPanel(client.gui, on_solve=self.solve_posture,
                                                 on_validate=self.validate,
                                                 pose=self.view.set_robot_pose)
-        self.files_panel = FilesPanel(client.gui, self.scene, on_load=self.load_scene,
+        self.files_panel = FilesPanel(client.gui, self.scene, app.folder,
+                                      on_load=self.load_scene,
                                       current=lambda: self.scene, notify=self.notify)
         self._sync_gizmos(self.scene)
         self.view.draw(self.scene)

@@ -10,6 +10,7 @@ from feasibility.exceptions import InvalidInputError
 __all__ = ["ServerSettings"]
 
 LivePolygonMethod = Literal["ray_shooting", "slice", "lp"]
+Graphics = Literal["auto", "light", "full"]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -23,8 +24,13 @@ class ServerSettings:
         robustness: also solve the force-robustness SOCP after each edit (in the background).
         show_robot: draw the robot's meshes (loading a model takes about a second).
         validation_duration: simulated time [s] of a "Validate" run.
-        light_graphics: no shadows and no environment map (for software WebGL, e.g. tests
-            in headless chromium, where each frame otherwise takes about a second).
+        graphics: "light" (no shadows, no environment map: for software WebGL, where each
+            full frame takes about a second), "full", or "auto" (light unless the browser
+            draws a probe frame fast enough for full graphics).
+        save_dir: the one folder Load and Save as may use (None: the scene's folder, or the
+            working directory for a built-in scene).
+        exact_port: fail when `port` is busy instead of binding another (the command does;
+            port 0 always takes any free port).
     """
 
     host: str = "127.0.0.1"
@@ -33,7 +39,14 @@ class ServerSettings:
     robustness: bool = True
     show_robot: bool = True
     validation_duration: float = 2.0
-    light_graphics: bool = False
+    graphics: Graphics = "auto"
+    save_dir: str | None = None
+    exact_port: bool = True
+
+    @property
+    def light_graphics(self) -> bool:
+        """True when the page starts with light graphics ("light" or "auto")."""
+        return self.graphics != "full"
 
     def __post_init__(self) -> None:
         if not 0 <= self.port <= 65535:
@@ -41,6 +54,9 @@ class ServerSettings:
         if self.live_method not in ("ray_shooting", "slice", "lp"):
             raise InvalidInputError(
                 f"live_method must be one of lp, ray_shooting, slice, got {self.live_method!r}")
+        if self.graphics not in ("auto", "light", "full"):
+            raise InvalidInputError(
+                f"graphics must be one of auto, full, light, got {self.graphics!r}")
         if not self.validation_duration > 0:
             raise InvalidInputError(
                 f"validation_duration must be > 0 [s], got {self.validation_duration}")

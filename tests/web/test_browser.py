@@ -38,7 +38,7 @@ def browser():
 
 @pytest.fixture()
 def app():
-    settings = ServerSettings(port=0, show_robot=False, robustness=False, light_graphics=True,
+    settings = ServerSettings(port=0, show_robot=False, robustness=False, graphics="light",
                               validation_duration=0.4)
     server = start_app("flat_double_support", settings=settings)
     yield server

@@ -37,8 +37,8 @@ _CAMERA = {"type": "ViewerCameraMessage", "wxyz": [1.0, 0.0, 0.0, 0.0],
 @contextlib.contextmanager
 def _tab(app):
     """A minimal browser tab: Viser counts a client as connected after its first camera message."""
-    with connect(f"ws://127.0.0.1:{app.port}", subprotocols=[f"viser-v{viser.__version__}"],
-                 open_timeout=10, max_size=None) as ws:
+    with connect(app.websocket_url, subprotocols=[f"viser-v{viser.__version__}"],
+                 origin=app.origin, open_timeout=10, max_size=None) as ws:
         ws.send(msgspec.msgpack.encode(_CAMERA))
         yield ws
 
@@ -60,7 +60,9 @@ def test_server_uses_loopback_free_port_and_frees_it() -> None:
     try:
         port = app.port
         assert port > 0
-        assert app.url == f"http://127.0.0.1:{port}"
+        assert app.url == (f"http://127.0.0.1:{port}/?websocket=ws://127.0.0.1:{port}/"
+                           f"{app.token}")
+        assert len(app.token) >= 40
         assert not _port_is_free(port)
     finally:
         app.stop()
