@@ -18,6 +18,7 @@ from feasibility.exceptions import StancelabError
 from scenes.exceptions import SceneError
 from scenes.scene import Scene, SceneContact, SceneLoad
 from scenes.to_stance import scene_to_stance
+from web.robot_switch import switch_robot
 
 __all__ = [
     "AddContact",
@@ -146,7 +147,11 @@ class RemoveLoad:
 
 @dataclass(frozen=True)
 class SetRobot:
-    """Choose the robot: a built-in name, a model path, or None for no robot."""
+    """Choose the robot: a built-in name, a model path, or None for no robot.
+
+    Contact links are re-mapped to the new robot's frames (:func:`web.robot_switch.switch_robot`)
+    or the edit is refused; the mass follows the robot unless the user set it.
+    """
 
     robot: str | None
 
@@ -252,7 +257,7 @@ def _apply(scene: Scene, edit: Edit) -> Scene:  # noqa: PLR0911 - one branch per
         return dataclasses.replace(scene, loads=tuple(ld for ld in scene.loads
                                                       if ld.name != edit.name))
     if isinstance(edit, SetRobot):
-        return dataclasses.replace(scene, robot=edit.robot or None)
+        return switch_robot(scene, edit.robot or None)
     raise SceneError("<edit>", "", f"unknown edit {type(edit).__name__}")
 
 

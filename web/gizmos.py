@@ -17,6 +17,7 @@ from web.edits import MoveContact
 
 __all__ = [
     "GIZMO_SCALE",
+    "add_com_gizmo",
     "add_contact_gizmo",
     "contact_node",
     "contact_quat_wxyz",
@@ -92,5 +93,33 @@ def add_contact_gizmo(scene_api: Any, contact: SceneContact,
             return
         phase = str(getattr(event, "phase", "update"))
         on_move(gizmo_edit(name, event.target.position, event.target.wxyz), phase)
+
+    return handle
+
+
+def add_com_gizmo(scene_api: Any, com: Any,
+                  on_move: Callable[[tuple[float, float, float], str], None]) -> Any:
+    """Add the translation-only gizmo of the CoM (at the origin and hidden without a CoM).
+
+    Args:
+        scene_api: a Viser scene API (``client.scene``).
+        com: the CoM [m], world frame, or None.
+        on_move: called with the new CoM [m] (world) and the drag phase on every user drag.
+
+    Returns:
+        The ``TransformControlsHandle`` (its position is the CoM).
+    """
+    handle = scene_api.add_transform_controls("/com_gizmo", scale=0.18, disable_rotations=True,
+                                              depth_test=False, visible=com is not None)
+    if com is not None:
+        handle.position = np.array(com, dtype=float)
+
+    @handle.on_update
+    def _(event: Any) -> None:
+        if event.client is None:
+            return
+        pos = np.asarray(event.target.position, dtype=float).ravel()
+        on_move((float(pos[0]), float(pos[1]), float(pos[2])),
+                str(getattr(event, "phase", "update")))
 
     return handle

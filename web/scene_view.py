@@ -104,7 +104,7 @@ class SceneView:
         points = np.array([[ld.point, np.add(ld.point, LOAD_ARROW_SCALE *
                                              np.array(ld.wrench[:3]))] for ld in scene.loads])
         self._loads.points = points.astype(np.float32)
-        self._loads.colors = np.tile(np.array(_LOAD_COLOR, np.uint8), (points.shape[0], 2, 1))
+        self._loads.colors = np.array(_LOAD_COLOR, np.uint8)  # one colour for every arrow
         self._loads.visible = True
 
     def draw(self, scene: Scene) -> None:

@@ -18,14 +18,17 @@ from typing import TYPE_CHECKING, Any
 
 from feasibility.exceptions import StancelabError
 from scenes.scene import Scene
-from web.edits import Edit, EditRejected, MoveContact, apply_edit
+from web.edits import Edit, EditRejected, MoveContact, SetCom, apply_edit
 from web.files import FilesPanel
-from web.gizmos import add_contact_gizmo, set_gizmo_pose
+from web.force_view import ForceView, contact_forces, forces_markdown
+from web.gizmos import add_com_gizmo, add_contact_gizmo, set_gizmo_pose
+from web.history import EditHistory
 from web.live_analysis import LiveAnalysis, LiveAnalyzer
 from web.panels.cone_slice_panel import ConeSlicePanel
 from web.panels.contact_panel import ContactPanel
 from web.panels.stance_panel import StancePanel
 from web.panels.validation_panel import ValidationPanel, report_markdown
+from web.plausibility import plausibility_warnings
 from web.polygon_view import PolygonView
 from web.robot_actions import ActionFailed, solve_posture_qpos
 from web.scene_view import SceneView
@@ -70,8 +73,13 @@ class Session:
         self._moving = False
         self._drag_ended = False
         self._gizmos: dict[str, Any] = {}
+        self.history = EditHistory()
+        self._in_drag = False
+        self.forces: Any = None
         self.view = SceneView(client.scene, poses=app.meshes.poses)
         self.polygon_view = PolygonView(client.scene)
+        self.force_view = ForceView(client.scene)
+        self.com_gizmo = add_com_gizmo(client.scene, self.scene.com, self.on_com_gizmo)
         self.stance_panel = StancePanel(client.gui, self)
         self.contact_panel = ContactPanel(client.gui, self)
         self.slice_panel = ConeSlicePanel(client.gui, client.scene, self.request_slice)
@@ -113,15 +121,22 @@ class Session:
                              "scene is kept", edit)
                 return False
             robot_changed = edited.robot != self.scene.robot
-            self._accept(edited, analysis, redraw=not isinstance(edit, MoveContact), live=live)
+            if not self._in_drag:
+                self.history.record(self.scene)
+            self._in_drag = live
+            self._accept(edited, analysis, redraw=not isinstance(edit, MoveContact | SetCom),
+                         live=live)
         if robot_changed:
             self._background.submit(self._load_robot, edited.robot)
         return True
 
     def _reject(self, message: str, edit: Edit) -> None:
         self.notify(message, error=True)
+        self._in_drag = False
         if isinstance(edit, MoveContact) and edit.name in self._gizmos:
             set_gizmo_pose(self._gizmos[edit.name], self.scene.contact(edit.name))
+        if isinstance(edit, SetCom) and self.scene.com is not None:
+            self.com_gizmo.position = self.scene.com
         self.contact_panel.refresh(self.scene)
         self.stance_panel.refresh(self.scene)
 
@@ -138,9 +153,15 @@ class Session:
             self.contact_panel.refresh(scene)
             self.stance_panel.refresh(scene)
         else:
-            self.contact_panel.position.value = tuple(
+            self.contact_panel.position.show(
                 scene.contact(self.contact_panel.selected.value).position)
+            if scene.com is not None:
+                self.stance_panel.com.show(scene.com)
+        if scene.com is not None and not live:
+            self.com_gizmo.position = scene.com
+        self.stance_panel.show_warnings(plausibility_warnings(scene))
         self._generation += 1
+        self._background.submit(self._forces, scene, self._generation)
         self.robustness = "..." if self.app.settings.robustness else "off"
         self.stance_panel.show_status(analysis, self.robustness)
         if self.app.settings.robustness and not live:
@@ -169,6 +190,35 @@ class Session:
             if ended and self.slice_panel.kind is not None:
                 self.request_slice()
 
+    def on_com_gizmo(self, com: tuple[float, float, float], phase: str) -> None:
+        """Handle a CoM gizmo update (a :class:`SetCom` edit; the drag is one undo step)."""
+        self.submit(SetCom(com), live=phase != "end")
+
+    def undo(self) -> None:
+        """Go back to the scene before the last edit (or say there is none)."""
+        with self._lock:
+            previous = self.history.undo(self.scene)
+            if previous is None:
+                self.notify("nothing to undo", error=False)
+                return
+            self._restore(previous)
+
+    def redo(self) -> None:
+        """Redo the last undone edit (or say there is none)."""
+        with self._lock:
+            following = self.history.redo(self.scene)
+            if following is None:
+                self.notify("nothing to redo", error=False)
+                return
+            self._restore(following)
+
+    def _restore(self, scene: Scene) -> None:
+        old_robot = self.scene.robot
+        self._in_drag = False
+        self._accept(scene, self.analyzer.analyse(scene), redraw=True)
+        if scene.robot != old_robot:
+            self._background.submit(self._load_robot, scene.robot)
+
     def notify(self, message: str, *, error: bool) -> None:
         """Show a message line in the Stance panel ("" hides it)."""
         self.message, self.message_is_error = message, error and bool(message)
@@ -186,6 +236,7 @@ class Session:
                 return
             old_robot = self.scene.robot
             self.qpos = None
+            self.history.record(self.scene)
             self._accept(scene, analysis, redraw=True)
         if scene.robot != old_robot:
             self._background.submit(self._load_robot, scene.robot)
@@ -208,10 +259,23 @@ class Session:
     def _show(self, analysis: LiveAnalysis) -> None:
         self.polygon_view.show(analysis)
         self.stance_panel.show_status(analysis, self.robustness)
+        self.stance_panel.show_warnings(plausibility_warnings(self.scene))
+        self._background.submit(self._forces, self.scene, self._generation)
         if self.app.settings.robustness:
             self._background.submit(self._robustness, self.scene, self._generation)
 
     # ---- background work -------------------------------------------------------------------
+
+    def _forces(self, scene: Scene, generation: int) -> None:
+        with self._lock:
+            if generation != self._generation:
+                return  # a newer edit is queued; its forces follow
+        forces = contact_forces(scene, self.analyzer.stance(scene))
+        with self._lock:
+            if generation == self._generation:
+                self.forces = forces
+                self.force_view.show(forces)
+                self.stance_panel.forces.content = forces_markdown(forces)
 
     def _robustness(self, scene: Scene, generation: int) -> None:
         value, status = self.analyzer.robustness(scene)

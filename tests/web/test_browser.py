@@ -45,11 +45,22 @@ def app():
     server.stop()
 
 
-def _open(browser, app):
+@pytest.fixture()
+def console_errors():
+    """Console errors and page errors of every page opened by a test; the test fails on any."""
+    errors: list[str] = []
+    yield errors
+    assert errors == [], f"browser console errors: {errors}"
+
+
+def _open(browser, app, errors: list[str] | None = None):
     page = browser.new_page(viewport={"width": 1280, "height": 800})
+    if errors is not None:
+        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+        page.on("pageerror", lambda exc: errors.append(str(exc)))
     page.goto(app.url)
     (session,) = app.wait_for_sessions(1)
-    page.get_by_label("Friction").wait_for(timeout=20000)
+    _field(page, "Friction").wait_for(timeout=20000)
     return page, session
 
 
@@ -70,9 +81,13 @@ def _wait_for(condition, timeout: float = 10.0) -> None:
     raise AssertionError("condition not met in time")
 
 
-def _set_number(page, label: str, value: str, index: int = 0) -> None:
-    field = page.get_by_label(label) if index == 0 else page.locator(
-        f"xpath=(//label[text()='{label}']/ancestor::div[2]//input)[{index + 1}]")
+def _field(page, label: str):
+    """The text input of the GUI row labelled `label` (Viser's labels are not aria labels)."""
+    return page.locator(f"xpath=(//label[text()='{label}']/ancestor::div[2]//input)[1]")
+
+
+def _set_number(page, label: str, value: str) -> None:
+    field = _field(page, label)
     field.fill(value)
     field.press("Enter")
 
@@ -82,17 +97,17 @@ def _hull_area(scene) -> float:
     return float(ConvexHull(corners).volume)
 
 
-def test_polygon_drawn_and_follows_a_size_edit(browser, app) -> None:
+def test_polygon_drawn_and_follows_a_size_edit(browser, app, console_errors) -> None:
     """The polygon is on screen; growing a foot in the panel changes the polygon, the margin
     and the drawing, and the new polygon is the convex hull of the feet (flat, fmin = 0)."""
-    page, session = _open(browser, app)
+    page, session = _open(browser, app, console_errors)
     time.sleep(1.5)  # let WebGL draw
     before = _polygon_pixels(page)
     assert before.sum() > 50
     start = session.snapshot()
     assert start["area"] == pytest.approx(0.2 * 0.27, rel=1e-6)
     assert start["margin"] == pytest.approx(0.1, abs=1e-6)
-    _set_number(page, "Size [m]", "0.5")
+    _set_number(page, "Size [m]", "0.5, 0.07")
     _wait_for(lambda: session.scene.contact("left_foot").size[0] == 0.5)
     after = session.snapshot()
     assert after["area"] == pytest.approx(_hull_area(session.scene), rel=1e-5)
@@ -106,9 +121,9 @@ def test_polygon_drawn_and_follows_a_size_edit(browser, app) -> None:
     page.close()
 
 
-def test_invalid_edit_shows_message_and_keeps_scene(browser, app) -> None:
+def test_invalid_edit_shows_message_and_keeps_scene(browser, app, console_errors) -> None:
     """A negative friction typed in the panel shows the rejection; the scene is unchanged."""
-    page, session = _open(browser, app)
+    page, session = _open(browser, app, console_errors)
     scene = session.scene
     _set_number(page, "Friction", "-0.1")
     message = "contacts[0].friction: must be >= 0, got -0.1"
@@ -118,9 +133,9 @@ def test_invalid_edit_shows_message_and_keeps_scene(browser, app) -> None:
     page.close()
 
 
-def test_validate_runs_and_loads_playback(browser, app) -> None:
+def test_validate_runs_and_loads_playback(browser, app, console_errors) -> None:
     """"Validate" runs MuJoCo in the background, shows the outcome and enables playback."""
-    page, session = _open(browser, app)
+    page, session = _open(browser, app, console_errors)
     page.get_by_role("button", name="Validate").click()
     page.get_by_text("Outcome:").wait_for(timeout=25000)
     report = session.report

@@ -120,7 +120,8 @@ def test_gizmo_move_updates_polygon_and_panel() -> None:
             corners = np.vstack([c.outline_world()[:, :2] for c in session.scene.contacts])
             assert session.snapshot()["area"] == pytest.approx(ConvexHull(corners).volume,
                                                                rel=1e-5)
-            assert session.contact_panel.position.value == (0.2, 0.1, 0.0)
+            assert session.contact_panel.position.values == (0.2, 0.1, 0.0)
+            assert session.contact_panel.position.handle.value == "0.2, 0.1, 0"
             assert session.polygon_view.ground.points.shape[1:] == (2, 3)
     finally:
         app.stop()

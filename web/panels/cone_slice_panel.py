@@ -102,7 +102,7 @@ class ConeSlicePanel:
         tip = com + scale * cone.required
         self.arrow.points = np.array([[com, tip]], np.float32)
         color = (20, 200, 60) if cone.contains_required else (230, 30, 30)
-        self.arrow.colors = np.array([[color, color]], np.uint8)
+        self.arrow.colors = np.array(color, np.uint8)  # (3,): one colour per arrow
         self.arrow.visible = bool(np.linalg.norm(cone.required) > 0)
 
     def update(self, scene: Scene) -> None:

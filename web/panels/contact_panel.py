@@ -5,8 +5,6 @@ from __future__ import annotations
 import dataclasses
 from typing import Any
 
-import numpy as np
-
 from scenes.scene import Scene, SceneContact
 from web.edits import (
     AddContact,
@@ -16,7 +14,8 @@ from web.edits import (
     SetContactField,
     parse_vertices,
 )
-from web.gizmos import contact_quat_wxyz, gizmo_edit
+from web.gizmos import contact_quat_wxyz
+from web.number_fields import NumberField, format_number, parse_number
 from web.panels.stance_panel import SessionLike
 
 __all__ = ["ContactPanel", "format_vertices", "new_contact_name"]
@@ -52,21 +51,53 @@ class ContactPanel:
         self._session = session
         scene = session.scene
         names = tuple(c.name for c in scene.contacts)
+        notify = session.notify
         with gui.add_folder("Contacts"):
-            self.selected = gui.add_dropdown("Contact", names, initial_value=names[0])
-            self.type = gui.add_dropdown("Type", ("rectangle", "point", "polygon"))
-            self.position = gui.add_vector3("Position [m]", (0.0, 0.0, 0.0), step=0.005)
-            self.size = gui.add_vector2("Size [m]", (0.2, 0.1), step=0.005)
-            self.vertices = gui.add_text("Vertices [m]", "")
-            self.friction = gui.add_number("Friction", 0.5, step=0.05)
-            self.pyramid_kind = gui.add_dropdown("Pyramid", ("inner", "outer"))
-            self.pyramid_edges = gui.add_number("Pyramid edges", 4, min=3, max=64, step=1)
-            self.model = gui.add_dropdown("Model", _MODELS)
-            self.fmin = gui.add_number("fmin [N]", 0.0, step=1.0)
-            self.fmax = gui.add_text("fmax [N]", "none")
-            self.new_name = gui.add_text("New contact name", "")
-            self.add = gui.add_button("Add contact")
-            self.remove = gui.add_button("Remove contact")
+            self.selected = gui.add_dropdown("Contact", names, initial_value=names[0],
+                                             hint="The contact the fields below edit")
+            self.type = gui.add_dropdown("Type", ("rectangle", "point", "polygon"),
+                                         hint="Contact shape: rectangle (size), point, or "
+                                              "polygon (vertices)")
+            self.position = NumberField(
+                gui, "Position [m]", (0.0, 0.0, 0.0), notify=notify,
+                hint="Contact frame origin x, y, z [m], world frame (or drag the gizmo)",
+                on_value=self._position_edited)
+            self.size = NumberField(
+                gui, "Size [m]", (0.2, 0.1), notify=notify,
+                hint="Rectangle length (contact x) and width (contact y) [m]",
+                on_value=lambda v: self._set("size", v))
+            self.vertices = gui.add_text("Vertices [m]", "",
+                                         hint="Polygon vertices 'x, y; x, y; ...' [m], contact "
+                                              "frame, counter-clockwise")
+            self.friction = NumberField(
+                gui, "Friction", (0.5,), notify=notify, what="friction",
+                hint="Static friction coefficient mu (dimensionless, >= 0)",
+                on_value=lambda v: self._set("friction", v))
+            self.pyramid_kind = gui.add_dropdown(
+                "Pyramid", ("inner", "outer"),
+                hint="Friction pyramid: inner (inscribed in the cone, conservative) or outer")
+            self.pyramid_edges = NumberField(
+                gui, "Pyramid edges", (4,), notify=notify, what="pyramid edges",
+                hint="Number of pyramid edges (an integer >= 3)",
+                on_value=self._edges_edited)
+            self.model = gui.add_dropdown("Model", _MODELS,
+                                          hint="Rectangle contact model: thesis (CWC, 3.23) "
+                                               "or corners (a point contact per corner)")
+            self.fmin = NumberField(
+                gui, "fmin [N]", (0.0,), notify=notify, what="fmin",
+                hint="Minimum normal force [N] (>= 0)", on_value=lambda v: self._set("fmin", v))
+            self.fmax = gui.add_text("fmax [N]", "none",
+                                     hint="Maximum normal force [N], or 'none' for no limit")
+            self.new_name = gui.add_text("New contact name", "",
+                                         hint="Name of the contact 'Add contact' creates")
+            self.add = gui.add_button("Add contact",
+                                      hint="Copy the chosen contact 10 cm along world x")
+            self.remove = gui.add_button("Remove contact",
+                                         hint="Remove the chosen contact (asks; Undo restores)")
+            self.confirm_remove = gui.add_button("Confirm remove", visible=False,
+                                                 color="red",
+                                                 hint="Click to remove the contact for good "
+                                                      "(Undo still restores it)")
         self._wire()
         self.refresh(scene)
 
@@ -76,27 +107,30 @@ class ContactPanel:
         except KeyError:
             return None
 
-    def _set(self, field: str, value: Any) -> None:
+    def _set(self, field: str, value: Any) -> bool:
         contact = self._current()
-        if contact is not None:
-            self._session.submit(SetContactField(contact.name, field, value))  # type: ignore[arg-type]
+        if contact is None:
+            return False
+        return self._session.submit(SetContactField(contact.name, field, value))  # type: ignore[arg-type]
 
-    def _wire(self) -> None:  # noqa: PLR0915 - one small callback per field
+    def _edges_edited(self, value: float) -> bool:
+        if value != int(value):
+            self._session.notify(f"pyramid edges: expected an integer, got {value:g}",
+                                 error=True)
+            return False
+        return self._set("pyramid_edges", int(value))
+
+    def _wire(self) -> None:
         def user(handle: Any, fn: Any) -> None:
             handle.on_update(lambda event: fn() if event.client is not None else None)
 
         user(self.selected, lambda: self.refresh(self._session.scene))
         user(self.type, lambda: self._set("type", self.type.value))
-        user(self.size, lambda: self._set("size", tuple(self.size.value)))
-        user(self.friction, lambda: self._set("friction", self.friction.value))
         user(self.pyramid_kind, lambda: self._set("pyramid_kind", self.pyramid_kind.value))
-        user(self.pyramid_edges, lambda: self._set("pyramid_edges", int(self.pyramid_edges.value)))
         user(self.model, lambda: self._set("model", None if self.model.value == "(none)"
                                            else self.model.value))
-        user(self.fmin, lambda: self._set("fmin", self.fmin.value))
         user(self.fmax, self._fmax_edited)
         user(self.vertices, self._vertices_edited)
-        user(self.position, self._position_edited)
 
         @self.add.on_click
         def _(_: Any) -> None:
@@ -112,18 +146,27 @@ class ContactPanel:
         def _(_: Any) -> None:
             contact = self._current()
             if contact is not None:
-                self._session.submit(RemoveContact(contact.name))
+                self.confirm_remove.label = f"Confirm: remove {contact.name}"
+                self.confirm_remove.visible = True
+
+        @self.confirm_remove.on_click
+        def _(_: Any) -> None:
+            self.confirm_remove.visible = False
+            contact = self._current()
+            if contact is not None and self._session.submit(RemoveContact(contact.name)):
+                self._session.notify(f"removed {contact.name} (Undo restores it)", error=False)
 
     def _fmax_edited(self) -> None:
         text = self.fmax.value.strip().lower()
         if text in ("", "none", "inf"):
             self._set("fmax", None)
             return
-        try:
-            self._set("fmax", float(text))
-        except ValueError:
-            self._session.notify(f"fmax: expected a number [N] or 'none', got {text!r}",
-                                 error=True)
+        value = parse_number(text, "fmax")
+        if isinstance(value, str):
+            self._session.notify(f"{value} (a number [N] or 'none')", error=True)
+            self.refresh(self._session.scene)
+            return
+        self._set("fmax", value)
 
     def _vertices_edited(self) -> None:
         parsed = parse_vertices(self.vertices.value)
@@ -132,12 +175,13 @@ class ContactPanel:
         else:
             self._set("vertices", parsed)
 
-    def _position_edited(self) -> None:
+    def _position_edited(self, position: tuple[float, float, float]) -> bool:
         contact = self._current()
         if contact is None:
-            return
-        edit = gizmo_edit(contact.name, np.array(self.position.value), contact_quat_wxyz(contact))
-        self._session.submit(MoveContact(edit.name, edit.position, edit.quat_wxyz))
+            return False
+        quat = contact.quat_wxyz if contact.quat_wxyz is not None else tuple(
+            float(v) for v in contact_quat_wxyz(contact))
+        return self._session.submit(MoveContact(contact.name, position, quat))  # type: ignore[arg-type]
 
     def refresh(self, scene: Scene) -> None:
         """Show the selected contact of `scene` (programmatic: no edit is submitted)."""
@@ -148,17 +192,18 @@ class ContactPanel:
             self.selected.value = names[0]
         contact = scene.contact(self.selected.value)
         self.type.value = contact.type
-        self.position.value = tuple(float(v) for v in contact.position)
+        self.position.show(contact.position)
+        self.confirm_remove.visible = False
         is_rectangle = contact.type == "rectangle"
         self.size.visible = self.model.visible = is_rectangle
         self.vertices.visible = contact.type == "polygon"
         if is_rectangle:
             (x0, x1), (y0, y1) = contact.rectangle_extent
-            self.size.value = (x1 - x0, y1 - y0)
+            self.size.show(contact.size if contact.size is not None else (x1 - x0, y1 - y0))
             self.model.value = contact.model or "thesis"
         self.vertices.value = format_vertices(contact)
-        self.friction.value = float(contact.friction)
+        self.friction.show((contact.friction,))
         self.pyramid_kind.value = contact.pyramid.kind
-        self.pyramid_edges.value = int(contact.pyramid.edges)
-        self.fmin.value = float(contact.fmin)
-        self.fmax.value = "none" if contact.fmax is None else f"{contact.fmax:g}"
+        self.pyramid_edges.show((contact.pyramid.edges,))
+        self.fmin.show((contact.fmin,))
+        self.fmax.value = "none" if contact.fmax is None else format_number(contact.fmax)

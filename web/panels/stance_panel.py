@@ -10,6 +10,7 @@ from scenes.robot_registry import robot_names
 from scenes.scene import Scene, SceneLoad
 from web.edits import AddLoad, Edit, RemoveLoad, SetCom, SetLoad, SetMass, SetRobot
 from web.live_analysis import LiveAnalysis
+from web.number_fields import NumberField
 
 __all__ = ["NO_ROBOT", "SessionLike", "StancePanel", "status_markdown"]
 
@@ -30,6 +31,14 @@ class SessionLike(Protocol):
         """Show a line in the message area."""
         ...
 
+    def undo(self) -> None:
+        """Go back one edit."""
+        ...
+
+    def redo(self) -> None:
+        """Redo the last undone edit."""
+        ...
+
 
 def status_markdown(analysis: LiveAnalysis, robustness: str) -> str:
     """The panel's numbers for one analysis, as Markdown (margin in mm, area in m^2)."""
@@ -47,12 +56,8 @@ def status_markdown(analysis: LiveAnalysis, robustness: str) -> str:
     return "  \n".join(lines)
 
 
-def _vec(value: Any) -> tuple[float, float, float]:
-    return (float(value[0]), float(value[1]), float(value[2]))
-
-
 class StancePanel:
-    """Numbers, messages and stance-wide edits of one tab.
+    """Numbers, messages and stance-wide edits of one tab (exact text fields, with units).
 
     Args:
         gui: the tab's Viser GUI API.
@@ -62,21 +67,45 @@ class StancePanel:
     def __init__(self, gui: Any, session: SessionLike) -> None:
         self._session = session
         scene = session.scene
+        submit, notify = session.submit, session.notify
         with gui.add_folder("Stance"):
             self.status = gui.add_markdown("**Verdict:** ...")
             self.message = gui.add_markdown("", visible=False)
-            self.mass = gui.add_number("Mass [kg]", float(scene.mass), min=0.0, step=0.1)
-            self.com = gui.add_vector3("CoM [m]", scene.com or (0.0, 0.0, 0.0), step=0.01)
+            self.warnings = gui.add_markdown("", visible=False)
+            self.forces = gui.add_markdown("")
+            self.undo = gui.add_button("Undo", hint="Undo this tab's last edit (up to 100)")
+            self.redo = gui.add_button("Redo", hint="Redo the last undone edit")
+            self.mass = NumberField(
+                gui, "Mass [kg]", (scene.mass,), notify=notify,
+                hint="Total mass m [kg] (the robot model's unless you set it here)",
+                on_value=lambda m: submit(SetMass(m)))
+            self.com = NumberField(
+                gui, "CoM [m]", scene.com or (0.0, 0.0, 0.0), notify=notify,
+                hint="Centre of mass c = x, y, z [m], world frame (z up); drag the ball too",
+                on_value=lambda c: submit(SetCom(c)))
             self.robot = gui.add_dropdown("Robot", (NO_ROBOT, *robot_names()),
                                           initial_value=scene.robot if scene.robot
-                                          in robot_names() else NO_ROBOT)
+                                          in robot_names() else NO_ROBOT,
+                                          hint="Robot model: contact links are mapped to its "
+                                               "frames, the mass follows it unless set")
         with gui.add_folder("Loads", expand_by_default=False):
-            self.load = gui.add_dropdown("Load", self._load_names(scene))
-            self.load_point = gui.add_vector3("Point [m]", (0.0, 0.0, 0.0), step=0.01)
-            self.load_force = gui.add_vector3("Force [N]", (0.0, 0.0, 0.0), step=1.0)
-            self.load_torque = gui.add_vector3("Torque [N·m]", (0.0, 0.0, 0.0), step=0.1)
-            self.add_load = gui.add_button("Add load")
-            self.remove_load = gui.add_button("Remove load")
+            self.load = gui.add_dropdown("Load", self._load_names(scene),
+                                         hint="External wrenches applied to the robot")
+            self.load_point = NumberField(
+                gui, "Point [m]", (0.0, 0.0, 0.0), notify=notify, what="load point",
+                hint="Application point x, y, z [m], world frame",
+                on_value=lambda _: self._load_edited())
+            self.load_force = NumberField(
+                gui, "Force [N]", (0.0, 0.0, 0.0), notify=notify, what="load force",
+                hint="Force f = fx, fy, fz [N], world axes, applied to the robot",
+                on_value=lambda _: self._load_edited())
+            self.load_torque = NumberField(
+                gui, "Torque [N·m]", (0.0, 0.0, 0.0), notify=notify, what="load torque",
+                hint="Torque about the point, tx, ty, tz [N·m], world axes",
+                on_value=lambda _: self._load_edited())
+            self.add_load = gui.add_button("Add load", hint="Add a zero load at the CoM")
+            self.remove_load = gui.add_button("Remove load",
+                                              hint="Remove the chosen load (Undo restores it)")
         self._wire()
         self.refresh(scene)
 
@@ -87,29 +116,20 @@ class StancePanel:
     def _wire(self) -> None:
         submit = self._session.submit
 
-        @self.mass.on_update
-        def _(event: Any) -> None:
-            if event.client is not None:
-                submit(SetMass(float(self.mass.value)))
-
-        @self.com.on_update
-        def _(event: Any) -> None:
-            if event.client is not None:
-                submit(SetCom(_vec(self.com.value)))
+        self.undo.on_click(lambda _: self._session.undo())
+        self.redo.on_click(lambda _: self._session.redo())
 
         @self.robot.on_update
         def _(event: Any) -> None:
             if event.client is not None:
                 value = self.robot.value
-                submit(SetRobot(None if value == NO_ROBOT else value))
+                if not submit(SetRobot(None if value == NO_ROBOT else value)):
+                    self.refresh(self._session.scene)
 
         @self.load.on_update
         def _(event: Any) -> None:
             if event.client is not None:
                 self._show_load(self._session.scene)
-
-        for handle in (self.load_point, self.load_force, self.load_torque):
-            handle.on_update(self._load_edited)
 
         @self.add_load.on_click
         def _(_: Any) -> None:
@@ -126,26 +146,28 @@ class StancePanel:
             if self.load.value != _NO_LOADS:
                 submit(RemoveLoad(self.load.value))
 
-    def _load_edited(self, event: Any) -> None:
-        if event.client is None or self.load.value == _NO_LOADS:
-            return
-        wrench = (*_vec(self.load_force.value), *_vec(self.load_torque.value))
-        self._session.submit(SetLoad(self.load.value, _vec(self.load_point.value), wrench))
+    def _load_edited(self) -> bool:
+        if self.load.value == _NO_LOADS:
+            self._session.notify("add a load first", error=True)
+            return False
+        wrench = (*self.load_force.values, *self.load_torque.values)
+        return self._session.submit(SetLoad(self.load.value, self.load_point.values,
+                                            wrench))  # type: ignore[arg-type]
 
     def _show_load(self, scene: Scene) -> None:
         loads = {ld.name: ld for ld in scene.loads}
         load = loads.get(self.load.value)
         if load is None:
             return
-        self.load_point.value = load.point
-        self.load_force.value = tuple(load.wrench[:3])
-        self.load_torque.value = tuple(load.wrench[3:])
+        self.load_point.show(load.point)
+        self.load_force.show(load.wrench[:3])
+        self.load_torque.show(load.wrench[3:])
 
     def refresh(self, scene: Scene) -> None:
         """Show `scene`'s values in the fields (programmatic: no edit is submitted)."""
-        self.mass.value = float(scene.mass)
+        self.mass.show((scene.mass,))
         if scene.com is not None:
-            self.com.value = tuple(scene.com)
+            self.com.show(scene.com)
         self.robot.value = scene.robot if scene.robot in robot_names() else NO_ROBOT
         names = self._load_names(scene)
         if tuple(self.load.options) != names:
@@ -165,3 +187,8 @@ class StancePanel:
             return
         self.message.content = (f"**Rejected:** {message}" if error else message)
         self.message.visible = True
+
+    def show_warnings(self, warnings: list[str]) -> None:
+        """Show plausibility warnings (valid values that are almost surely mistakes)."""
+        self.warnings.content = "  \n".join(f"**Warning:** {w}" for w in warnings)
+        self.warnings.visible = bool(warnings)
