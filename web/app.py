@@ -28,7 +28,7 @@ from web.files import save_folder
 from web.guard import POLICY_VIOLATION, ConnectionGuard, OneLineLogs, app_url, new_token
 from web.robot_meshes import RobotMeshCache
 from web.session import Session
-from web.settings import ServerSettings
+from web.settings import LIGHT_DPR, ServerSettings
 
 __all__ = ["AppContext", "WebApp", "run_app", "start_app"]
 
@@ -79,7 +79,8 @@ class WebApp:
             raise InvalidInputError(_busy(settings.port))
         self.server.gui.configure_theme(control_width="large", dark_mode=False,
                                          show_share_button=False)
-        if settings.light_graphics:
+        self.light = settings.light_graphics
+        if self.light:
             self.server.scene.configure_default_lights(enabled=True, cast_shadow=False)
             self.server.scene.configure_environment_map(None)
             self.server.scene.add_light_ambient("/ambient", intensity=1.5)
@@ -139,12 +140,14 @@ class WebApp:
     @property
     def url(self) -> str:
         """The address to open in a browser (the page, with the per-launch token)."""
-        return app_url(self.context.settings.host, self.port, self.token)
+        settings = self.context.settings
+        return app_url(settings.host, self.port, self.token,
+                       dpr=LIGHT_DPR if self.light else None)
 
     @property
     def websocket_url(self) -> str:
         """The websocket address a tab connects to (with the token)."""
-        return self.url.partition("?websocket=")[2]
+        return self.url.partition("?websocket=")[2].partition("&")[0]
 
     @property
     def origin(self) -> str:
@@ -175,6 +178,14 @@ class WebApp:
         self.server.stop()
         for name in _NOISY_LOGGERS:
             logging.getLogger(name).removeFilter(self._quiet)
+
+
+def _graphics_line(choice: str, light: bool) -> str:
+    if choice == "auto":
+        return ("light graphics: no GPU device here, the browser renders in software "
+                "(--graphics full to override)" if light else
+                "full graphics (a GPU device is present; --graphics light if it is slow)")
+    return f"{choice} graphics (--graphics)"
 
 
 _NOISY_LOGGERS = ("websockets.server", "websockets", "asyncio")
@@ -226,7 +237,9 @@ def run_app(scene_path: str | Path, *, settings: ServerSettings,
     app = start_app(scene_path, settings=settings)
     stream = out or sys.stderr
     print(f"stancelab web: {app.context.scene.name} at {app.url} (Ctrl-C stops)\n"  # noqa: T201
-          f"stancelab web: Load and Save as use {app.context.folder}", file=stream, flush=True)
+          f"stancelab web: Load and Save as use {app.context.folder}\n"
+          f"stancelab web: {_graphics_line(settings.graphics, app.light)}", file=stream,
+          flush=True)
     try:
         while not stop.wait(0.5):
             pass

@@ -171,11 +171,14 @@ class FilesPanel:
         on_load: called with the loaded :class:`Scene`.
         current: returns the scene to save.
         notify: shows a message (text, error flag).
+        download: sends a file (name, bytes) to the browser's downloads.
+        polygon_svg: returns the current polygon figure as SVG text.
     """
 
     def __init__(self, gui: Any, scene: Scene, folder: Path, *,
                  on_load: Callable[[Scene], None], current: Callable[[], Scene],
-                 notify: Callable[..., None]) -> None:
+                 notify: Callable[..., None], download: Callable[[str, bytes], None],
+                 polygon_svg: Callable[[], str]) -> None:
         library = tuple(entry.file.stem for entry in list_library())
         self.folder = folder
         with gui.add_folder("File", expand_by_default=False):
@@ -192,6 +195,21 @@ class FilesPanel:
             self.overwrite = gui.add_checkbox("Overwrite", initial_value=False,
                                               hint="Replace an existing scene file once")
             self.save = gui.add_button("Save as", hint="Write the edited scene")
+            self.export_scene = gui.add_button(
+                "Download scene (YAML)", hint="The current scene as a YAML download")
+            self.export_svg = gui.add_button(
+                "Download polygon (SVG)", hint="Top view of polygon, contacts and CoM [m]")
+
+        @self.export_scene.on_click
+        def _(_: Any) -> None:
+            scene = current()
+            download(default_save_name(scene).replace("_edited", ""),
+                     scene_text(scene, "scene.yaml").encode())
+
+        @self.export_svg.on_click
+        def _(_: Any) -> None:
+            name = default_save_name(current()).replace("_edited.yaml", "_polygon.svg")
+            download(name, polygon_svg().encode())
 
         @self.library.on_update
         def _(event: Any) -> None:

@@ -35,11 +35,18 @@ def new_token() -> str:
     return secrets.token_urlsafe(32)
 
 
-def app_url(host: str, port: int, token: str) -> str:
-    """The address to open: the page, told to connect its websocket with the token."""
+def app_url(host: str, port: int, token: str, *, dpr: float | None = None) -> str:
+    """The address to open: the page, told to connect its websocket with the token.
+
+    Args:
+        host, port: where the server listens.
+        token: the per-launch secret.
+        dpr: a fixed device pixel ratio for the 3D view (Viser's ``fixedDpr``), or None.
+    """
     name = "127.0.0.1" if host in ("0.0.0.0", "") else host  # noqa: S104 - a display name only
     netloc = f"[{name}]:{port}" if ":" in name else f"{name}:{port}"
-    return f"http://{netloc}/?websocket=ws://{netloc}/{token}"
+    extra = "" if dpr is None else f"&fixedDpr={dpr:g}"
+    return f"http://{netloc}/?websocket=ws://{netloc}/{token}{extra}"
 
 
 def _hostname(netloc: str) -> tuple[str, int | None]:

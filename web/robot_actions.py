@@ -17,8 +17,8 @@ import numpy as np
 from feasibility.exceptions import StancelabError
 from scenes.scene import Scene
 
-__all__ = ["DEFAULT_ROBOT", "ActionFailed", "PostureOutcome", "availability", "run_validation",
-           "solve_posture_qpos"]
+__all__ = ["DEFAULT_ROBOT", "ActionFailed", "PostureOutcome", "availability", "parse_pushes",
+           "run_validation", "solve_posture_qpos"]
 
 DEFAULT_ROBOT = "g1"
 """Robot used for posture and validation when the scene names none (as balance.validate)."""
@@ -90,14 +90,34 @@ def solve_posture_qpos(scene: Scene) -> PostureOutcome | ActionFailed:
                           {k: float(v) for k, v in result.residuals.items()})
 
 
+def parse_pushes(text: str) -> tuple[Any, ...] | ActionFailed:
+    """Parse ``"BODY@START:FX,FY,FZ[J][/DUR]; ..."`` (as ``stancelab validate --push``).
+
+    Returns:
+        balance's ``Push`` objects (forces [N] or impulses [N·s], world axes), or the reason.
+    """
+    items = [p.strip() for p in text.split(";") if p.strip()]
+    if not items:
+        return ()
+    try:
+        from balance.sim.pushes import Push
+    except Exception as exc:  # noqa: BLE001 - balance/ missing or broken
+        return _import_error("balance.sim.pushes", exc)
+    try:
+        return tuple(Push.parse(item) for item in items)
+    except StancelabError as exc:
+        return ActionFailed(f"pushes: {exc}")
+
+
 def run_validation(scene: Scene, *, duration: float,
-                   progress: Callable[[float], None]) -> Any:
+                   progress: Callable[[float], None], pushes: tuple[Any, ...] = ()) -> Any:
     """Run balance's MuJoCo validation of `scene` for `duration` [s] of simulated time.
 
     Args:
         scene: the scene.
         duration: simulated time [s].
         progress: called with the fraction done in [0, 1] (from the simulation thread).
+        pushes: balance ``Push`` objects to apply (see :func:`parse_pushes`).
 
     Returns:
         balance's ``ValidationReport`` (outcome, metrics, trajectory), or :class:`ActionFailed`.
@@ -115,7 +135,7 @@ def run_validation(scene: Scene, *, duration: float,
             progress(fraction)
 
     try:
-        settings = ValidationSettings(duration=duration, schedule=schedule)
+        settings = ValidationSettings(duration=duration, schedule=schedule, pushes=pushes)
         report = validate_scene(scene, settings=settings)
     except StancelabError as exc:
         return ActionFailed(f"validation failed: {exc}")

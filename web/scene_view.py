@@ -18,14 +18,20 @@ from web.geometry import PATCH_THICKNESS, fan_mesh, patch_outline, pyramid_mesh,
 from web.gizmos import contact_node
 from web.robot_meshes import RobotMeshes
 
-__all__ = ["LOAD_ARROW_SCALE", "SceneView"]
+__all__ = ["CONE_COLOR", "LOAD_ARROW_SCALE", "LOAD_COLOR", "PATCH_COLOR", "ROBOT_OPACITY",
+           "SceneView"]
 
 LOAD_ARROW_SCALE = 0.004
 """Drawn length of a load arrow per newton [m/N]."""
-_PATCH_COLOR = (40, 110, 230)
+ROBOT_OPACITY = 0.5
+"""Initial opacity of the robot's meshes (the CoM and polygon stay visible through it)."""
+PATCH_COLOR = (40, 110, 230)
+"""RGB of the contact patches."""
 _SURFACE_COLOR = (180, 180, 170)
-_CONE_COLOR = (250, 170, 30)
-_LOAD_COLOR = (200, 30, 160)
+CONE_COLOR = (250, 170, 30)
+"""RGB of the friction pyramids."""
+LOAD_COLOR = (200, 30, 160)
+"""RGB of the load arrows."""
 
 
 class _ContactHandles:
@@ -34,14 +40,16 @@ class _ContactHandles:
         outline = patch_outline(contact)
         vertices, faces = fan_mesh(outline, z=PATCH_THICKNESS)
         self.patch = scene_api.add_mesh_simple(f"{root}/patch", vertices, faces,
-                                               color=_PATCH_COLOR, side="double")
+                                               color=PATCH_COLOR, side="double")
         vertices, faces = slab_mesh(outline, margin=0.08, depth=0.02)
         self.surface = scene_api.add_mesh_simple(f"{root}/surface", vertices, faces,
                                                  color=_SURFACE_COLOR, opacity=0.6)
         self.frame = scene_api.add_frame(f"{root}/frame", axes_length=0.08, axes_radius=0.004)
         vertices, faces = pyramid_mesh(contact.pyramid.generators(max(contact.friction, 1e-3)))
         self.cone = scene_api.add_mesh_simple(f"{root}/cone", vertices, faces,
-                                              color=_CONE_COLOR, opacity=0.45, side="double")
+                                              color=CONE_COLOR, opacity=0.45, side="double")
+        self.label = scene_api.add_label(f"{root}/label", contact.name, position=(0, 0, 0.03),
+                                         anchor="bottom-center")
         self.contact = contact
 
     def update(self, contact: SceneContact) -> None:
@@ -55,7 +63,7 @@ class _ContactHandles:
         self.contact = contact
 
     def remove(self) -> None:
-        for handle in (self.patch, self.surface, self.frame, self.cone):
+        for handle in (self.patch, self.surface, self.frame, self.cone, self.label):
             handle.remove()
 
 
@@ -74,10 +82,11 @@ class SceneView:
         self._contacts: dict[str, _ContactHandles] = {}
         self._robot: list[Any] = []
         self._robot_meshes: RobotMeshes | None = None
+        self._robot_opacity = ROBOT_OPACITY
         scene_api.add_grid("/ground", width=6.0, height=6.0, plane="xy", cell_size=0.25,
                            position=(0.0, 0.0, -0.001))
         self._loads = scene_api.add_arrows("/loads", np.zeros((1, 2, 3), np.float32),
-                                           _LOAD_COLOR, shaft_radius=0.01, head_radius=0.025,
+                                           LOAD_COLOR, shaft_radius=0.01, head_radius=0.025,
                                            head_length=0.05, visible=False)
 
     def remove_missing(self, scene: Scene) -> None:
@@ -104,7 +113,7 @@ class SceneView:
         points = np.array([[ld.point, np.add(ld.point, LOAD_ARROW_SCALE *
                                              np.array(ld.wrench[:3]))] for ld in scene.loads])
         self._loads.points = points.astype(np.float32)
-        self._loads.colors = np.array(_LOAD_COLOR, np.uint8)  # one colour for every arrow
+        self._loads.colors = np.array(LOAD_COLOR, np.uint8)  # one colour for every arrow
         self._loads.visible = True
 
     def draw(self, scene: Scene) -> None:
@@ -123,7 +132,15 @@ class SceneView:
         for geom, (position, wxyz) in zip(meshes.geoms, self._poses(meshes, None), strict=True):
             self._robot.append(self._api.add_mesh_simple(
                 f"/robot/{geom.name}", geom.vertices.astype(np.float32),
-                geom.faces.astype(np.uint32), color=geom.color, position=position, wxyz=wxyz))
+                geom.faces.astype(np.uint32), color=geom.color, position=position, wxyz=wxyz,
+                opacity=self._robot_opacity))
+
+    def set_robot_opacity(self, opacity: float) -> None:
+        """Make the robot see-through (0 invisible, 1 opaque) so the CoM and polygon show."""
+        self._robot_opacity = float(min(max(opacity, 0.0), 1.0))
+        for handle in self._robot:
+            handle.opacity = self._robot_opacity
+            handle.visible = self._robot_opacity > 0.0
 
     def set_robot_pose(self, qpos: npt.ArrayLike | None) -> None:
         """Move the robot's meshes to configuration `qpos` (MuJoCo order) by property assignment."""

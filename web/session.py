@@ -26,12 +26,14 @@ from web.history import EditHistory
 from web.live_analysis import LiveAnalysis, LiveAnalyzer
 from web.panels.cone_slice_panel import ConeSlicePanel
 from web.panels.contact_panel import ContactPanel
+from web.panels.legend_panel import add_legend
 from web.panels.stance_panel import StancePanel
 from web.panels.validation_panel import ValidationPanel, report_markdown
 from web.plausibility import plausibility_warnings
 from web.polygon_view import PolygonView
 from web.robot_actions import ActionFailed, solve_posture_qpos
 from web.scene_view import SceneView
+from web.svg_export import polygon_svg
 
 if TYPE_CHECKING:
     from web.app import AppContext
@@ -83,12 +85,16 @@ class Session:
         self.stance_panel = StancePanel(client.gui, self)
         self.contact_panel = ContactPanel(client.gui, self)
         self.slice_panel = ConeSlicePanel(client.gui, client.scene, self.request_slice)
-        self.validation_panel = ValidationPanel(client.gui, on_solve=self.solve_posture,
-                                                on_validate=self.validate,
-                                                pose=self.view.set_robot_pose)
+        self.validation_panel = ValidationPanel(
+            client.gui, on_solve=self.solve_posture, on_validate=self.validate,
+            pose=self.view.set_robot_pose, duration=app.settings.validation_duration,
+            notify=self.notify, robot_opacity=self.view.set_robot_opacity)
+        self.legend = add_legend(client.gui)
         self.files_panel = FilesPanel(client.gui, self.scene, app.folder,
                                       on_load=self.load_scene,
-                                      current=lambda: self.scene, notify=self.notify)
+                                      current=lambda: self.scene, notify=self.notify,
+                                      download=self._download,
+                                      polygon_svg=lambda: polygon_svg(self.analysis))
         self._sync_gizmos(self.scene)
         self.view.draw(self.scene)
         self._show(self.analysis)
@@ -333,16 +339,20 @@ class Session:
 
     def validate(self) -> None:
         """Run the MuJoCo validation in the background, then load the playback."""
-        from web.robot_actions import run_validation
+        from web.robot_actions import parse_pushes, run_validation
 
         panel = self.validation_panel
-        duration = self.app.settings.validation_duration
-        panel.start(f"Validating ({duration:g} s simulated)...")
+        duration = panel.duration.values[0]
+        pushes = parse_pushes(panel.pushes.value)
+        if isinstance(pushes, ActionFailed):
+            self.notify(pushes.message, error=True)
+            return
+        panel.start(f"Validating ({duration:g} s simulated, {len(pushes)} push(es))...")
 
         def job() -> None:
             try:
                 report = run_validation(self.scene, duration=duration,
-                                        progress=panel.set_progress)
+                                        progress=panel.set_progress, pushes=pushes)
                 if isinstance(report, ActionFailed):
                     panel.result.content = f"**{report.message}**"
                     return
@@ -362,6 +372,10 @@ class Session:
                 panel.finish()
 
         self._jobs.submit(job)
+
+    def _download(self, name: str, content: bytes) -> None:
+        self.client.send_file_download(name, content, save_immediately=True)
+        self.notify(f"downloaded {name}", error=False)
 
     @property
     def gizmo_names(self) -> tuple[str, ...]:

@@ -2,12 +2,26 @@
 
 from __future__ import annotations
 
+import glob
 from dataclasses import dataclass
 from typing import Literal
 
 from feasibility.exceptions import InvalidInputError
 
-__all__ = ["ServerSettings"]
+__all__ = ["LIGHT_DPR", "ServerSettings", "has_gpu_device"]
+
+LIGHT_DPR = 0.5
+"""Device pixel ratio of the 3D view with light graphics (a quarter of the pixels to shade)."""
+_GPU_DEVICES = ("/dev/dri/renderD*", "/dev/nvidia[0-9]*")
+
+
+def has_gpu_device() -> bool:
+    """True when this machine has a GPU render device (a local browser can use WebGL on it).
+
+    Without one (a VM, a container, a server) the browser renders WebGL in software
+    (SwiftShader), where a full-graphics frame takes about a second.
+    """
+    return any(glob.glob(pattern) for pattern in _GPU_DEVICES)
 
 LivePolygonMethod = Literal["ray_shooting", "slice", "lp"]
 Graphics = Literal["auto", "light", "full"]
@@ -24,9 +38,9 @@ class ServerSettings:
         robustness: also solve the force-robustness SOCP after each edit (in the background).
         show_robot: draw the robot's meshes (loading a model takes about a second).
         validation_duration: simulated time [s] of a "Validate" run.
-        graphics: "light" (no shadows, no environment map: for software WebGL, where each
-            full frame takes about a second), "full", or "auto" (light unless the browser
-            draws a probe frame fast enough for full graphics).
+        graphics: "light" (no shadows, no environment map, half resolution: for software
+            WebGL, where each full frame takes about a second), "full", or "auto" (light on a
+            machine without a GPU device, see :func:`has_gpu_device`).
         save_dir: the one folder Load and Save as may use (None: the scene's folder, or the
             working directory for a built-in scene).
         exact_port: fail when `port` is busy instead of binding another (the command does;
@@ -45,8 +59,10 @@ class ServerSettings:
 
     @property
     def light_graphics(self) -> bool:
-        """True when the page starts with light graphics ("light" or "auto")."""
-        return self.graphics != "full"
+        """True for light graphics: "light", or "auto" on a machine without a GPU device."""
+        if self.graphics == "auto":
+            return not has_gpu_device()
+        return self.graphics == "light"
 
     def __post_init__(self) -> None:
         if not 0 <= self.port <= 65535:

@@ -8,60 +8,15 @@ from __future__ import annotations
 
 import io
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
 from scipy.spatial import ConvexHull
 
-from web.app import start_app
+from tests.web.conftest import open_page as _open
+from tests.web.conftest import set_text as _set_number
+from tests.web.conftest import wait_for as _wait_for
 from web.polygon_view import POLYGON_COLOR
-from web.settings import ServerSettings
-
-CHROMIUM = Path("/usr/bin/chromium")
-ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-        "--disable-component-update", "--disable-sync"]
-
-pytestmark = pytest.mark.skipif(
-    not CHROMIUM.exists(),
-    reason="/usr/bin/chromium is missing: `apt-get install chromium` (make test does this)")
-
-
-@pytest.fixture(scope="module")
-def browser():
-    sync_api = pytest.importorskip("playwright.sync_api")
-    with sync_api.sync_playwright() as playwright:
-        chromium = playwright.chromium.launch(executable_path=str(CHROMIUM), args=ARGS)
-        yield chromium
-        chromium.close()
-
-
-@pytest.fixture()
-def app():
-    settings = ServerSettings(port=0, show_robot=False, robustness=False, graphics="light",
-                              validation_duration=0.4)
-    server = start_app("flat_double_support", settings=settings)
-    yield server
-    server.stop()
-
-
-@pytest.fixture()
-def console_errors():
-    """Console errors and page errors of every page opened by a test; the test fails on any."""
-    errors: list[str] = []
-    yield errors
-    assert errors == [], f"browser console errors: {errors}"
-
-
-def _open(browser, app, errors: list[str] | None = None):
-    page = browser.new_page(viewport={"width": 1280, "height": 800})
-    if errors is not None:
-        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-        page.on("pageerror", lambda exc: errors.append(str(exc)))
-    page.goto(app.url)
-    (session,) = app.wait_for_sessions(1)
-    _field(page, "Friction").wait_for(timeout=20000)
-    return page, session
 
 
 def _polygon_pixels(page) -> np.ndarray:
@@ -70,26 +25,6 @@ def _polygon_pixels(page) -> np.ndarray:
 
     image = np.asarray(Image.open(io.BytesIO(page.screenshot())).convert("RGB"), dtype=int)
     return np.all(np.abs(image - np.array(POLYGON_COLOR)) <= 40, axis=2)
-
-
-def _wait_for(condition, timeout: float = 10.0) -> None:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if condition():
-            return
-        time.sleep(0.1)
-    raise AssertionError("condition not met in time")
-
-
-def _field(page, label: str):
-    """The text input of the GUI row labelled `label` (Viser's labels are not aria labels)."""
-    return page.locator(f"xpath=(//label[text()='{label}']/ancestor::div[2]//input)[1]")
-
-
-def _set_number(page, label: str, value: str) -> None:
-    field = _field(page, label)
-    field.fill(value)
-    field.press("Enter")
 
 
 def _hull_area(scene) -> float:

@@ -65,7 +65,8 @@ def launched(tmp_path):
     deadline = time.monotonic() + 90
     match = None
     while time.monotonic() < deadline and match is None:
-        match = re.search(r"at (http://127\.0\.0\.1:(\d+)/\?websocket=(\S+)) ", log.read_text())
+        match = re.search(r"at (http://127\.0\.0\.1:(\d+)/\?websocket=(ws://[^&\s]+)\S*) ",
+                          log.read_text())
         time.sleep(0.2)
     assert match is not None, log.read_text()
     yield process, int(match.group(2)), match.group(3), log

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from web.number_fields import NumberField
 from web.playback import Playback
 from web.robot_actions import availability
 
@@ -39,18 +40,45 @@ class ValidationPanel:
         on_solve: called (no arguments) when "Solve posture" is clicked.
         on_validate: called (no arguments) when "Validate" is clicked.
         pose: poses the drawn robot from a MuJoCo qpos (for playback).
+        duration: the initial simulated time [s] of a validation.
+        notify: shows an error line (bad duration text).
+        robot_opacity: called with the robot's opacity in [0, 1] (the slider).
     """
 
-    def __init__(self, gui: Any, *, on_solve: Any, on_validate: Any, pose: Any) -> None:
+    def __init__(self, gui: Any, *, on_solve: Any, on_validate: Any, pose: Any,
+                 duration: float, notify: Any, robot_opacity: Any) -> None:
         reasons = availability()
         with gui.add_folder("Robot"):
-            self.solve = gui.add_button("Solve posture")
-            self.validate = gui.add_button("Validate")
+            self.opacity = gui.add_slider("Robot opacity", min=0.0, max=1.0, step=0.05,
+                                          initial_value=0.5,
+                                          hint="See the CoM and polygon through the robot")
+            self.solve = gui.add_button("Solve posture",
+                                        hint="Pose the robot: contacts on their poses, CoM on "
+                                             "target (posture generation)")
+            self.duration = NumberField(
+                gui, "Duration [s]", (duration,), notify=notify, what="validation duration",
+                hint="Simulated time [s] of a validation run (> 0)",
+                on_value=self._duration_edited)
+            self.pushes = gui.add_text(
+                "Pushes", "", hint="BODY@START:FX,FY,FZ[/DUR] force [N] or ...J impulse "
+                                   "[N·s], world axes, ';' between pushes; e.g. "
+                                   "pelvis@1:0,40,0/0.1")
+            self.validate = gui.add_button("Validate",
+                                           hint="Simulate the scene in MuJoCo with the "
+                                                "balance controller")
             self.progress = gui.add_progress_bar(0.0, visible=False, animated=True)
             self.result = gui.add_markdown(" ".join(r for r in reasons.values() if r))
             self.playback = Playback(gui, pose)
+        self._notify = notify
         self.solve.on_click(lambda _: on_solve())
         self.validate.on_click(lambda _: on_validate())
+        self.opacity.on_update(lambda _: robot_opacity(float(self.opacity.value)))
+
+    def _duration_edited(self, value: float) -> bool:
+        if not value > 0:
+            self._notify(f"validation duration: must be > 0 [s], got {value:g}", error=True)
+            return False
+        return True
 
     def start(self, text: str) -> None:
         """Disable the buttons and show the progress bar and `text` while a job runs."""
