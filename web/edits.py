@@ -241,6 +241,10 @@ def _apply(scene: Scene, edit: Edit) -> Scene:  # noqa: PLR0911 - one branch per
         kept = tuple(c for c in scene.contacts if c.name != edit.name)
         return dataclasses.replace(scene, contacts=kept)
     if isinstance(edit, SetMass):
+        weight = float(edit.mass) * sum(g * g for g in scene.gravity) ** 0.5
+        if weight != weight or weight in (float("inf"), float("-inf")):
+            raise SceneError("<edit>", "mass", f"the weight m g of {float(edit.mass):g} kg is "
+                             "not a finite number")
         return dataclasses.replace(scene, mass=float(edit.mass), mass_from_robot=False)
     if isinstance(edit, SetCom):
         return scene.with_com(edit.com)
