@@ -180,7 +180,7 @@ class WebApp:
             logging.getLogger(name).removeFilter(self._quiet)
 
 
-def _graphics_line(choice: str, light: bool) -> str:
+def _graphics_line(choice: str, *, light: bool) -> str:
     if choice == "auto":
         return ("light graphics: no GPU device here, the browser renders in software "
                 "(--graphics full to override)" if light else
@@ -238,7 +238,7 @@ def run_app(scene_path: str | Path, *, settings: ServerSettings,
     stream = out or sys.stderr
     print(f"stancelab web: {app.context.scene.name} at {app.url} (Ctrl-C stops)\n"  # noqa: T201
           f"stancelab web: Load and Save as use {app.context.folder}\n"
-          f"stancelab web: {_graphics_line(settings.graphics, app.light)}", file=stream,
+          f"stancelab web: {_graphics_line(settings.graphics, light=app.light)}", file=stream,
           flush=True)
     try:
         while not stop.wait(0.5):

@@ -39,7 +39,8 @@ def app_url(host: str, port: int, token: str, *, dpr: float | None = None) -> st
     """The address to open: the page, told to connect its websocket with the token.
 
     Args:
-        host, port: where the server listens.
+        host: the interface the server listens on (0.0.0.0 is shown as 127.0.0.1).
+        port: the bound port.
         token: the per-launch secret.
         dpr: a fixed device pixel ratio for the 3D view (Viser's ``fixedDpr``), or None.
     """
