@@ -84,7 +84,7 @@ def _pure(scene, moves) -> dict[str, float]:
 
 def _through_session(name: str, moves, *, robustness: bool) -> dict[str, float]:
     settings = ServerSettings(port=0, robustness=robustness, show_robot=False,
-                              graphics="light")
+                              graphics="light", keep_edits=False)
     app = start_app(name, settings=settings)
     try:
         with _tab(app):

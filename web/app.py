@@ -41,12 +41,14 @@ class AppContext:
         settings: the server settings.
         scene: the scene each new tab starts from.
         folder: the one folder Load and Save as use.
+        token: this launch's secret (also the key of the tabs' stored edits).
         meshes: robot meshes, loaded once.
     """
 
     settings: ServerSettings
     scene: Scene
     folder: Path
+    token: str
     meshes: RobotMeshCache = field(default_factory=RobotMeshCache)
 
 
@@ -61,8 +63,9 @@ class WebApp:
     def __init__(self, scene: Scene, *, settings: ServerSettings) -> None:
         import viser
 
-        self.context = AppContext(settings, scene, save_folder(scene, settings.save_dir))
         self.token = new_token()
+        self.context = AppContext(settings, scene, save_folder(scene, settings.save_dir),
+                                  self.token)
         if settings.exact_port and settings.port != 0:
             _check_port_free(settings.host, settings.port)
         self._quiet = OneLineLogs()

@@ -34,6 +34,7 @@ from web.polygon_view import PolygonView
 from web.robot_actions import ActionFailed, solve_posture_qpos
 from web.scene_view import SceneView
 from web.svg_export import polygon_svg
+from web.tab_storage import restore_scene, store_scene
 
 if TYPE_CHECKING:
     from web.app import AppContext
@@ -60,6 +61,10 @@ class Session:
         self.client = client
         self.app = app
         self.scene: Scene = app.scene
+        restored = (restore_scene(client, app.token, app.scene) if app.settings.keep_edits
+                    else None)
+        if restored is not None and restored != app.scene:
+            self.scene = restored
         self.analyzer = LiveAnalyzer(method=app.settings.live_method)
         self.analysis: LiveAnalysis = self.analyzer.analyse(self.scene)
         self.robustness = "..."
@@ -76,6 +81,8 @@ class Session:
         self._drag_ended = False
         self._gizmos: dict[str, Any] = {}
         self.history = EditHistory()
+        if self.scene is not app.scene:
+            self.history.record(app.scene)  # Undo goes back to the scene as loaded
         self._in_drag = False
         self.forces: Any = None
         self.view = SceneView(client.scene, poses=app.meshes.poses)
@@ -99,6 +106,9 @@ class Session:
         self.view.draw(self.scene)
         self._show(self.analysis)
         self._background.submit(self._load_robot, self.scene.robot)
+        if self.scene is not app.scene:
+            self.notify("restored this tab's edits (Undo returns to the file's scene)",
+                        error=False)
 
     # ---- edits -----------------------------------------------------------------------------
 
@@ -166,6 +176,8 @@ class Session:
         if scene.com is not None and not live:
             self.com_gizmo.position = scene.com
         self.stance_panel.show_warnings(plausibility_warnings(scene))
+        if not live and self.app.settings.keep_edits:
+            store_scene(self.client, self.app.token, scene)
         self._generation += 1
         self._background.submit(self._forces, scene, self._generation)
         self.robustness = "..." if self.app.settings.robustness else "off"

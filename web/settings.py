@@ -43,6 +43,8 @@ class ServerSettings:
             machine without a GPU device, see :func:`has_gpu_device`).
         save_dir: the one folder Load and Save as may use (None: the scene's folder, or the
             working directory for a built-in scene).
+        keep_edits: store each tab's edited scene in the browser and start a reloaded tab from
+            it (off for clients that are not browsers, e.g. the benchmark's).
         exact_port: fail when `port` is busy instead of binding another (the command does;
             port 0 always takes any free port).
     """
@@ -55,6 +57,7 @@ class ServerSettings:
     validation_duration: float = 2.0
     graphics: Graphics = "auto"
     save_dir: str | None = None
+    keep_edits: bool = True
     exact_port: bool = True
 
     @property

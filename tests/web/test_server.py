@@ -16,7 +16,8 @@ from web.app import start_app
 from web.edits import SetContactField
 from web.settings import ServerSettings
 
-FAST = ServerSettings(port=0, robustness=False, show_robot=False)
+FAST = ServerSettings(port=0, robustness=False, show_robot=False, graphics="full",
+                      keep_edits=False)
 
 
 def _port_is_free(port: int) -> bool:
