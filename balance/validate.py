@@ -38,8 +38,8 @@ from balance.sim.pushes import Push
 from balance.sim.trajectory import Trajectory
 from balance.sim.world_builder import AttachedMass, SoftGround, World, build_world
 from feasibility.exceptions import InvalidInputError
+from scenes.contacts import RectangleSceneContact
 from scenes.scene import Scene
-from scenes.to_stance import contact_from_scene
 
 __all__ = ["Outcome", "PreparedRun", "ValidationReport", "ValidationSettings",
            "clip_to_robot_sole", "prepare_validation", "robot_scene", "validate_scene"]
@@ -102,9 +102,16 @@ class ValidationSettings:
             raise InvalidInputError(f"sole_margin must be in [0, 0.05) m, got {self.sole_margin}")
 
 
-@dataclass
+@dataclass(frozen=True, kw_only=True)
 class PreparedRun:
-    """Everything :func:`validate_scene` builds before simulating (tests drive it directly)."""
+    """Everything :func:`validate_scene` builds before simulating (tests drive it directly).
+
+    Attributes:
+        scene, profile, robot, world, controller: what runs.
+        posture_residuals: task -> residual of the initial posture.
+        notes: decisions taken for this scene (scaling, held loads).
+        load_pushes: constant forces standing for held loads that are not a carried mass.
+    """
 
     scene: Scene
     profile: RobotProfile
@@ -112,7 +119,8 @@ class PreparedRun:
     world: World
     controller: McbController
     posture_residuals: Mapping[str, float]
-    notes: list[str]
+    notes: tuple[str, ...]
+    load_pushes: tuple[Push, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -233,15 +241,16 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     controller = McbController(robot, supports=supports, interactions=interactions,
                                com_target=robot.com(), base_rotation_target=robot.base_rotation(),
                                joint_targets=posture.q[7:], gains=gains, gravity=gravity)
-    prepared = PreparedRun(scene, profile, robot, world, controller, posture.residuals, notes)
-    prepared.extra_pushes = tuple(pushes)  # type: ignore[attr-defined]
-    return prepared
+    return PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
+                       controller=controller, posture_residuals=posture.residuals,
+                       notes=tuple(notes), load_pushes=tuple(pushes))
 
 
 def _sole_frame(contact, profile: RobotProfile):
     """The robot's rectangle frame under a rectangle scene contact, or None."""
     frame = profile.frame(contact_frame_name(contact))
-    if contact.type != "rectangle" or frame.kind != "rectangle" or frame.extent_x is None:
+    if (not isinstance(contact, RectangleSceneContact) or frame.kind != "rectangle"
+            or frame.extent_x is None):
         return None
     return frame
 
@@ -261,7 +270,7 @@ def clip_to_robot_sole(contact, profile: RobotProfile):
     ey = (max(y0, frame.extent_y[0]), min(y1, frame.extent_y[1]))
     if (ex, ey) == ((x0, x1), (y0, y1)):
         return contact
-    return dataclasses.replace(contact, size=None, extent_x=ex, extent_y=ey)
+    return contact.with_extent(ex, ey)
 
 
 def robot_scene(scene: Scene, robot: str | None = None) -> Scene:
@@ -281,7 +290,7 @@ def _effective_contact(contact, profile: RobotProfile, notes: list[str], margin:
     by `margin` [m] on each side where it stays wider than 2 `margin`.
     """
     if _sole_frame(contact, profile) is None:
-        return contact_from_scene(contact)
+        return contact.to_contact()
     clipped = clip_to_robot_sole(contact, profile)
     ex, ey = clipped.rectangle_extent
     if clipped is not contact:
@@ -290,8 +299,8 @@ def _effective_contact(contact, profile: RobotProfile, notes: list[str], margin:
         ex, ey = (ex[0] + margin, ex[1] - margin), (ey[0] + margin, ey[1] - margin)
         notes.append(f"contact {contact.name!r}: the controller keeps its CoP {margin * 1e3:g} mm "
                      "inside the rectangle's edges")
-        clipped = dataclasses.replace(contact, size=None, extent_x=ex, extent_y=ey)
-    return contact_from_scene(clipped)
+        clipped = clipped.with_extent(ex, ey)
+    return clipped.to_contact()
 
 
 def _outcome(metrics: RunMetrics, trajectory: Trajectory, settings: ValidationSettings,
@@ -324,7 +333,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     """
     settings = settings or ValidationSettings()
     prepared = prepare_validation(scene, settings)
-    pushes = (*settings.pushes, *getattr(prepared, "extra_pushes", ()))
+    pushes = (*settings.pushes, *prepared.load_pushes)
     for push in pushes:
         if push.body not in {prepared.world.model.body(i).name
                              for i in range(prepared.world.model.nbody)}:
@@ -339,8 +348,3 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     return ValidationReport(scene.name, prepared.profile.name, outcome, metrics, fmin,
                             dict(prepared.posture_residuals), tuple(notes), trajectory,
                             prepared.world.model)
-
-
-def with_settings(settings: ValidationSettings, **changes: object) -> ValidationSettings:
-    """Return a copy of `settings` with `changes` (keyword-only dataclass replace)."""
-    return dataclasses.replace(settings, **changes)
