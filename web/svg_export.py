@@ -13,7 +13,7 @@ from xml.sax.saxutils import escape
 import numpy as np
 
 from web.live_analysis import LiveAnalysis
-from web.polygon_view import POLYGON_COLOR, VERDICT_COLORS
+from web.polygon_view import PENDING_COLOR, POLYGON_COLOR, VERDICT_COLORS
 from web.scene_view import PATCH_COLOR
 
 __all__ = ["polygon_svg"]
@@ -48,7 +48,8 @@ def polygon_svg(analysis: LiveAnalysis) -> str:
 
     width = height = _SIZE + 2 * _PAD
     margin = analysis.margin
-    title = f"{scene.name}: {analysis.verdict.value}" + (
+    verdict = "pending" if analysis.verdict is None else analysis.verdict.value
+    title = f"{scene.name}: {verdict}" + (
         f", CoM margin {1000 * margin.distance:.1f} mm" if margin is not None else "")
     parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height + 30}" '
              f'viewBox="0 0 {width} {height + 30}" font-family="sans-serif" font-size="12">',
@@ -66,9 +67,11 @@ def polygon_svg(analysis: LiveAnalysis) -> str:
         parts.append(f'<text x="{x:.2f}" y="{y:.2f}" text-anchor="middle" '
                      f'fill="{_rgb(PATCH_COLOR)}">{escape(contact.name)}</text>')
     if scene.com is not None:
+        color = (PENDING_COLOR if analysis.verdict is None
+                 else VERDICT_COLORS[analysis.verdict])
         x, y = xy(np.array(scene.com[:2]))
         parts.append(f'<circle class="com" cx="{x:.2f}" cy="{y:.2f}" r="6" '
-                     f'fill="{_rgb(VERDICT_COLORS[analysis.verdict])}"/>')
+                     f'fill="{_rgb(color)}"/>')
     bar = 0.1 * scale
     parts.append(f'<line x1="{_PAD}" y1="{height - 12}" x2="{_PAD + bar:.2f}" y2="{height - 12}" '
                  f'stroke="black" stroke-width="2"/><text x="{_PAD}" y="{height - 18}">10 cm'

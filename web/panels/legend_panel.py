@@ -6,7 +6,7 @@ from typing import Any
 
 from feasibility.verdict import Verdict
 from web.force_view import FORCE_COLOR
-from web.polygon_view import POLYGON_COLOR, VERDICT_COLORS
+from web.polygon_view import PENDING_COLOR, POLYGON_COLOR, VERDICT_COLORS
 from web.scene_view import CONE_COLOR, LOAD_COLOR, PATCH_COLOR
 
 __all__ = ["LEGEND", "add_legend", "legend_html"]
@@ -15,7 +15,8 @@ LEGEND = (
     (POLYGON_COLOR, "support polygon (ground and CoM height)"),
     (VERDICT_COLORS[Verdict.FEASIBLE], "CoM inside the polygon"),
     (VERDICT_COLORS[Verdict.INFEASIBLE], "CoM outside the polygon"),
-    (VERDICT_COLORS[Verdict.UNCERTAIN], "CoM on the boundary (within tolerance)"),
+    (VERDICT_COLORS[Verdict.UNCERTAIN], "CoM verdict uncertain (within tolerance)"),
+    (PENDING_COLOR, "CoM verdict pending (while dragging)"),
     (PATCH_COLOR, "contact patch"),
     (CONE_COLOR, "friction pyramid"),
     (FORCE_COLOR, "contact force, min-norm (2 mm/N)"),
