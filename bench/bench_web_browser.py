@@ -56,6 +56,10 @@ _ARM = """() => {
 }"""
 
 
+_WAIT = """() => Promise.race([window.__done,
+    new Promise(resolve => setTimeout(() => resolve(null), 10000))])"""
+
+
 def _field(page, label: str):
     return page.locator(f"xpath=(//label[text()='{label}']/ancestor::div[2]//input)[1]")
 
@@ -78,7 +82,9 @@ def edit_latencies(browser, app) -> list[float]:
         field.fill(f"{0.2 + 0.01 * (i % 2 + 1):g}, 0.07")
         start = page.evaluate(_ARM)
         field.press("Enter")
-        out.append(float(page.evaluate("window.__done")) - start)
+        done = page.evaluate(_WAIT)
+        if done is not None:
+            out.append(float(done) - start)
         time.sleep(0.2)
     page.close()
     return out
@@ -117,11 +123,9 @@ def gizmo_latencies(browser, app, drags: int = 6) -> list[float]:
         before = session.scene.contact("left_foot").position
         start = page.evaluate(_ARM)
         page.mouse.up()
-        try:
-            out.append(float(page.evaluate("""() => Promise.race([window.__done,
-                new Promise(r => setTimeout(() => r(null), 10000))])""")) - start)
-        except TypeError:  # no change within 10 s: the drag missed the arrow
-            pass
+        done = page.evaluate(_WAIT)
+        if done is not None:  # None: no change within 10 s (the drag missed the arrow)
+            out.append(float(done) - start)
         if session.scene.contact("left_foot").position == before:
             time.sleep(0.5)
         time.sleep(0.5)

@@ -7,11 +7,22 @@ from typer.testing import CliRunner
 from cli.main import app
 
 
-def test_web_help_lists_port_and_host() -> None:
-    """The command exists and documents --port and --host."""
+def test_web_help_lists_its_options() -> None:
+    """The command exists and documents --port, --host, --save-dir and --graphics."""
     result = CliRunner().invoke(app, ["web", "--help"])
     assert result.exit_code == 0
-    assert "--port" in result.stdout and "--host" in result.stdout
+    for option in ("--port", "--host", "--save-dir", "--graphics"):
+        assert option in result.stdout
+
+
+def test_web_bad_options_are_one_line_exit_2(tmp_path) -> None:
+    """A missing save folder or an unknown graphics mode fails before any server starts."""
+    result = CliRunner().invoke(app, ["web", "--save-dir", str(tmp_path / "no")])
+    assert (result.exit_code, result.stderr) == (
+        2, f"error: --save-dir {tmp_path / 'no'}: not an existing folder\n")
+    result = CliRunner().invoke(app, ["web", "--graphics", "fancy"])
+    assert (result.exit_code, result.stderr) == (
+        2, "error: --graphics: must be one of auto, light, full, got 'fancy'\n")
 
 
 def test_web_with_unknown_scene_exits_2() -> None:
