@@ -109,6 +109,7 @@ class WebApp:
         if reason is not None:
             connection = self._websock._live_connections.get(conn.client_id)  # noqa: SLF001
             self.refused.append(reason)
+            print(f"stancelab web: refused a connection ({reason})", file=sys.stderr)  # noqa: T201
             if connection is not None:
                 await connection.close(POLICY_VIOLATION, "forbidden")
 

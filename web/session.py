@@ -214,21 +214,19 @@ class Session:
 
     def undo(self) -> None:
         """Go back to the scene before the last edit (or say there is none)."""
-        with self._lock:
-            previous = self.history.undo(self.scene)
-            if previous is None:
-                self.notify("nothing to undo", error=False)
-                return
-            self._restore(previous)
+        self._step("undo")
 
     def redo(self) -> None:
         """Redo the last undone edit (or say there is none)."""
+        self._step("redo")
+
+    def _step(self, direction: str) -> None:
         with self._lock:
-            following = self.history.redo(self.scene)
-            if following is None:
-                self.notify("nothing to redo", error=False)
+            scene = (self.history.undo if direction == "undo" else self.history.redo)(self.scene)
+            if scene is None:
+                self.notify(f"nothing to {direction}", error=False)
                 return
-            self._restore(following)
+            self._restore(scene)
 
     def _restore(self, scene: Scene) -> None:
         old_robot = self.scene.robot
