@@ -16,6 +16,7 @@ import socket
 import sys
 import threading
 import time
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TextIO
@@ -26,6 +27,7 @@ from scenes.scene import Scene
 from web.camera import frame_scene
 from web.files import save_folder
 from web.guard import POLICY_VIOLATION, ConnectionGuard, OneLineLogs, app_url, new_token
+from web.robot_actions import availability
 from web.robot_meshes import RobotMeshCache
 from web.session import Session
 from web.settings import LIGHT_DPR, ServerSettings
@@ -42,6 +44,8 @@ class AppContext:
         scene: the scene each new tab starts from.
         folder: the one folder Load and Save as use.
         token: this launch's secret (also the key of the tabs' stored edits).
+        availability: whether posture and validation can run (balance/ is imported in the
+            background while the first page loads).
         meshes: robot meshes, loaded once.
     """
 
@@ -49,6 +53,7 @@ class AppContext:
     scene: Scene
     folder: Path
     token: str
+    availability: Future[dict[str, str | None]]
     meshes: RobotMeshCache = field(default_factory=RobotMeshCache)
 
 
@@ -64,8 +69,9 @@ class WebApp:
         import viser
 
         self.token = new_token()
+        self._startup = ThreadPoolExecutor(max_workers=1, thread_name_prefix="stancelab-start")
         self.context = AppContext(settings, scene, save_folder(scene, settings.save_dir),
-                                  self.token)
+                                  self.token, self._startup.submit(availability))
         if settings.exact_port and settings.port != 0:
             _check_port_free(settings.host, settings.port)
         self._quiet = OneLineLogs()
@@ -180,6 +186,7 @@ class WebApp:
         for session in self.sessions.values():
             session.close()
         self.server.stop()
+        self._startup.shutdown(wait=False, cancel_futures=True)
         for name in _NOISY_LOGGERS:
             logging.getLogger(name).removeFilter(self._quiet)
 

@@ -95,7 +95,8 @@ class Session:
         self.validation_panel = ValidationPanel(
             client.gui, on_solve=self.solve_posture, on_validate=self.validate,
             pose=self.view.set_robot_pose, duration=app.settings.validation_duration,
-            notify=self.notify, robot_opacity=self.view.set_robot_opacity)
+            notify=self.notify, robot_opacity=self.view.set_robot_opacity,
+            reasons=app.availability.result())
         self.legend = add_legend(client.gui)
         self.files_panel = FilesPanel(client.gui, self.scene, app.folder,
                                       on_load=self.load_scene,

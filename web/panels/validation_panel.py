@@ -10,7 +10,6 @@ from typing import Any
 
 from web.number_fields import NumberField
 from web.playback import Playback
-from web.robot_actions import availability
 
 __all__ = ["ValidationPanel", "report_markdown"]
 
@@ -43,11 +42,13 @@ class ValidationPanel:
         duration: the initial simulated time [s] of a validation.
         notify: shows an error line (bad duration text).
         robot_opacity: called with the robot's opacity in [0, 1] (the slider).
+        reasons: why posture / validation are not available (None where they are), as
+            :func:`web.robot_actions.availability` returns.
     """
 
     def __init__(self, gui: Any, *, on_solve: Any, on_validate: Any, pose: Any,
-                 duration: float, notify: Any, robot_opacity: Any) -> None:
-        reasons = availability()
+                 duration: float, notify: Any, robot_opacity: Any,
+                 reasons: dict[str, str | None]) -> None:
         with gui.add_folder("Robot"):
             self.opacity = gui.add_slider("Robot opacity", min=0.0, max=1.0, step=0.05,
                                           initial_value=0.5,
