@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Any
 
 from feasibility.exceptions import StancelabError
 from scenes.scene import Scene
+from web.camera import frame_scene
 from web.edits import Edit, EditRejected, MoveContact, SetCom, apply_edit
 from web.files import FilesPanel
 from web.force_view import ForceView, contact_forces, forces_markdown
@@ -209,6 +210,12 @@ class Session:
             if ended and self.slice_panel.kind is not None:
                 self.request_slice()
 
+    def fit_view(self) -> None:
+        """Point this tab's camera so the whole stance (contacts, CoM, loads) is in view."""
+        position, look_at = frame_scene(self.scene)
+        self.client.camera.position = position
+        self.client.camera.look_at = look_at
+
     def on_com_gizmo(self, com: tuple[float, float, float], phase: str) -> None:
         """Handle a CoM gizmo update (a :class:`SetCom` edit; the drag is one undo step)."""
         self.submit(SetCom(com), live=phase != "end")
@@ -255,6 +262,7 @@ class Session:
             self.qpos = None
             self.history.record(self.scene)
             self._accept(scene, analysis, redraw=True)
+            self.fit_view()
         if scene.robot != old_robot:
             self._background.submit(self._load_robot, scene.robot)
         else:

@@ -143,6 +143,9 @@ def test_loading_another_scene_replaces_contacts_and_gizmos() -> None:
             assert session.gizmo_names == ("left_foot", "right_foot", "right_hand")
             assert tuple(session.contact_panel.selected.options) == (
                 "left_foot", "right_foot", "right_hand")
+            from web.camera import frame_scene
+
+            assert np.allclose(session.client.camera.look_at, frame_scene(wall)[1])
             expected = LiveAnalyzer().analyse(wall)
             assert session.snapshot()["area"] == pytest.approx(expected.polygon.area, rel=1e-9)
     finally:

@@ -39,6 +39,10 @@ class SessionLike(Protocol):
         """Redo the last undone edit."""
         ...
 
+    def fit_view(self) -> None:
+        """Frame the whole stance in the camera."""
+        ...
+
 
 def status_markdown(analysis: LiveAnalysis, robustness: str) -> str:
     """The panel's numbers for one analysis, as Markdown (margin in mm, area in m^2)."""
@@ -77,6 +81,7 @@ class StancePanel:
             self.forces = gui.add_markdown("")
             self.undo = gui.add_button("Undo", hint="Undo this tab's last edit (up to 100)")
             self.redo = gui.add_button("Redo", hint="Redo the last undone edit")
+            self.fit = gui.add_button("Fit view", hint="Frame every contact and the CoM")
             self.mass = NumberField(
                 gui, "Mass [kg]", (scene.mass,), notify=notify,
                 hint="Total mass m [kg] (the robot model's unless you set it here)",
@@ -120,6 +125,7 @@ class StancePanel:
 
         self.undo.on_click(lambda _: self._session.undo())
         self.redo.on_click(lambda _: self._session.redo())
+        self.fit.on_click(lambda _: self._session.fit_view())
 
         @self.robot.on_update
         def _(event: Any) -> None:
