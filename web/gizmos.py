@@ -64,9 +64,16 @@ def contact_quat_wxyz(contact: SceneContact) -> np.ndarray:
 
 
 def set_gizmo_pose(handle: Any, contact: SceneContact) -> None:
-    """Move a gizmo handle onto the contact's pose (property assignment, no re-creation)."""
-    handle.position = np.array(contact.position, dtype=float)
-    handle.wxyz = contact_quat_wxyz(contact)
+    """Move a gizmo handle onto the contact's pose (property assignment, no re-creation).
+
+    Nothing is sent when the handle is there already (each message costs the browser a redraw).
+    """
+    position = np.array(contact.position, dtype=float)
+    wxyz = contact_quat_wxyz(contact)
+    if not np.array_equal(np.asarray(handle.position, dtype=float), position):
+        handle.position = position
+    if not np.array_equal(np.asarray(handle.wxyz, dtype=float), wxyz):
+        handle.wxyz = wxyz
 
 
 def add_contact_gizmo(scene_api: Any, contact: SceneContact,

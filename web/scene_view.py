@@ -84,6 +84,7 @@ class SceneView:
         self._robot: list[Any] = []
         self._robot_meshes: RobotMeshes | None = None
         self._robot_opacity = ROBOT_OPACITY
+        self._drawn_loads: tuple = ()
         scene_api.add_grid("/ground", width=6.0, height=6.0, plane="xy", cell_size=0.25,
                            position=(0.0, 0.0, -0.001))
         self._loads = scene_api.add_arrows("/loads", np.zeros((1, 2, 3), np.float32),
@@ -108,6 +109,9 @@ class SceneView:
 
     def draw_loads(self, scene: Scene) -> None:
         """Draw each load's force as an arrow from its point (length LOAD_ARROW_SCALE [m/N])."""
+        if scene.loads == self._drawn_loads:
+            return  # nothing changed: send nothing
+        self._drawn_loads = scene.loads
         if not scene.loads:
             self._loads.visible = False
             return

@@ -16,6 +16,8 @@ import threading
 from concurrent.futures import ThreadPoolExecutor
 from typing import TYPE_CHECKING, Any
 
+import numpy as np
+
 from feasibility.exceptions import StancelabError
 from scenes.scene import Scene
 from web.camera import frame_scene
@@ -175,7 +177,8 @@ class Session:
                 scene.contact(self.contact_panel.selected.value).position)
             if scene.com is not None:
                 self.stance_panel.com.show(scene.com)
-        if scene.com is not None and not live:
+        if scene.com is not None and not live and not np.array_equal(
+                np.asarray(self.com_gizmo.position, dtype=float), scene.com):
             self.com_gizmo.position = scene.com
         self.stance_panel.show_warnings(plausibility_warnings(scene))
         if not live and self.app.settings.keep_edits:
