@@ -30,6 +30,7 @@ from web.live_analysis import LiveAnalysis, LiveAnalyzer
 from web.panels.cone_slice_panel import ConeSlicePanel
 from web.panels.contact_panel import ContactPanel
 from web.panels.legend_panel import add_legend
+from web.panels.regions_panel import RegionsPanel
 from web.panels.stance_panel import StancePanel
 from web.panels.validation_panel import ValidationPanel, report_markdown
 from web.plausibility import plausibility_warnings
@@ -95,6 +96,8 @@ class Session:
         self.stance_panel = StancePanel(client.gui, self)
         self.contact_panel = ContactPanel(client.gui, self)
         self.slice_panel = ConeSlicePanel(client.gui, client.scene, self.request_slice)
+        self.regions_panel = RegionsPanel(client.gui, client.scene, lambda: self._background.submit(
+            lambda: self.regions_panel.update(self.scene)))
         self.validation_panel = ValidationPanel(
             client.gui, on_solve=self.solve_posture, on_validate=self.validate,
             pose=self.view.set_robot_pose, duration=app.settings.validation_duration,

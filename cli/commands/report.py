@@ -25,7 +25,7 @@ from rich.progress import (
 
 from cli.commands.check import MethodOption, polygon_method
 from cli.console import print_note, stderr_console, stdout_console
-from cli.exceptions import Interrupted
+from cli.exceptions import CliInputError, Interrupted
 from cli.exit_codes import ExitCode
 from cli.report.batch import (
     BatchOptions,
@@ -116,6 +116,9 @@ def report(
         "prediction versus physics).")] = False,
     duration: Annotated[float, typer.Option(
         "--duration", help="Simulated time of each validation [s].")] = 5.0,
+    controller: Annotated[str, typer.Option(
+        "--controller", help="Balancing controller of the validations: mcb, li-mpc, "
+        "li-mpc-reduced or lipm-mpc (docs/controllers.md).")] = "mcb",
     workers: Annotated[int | None, typer.Option(
         "--workers", help="Scenes run in parallel (default: the CPU count).")] = None,
     executor: Annotated[Executor, typer.Option(
@@ -131,14 +134,23 @@ def report(
         "--images/--no-images", help="Render the 3D posture image (MuJoCo, EGL).")] = True,
     cache: Annotated[bool, typer.Option(
         "--cache/--no-cache", help="Reuse results of unchanged scenes.")] = True,
+    regions: Annotated[bool, typer.Option(
+        "--regions/--no-regions", help="Add the robust (|a| <= 1 m/s^2) and torque-limited "
+        "regions and their nested-regions figure.")] = False,
 ) -> None:
     """Analyse many scenes into a static HTML report with results.json and results.csv.
 
     Exit status: 0 all scenes done, 1 some scene failed, 2 bad input, 130 interrupted (rerun
     to resume).
     """
+    from balance.validate import MAX_DURATION  # lazily: the simulator stack is heavy
+
+    if not 0.0 < duration <= MAX_DURATION:
+        raise CliInputError("--duration", f"must be > 0 and at most {MAX_DURATION:g} s, got "
+                            f"{duration}")
     settings = JobSettings(method=polygon_method(method), robustness=robustness,
-                           validate=validate, duration=duration, posture_image=images)
+                           validate=validate, duration=duration, posture_image=images,
+                           controller=controller, regions=regions)
     options = BatchOptions(output=output, settings=settings,
                            workers=_default_workers() if workers is None else workers,
                            executor=executor.value, scheduler=scheduler, use_cache=cache)
