@@ -25,6 +25,7 @@ from scenes.contacts import (
 from scenes.contacts.rectangle_scene_contact import extent_of_size, size_problem
 from scenes.exceptions import SceneError
 from scenes.scene import Scene, SceneLoad
+from web.robot_switch import switch_robot
 
 __all__ = [
     "AddContact",
@@ -153,7 +154,11 @@ class RemoveLoad:
 
 @dataclass(frozen=True)
 class SetRobot:
-    """Choose the robot: a built-in name, a model path, or None for no robot."""
+    """Choose the robot: a built-in name, a model path, or None for no robot.
+
+    Contact links are re-mapped to the new robot's frames (:func:`web.robot_switch.switch_robot`)
+    or the edit is refused; the mass follows the robot unless the user set it.
+    """
 
     robot: str | None
 
@@ -260,6 +265,10 @@ def _apply(scene: Scene, edit: Edit) -> Scene:  # noqa: PLR0911 - one branch per
         kept = tuple(c for c in scene.contacts if c.name != edit.name)
         return dataclasses.replace(scene, contacts=kept)
     if isinstance(edit, SetMass):
+        weight = float(edit.mass) * sum(g * g for g in scene.gravity) ** 0.5
+        if weight != weight or weight in (float("inf"), float("-inf")):
+            raise SceneError("<edit>", "mass", f"the weight m g of {float(edit.mass):g} kg is "
+                             "not a finite number")
         return dataclasses.replace(scene, mass=float(edit.mass), mass_from_robot=False)
     if isinstance(edit, SetCom):
         return scene.with_com(edit.com)
@@ -276,7 +285,7 @@ def _apply(scene: Scene, edit: Edit) -> Scene:  # noqa: PLR0911 - one branch per
         return dataclasses.replace(scene, loads=tuple(ld for ld in scene.loads
                                                       if ld.name != edit.name))
     if isinstance(edit, SetRobot):
-        return dataclasses.replace(scene, robot=edit.robot or None)
+        return switch_robot(scene, edit.robot or None)
     raise SceneError("<edit>", "", f"unknown edit {type(edit).__name__}")
 
 

@@ -16,20 +16,29 @@ import threading
 from concurrent.futures import ThreadPoolExecutor
 from typing import TYPE_CHECKING, Any
 
+import numpy as np
+
 from feasibility.exceptions import StancelabError
 from scenes.scene import Scene
-from web.edits import Edit, EditRejected, MoveContact, apply_edit
+from web.camera import frame_scene
+from web.edits import Edit, EditRejected, MoveContact, SetCom, apply_edit
 from web.files import FilesPanel
-from web.gizmos import add_contact_gizmo, set_gizmo_pose
+from web.force_view import ForceView, contact_forces, forces_markdown
+from web.gizmos import add_com_gizmo, add_contact_gizmo, set_gizmo_pose
+from web.history import EditHistory
 from web.live_analysis import LiveAnalysis, LiveAnalyzer
 from web.panels.cone_slice_panel import ConeSlicePanel
 from web.panels.contact_panel import ContactPanel
+from web.panels.legend_panel import add_legend
 from web.panels.regions_panel import RegionsPanel
 from web.panels.stance_panel import StancePanel
 from web.panels.validation_panel import ValidationPanel, report_markdown
+from web.plausibility import plausibility_warnings
 from web.polygon_view import PolygonView
 from web.robot_actions import ActionFailed, solve_posture_qpos
 from web.scene_view import SceneView
+from web.svg_export import polygon_svg
+from web.tab_storage import restore_scene, store_scene
 
 if TYPE_CHECKING:
     from web.app import AppContext
@@ -56,6 +65,10 @@ class Session:
         self.client = client
         self.app = app
         self.scene: Scene = app.scene
+        restored = (restore_scene(client, app.token, app.scene) if app.settings.keep_edits
+                    else None)
+        if restored is not None and restored != app.scene:
+            self.scene = restored
         self.analyzer = LiveAnalyzer(method=app.settings.live_method)
         self.analysis: LiveAnalysis = self.analyzer.analyse(self.scene)
         self.robustness = "..."
@@ -71,22 +84,38 @@ class Session:
         self._moving = False
         self._drag_ended = False
         self._gizmos: dict[str, Any] = {}
+        self.history = EditHistory()
+        if self.scene is not app.scene:
+            self.history.record(app.scene)  # Undo goes back to the scene as loaded
+        self._in_drag = False
+        self.forces: Any = None
         self.view = SceneView(client.scene, poses=app.meshes.poses)
         self.polygon_view = PolygonView(client.scene)
+        self.force_view = ForceView(client.scene)
+        self.com_gizmo = add_com_gizmo(client.scene, self.scene.com, self.on_com_gizmo)
         self.stance_panel = StancePanel(client.gui, self)
         self.contact_panel = ContactPanel(client.gui, self)
         self.slice_panel = ConeSlicePanel(client.gui, client.scene, self.request_slice)
         self.regions_panel = RegionsPanel(client.gui, client.scene, lambda: self._background.submit(
             lambda: self.regions_panel.update(self.scene)))
-        self.validation_panel = ValidationPanel(client.gui, on_solve=self.solve_posture,
-                                                on_validate=self.validate,
-                                                pose=self.view.set_robot_pose)
-        self.files_panel = FilesPanel(client.gui, self.scene, on_load=self.load_scene,
-                                      current=lambda: self.scene, notify=self.notify)
+        self.validation_panel = ValidationPanel(
+            client.gui, on_solve=self.solve_posture, on_validate=self.validate,
+            pose=self.view.set_robot_pose, duration=app.settings.validation_duration,
+            notify=self.notify, robot_opacity=self.view.set_robot_opacity,
+            reasons=app.availability.result())
+        self.legend = add_legend(client.gui)
+        self.files_panel = FilesPanel(client.gui, self.scene, app.folder,
+                                      on_load=self.load_scene,
+                                      current=lambda: self.scene, notify=self.notify,
+                                      download=self._download,
+                                      polygon_svg=lambda: polygon_svg(self.analysis))
         self._sync_gizmos(self.scene)
         self.view.draw(self.scene)
         self._show(self.analysis)
         self._background.submit(self._load_robot, self.scene.robot)
+        if self.scene is not app.scene:
+            self.notify("restored this tab's edits (Undo returns to the file's scene)",
+                        error=False)
 
     # ---- edits -----------------------------------------------------------------------------
 
@@ -115,15 +144,22 @@ class Session:
                              "scene is kept", edit)
                 return False
             robot_changed = edited.robot != self.scene.robot
-            self._accept(edited, analysis, redraw=not isinstance(edit, MoveContact), live=live)
+            if not self._in_drag:
+                self.history.record(self.scene)
+            self._in_drag = live
+            self._accept(edited, analysis, redraw=not isinstance(edit, MoveContact | SetCom),
+                         live=live)
         if robot_changed:
             self._background.submit(self._load_robot, edited.robot)
         return True
 
     def _reject(self, message: str, edit: Edit) -> None:
         self.notify(message, error=True)
+        self._in_drag = False
         if isinstance(edit, MoveContact) and edit.name in self._gizmos:
             set_gizmo_pose(self._gizmos[edit.name], self.scene.contact(edit.name))
+        if isinstance(edit, SetCom) and self.scene.com is not None:
+            self.com_gizmo.position = self.scene.com
         self.contact_panel.refresh(self.scene)
         self.stance_panel.refresh(self.scene)
 
@@ -140,9 +176,18 @@ class Session:
             self.contact_panel.refresh(scene)
             self.stance_panel.refresh(scene)
         else:
-            self.contact_panel.position.value = tuple(
+            self.contact_panel.position.show(
                 scene.contact(self.contact_panel.selected.value).position)
+            if scene.com is not None:
+                self.stance_panel.com.show(scene.com)
+        if scene.com is not None and not live and not np.array_equal(
+                np.asarray(self.com_gizmo.position, dtype=float), scene.com):
+            self.com_gizmo.position = scene.com
+        self.stance_panel.show_warnings(plausibility_warnings(scene))
+        if not live and self.app.settings.keep_edits:
+            store_scene(self.client, self.app.token, scene)
         self._generation += 1
+        self._background.submit(self._forces, scene, self._generation)
         self.robustness = "..." if self.app.settings.robustness else "off"
         self.stance_panel.show_status(analysis, self.robustness)
         if self.app.settings.robustness and not live:
@@ -171,6 +216,39 @@ class Session:
             if ended and self.slice_panel.kind is not None:
                 self.request_slice()
 
+    def fit_view(self) -> None:
+        """Point this tab's camera so the whole stance (contacts, CoM, loads) is in view."""
+        position, look_at = frame_scene(self.scene)
+        self.client.camera.position = position
+        self.client.camera.look_at = look_at
+
+    def on_com_gizmo(self, com: tuple[float, float, float], phase: str) -> None:
+        """Handle a CoM gizmo update (a :class:`SetCom` edit; the drag is one undo step)."""
+        self.submit(SetCom(com), live=phase != "end")
+
+    def undo(self) -> None:
+        """Go back to the scene before the last edit (or say there is none)."""
+        self._step("undo")
+
+    def redo(self) -> None:
+        """Redo the last undone edit (or say there is none)."""
+        self._step("redo")
+
+    def _step(self, direction: str) -> None:
+        with self._lock:
+            scene = (self.history.undo if direction == "undo" else self.history.redo)(self.scene)
+            if scene is None:
+                self.notify(f"nothing to {direction}", error=False)
+                return
+            self._restore(scene)
+
+    def _restore(self, scene: Scene) -> None:
+        old_robot = self.scene.robot
+        self._in_drag = False
+        self._accept(scene, self.analyzer.analyse(scene), redraw=True)
+        if scene.robot != old_robot:
+            self._background.submit(self._load_robot, scene.robot)
+
     def notify(self, message: str, *, error: bool) -> None:
         """Show a message line in the Stance panel ("" hides it)."""
         self.message, self.message_is_error = message, error and bool(message)
@@ -188,7 +266,9 @@ class Session:
                 return
             old_robot = self.scene.robot
             self.qpos = None
+            self.history.record(self.scene)
             self._accept(scene, analysis, redraw=True)
+            self.fit_view()
         if scene.robot != old_robot:
             self._background.submit(self._load_robot, scene.robot)
         else:
@@ -210,10 +290,23 @@ class Session:
     def _show(self, analysis: LiveAnalysis) -> None:
         self.polygon_view.show(analysis)
         self.stance_panel.show_status(analysis, self.robustness)
+        self.stance_panel.show_warnings(plausibility_warnings(self.scene))
+        self._background.submit(self._forces, self.scene, self._generation)
         if self.app.settings.robustness:
             self._background.submit(self._robustness, self.scene, self._generation)
 
     # ---- background work -------------------------------------------------------------------
+
+    def _forces(self, scene: Scene, generation: int) -> None:
+        with self._lock:
+            if generation != self._generation:
+                return  # a newer edit is queued; its forces follow
+        forces = contact_forces(scene, self.analyzer.stance(scene))
+        with self._lock:
+            if generation == self._generation:
+                self.forces = forces
+                self.force_view.show(forces)
+                self.stance_panel.forces.content = forces_markdown(forces)
 
     def _robustness(self, scene: Scene, generation: int) -> None:
         value, status = self.analyzer.robustness(scene)
@@ -271,16 +364,20 @@ class Session:
 
     def validate(self) -> None:
         """Run the MuJoCo validation in the background, then load the playback."""
-        from web.robot_actions import run_validation
+        from web.robot_actions import parse_pushes, run_validation
 
         panel = self.validation_panel
-        duration = self.app.settings.validation_duration
-        panel.start(f"Validating ({duration:g} s simulated)...")
+        duration = panel.duration.values[0]
+        pushes = parse_pushes(panel.pushes.value)
+        if isinstance(pushes, ActionFailed):
+            self.notify(pushes.message, error=True)
+            return
+        panel.start(f"Validating ({duration:g} s simulated, {len(pushes)} push(es))...")
 
         def job() -> None:
             try:
                 report = run_validation(self.scene, duration=duration,
-                                        progress=panel.set_progress)
+                                        progress=panel.set_progress, pushes=pushes)
                 if isinstance(report, ActionFailed):
                     panel.result.content = f"**{report.message}**"
                     return
@@ -300,6 +397,10 @@ class Session:
                 panel.finish()
 
         self._jobs.submit(job)
+
+    def _download(self, name: str, content: bytes) -> None:
+        self.client.send_file_download(name, content, save_immediately=True)
+        self.notify(f"downloaded {name}", error=False)
 
     @property
     def gizmo_names(self) -> tuple[str, ...]:

@@ -8,49 +8,15 @@ from __future__ import annotations
 
 import io
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
 from scipy.spatial import ConvexHull
 
-from web.app import start_app
+from tests.web.conftest import open_page as _open
+from tests.web.conftest import set_text as _set_number
+from tests.web.conftest import wait_for as _wait_for
 from web.polygon_view import POLYGON_COLOR
-from web.settings import ServerSettings
-
-CHROMIUM = Path("/usr/bin/chromium")
-ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-        "--disable-component-update", "--disable-sync"]
-
-pytestmark = pytest.mark.skipif(
-    not CHROMIUM.exists(),
-    reason="/usr/bin/chromium is missing: `apt-get install chromium` (make test does this)")
-
-
-@pytest.fixture(scope="module")
-def browser():
-    sync_api = pytest.importorskip("playwright.sync_api")
-    with sync_api.sync_playwright() as playwright:
-        chromium = playwright.chromium.launch(executable_path=str(CHROMIUM), args=ARGS)
-        yield chromium
-        chromium.close()
-
-
-@pytest.fixture()
-def app():
-    settings = ServerSettings(port=0, show_robot=False, robustness=False, light_graphics=True,
-                              validation_duration=0.4)
-    server = start_app("flat_double_support", settings=settings)
-    yield server
-    server.stop()
-
-
-def _open(browser, app):
-    page = browser.new_page(viewport={"width": 1280, "height": 800})
-    page.goto(app.url)
-    (session,) = app.wait_for_sessions(1)
-    page.get_by_label("Friction").wait_for(timeout=20000)
-    return page, session
 
 
 def _polygon_pixels(page) -> np.ndarray:
@@ -61,38 +27,22 @@ def _polygon_pixels(page) -> np.ndarray:
     return np.all(np.abs(image - np.array(POLYGON_COLOR)) <= 40, axis=2)
 
 
-def _wait_for(condition, timeout: float = 10.0) -> None:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if condition():
-            return
-        time.sleep(0.1)
-    raise AssertionError("condition not met in time")
-
-
-def _set_number(page, label: str, value: str, index: int = 0) -> None:
-    field = page.get_by_label(label) if index == 0 else page.locator(
-        f"xpath=(//label[text()='{label}']/ancestor::div[2]//input)[{index + 1}]")
-    field.fill(value)
-    field.press("Enter")
-
-
 def _hull_area(scene) -> float:
     corners = np.vstack([c.outline_world()[:, :2] for c in scene.contacts])
     return float(ConvexHull(corners).volume)
 
 
-def test_polygon_drawn_and_follows_a_size_edit(browser, app) -> None:
+def test_polygon_drawn_and_follows_a_size_edit(browser, app, console_errors) -> None:
     """The polygon is on screen; growing a foot in the panel changes the polygon, the margin
     and the drawing, and the new polygon is the convex hull of the feet (flat, fmin = 0)."""
-    page, session = _open(browser, app)
+    page, session = _open(browser, app, console_errors)
     time.sleep(1.5)  # let WebGL draw
     before = _polygon_pixels(page)
     assert before.sum() > 50
     start = session.snapshot()
     assert start["area"] == pytest.approx(0.2 * 0.27, rel=1e-6)
     assert start["margin"] == pytest.approx(0.1, abs=1e-6)
-    _set_number(page, "Size [m]", "0.5")
+    _set_number(page, "Size [m]", "0.5, 0.07")
     _wait_for(lambda: session.scene.contact("left_foot").size[0] == 0.5)
     after = session.snapshot()
     assert after["area"] == pytest.approx(_hull_area(session.scene), rel=1e-5)
@@ -106,9 +56,9 @@ def test_polygon_drawn_and_follows_a_size_edit(browser, app) -> None:
     page.close()
 
 
-def test_invalid_edit_shows_message_and_keeps_scene(browser, app) -> None:
+def test_invalid_edit_shows_message_and_keeps_scene(browser, app, console_errors) -> None:
     """A negative friction typed in the panel shows the rejection; the scene is unchanged."""
-    page, session = _open(browser, app)
+    page, session = _open(browser, app, console_errors)
     scene = session.scene
     _set_number(page, "Friction", "-0.1")
     message = "contacts[0].friction: must be >= 0, got -0.1"
@@ -118,9 +68,9 @@ def test_invalid_edit_shows_message_and_keeps_scene(browser, app) -> None:
     page.close()
 
 
-def test_validate_runs_and_loads_playback(browser, app) -> None:
+def test_validate_runs_and_loads_playback(browser, app, console_errors) -> None:
     """"Validate" runs MuJoCo in the background, shows the outcome and enables playback."""
-    page, session = _open(browser, app)
+    page, session = _open(browser, app, console_errors)
     page.get_by_role("button", name="Validate").click()
     page.get_by_text("Outcome:").wait_for(timeout=25000)
     report = session.report

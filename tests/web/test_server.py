@@ -16,7 +16,8 @@ from web.app import start_app
 from web.edits import SetContactField
 from web.settings import ServerSettings
 
-FAST = ServerSettings(port=0, robustness=False, show_robot=False)
+FAST = ServerSettings(port=0, robustness=False, show_robot=False, graphics="full",
+                      keep_edits=False)
 
 
 def _port_is_free(port: int) -> bool:
@@ -37,8 +38,8 @@ _CAMERA = {"type": "ViewerCameraMessage", "wxyz": [1.0, 0.0, 0.0, 0.0],
 @contextlib.contextmanager
 def _tab(app):
     """A minimal browser tab: Viser counts a client as connected after its first camera message."""
-    with connect(f"ws://127.0.0.1:{app.port}", subprotocols=[f"viser-v{viser.__version__}"],
-                 open_timeout=10, max_size=None) as ws:
+    with connect(app.websocket_url, subprotocols=[f"viser-v{viser.__version__}"],
+                 origin=app.origin, open_timeout=10, max_size=None) as ws:
         ws.send(msgspec.msgpack.encode(_CAMERA))
         yield ws
 
@@ -60,7 +61,9 @@ def test_server_uses_loopback_free_port_and_frees_it() -> None:
     try:
         port = app.port
         assert port > 0
-        assert app.url == f"http://127.0.0.1:{port}"
+        assert app.url == (f"http://127.0.0.1:{port}/?websocket=ws://127.0.0.1:{port}/"
+                           f"{app.token}")
+        assert len(app.token) >= 40
         assert not _port_is_free(port)
     finally:
         app.stop()
@@ -118,7 +121,8 @@ def test_gizmo_move_updates_polygon_and_panel() -> None:
             corners = np.vstack([c.outline_world()[:, :2] for c in session.scene.contacts])
             assert session.snapshot()["area"] == pytest.approx(ConvexHull(corners).volume,
                                                                rel=1e-5)
-            assert session.contact_panel.position.value == (0.2, 0.1, 0.0)
+            assert session.contact_panel.position.values == (0.2, 0.1, 0.0)
+            assert session.contact_panel.position.handle.value == "0.2, 0.1, 0"
             assert session.polygon_view.ground.points.shape[1:] == (2, 3)
     finally:
         app.stop()
@@ -139,6 +143,9 @@ def test_loading_another_scene_replaces_contacts_and_gizmos() -> None:
             assert session.gizmo_names == ("left_foot", "right_foot", "right_hand")
             assert tuple(session.contact_panel.selected.options) == (
                 "left_foot", "right_foot", "right_hand")
+            from web.camera import frame_scene
+
+            assert np.allclose(session.client.camera.look_at, frame_scene(wall)[1])
             expected = LiveAnalyzer().analyse(wall)
             assert session.snapshot()["area"] == pytest.approx(expected.polygon.area, rel=1e-9)
     finally:
