@@ -110,7 +110,8 @@ def parse_pushes(text: str) -> tuple[Any, ...] | ActionFailed:
 
 
 def run_validation(scene: Scene, *, duration: float,
-                   progress: Callable[[float], None], pushes: tuple[Any, ...] = ()) -> Any:
+                   progress: Callable[[float], None], pushes: tuple[Any, ...] = (),
+                   controller: str = "mcb") -> Any:
     """Run balance's MuJoCo validation of `scene` for `duration` [s] of simulated time.
 
     Args:
@@ -118,6 +119,7 @@ def run_validation(scene: Scene, *, duration: float,
         duration: simulated time [s].
         progress: called with the fraction done in [0, 1] (from the simulation thread).
         pushes: balance ``Push`` objects to apply (see :func:`parse_pushes`).
+        controller: the balancing controller (``balance.controller_names.CONTROLLERS``).
 
     Returns:
         balance's ``ValidationReport`` (outcome, metrics, trajectory), or :class:`ActionFailed`.
@@ -135,7 +137,8 @@ def run_validation(scene: Scene, *, duration: float,
             progress(fraction)
 
     try:
-        settings = ValidationSettings(duration=duration, schedule=schedule, pushes=pushes)
+        settings = ValidationSettings(duration=duration, schedule=schedule, pushes=pushes,
+                                      controller=controller)
         report = validate_scene(scene, settings=settings)
     except StancelabError as exc:
         return ActionFailed(f"validation failed: {exc}")

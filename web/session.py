@@ -372,12 +372,15 @@ class Session:
         if isinstance(pushes, ActionFailed):
             self.notify(pushes.message, error=True)
             return
-        panel.start(f"Validating ({duration:g} s simulated, {len(pushes)} push(es))...")
+        controller = str(panel.controller.value)
+        panel.start(f"Validating with {controller} ({duration:g} s simulated, "
+                    f"{len(pushes)} push(es))...")
 
         def job() -> None:
             try:
                 report = run_validation(self.scene, duration=duration,
-                                        progress=panel.set_progress, pushes=pushes)
+                                        progress=panel.set_progress, pushes=pushes,
+                                        controller=controller)
                 if isinstance(report, ActionFailed):
                     panel.result.content = f"**{report.message}**"
                     return

@@ -90,6 +90,20 @@ def test_validation_duration_and_pushes_in_the_page(tab) -> None:
     assert session.report.trajectory.duration == pytest.approx(0.3, abs=0.01)
 
 
+def test_the_controller_choice_reaches_the_validation(tab) -> None:
+    """The Controller dropdown lists every controller `validate` runs; the chosen one runs."""
+    from balance.controller_names import CONTROLLERS
+
+    page, session = tab
+    assert tuple(session.validation_panel.controller.options) == CONTROLLERS
+    page.get_by_text("Controller", exact=True).wait_for(timeout=10000)
+    session.validation_panel.controller.value = "li-mpc-reduced"
+    set_text(page, "Duration [s]", "0.2")
+    _click(page, "Validate")
+    page.get_by_text("controller li-mpc-reduced (thesis 8.2)").wait_for(timeout=90000)
+    assert "controller li-mpc-reduced (thesis 8.2)" in session.report.notes
+
+
 def test_downloads_of_the_polygon_svg_and_the_scene(tab) -> None:
     """The SVG has the polygon and CoM; the YAML download loads back to the tab's scene."""
     page, session = tab

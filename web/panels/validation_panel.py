@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from balance.controller_names import CONTROLLERS
 from web.number_fields import NumberField
 from web.playback import Playback
 
@@ -64,6 +65,11 @@ class ValidationPanel:
                 "Pushes", "", hint="BODY@START:FX,FY,FZ[/DUR] force [N] or ...J impulse "
                                    "[N·s], world axes, ';' between pushes; e.g. "
                                    "pelvis@1:0,40,0/0.1")
+            self.controller = gui.add_dropdown(
+                "Controller", CONTROLLERS, initial_value=CONTROLLERS[0],
+                hint="Balancing controller of the validation: mcb (thesis 6.1), li-mpc (8.2), "
+                     "li-mpc-reduced (8.2 with P(A, b) after the first step), lipm-mpc (8.1); "
+                     "docs/controllers.md says when to pick which")
             self.validate = gui.add_button("Validate",
                                            hint="Simulate the scene in MuJoCo with the "
                                                 "balance controller")
