@@ -20,6 +20,7 @@ import scipy.linalg
 from feasibility.exceptions import InvalidInputError, NumericalError
 from feasibility.polyhedra.cone_rays_by_lp import LpRaysAbandoned, rays_by_lp
 from feasibility.polyhedra.dd_row_insertion import RowInsertion
+from feasibility.polyhedra.simplex_fast_path import simplicial_rays
 from feasibility.polyhedra.subspaces import matrix_rank, null_space, orthonormal_range
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 
@@ -192,6 +193,9 @@ def cone_generators(
             order = np.arange(work.shape[0])
         except LpRaysAbandoned:
             rays = None
+    if rays is None and (simplex := simplicial_rays(work, tol)) is not None:
+        rays, zero_sets = simplex  # a simplicial cone: its rays in one step
+        order = np.arange(work.shape[0])
     if rays is None:
         start = _initial_basis(work, dim, tol.rank)
         order = np.concatenate([start, _insertion_order(work, start)])
