@@ -170,4 +170,5 @@ def test_a_numerically_singular_basis_is_left_to_the_general_path():
     work = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1e-17, 0.0]])
     work /= np.linalg.norm(work, axis=1, keepdims=True)
     assert simplicial_rays(work, DEFAULT_TOLERANCES) is None
-    assert simplicial_rays(np.vstack([work, [0.0, 0.0, 1.0]]), DEFAULT_TOLERANCES) is None
+    planar = np.vstack([work, [-np.sqrt(0.5), np.sqrt(0.5), 0.0]])  # rank 2 in R^3
+    assert simplicial_rays(planar, DEFAULT_TOLERANCES) is None
