@@ -107,17 +107,42 @@ def test_an_ext_without_rows_is_the_empty_set(run_cli, tmp_path):
     assert np.any((np.abs(out.A).max(axis=1) == 0) & (out.b < 0))
 
 
-def test_the_200_simplex_converts_in_bounded_time_and_memory(tmp_path):
-    """201 facets in R^200: the 201 vertices (0 and the unit vectors), well inside the budget."""
-    path = tmp_path / "simplex.ine"
-    path.write_text(_simplex(200))
-    out = tmp_path / "simplex.ext"
-    [result] = run_bounded([["convert", str(path), "-o", str(out)]], cpu_s=60)
-    assert not result["out_of_time"]
-    assert result["exit_code"] == 0, result
-    assert result["stderr"] == f"wrote {out}\n"
-    v = parse_cdd(out.read_text()).polyhedron
-    assert isinstance(v, VPolyhedron)
+def _simplex_points(d: int) -> str:
+    rows = [[1] + [0] * d] + [[1] + [0] * i + [1] + [0] * (d - i - 1) for i in range(d)]
+    return _matrix("V", rows)
+
+
+def _tight(h: HPolyhedron, v: VPolyhedron) -> np.ndarray:
+    """(vertices, facets) incidence of the pair, at the tolerance of verify_pair."""
+    hn = h.normalized()
+    return np.abs(v.vertices @ hn.A.T - hn.b) <= 1e-9
+
+
+def test_the_200_simplex_converts_both_ways_in_bounded_time_and_memory(tmp_path):
+    """201 facets in R^200 give the 201 vertices (0 and the unit vectors) and back, by the
+    simplicial fast path of the double description, inside the default CPU and memory budget;
+    each vertex lies on exactly 200 facets and each facet holds exactly 200 vertices."""
+    ine, ext = tmp_path / "simplex.ine", tmp_path / "simplex.ext"
+    ine.write_text(_simplex(200))
+    ext.write_text(_simplex_points(200))
+    out_v, out_h = tmp_path / "out.ext", tmp_path / "out.ine"
+    results = run_bounded([["convert", str(ine), "-o", str(out_v)],
+                           ["convert", str(ext), "-o", str(out_h)]], memory_mb=1024)
+    for result, out in zip(results, (out_v, out_h), strict=True):
+        assert not result["out_of_time"]
+        assert result["exit_code"] == 0, result
+        assert result["stderr"] == f"wrote {out}\n"
     expected = np.vstack([np.zeros(200), np.eye(200)])
-    got = v.vertices[np.lexsort(v.vertices.T[::-1])]
+    h_in, v_in = parse_cdd(ine.read_text()).polyhedron, parse_cdd(ext.read_text()).polyhedron
+    v_out, h_out = parse_cdd(out_v.read_text()).polyhedron, parse_cdd(out_h.read_text()).polyhedron
+    assert isinstance(v_out, VPolyhedron) and isinstance(h_out, HPolyhedron)
+    assert isinstance(h_in, HPolyhedron) and isinstance(v_in, VPolyhedron)
+    got = v_out.vertices[np.lexsort(v_out.vertices.T[::-1])]
     assert np.allclose(got, expected[np.lexsort(expected.T[::-1])], atol=1e-12)
+    assert v_out.rays.shape[0] == 0 and v_out.lines.shape[0] == 0
+    assert h_out.A.shape == (201, 200) and h_out.A_eq.shape[0] == 0
+    for tight in (_tight(h_in, v_out), _tight(h_out, v_in)):
+        assert tight.shape == (201, 201)
+        assert np.all(tight.sum(axis=0) == 200) and np.all(tight.sum(axis=1) == 200)
+    slack = v_in.vertices @ h_out.normalized().A.T - h_out.normalized().b
+    assert slack.max() <= 1e-12  # every facet holds every generator
