@@ -7,7 +7,9 @@ H -> V and V -> H (by polarity); see :mod:`feasibility.polyhedra.double_descript
 Each row insertion (sign tests, tolerances, certification, adjacency) is
 :class:`~feasibility.polyhedra.dd_row_insertion.RowInsertion`. When rows far outnumber rays,
 :mod:`feasibility.polyhedra.cone_rays_by_lp` finds the rays by LP and runs the double
-description on their polar only (``method="lp"`` / ``"auto"`` of :func:`cone_generators`).
+description on their polar only (``method="lp"`` / ``"auto"`` of :func:`cone_generators`). A
+simplicial cone (dim rows, or dim + 1 with one redundant) takes one certified inverse instead
+(:mod:`feasibility.polyhedra.simplex_fast_path`).
 """
 
 from __future__ import annotations
