@@ -7,7 +7,9 @@ H -> V and V -> H (by polarity); see :mod:`feasibility.polyhedra.double_descript
 Each row insertion (sign tests, tolerances, certification, adjacency) is
 :class:`~feasibility.polyhedra.dd_row_insertion.RowInsertion`. When rows far outnumber rays,
 :mod:`feasibility.polyhedra.cone_rays_by_lp` finds the rays by LP and runs the double
-description on their polar only (``method="lp"`` / ``"auto"`` of :func:`cone_generators`).
+description on their polar only (``method="lp"`` / ``"auto"`` of :func:`cone_generators`). A
+simplicial cone (dim rows, or dim + 1 with one redundant) takes one certified inverse instead
+(:mod:`feasibility.polyhedra.simplex_fast_path`).
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ import numpy as np
 from feasibility.exceptions import InvalidInputError, NumericalError
 from feasibility.polyhedra.cone_rays_by_lp import LpRaysAbandoned, rays_by_lp
 from feasibility.polyhedra.dd_row_insertion import RowInsertion
+from feasibility.polyhedra.simplex_fast_path import simplicial_rays
 from feasibility.polyhedra.subspaces import (
     matrix_rank,
     null_space,
@@ -196,6 +199,9 @@ def cone_generators(
             order = np.arange(work.shape[0])
         except LpRaysAbandoned:
             rays = None
+    if rays is None and (simplex := simplicial_rays(work, tol)) is not None:
+        rays, zero_sets = simplex  # a simplicial cone: its rays in one step
+        order = np.arange(work.shape[0])
     if rays is None:
         start = _initial_basis(work, dim, tol.rank)
         order = np.concatenate([start, _insertion_order(work, start)])
