@@ -7,7 +7,7 @@ One :meth:`LockedInertiaMpc.step` (the MCB's interface, so the harness runs eith
    distribution of every predicted step (:func:`static_default`), and the cQP-MPC
    (8.23)-(8.27), full (:func:`build_cqp_mpc`) or reduced (:func:`build_reduced_cqp_mpc`);
    between solves F[0] is held, or (reduced, `first_step_between`) the first step's
-   distribution is re-solved against the last plan (:func:`build_first_step_problem`);
+   distribution is re-solved against the last plan (:class:`FirstStepQp`);
 3. tau = -J'^T F[0] (8.28) + N_null tau_pose (6.31)-(6.33), clipped to the torque limits.
 
 All end effectors are supports (8.2: psi_int = 0). In the returned :class:`McbStep`,
@@ -33,6 +33,7 @@ from balance.control.cqp_mpc import (
     SupportWrenchBasis,
     build_cqp_mpc,
 )
+from balance.control.first_step_qp import FirstStepQp
 from balance.control.gains import McbGains
 from balance.control.locked_inertia_model import (
     LockedInertiaModel,
@@ -188,6 +189,9 @@ class LockedInertiaMpc:
         self._kinematics = ComJacobianWorkspace(robot, self.frames)
         self._null_space = NullSpaceTorque(6 * psi, robot.n_joints)
         self._solvers: dict[str, CqpMpcSolver] = {}
+        self._first_step = FirstStepQp(self._reductions, q_u=self._q_u, q_zeta=settings.q_zeta(),
+                                       horizon=settings.horizon, period=settings.period,
+                                       gravity=self.gravity, tau_max=self._tau_max)
         self._plan: np.ndarray | None = None
         self._wrenches = np.zeros(6 * psi)
         self._steps = 0
@@ -216,11 +220,13 @@ class LockedInertiaMpc:
             return self.com_target.copy()
         return np.asarray(self.com_preview(t), float)
 
-    def build_problem(self, plan: np.ndarray | None = None) -> CqpMpcProblem:
+    def build_problem(self, plan: np.ndarray | None = None, *, closed_form: bool = True
+                      ) -> CqpMpcProblem:
         """Return the cQP-MPC at the last kinematics update (the model frozen there).
 
         With a `plan` (N - 1, 6) of later resultants (reduced variant) only the first step's
-        distribution is a variable (:func:`build_first_step_problem`).
+        distribution is a variable: built by :class:`FirstStepQp` (`closed_form`, the 1 kHz
+        path) or by :func:`build_first_step_problem` from the prediction (the same problem).
         """
         kin, robot, s = self._kinematics, self.robot, self.settings
         n, psi = s.horizon, len(self.supports)
@@ -231,20 +237,24 @@ class LockedInertiaMpc:
                                          base.translation, kin.base_rotation, m_cc)
         zeta = locked_inertia_state(kin.com, kin.base_rotation, kin.com_velocity, omega,
                                     self.base_rotation_target)
-        model = LockedInertiaModel(m_cc, left_jacobian_inverse(zeta[3:6]), s.period,
-                                   self.gravity)
-        prediction = model.predict(n)
-        targets = np.array([self.target_at(self.time + (i + 1) * s.period) for i in range(n)])
+        phi_map = left_jacobian_inverse(zeta[3:6])
         zeta_target = np.zeros((n, 12))
-        zeta_target[:, :3] = targets
+        for i in range(n):
+            zeta_target[i, :3] = self.target_at(self.time + (i + 1) * s.period)
         positions, rotations = kin.positions[:psi], kin.rotations[:psi]
         weight = robot.mass * self.gravity
         # u_d[l + i] (i = 0..N-1): the equilibrium at the set point of step l + i
-        points = np.vstack([self.target_at(self.time), targets[:-1]])
+        points = np.vstack([self.target_at(self.time), zeta_target[:-1, :3]])
         if plan is not None:  # the first-step problem regularises step l only
             points = points[:1]
         defaults = static_default(positions, rotations, points, weight, self._q_u,
                                   self._point_normals)
+        if plan is not None and closed_form:
+            return self._first_step.build(inertia=m_cc, phi_map=phi_map, zeta=zeta,
+                                          zeta_target=zeta_target, wrench_map=kin.wrench_map,
+                                          rotations=rotations, default=defaults[0],
+                                          joint_jacobian=kin.joint, plan=plan)
+        prediction = LockedInertiaModel(m_cc, phi_map, s.period, self.gravity).predict(n)
         basis = SupportWrenchBasis.at(self._reductions, rotations)
         common = dict(prediction=prediction, zeta=zeta, zeta_target=zeta_target,
                       q_zeta=s.q_zeta(), wrench_map=kin.wrench_map, basis=basis, q_u=self._q_u,

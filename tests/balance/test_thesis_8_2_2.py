@@ -155,3 +155,37 @@ def test_first_step_resolve_against_the_plan_is_the_reduced_solution(wall_run) -
     assert first.solved
     scale = np.linalg.norm(reduced.first_wrenches)
     assert np.linalg.norm(first.first_wrenches - reduced.first_wrenches) < 1e-4 * scale
+
+
+def test_closed_form_first_step_problem_is_the_prediction_built_one(wall_run) -> None:
+    """The 1 kHz first-step problem built in closed form (:class:`FirstStepQp`) is the one built
+    from the prediction (8.22) (:func:`build_first_step_problem`) on every captured state, with
+    the plan perturbed away from the optimum: P, q (to 1e-9 of their scale), the same rows, the
+    same predicted states, and the same solved F[0] to the solver's tolerance (1e-6 of |F[0]|)."""
+    from balance.control.cqp_mpc import CqpMpcSolver
+    from balance.control.locked_inertia_mpc import solver_options
+
+    prepared, start, _, _, states = wall_run
+    rng = np.random.default_rng(17)
+    for qpos, qvel, t in states.values():
+        ctl = _controller(prepared, reduced=True, start=start)
+        ctl.time = t
+        ctl.step(qpos, qvel)
+        plan = ctl.last_solution.resultants[1:] * (1.0 + 0.05 * rng.standard_normal((9, 6)))
+        fast, old = (ctl.build_problem(plan=plan, closed_form=c) for c in (True, False))
+        assert fast.layout == old.layout == "first-step"
+        np.testing.assert_allclose(fast.p, old.p, rtol=0, atol=1e-9 * np.abs(old.p).max())
+        np.testing.assert_allclose(fast.q, old.q, rtol=0, atol=1e-9 * np.abs(old.q).max())
+        np.testing.assert_allclose(fast.a, old.a, atol=1e-12)
+        np.testing.assert_allclose(fast.b, old.b, atol=1e-9)
+        assert np.array_equal(fast.a_mask, old.a_mask) and fast.row_labels == old.row_labels
+        wrenches = []
+        for problem in (fast, old):
+            solution = CqpMpcSolver(problem, solver_options(SETTINGS)).solve(problem)
+            assert solution.solved
+            wrenches.append(solution)
+        scale = np.linalg.norm(wrenches[1].first_wrenches)
+        assert np.linalg.norm(wrenches[0].first_wrenches
+                              - wrenches[1].first_wrenches) < 1e-6 * scale
+        np.testing.assert_allclose(wrenches[0].states, wrenches[1].states, atol=1e-9)
+        np.testing.assert_allclose(wrenches[0].resultants, wrenches[1].resultants, atol=1e-6)
