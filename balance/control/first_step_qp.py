@@ -23,6 +23,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from balance.control.cqp_mpc import CqpMpcProblem, SupportWrenchBasis, unit_rows
+from balance.control.locked_inertia_model import inverse3
 from balance.control.support_reduction import SupportReduction
 
 __all__ = ["FirstStepQp"]
@@ -106,7 +107,9 @@ class FirstStepQp:
         n, t = self.horizon, self.period
         basis = self.basis(rotations)
         gt = wrench_map @ basis.transform  # (6, k)
-        m_inv = np.linalg.inv(inertia)
+        m_inv = np.zeros((6, 6))  # M_cc = blkdiag(m I, I_c)
+        m_inv[:3, :3] = np.eye(3) / inertia[0, 0]
+        m_inv[3:, 3:] = inverse3(inertia[3:, 3:])
         # rates: T Phi_b M^-1 (6, 6), Phi_b = blkdiag(I, Phi')
         pose_gain = t * m_inv
         pose_gain[3:] = phi_map @ pose_gain[3:]
@@ -136,17 +139,25 @@ class FirstStepQp:
         qt = basis.transform * self.q_u[:, None]
         p = gt.T @ m6 @ gt + basis.transform.T @ qt
         q = gt.T @ g_e + (basis.offset - default) @ qt
+        # |-J'^T (T z + F0)| <= tau_max, unit rows (as torque_rows)
         torque = joint_jacobian.T @ basis.transform
         tau0 = joint_jacobian.T @ basis.offset
-        t_a, t_b = unit_rows(np.vstack([-torque, torque]),
-                             np.concatenate([self.tau_max + tau0, self.tau_max - tau0]))
-        a = np.vstack([self.contact_a, t_a])
+        norms = np.sqrt(np.einsum("ij,ij->i", torque, torque))
+        norms[norms == 0.0] = 1.0
+        r, nt = self.contact_a.shape[0], torque.shape[0]
+        a = np.empty((r + 2 * nt, self.k))
+        a[:r] = self.contact_a
+        np.divide(torque, norms[:, None], out=a[r + nt:])
+        np.negative(a[r + nt:], out=a[r:r + nt])
+        b = np.empty(r + 2 * nt)
+        b[:r] = self.contact_b
+        b[r:r + nt] = (self.tau_max + tau0) / norms
+        b[r + nt:] = (self.tau_max - tau0) / norms
         s = np.zeros((6 * n, self.k))
         s[:6] = gt
         w0 = inputs.reshape(-1)
         b_x = b0.reshape(12 * n, 6) @ gt
-        return CqpMpcProblem(p * self._scale, q * self._scale, a,
-                             np.concatenate([self.contact_b, t_b]), self._a_mask, 0, basis,
+        return CqpMpcProblem(p * self._scale, q * self._scale, a, b, self._a_mask, 0, basis,
                              "first-step", (b_x, e.reshape(-1)),
                              np.asarray(zeta_target, float).reshape(-1), (s, w0), self._scale,
                              self._labels)

@@ -33,7 +33,8 @@ import numpy as np
 import numpy.typing as npt
 
 __all__ = ["LockedInertiaModel", "Prediction", "average_angular_velocity", "composite_inertia",
-           "cross", "left_jacobian_inverse", "locked_inertia_state", "rotation_log", "skew3"]
+           "cross", "inverse3", "left_jacobian_inverse", "locked_inertia_state", "rotation_log",
+           "skew3"]
 
 
 def skew3(v: np.ndarray) -> np.ndarray:
@@ -48,6 +49,20 @@ def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.stack([a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
                      a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
                      a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]], axis=-1)
+
+
+def inverse3(m: np.ndarray) -> np.ndarray:
+    """Return M^-1 (3, 3) of a well-conditioned M (an inertia) by its adjugate.
+
+    The controller's hot path: no LAPACK call (each costs more than this whole formula for
+    3 x 3); exact to rounding for cond(M) of an inertia (< 1e3).
+    """
+    a, b, c, d, e, f, g, h, i = np.asarray(m, float).ravel().tolist()
+    co = (e * i - f * h, f * g - d * i, d * h - e * g)  # cofactors of the first row
+    det = a * co[0] + b * co[1] + c * co[2]
+    return np.array([[co[0], c * h - b * i, b * f - c * e],
+                     [co[1], a * i - c * g, c * d - a * f],
+                     [co[2], b * g - a * h, a * e - b * d]]) / det
 
 
 def rotation_log(rotation: npt.ArrayLike) -> np.ndarray:
@@ -106,7 +121,7 @@ def average_angular_velocity(mass_matrix: np.ndarray, v: np.ndarray, mass: float
     momentum = mass_matrix[:6] @ v
     c = base_rotation.T @ (com - base_position)
     l_c = momentum[3:] - cross(c, momentum[:3])
-    return np.linalg.solve(inertia[3:, 3:], base_rotation @ l_c)
+    return inverse3(inertia[3:, 3:]) @ (base_rotation @ l_c)
 
 
 def locked_inertia_state(com: np.ndarray, base_rotation: np.ndarray, com_velocity: np.ndarray,

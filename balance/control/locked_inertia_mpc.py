@@ -34,12 +34,12 @@ from balance.control.cqp_mpc import (
     build_cqp_mpc,
 )
 from balance.control.first_step_qp import FirstStepQp
+from balance.control.first_step_solver import FirstStepSolver
 from balance.control.gains import McbGains
 from balance.control.locked_inertia_model import (
     LockedInertiaModel,
     average_angular_velocity,
     composite_inertia,
-    cross,
     left_jacobian_inverse,
     locked_inertia_state,
     skew3,
@@ -54,6 +54,7 @@ from feasibility.exceptions import InvalidInputError
 
 __all__ = ["LockedInertiaMpc", "MpcSettings", "solver_options", "static_default"]
 
+_EYE6 = np.eye(6)
 _Vec3 = tuple[float, float, float]
 _Vec6 = tuple[float, float, float, float, float, float]
 
@@ -123,17 +124,19 @@ def static_default(positions: np.ndarray, rotations: np.ndarray, points: np.ndar
     fixed = np.zeros(6 * psi)
     rest = np.zeros((points.shape[0], 6))  # the free supports' resultant, about the origin
     rest[:, 2] = weight
-    rest[:, 3:] = cross(points, np.array([0.0, 0.0, weight]))
+    rest[:, 3] = weight * points[:, 1]  # x x (0, 0, weight)
+    rest[:, 4] = -weight * points[:, 0]
     for i, normal in enumerate(point_normals):
         if normal is not None:
             force = normal * rotations[i][:, 2]
             fixed[6 * i:6 * i + 3] = force
-            rest -= np.concatenate([force, cross(positions[i], force)])
+            rest[:, :3] -= force
+            rest[:, 3:] -= skew3(positions[i]) @ force
     g = np.zeros((6, 6 * len(free)))
     for j, i in enumerate(free):
-        g[:, 6 * j:6 * j + 6] = np.eye(6)
+        g[:, 6 * j:6 * j + 6] = _EYE6
         g[3:, 6 * j:6 * j + 3] = skew3(positions[i])
-    w_inv = np.concatenate([1.0 / q_u[6 * i:6 * i + 6] for i in free])
+    w_inv = 1.0 / np.asarray(q_u, float).reshape(psi, 6)[free].reshape(-1)
     gw = g * w_inv
     share = np.linalg.solve(gw @ g.T, rest.T).T @ gw  # (n, 6 |free|)
     f_def = np.tile(fixed, (points.shape[0], 1))
@@ -188,7 +191,7 @@ class LockedInertiaMpc:
         self._tau_max = gains.torque_limit_fraction * robot.torque_limits
         self._kinematics = ComJacobianWorkspace(robot, self.frames)
         self._null_space = NullSpaceTorque(6 * psi, robot.n_joints)
-        self._solvers: dict[str, CqpMpcSolver] = {}
+        self._solvers: dict[str, CqpMpcSolver | FirstStepSolver] = {}
         self._first_step = FirstStepQp(self._reductions, q_u=self._q_u, q_zeta=settings.q_zeta(),
                                        horizon=settings.horizon, period=settings.period,
                                        gravity=self.gravity, tau_max=self._tau_max)
@@ -244,9 +247,10 @@ class LockedInertiaMpc:
         positions, rotations = kin.positions[:psi], kin.rotations[:psi]
         weight = robot.mass * self.gravity
         # u_d[l + i] (i = 0..N-1): the equilibrium at the set point of step l + i
-        points = np.vstack([self.target_at(self.time), zeta_target[:-1, :3]])
-        if plan is not None:  # the first-step problem regularises step l only
-            points = points[:1]
+        if plan is None:
+            points = np.vstack([self.target_at(self.time), zeta_target[:-1, :3]])
+        else:  # the first-step problem regularises step l only
+            points = self.target_at(self.time)[None]
         defaults = static_default(positions, rotations, points, weight, self._q_u,
                                   self._point_normals)
         if plan is not None and closed_form:
@@ -287,7 +291,8 @@ class LockedInertiaMpc:
             problem = self.build_problem(plan=self._plan if between else None)
             slot = "first" if between else "mpc"
             if slot not in self._solvers:
-                self._solvers[slot] = CqpMpcSolver(problem, solver_options(self.settings))
+                solver = FirstStepSolver if between else CqpMpcSolver
+                self._solvers[slot] = solver(problem, solver_options(self.settings))
             solution = self._solvers[slot].solve(problem)
             self.last_problem, self.last_solution = problem, solution
             status, solved = solution.status, solution.solved

@@ -185,3 +185,15 @@ def test_prediction_equals_the_rollout_of_the_euler_step() -> None:
         rollout.append(x)
     np.testing.assert_allclose(pred.a_s @ zeta + pred.b_s @ wrenches + pred.c_s,
                                np.concatenate(rollout), atol=1e-12)
+
+
+def test_inverse3_is_the_inverse() -> None:
+    """The adjugate inverse of the hot path is numpy's LAPACK inverse to rounding (1e-12),
+    on an inertia-like SPD matrix and on a general one."""
+    from balance.control.locked_inertia_model import inverse3
+
+    rng = np.random.default_rng(3)
+    spd = rng.standard_normal((3, 3))
+    for m in (spd @ spd.T + 0.5 * np.eye(3), rng.standard_normal((3, 3))):
+        np.testing.assert_allclose(inverse3(m), np.linalg.inv(m), rtol=0,
+                                   atol=1e-12 * np.abs(np.linalg.inv(m)).max())
