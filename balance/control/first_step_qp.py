@@ -60,6 +60,15 @@ class FirstStepQp:
         self.contact_a, self.contact_b = unit_rows(
             contact, np.concatenate([r.b for r in self.reductions]))
         self._has_offset = any(np.any(r.offset) for r in self.reductions)
+        self._null_basis = np.zeros((6 * psi, self.k))  # blkdiag(N_i)
+        for i, red in enumerate(self.reductions):
+            self._null_basis[6 * i:6 * i + 6, self.columns[i]:self.columns[i + 1]] = red.basis
+        self._null_offset = np.concatenate([r.offset for r in self.reductions])
+        self._rotation = np.zeros((6 * psi, 6 * psi))  # blkdiag(R_1, R_1, ..., R_psi, R_psi)
+        rows, cols = self._rotation.strides
+        self._rotation_blocks = np.lib.stride_tricks.as_strided(
+            self._rotation, shape=(psi, 2, 3, 3),
+            strides=(6 * (rows + cols), 3 * (rows + cols), rows, cols), writeable=True)
         self._psi = psi
         steps = np.arange(self.horizon, dtype=float)  # i - 1 for i = 1..N
         self._lag = steps[:, None, None]
@@ -75,17 +84,15 @@ class FirstStepQp:
         self._scale = 1.0 / float(np.min(self.q_u))
 
     def basis(self, rotations: np.ndarray) -> SupportWrenchBasis:
-        """Return F = T z + F0 at the supports' rotations R_i (psi, 3, 3), world axes."""
-        transform = np.zeros((6 * self._psi, self.k))
-        offset = np.zeros(6 * self._psi)
-        for i, red in enumerate(self.reductions):
-            cols, rot = slice(self.columns[i], self.columns[i + 1]), rotations[i]
-            transform[6 * i:6 * i + 3, cols] = rot @ red.basis[:3]
-            transform[6 * i + 3:6 * i + 6, cols] = rot @ red.basis[3:]
-            if self._has_offset:
-                offset[6 * i:6 * i + 3] = rot @ red.offset[:3]
-                offset[6 * i + 3:6 * i + 6] = rot @ red.offset[3:]
-        return SupportWrenchBasis(transform, offset, self.contact_a, self.contact_b)
+        """Return F = T z + F0 at the supports' rotations R_i (psi, 3, 3), world axes.
+
+        T = blkdiag(R_i, R_i, ...) blkdiag(N_i): the rotations written into one strided view
+        of the block-diagonal buffer, then one product.
+        """
+        self._rotation_blocks[:] = rotations[:, None]
+        return SupportWrenchBasis(self._rotation @ self._null_basis,
+                                  self._rotation @ self._null_offset if self._has_offset
+                                  else np.zeros(6 * self._psi), self.contact_a, self.contact_b)
 
     def build(self, *, inertia: np.ndarray, phi_map: np.ndarray, zeta: np.ndarray,
               zeta_target: np.ndarray, wrench_map: np.ndarray, rotations: np.ndarray,
