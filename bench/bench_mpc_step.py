@@ -9,7 +9,10 @@ Stance: feet (6-D) and both hands (point contacts) on a wall 30 cm in front
    alternating; prints the medians of build and solve [ms], the ratios full / reduced of the
    solve and of build + solve, the variables and rows, and the largest
    |F_red[0] - F_full[0]| / |F_full[0]| over the states; then the first-step re-solve against
-   the reduced MPC's plan (the 1 kHz part of ``first_step_between``).
+   the reduced MPC's plan (the 1 kHz part of ``first_step_between``): built from the prediction
+   and solved by Clarabel (the first implementation), built in closed form (``FirstStepQp``) and
+   solved by Clarabel, and built in closed form and solved on the last active set
+   (``FirstStepSolver``, the controller's path), alternating on one state.
 2. The control step in the 1 kHz loop (:func:`step_rows`): the reduced MPC re-solved every 1 ms,
    and re-solved every 50 ms with the first-step distribution re-solved every 1 ms against its
    plan (``first_step_between``), next to the MCB (its default, reduced cQP) on the same stance,
@@ -31,6 +34,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from balance.control.cqp_mpc import CqpMpcSolver  # noqa: E402
+from balance.control.first_step_solver import FirstStepSolver  # noqa: E402
 from balance.control.locked_inertia_mpc import (  # noqa: E402
     LockedInertiaMpc,
     MpcSettings,
@@ -113,17 +117,24 @@ def first_step_table(repeats: int = REPEATS) -> None:
           f"difference {100 * worst:.2f} %")
     ctl = variants["reduced"]
     plan = ctl.last_solution.resultants[1:]
-    times = []
+    paths = {"prediction build + Clarabel": (False, CqpMpcSolver),
+             "closed form + Clarabel": (True, CqpMpcSolver),
+             "closed form + active set": (True, FirstStepSolver)}
+    times = {name: [] for name in paths}
+    solvers = {}
     with single_threaded_blas():
-        solver = None
         for _ in range(repeats * len(states)):
-            t0 = time.perf_counter()
-            problem = ctl.build_problem(plan=plan)
-            solver = solver or CqpMpcSolver(problem, solver_options(ctl.settings))
-            solver.solve(problem)
-            times.append(time.perf_counter() - t0)
+            for name, (closed, kind) in paths.items():
+                t0 = time.perf_counter()
+                problem = ctl.build_problem(plan=plan, closed_form=closed)
+                if name not in solvers:
+                    solvers[name] = kind(problem, solver_options(ctl.settings))
+                solvers[name].solve(problem)
+                times[name].append(time.perf_counter() - t0)
     print(f"first-step re-solve against the plan ({problem.n_variables} variables, "
-          f"{problem.a.shape[0]} rows): build + solve median {np.median(times) * 1e3:.3f} ms")
+          f"{problem.a.shape[0]} rows), build + solve median [ms]:")
+    for name, values in times.items():
+        print(f"  {name:<30}{np.median(values) * 1e3:8.3f}")
 
 
 def step_rows(duration: float = DURATION) -> list[str]:

@@ -46,7 +46,7 @@ class FirstStepSolver:
 
     def __init__(self, problem: CqpMpcProblem, options: ClarabelOptions, *,
                  primal_tolerance: float = 1e-7, dual_tolerance: float = 1e-9,
-                 active_tolerance: float = 1e-5) -> None:
+                 active_tolerance: float = 1e-3) -> None:
         self._shape = (problem.p.shape, problem.a.shape)
         self._qp = ClarabelDenseQp(problem.p, problem.q, problem.a, problem.b,
                                    a_mask=problem.a_mask, options=options)
@@ -63,14 +63,14 @@ class FirstStepSolver:
     def _set_working(self, problem: CqpMpcProblem, x: np.ndarray) -> None:
         """Take W from Clarabel's solution x: the rows at their bound that bind.
 
-        A row is in W when within `active_tolerance` of its bound with a positive multiplier;
-        one that touches its bound without binding stays out (on W its multiplier would come
-        out at -0 and refuse the certificate).
+        A row is in W when within `active_tolerance` of its bound and its multiplier exceeds its
+        slack (an interior point has slack * multiplier ~ mu: one of the two is small); one
+        that touches its bound without binding stays out (on W its multiplier would come out
+        at -0 and refuse the certificate).
         """
         dual = np.asarray(self._qp.dual())
         slack = problem.b - problem.a @ x
-        working = np.flatnonzero((slack < self.active_tolerance)
-                                 & (dual > self.active_tolerance * max(1.0, dual.max())))
+        working = np.flatnonzero((slack < self.active_tolerance) & (dual > slack))
         self._set(working)
 
     def _set(self, working: np.ndarray) -> None:

@@ -161,8 +161,12 @@ def test_closed_form_first_step_problem_is_the_prediction_built_one(wall_run) ->
     """The 1 kHz first-step problem built in closed form (:class:`FirstStepQp`) is the one built
     from the prediction (8.22) (:func:`build_first_step_problem`) on every captured state, with
     the plan perturbed away from the optimum: P, q (to 1e-9 of their scale), the same rows, the
-    same predicted states, and the same solved F[0] to the solver's tolerance (1e-6 of |F[0]|)."""
+    same predicted states, and the same solved F[0] to the solver's tolerance (1e-6 of |F[0]|);
+    the controller's :class:`FirstStepSolver` certifies the repeated problem on Clarabel's active
+    set (0 iterations) with the same F[0] (1e-5 of |F[0]|: Clarabel's 1e-8 gap leaves ~1e-4 N,
+    the KKT solve is exact)."""
     from balance.control.cqp_mpc import CqpMpcSolver
+    from balance.control.first_step_solver import FirstStepSolver
     from balance.control.locked_inertia_mpc import solver_options
 
     prepared, start, _, _, states = wall_run
@@ -189,3 +193,11 @@ def test_closed_form_first_step_problem_is_the_prediction_built_one(wall_run) ->
                               - wrenches[1].first_wrenches) < 1e-6 * scale
         np.testing.assert_allclose(wrenches[0].states, wrenches[1].states, atol=1e-9)
         np.testing.assert_allclose(wrenches[0].resultants, wrenches[1].resultants, atol=1e-6)
+        # the controller's solver: Clarabel once, then the KKT system on its active set
+        active = FirstStepSolver(fast, solver_options(SETTINGS))
+        for _ in range(2):
+            solution = active.solve(fast)
+            assert solution.solved
+            assert np.linalg.norm(solution.first_wrenches
+                                  - wrenches[1].first_wrenches) < 1e-5 * scale
+        assert (active.certified, active.attempts, solution.iterations) == (1, 1, 0)
