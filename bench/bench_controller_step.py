@@ -25,6 +25,8 @@ statistics pool the steps of all its runs; ``runs`` gives the range of the per-r
 window); ``/ref`` is the step median over the reference formulation's in the same alternating
 runs, which changes far less with the machine's speed than either does.
 Goal: controller step (dynamics + QP) median < 0.5 ms; simulation faster than real time.
+After the table, the reduced locked-inertia MPC's step next to the MCB's on the V10 wall stance
+(``bench_mpc_step.step_rows``).
 Run: .venv/bin/python bench/bench_controller_step.py [REPEATS]
 """
 
@@ -111,3 +113,6 @@ def _percent(shares: list[float]) -> str:
 
 if __name__ == "__main__":
     main(int(sys.argv[1]) if len(sys.argv) > 1 else REPEATS)
+    from bench_mpc_step import print_step_rows  # the 8.2 MPCs next to the MCB, same run
+
+    print_step_rows()

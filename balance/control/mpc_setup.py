@@ -96,10 +96,12 @@ def stance_wrench_rows(contacts: Sequence[Contact], mass: float, gravity: float
 def validation_settings(mass: float, *, reduced: bool, timestep: float) -> MpcSettings:
     """Return `validate`'s MPC settings: N = 10, T = 50 ms, the hand default scaled by mass.
 
-    Re-solve rates (the thesis re-solved every 1 ms; neither variant is real time here, see
-    bench/README.md): the full MPC every 10 ms, F[0] held between; the reduced one every
-    T = 50 ms, its first step's distribution re-solved every step against the last plan
-    (``first_step_between``).
+    Re-solve rates (the thesis re-solved every 1 ms; neither variant is real time re-solved
+    every 1 ms here, see bench/README.md): the full MPC every 10 ms, F[0] held between; the
+    reduced one every T = 50 ms, its first step's distribution re-solved every step against the
+    last plan (``first_step_between``, the closed-form
+    :class:`~balance.control.first_step_qp.FirstStepQp` on its last active
+    set).
     """
     base = MpcSettings()
     every = base.period if reduced else 0.01
