@@ -4,7 +4,8 @@ One :meth:`McbController.step`:
 1. kinematics and M(q) at (q, v), one Pinocchio pass (MuJoCo state converted in
    :mod:`balance.conventions`), into a preallocated :class:`ComJacobianWorkspace`;
 2. CoM/base compliance F_c^cpl (6.1) and interaction compliances F_int^cpl (6.3)-(6.5);
-3. the cQP (6.9)-(6.14) on Clarabel, built once and updated. By default in its reduced form
+3. the cQP (6.9)-(6.14) on Clarabel, built once and updated, each support's rows in its
+   surface's axes fixed when the contact is made (Assumption 3.2). By default in its reduced form
    (:class:`ReducedWrenchQp`: support equalities substituted, wrenches in contact axes) with
    screened torque rows (:class:`TorqueScreenedSolver`), which gives the full cQP's solution
    (Clarabel sees its cost times 1 / min(Q): the same minimiser, resolved in fewer
@@ -63,6 +64,10 @@ class SupportTask:
         a_eq_local: equality rows (e, 6), same axes (a frictionless point contact's); may be
             empty.
         b_eq: (e,).
+        surface_rotation: R_S (3, 3), the surface's contact axes to world (z the normal into
+            the robot), fixed when the contact is made (Assumption 3.2, thesis 3.4.3): the rows
+            act on the wrench in these axes, whatever the link's rotation. None: the link's
+            rotation at the controller's first step.
     """
 
     name: str
@@ -71,14 +76,19 @@ class SupportTask:
     b: np.ndarray
     a_eq_local: np.ndarray = field(default_factory=lambda: np.zeros((0, 6)))
     b_eq: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    surface_rotation: np.ndarray | None = None
 
     @classmethod
     def from_contact(cls, contact: Contact, frame: str) -> SupportTask:
-        """Build from a feasibility contact (its face matrix, (3.42) / (3.44) / polygon)."""
+        """Build from a feasibility contact (its face matrix, (3.42) / (3.44) / polygon).
+
+        The rows are held in the contact's own axes (its surface), not the link's.
+        """
         face = contact.face_matrix()
         return cls(contact.name, frame, np.asarray(face.A, float), np.asarray(face.b, float),
                    np.asarray(face.A_eq, float).reshape(-1, 6),
-                   np.asarray(face.b_eq, float).reshape(-1))
+                   np.asarray(face.b_eq, float).reshape(-1),
+                   np.array(contact.transform_contact_to_world.rotation, dtype=float))
 
     def stacked_rows(self) -> tuple[np.ndarray, np.ndarray]:
         """Return (A, b) with the equalities as +- inequality pairs (the reference cQP's rows)."""
@@ -235,6 +245,16 @@ class McbController:
         self._v = np.zeros(robot.model.nv)
         self._null_space = NullSpaceTorque(6 * (n_sup + n_int), robot.n_joints)
         self._neg_torque_limits = -robot.torque_limits
+        # R_S of every support, fixed; supports without one take the link's at the first step
+        self._surface_rotations = np.stack([np.eye(3) if s.surface_rotation is None
+                                            else s.surface_rotation for s in self.supports])
+        self._surfaces_pending = [k for k, s in enumerate(self.supports)
+                                  if s.surface_rotation is None]
+
+    @property
+    def surface_rotations(self) -> np.ndarray:
+        """R_S (psi_sup, 3, 3): each support's fixed contact axes to world (a copy)."""
+        return self._surface_rotations.copy()
 
     @property
     def com_target(self) -> np.ndarray:
@@ -299,6 +319,10 @@ class McbController:
         robot.update_dynamics(q, v)
         kin.update()
         n_sup = len(self.supports)
+        if self._surfaces_pending:  # the contact is made now: its axes stay these
+            for k in self._surfaces_pending:
+                self._surface_rotations[k] = kin.rotations[k]
+            self._surfaces_pending = []
         positions, rotations, twists = self._c_positions, self._c_rotations, self._c_twists
         positions[0] = kin.com
         rotations[0] = kin.base_rotation
@@ -339,7 +363,8 @@ class McbController:
         """Solve the reduced cQP; return (solution, F (6 psi,) world axes)."""
         kin, rq = self._kinematics, self._reduced
         rq.update(wrench_map=kin.wrench_map, joint_jacobian=kin.joint,
-                  support_rotations=kin.rotations, com_wrench=w, interaction_wrench=self._f_int)
+                  support_rotations=self._surface_rotations, com_wrench=w,
+                  interaction_wrench=self._f_int)
         if not isinstance(self._solver, TorqueScreenedSolver):
             self._solver = self._screened_solver()
         solution = self._solver.solve()
@@ -381,7 +406,7 @@ class McbController:
         rows = []
         for k, (support, (a_local, b)) in enumerate(zip(self.supports, self._stacked_rows,
                                                         strict=True)):
-            r_t = kin.rotations[k].T
+            r_t = self._surface_rotations[k].T
             rows.append((support.name, np.hstack([a_local[:, :3] @ r_t, a_local[:, 3:] @ r_t]),
                          b))
         n_sup = len(self.supports)

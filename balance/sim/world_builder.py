@@ -5,10 +5,11 @@
   over the robot geoms'), optionally soft (``SoftGround``: solref timeconst/dampratio).
 * Point contacts get a 1 cm sphere on the robot touching the plane at the frame origin, and
   surface contacts on frames without sole geometry (a palm) a 1 cm thick pad with the contact's
-  outline; their surfaces collide only with those (contype/conaffinity bit 2). The point model
-  (3.44) is frictionless by choice (a conservative model); the simulated surface gets at least
-  ``POINT_SURFACE_FRICTION`` so that a hand does not slide along a wall it leans on (the thesis's
-  TORO hands had friction too).
+  outline; their surfaces collide only with those (contype/conaffinity bit 2).
+* Every surface carries exactly the scene's friction: a frictionless contact (the point model
+  (3.44), mu = 0) touches a frictionless surface (condim 1), a contact with mu gets mu (condim 3).
+  No hidden extra friction: the controller commands point-contact forces along the surface
+  normal (its rows are fixed in the surface's axes), which a frictionless surface supplies.
 * Friction cones are elliptic with impratio 10: MuJoCo's default soft pyramidal friction lets a
   palm under a steady tangential load creep at ~9 mm/s.
 * A floor plane 5 cm below the lowest surface catches falls.
@@ -34,8 +35,6 @@ __all__ = ["AttachedMass", "SoftGround", "World", "build_world"]
 _SURFACE_MARGIN = 0.10
 _SURFACE_HALF_THICKNESS = 0.02
 _HAND_SPHERE = 0.01
-POINT_SURFACE_FRICTION = 1.0
-"""Least Coulomb friction of a simulated surface under a point contact."""
 
 
 @dataclass(frozen=True)
@@ -98,8 +97,6 @@ def _add_surface(spec: mujoco.MjSpec, contact, soft: SoftGround | None, *, padde
     geom.pos = transform.apply(np.array([[0.0, 0.0, -_SURFACE_HALF_THICKNESS]]))[0]
     geom.quat = matrix_to_quat_wxyz(transform.rotation)
     friction = contact.friction
-    if contact.type == "point":
-        friction = max(friction, POINT_SURFACE_FRICTION)
     geom.friction = [friction, 0.005, 0.0001]
     geom.priority = 2
     geom.condim = 3 if friction > 0 else 1

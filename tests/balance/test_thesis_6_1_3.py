@@ -49,9 +49,10 @@ def test_hand_takes_load_as_the_com_approaches_it(hand_on_wall) -> None:
     scene, report = hand_on_wall
     tr = report.trajectory
     fmin = scene.contact("right_hand").fmin
-    # the point contact (3.44) carries a force along its (rolling) normal only: |f| = f_n
+    # the point contact (3.44) carries a force along the wall's normal only: |f| = f_n
     commanded = np.linalg.norm(tr.commanded[:, 2, :3], axis=1)
-    measured = np.einsum("tj,tj->t", tr.measured[:, 2, :3], tr.frame_rotations[:, 2, :, 2])
+    measured = tr.measured[:, 2, :3] @ scene.contact("right_hand").transform_contact_to_world \
+        .rotation[:, 2]
 
     def held(values, t):
         return float(values[_at(tr, t - 0.05):_at(tr, t) + 1].mean())
@@ -61,6 +62,26 @@ def test_hand_takes_load_as_the_com_approaches_it(hand_on_wall) -> None:
     assert abs(held(measured, 1.9) - held(commanded, 1.9)) < 3.0
     assert abs(held(measured, 4.4) - held(commanded, 4.4)) < 3.0
     assert report.metrics.qp_failures == 0 and not report.metrics.fell
+
+
+def test_hand_force_stays_on_the_wall_normal(hand_on_wall) -> None:
+    """Thesis 3.4.3 / Assumption 3.2: the point contact's rows are fixed in the wall's axes, so
+    the commanded hand force stays within 1 degree of the wall normal (+y) at every step with a
+    hand force above 1 N, however the hand turns; the simulated wall is frictionless (mu = 0,
+    condim 1) and the run holds (no fall, no QP failure, feet slip < 5 mm)."""
+    scene, report = hand_on_wall
+    tr = report.trajectory
+    normal = scene.contact("right_hand").transform_contact_to_world.rotation[:, 2]
+    force = tr.commanded[:, 2, :3]
+    size = np.linalg.norm(force, axis=1)
+    loaded = size > 1.0
+    assert loaded.mean() > 0.99
+    cosine = force[loaded] @ normal / size[loaded]
+    assert np.degrees(np.arccos(np.clip(cosine, -1.0, 1.0))).max() < 1.0
+    wall = report.model.geom("surface:right_hand")
+    assert wall.friction[0] == 0.0 and wall.condim[0] == 1
+    assert not report.metrics.fell and report.metrics.qp_failures == 0
+    assert max(report.metrics.slip[n] for n in ("left_foot", "right_foot")) < 0.005
 
 
 def test_feet_keep_their_cop_inside_and_the_com_on_target(hand_on_wall) -> None:

@@ -26,7 +26,10 @@ TIGHT = 1e-11
 #: the controller against interior-point solutions at TIGHT [N, N·m] (measured 6.2e-4 N). The
 #: difference is the interior point's: it stops short of the boundary, its active rows at a
 #: slack of ~1e-7. On the wall run it was up to 9.3e-5 N from the exact KKT solution of its
-#: own active set (a dense solve in numpy), the certified solution within 5e-10 N of it.
+#: own active set (a dense solve in numpy), the certified solution within 5e-10 N of it. With
+#: the wall's rows fixed in its axes one step (t = 0.537 s) differs by 6.6e-3 N: there the
+#: certified solution meets the KKT conditions to 7e-13, the interior point's only to 4e-4, so
+#: a step beyond this tolerance must be such a step (the test checks both residuals).
 WRENCH_ATOL = 2e-3
 #: the torques J'^T F of those wrenches [N·m] (measured 5.7e-4 N·m)
 TORQUE_ATOL = 1e-2
@@ -87,7 +90,7 @@ def test_reused_active_sets_give_the_interior_point_solution(scene) -> None:
     model, data = world.model, world.data
     pelvis = model.body("pelvis").id
     start_com = controller.com_target.copy()
-    worst = 0.0
+    worst, outliers = 0.0, 0
     for k in range(600):
         if scene.name == "g1-hand-on-wall":
             target = start_com + np.array([0.0, -0.03 * min(1.0, k / 400), 0.0])
@@ -101,13 +104,20 @@ def test_reused_active_sets_give_the_interior_point_solution(scene) -> None:
             assert stationarity < KKT_RTOL and violation < 1e-6
         ref = twin.step(data.qpos, data.qvel)
         assert out.qp_solved and ref.qp_solved
-        worst = max(worst, float(np.abs(out.wrenches - ref.wrenches).max()))
-        np.testing.assert_allclose(out.torques, ref.torques, atol=TORQUE_ATOL)
+        gap = float(np.abs(out.wrenches - ref.wrenches).max())
+        if gap >= WRENCH_ATOL:  # then the interior point is the one off the KKT point
+            mine = kkt_residual(controller._reduced, out.wrenches)[0]  # noqa: SLF001
+            theirs = kkt_residual(twin._reduced, ref.wrenches)[0]  # noqa: SLF001
+            assert mine < KKT_RTOL < theirs
+            outliers += 1
+        else:
+            worst = max(worst, gap)
+            np.testing.assert_allclose(out.torques, ref.torques, atol=TORQUE_ATOL)
         data.ctrl[:] = out.torques
         data.xfrc_applied[pelvis, :3] = (0.0, 60.0, 0.0) if 200 <= k < 300 else 0.0
         mujoco.mj_step(model, data)
     reuse = controller._solver.reuse  # noqa: SLF001
-    assert worst < WRENCH_ATOL
+    assert worst < WRENCH_ATOL and outliers <= 3
     assert reuse.attempts == 599  # every step after the first
     assert 0.8 * reuse.attempts < reuse.certified < reuse.attempts
     assert reuse.iterations <= reuse.certified

@@ -9,7 +9,7 @@ import pytest
 from balance.dynamics.robot_model import RobotModel
 from balance.posture.scene_posture import contact_frame_name, solve_scene_posture
 from balance.robots import builtin_profile
-from balance.sim.world_builder import POINT_SURFACE_FRICTION, AttachedMass, SoftGround, build_world
+from balance.sim.world_builder import AttachedMass, SoftGround, build_world
 from scenes import load_library_scene
 from scenes.scene import Scene
 from tests.balance.g1_scenes import hand_on_wall_scene
@@ -42,8 +42,9 @@ def test_surfaces_lie_on_the_contact_planes(built) -> None:
 
 
 def test_friction_softness_and_loads(built) -> None:
-    """Feet surfaces carry the scene's mu (priority over the robot's 0.6), the hand wall at
-    least POINT_SURFACE_FRICTION; the soft foot surface has solref (0.05, 1); the load adds 2 kg."""
+    """Feet surfaces carry the scene's mu (priority over the robot's 0.6), the frictionless hand
+    wall mu = 0 with condim 1 (no hidden friction), the feet condim 3; the soft foot surface has
+    solref (0.05, 1); the load adds 2 kg."""
     scene, world = built
     model = world.model
     left = world.surface_geoms["left_foot"]
@@ -51,7 +52,10 @@ def test_friction_softness_and_loads(built) -> None:
     foot_geom = next(g for g in range(model.ngeom) if model.geom_bodyid[g] == model.body(
         "left_ankle_roll_link").id and model.geom_type[g] == 2)  # a sole sphere
     assert model.geom_priority[left] > model.geom_priority[foot_geom]
-    assert model.geom_friction[world.surface_geoms["right_hand"]][0] == POINT_SURFACE_FRICTION
+    wall = world.surface_geoms["right_hand"]
+    assert scene.contact("right_hand").friction == 0.0
+    assert model.geom_friction[wall][0] == 0.0 and model.geom_condim[wall] == 1
+    assert model.geom_condim[left] == 3
     np.testing.assert_allclose(model.geom_solref[left], [0.05, 1.0])
     robot_mass = RobotModel(builtin_profile("g1")).mass
     assert float(np.sum(model.body_mass)) == pytest.approx(robot_mass + 2.0, rel=1e-9)
