@@ -6,10 +6,12 @@ Decisions (recorded in the report's ``notes``):
   robot's by more than 5 % (the library's TORO-scale scenes, 76.4 kg), loads are scaled by
   robot mass / scene mass and the CoM height is the robot's standing height (the horizontal CoM
   is kept: static balance depends on it only, Sec. 3.6).
-* A load that is a pure force is held by both hands (when the scene has no hand contact): the
-  posture puts the hands 10 cm either side of the load point; each hand is an interaction task
-  (6.3) with feedforward -f/2 (Exp. 2), and in the simulator carries a body of half the load's
-  mass (a vertical load) or a constant force f/2 (otherwise).
+* A scene that names a robot and a mass other than the model's runs with the model's masses
+  (and the gains) scaled to it, 0.5x-2x; outside that range validation refuses (one line).
+* Every load acts at its own point on one robot body (its ``link``, else the body nearest the
+  point; :mod:`balance.sim.scene_loads`): in the simulator a constant wrench at that
+  body-fixed point, in the controller an interaction task (6.3) on a frame there with
+  feedforward -wrench (Exp. 2). A load whose ``link`` is a hand frame puts the hand there.
 * The controller's rectangle contacts are shrunk by ``sole_margin`` (5 mm) on every side. At
   the sole's edge the simulated foot stands on one or two of its contact spheres (condim 3: no
   torsional friction), so a CoP that the cQP puts on a corner leaves no yaw or tipping reserve:
@@ -35,8 +37,9 @@ from balance.robots.profile import RobotProfile
 from balance.sim.harness import run
 from balance.sim.metrics import RunMetrics, compute_metrics
 from balance.sim.pushes import Push
+from balance.sim.scene_loads import AppliedLoad, load_frame_targets, place_loads
 from balance.sim.trajectory import Trajectory
-from balance.sim.world_builder import AttachedMass, SoftGround, World, build_world
+from balance.sim.world_builder import SoftGround, World, build_world
 from feasibility.exceptions import InvalidInputError
 from scenes.scene import Scene
 from scenes.to_stance import contact_from_scene
@@ -113,6 +116,8 @@ class PreparedRun:
     controller: McbController
     posture_residuals: Mapping[str, float]
     notes: list[str]
+    loads: tuple[AppliedLoad, ...] = ()
+    mass_simulated: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -125,9 +130,11 @@ class ValidationReport:
         metrics: the :class:`RunMetrics`.
         fmin: contact name -> its scene fmin [N].
         posture_residuals: task -> residual of the initial posture.
-        notes: decisions taken for this scene (scaling, held loads).
+        notes: decisions taken for this scene (scaling, where each load acts).
         trajectory: the recorded run.
-        model: the MuJoCo model that ran it (robot, surfaces, held loads), for rendering.
+        model: the MuJoCo model that ran it (robot, surfaces), for rendering.
+        loads_applied: every scene load as simulated (body, point, wrench).
+        mass_simulated: the robot's mass in the simulation [kg].
     """
 
     scene: str
@@ -139,6 +146,8 @@ class ValidationReport:
     notes: tuple[str, ...]
     trajectory: Trajectory = field(repr=False, compare=False)
     model: object | None = field(default=None, repr=False, compare=False)
+    loads_applied: tuple[AppliedLoad, ...] = field(default=(), compare=False)
+    mass_simulated: float = 0.0
 
     @property
     def passed(self) -> bool:
@@ -159,28 +168,60 @@ class ValidationReport:
             "controller_step_ms": dict(m.controller_step_ms),
             "breakdown_ms": dict(m.breakdown_ms), "duration": self.trajectory.duration,
             "posture_residuals": dict(self.posture_residuals), "notes": list(self.notes),
+            "loads_applied": [load.to_dict() for load in self.loads_applied],
+            "mass_simulated": self.mass_simulated,
         }
 
 
-def _held_load(scene: Scene, profile: RobotProfile, frames: set[str], notes: list[str],
-               scale: float):
-    """Return (hand targets, per-hand load force (3,)) of the first pure-force load, or None."""
-    hands = profile.hand_frames
-    for load in scene.loads:
-        force = scale * np.array(load.wrench[:3])
-        if np.allclose(load.wrench[3:], 0.0) and not frames & set(hands):
-            point = np.array(load.point)
-            targets = {hands[0]: point + [0.0, 0.1, 0.0], hands[1]: point - [0.0, 0.1, 0.0]}
-            notes.append(f"load {load.name!r} is held by both hands at {point.round(3).tolist()}")
-            return targets, force / 2.0
-    return None
+def _mass_scales(scene: Scene, robot: RobotModel, notes: list[str], *, explicit_robot: bool
+                 ) -> tuple[float, float]:
+    """Return (load scale, model mass scale) that make the run honour the scene's mass.
+
+    A scene without a robot is a stance at its own scale: run on the default robot with its
+    loads scaled by robot mass / scene mass (when they differ by > 5 %). A scene that names a
+    robot and a mass: the model's masses are scaled to it (0.5x-2x; else a one-line refusal).
+    """
+    if scene.mass_from_robot:
+        return 1.0, 1.0
+    ratio = scene.mass / robot.mass
+    if not explicit_robot:
+        if abs(ratio - 1.0) <= 0.05:
+            return 1.0, 1.0
+        notes.append(f"scene mass {scene.mass:g} kg scaled to the robot's {robot.mass:.1f} kg "
+                     "(loads scaled, CoM height from the standing posture)")
+        return 1.0 / ratio, 1.0
+    if abs(ratio - 1.0) <= 1e-4:
+        return 1.0, 1.0
+    if not 0.5 <= ratio <= 2.0:
+        raise InvalidInputError(f"scene mass {scene.mass:g} kg is {ratio:.2f} times robot "
+                                f"{robot.profile.name!r}'s {robot.mass:.2f} kg: validation scales "
+                                "the model's masses only from 0.5 to 2 times")
+    notes.append(f"the model's masses scaled by {ratio:.4f} to the scene's {scene.mass:g} kg "
+                 f"(robot {robot.profile.name!r}: {robot.mass:.2f} kg; gains scaled alike, "
+                 "torque limits kept)")
+    return 1.0, ratio
+
+
+def _standing_com_target(scene: Scene, robot: RobotModel) -> np.ndarray | None:
+    """The scene's horizontal CoM at the robot's standing CoM height above the contacts."""
+    if scene.com is None:
+        return None
+    profile = robot.profile
+    robot.update(robot.configuration(base_position=[0, 0, profile.base_height],
+                                     base_quat_wxyz=[1, 0, 0, 0],
+                                     joints=profile.standing_vector(robot.joint_names)))
+    height = float(robot.com()[2]) + float(np.mean([c.position[2] for c in scene.contacts]))
+    return np.array([scene.com[0], scene.com[1], height])
 
 
 def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRun:
     """Solve the posture, build the world and the controller of `scene`.
 
+    Every load becomes a wrench at its point on a robot body (:mod:`balance.sim.scene_loads`)
+    and an interaction task on a frame there with feedforward -wrench (Exp. 2's form, 6.3).
+
     Raises:
-        RobotModelError, PostureUnreachable, SimulationError: with a one-line reason.
+        RobotModelError, PostureUnreachable, SimulationError, InvalidInputError: one line.
     """
     notes: list[str] = []
     robot_name = settings.robot or scene.robot or DEFAULT_ROBOT
@@ -188,54 +229,51 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         notes.append(f"the scene names no robot; using {DEFAULT_ROBOT}")
     profile = resolve_profile(robot_name)
     robot = RobotModel(profile)
-    scale = 1.0
+    load_scale, mass_scale = _mass_scales(scene, robot, notes,
+                                          explicit_robot=scene.robot is not None)
+    if mass_scale != 1.0:
+        robot.scale_mass(mass_scale)
     com_target = None if settings.com_target is None else np.array(settings.com_target, float)
-    if (scene.robot is None and not scene.mass_from_robot
-            and abs(scene.mass - robot.mass) > 0.05 * robot.mass):
-        scale = robot.mass / scene.mass
-        notes.append(f"scene mass {scene.mass:g} kg scaled to the robot's {robot.mass:.1f} kg "
-                     "(loads scaled, CoM height from the standing posture)")
-        if com_target is None and scene.com is not None:
-            robot.update(robot.configuration(base_position=[0, 0, profile.base_height],
-                                             base_quat_wxyz=[1, 0, 0, 0],
-                                             joints=profile.standing_vector(robot.joint_names)))
-            height = float(robot.com()[2]) + float(np.mean([c.position[2]
-                                                             for c in scene.contacts]))
-            com_target = np.array([scene.com[0], scene.com[1], height])
+    if load_scale != 1.0 and com_target is None:
+        com_target = _standing_com_target(scene, robot)
     frame_of = {c.name: contact_frame_name(c) for c in scene.contacts}
-    held = _held_load(scene, profile, set(frame_of.values()), notes, scale)
+    targets = load_frame_targets(scene.loads, profile, set(frame_of.values()))
     posture = solve_scene_posture(scene, robot, com_target=com_target,
-                                  hand_targets=held[0] if held else None)
+                                  hand_targets=targets or None)
     gravity = float(np.linalg.norm(scene.gravity))
-    attached, interactions, pushes = [], [], []
     robot.update(posture.q)
-    if held:
-        for hand in held[0]:
-            force = held[1]
-            if np.allclose(force[:2], 0.0) and force[2] < 0.0:
-                attached.append(AttachedMass(hand, -force[2] / gravity))
-            else:
-                pushes.append(Push(profile.frame(hand).body, start=0.0, duration=1e9,
-                                   force=force))
-            interactions.append(InteractionTask(hand, hand, robot.frame_transform(hand),
-                                                np.concatenate([-force, np.zeros(3)])))
     soft = {name: settings.soft_ground for name in settings.soft_contacts}
     unknown = set(soft) - set(frame_of)
     if unknown:
         raise InvalidInputError(f"soft contacts {sorted(unknown)} are not contacts of the scene")
     world = build_world(scene, profile, posture.qpos, frame_of=frame_of, soft=soft,
-                        attached=attached, timestep=settings.timestep)
+                        timestep=settings.timestep, mass_scale=mass_scale)
+    loads = place_loads(scene.loads, profile, world.model, world.data,
+                        frame_origin=robot.frame_position, scale=load_scale,
+                        root_body=profile.base_body, file=scene.file)
+    for load in loads:
+        if load.frame not in {f.name for f in profile.contact_frames}:
+            robot.add_frame(load.frame, load.body, load.local_point)
+    robot.update(posture.q)
+    interactions = [InteractionTask(load.name, load.frame, robot.frame_transform(load.frame),
+                                    -load.wrench) for load in loads]
     supports = [SupportTask.from_contact(_effective_contact(c, profile, notes,
                                                             settings.sole_margin),
                                          frame_of[c.name])
                 for c in scene.contacts]
-    gains = settings.gains or profile.gains
+    gains = settings.gains or (profile.gains if mass_scale == 1.0
+                               else profile.gains.scaled(mass_ratio=mass_scale))
     controller = McbController(robot, supports=supports, interactions=interactions,
                                com_target=robot.com(), base_rotation_target=robot.base_rotation(),
                                joint_targets=posture.q[7:], gains=gains, gravity=gravity)
-    prepared = PreparedRun(scene, profile, robot, world, controller, posture.residuals, notes)
-    prepared.extra_pushes = tuple(pushes)  # type: ignore[attr-defined]
-    return prepared
+    return PreparedRun(scene, profile, robot, world, controller, posture.residuals, notes,
+                       tuple(loads), simulated_mass(world, profile))
+
+
+def simulated_mass(world: World, profile: RobotProfile) -> float:
+    """Return the robot's total mass [kg] in the MuJoCo world (its base body's subtree)."""
+    model = world.model
+    return float(model.body_subtreemass[model.body(profile.base_body).id])
 
 
 def _sole_frame(contact, profile: RobotProfile):
@@ -323,14 +361,18 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
         RobotModelError, PostureUnreachable, SimulationError, InvalidInputError.
     """
     settings = settings or ValidationSettings()
+    for push in settings.pushes:
+        if push.start >= settings.duration:
+            raise InvalidInputError(f"push on {push.body!r} starts at {push.start:g} s, after the "
+                                    f"end of the {settings.duration:g} s run")
     prepared = prepare_validation(scene, settings)
-    pushes = (*settings.pushes, *getattr(prepared, "extra_pushes", ()))
+    pushes = settings.pushes
     for push in pushes:
         if push.body not in {prepared.world.model.body(i).name
                              for i in range(prepared.world.model.nbody)}:
             raise InvalidInputError(f"push body {push.body!r} is not a body of the robot")
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
-                     pushes=pushes, schedule=settings.schedule)
+                     pushes=pushes, schedule=settings.schedule, loads=prepared.loads)
     metrics = compute_metrics(trajectory, settle=settings.settle,
                               fall_distance=settings.fall_distance)
     notes = list(prepared.notes)
@@ -338,7 +380,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     fmin = {c.name: c.fmin for c in scene.contacts}
     return ValidationReport(scene.name, prepared.profile.name, outcome, metrics, fmin,
                             dict(prepared.posture_residuals), tuple(notes), trajectory,
-                            prepared.world.model)
+                            prepared.world.model, prepared.loads, prepared.mass_simulated)
 
 
 def with_settings(settings: ValidationSettings, **changes: object) -> ValidationSettings:

@@ -172,7 +172,8 @@ def scene_from_data(
         mass_from_robot=mass_from_robot,
         com=_tuple(model.com),
         gravity=_tuple(model.gravity) or DEFAULT_GRAVITY,
-        loads=tuple(SceneLoad(name=ld.name, point=_tuple(ld.point), wrench=_tuple(ld.wrench))
+        loads=tuple(SceneLoad(name=ld.name, point=_tuple(ld.point), wrench=_tuple(ld.wrench),
+                              link=ld.link)
                     for ld in model.loads),
         robot=model.robot,
         description=model.description,

@@ -67,7 +67,8 @@ def scene_to_data(scene: Scene) -> dict[str, Any]:
     data["contacts"] = [_contact_data(c) for c in scene.contacts]
     if scene.loads:
         data["loads"] = [
-            {"name": ld.name, "point": list(ld.point), "wrench": list(ld.wrench)}
+            {"name": ld.name, "point": list(ld.point), "wrench": list(ld.wrench),
+             **({"link": ld.link} if ld.link is not None else {})}
             for ld in scene.loads
         ]
     return data

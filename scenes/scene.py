@@ -147,11 +147,14 @@ class SceneLoad:
         name: unique name within the scene.
         point: application point [m], world frame.
         wrench: (f [N], tau [N·m]) on the robot about `point`, world axes.
+        link: the robot frame or body it acts on in simulation, or None (the body nearest
+            `point`).
     """
 
     name: str
     point: Vec3
     wrench: tuple[float, float, float, float, float, float]
+    link: str | None = None
 
 
 @dataclass(frozen=True, kw_only=True)

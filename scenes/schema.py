@@ -115,6 +115,11 @@ class LoadModel(_Model):
         description="(f_x, f_y, f_z [N], tau_x, tau_y, tau_z [N·m]) on the robot, about `point`, "
         "world axes.",
     )
+    link: Name | None = Field(
+        default=None,
+        description="Robot contact frame, body or site the load acts on in validation (checked "
+        "there against the robot profile); default: the body nearest `point` in the posture.",
+    )
 
 
 class SceneModel(_Model):

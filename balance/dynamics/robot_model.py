@@ -84,6 +84,42 @@ class RobotModel:
                 pass
             raise RobotModelError(f"cannot build a Pinocchio model from {path}: {exc}") from exc
 
+    def add_frame(self, name: str, body: str, translation: npt.ArrayLike) -> None:
+        """Add frame `name` on model body `body` at `translation` [m] (body axes, body frame).
+
+        Its axes are the body's. For load points (:mod:`balance.sim.scene_loads`); the frame is
+        read like a contact frame (:meth:`frame_id`, :meth:`frame_state`).
+
+        Raises:
+            RobotModelError: the model has no body `body`, or `name` is taken.
+        """
+        model = self.model
+        if name in self._frame_ids:
+            raise RobotModelError(f"robot {self.profile.name!r} already has a frame {name!r}")
+        if not model.existBodyName(body):
+            raise RobotModelError(f"robot {self.profile.name!r} has no body {body!r}")
+        parent = model.frames[model.getBodyId(body)]
+        placement = parent.placement * pin.SE3(np.eye(3), np.asarray(translation, float))
+        new = pin.Frame(name, parent.parentJoint, model.getBodyId(body), placement,
+                        pin.FrameType.OP_FRAME)
+        self._frame_ids[name] = model.addFrame(new, append_inertia=False)
+        self.data = model.createData()
+
+    def scale_mass(self, factor: float) -> None:
+        """Multiply every body's mass and rotational inertia by `factor` (> 0); CoMs stay.
+
+        :attr:`mass` becomes `factor` times the model's; torque limits are unchanged.
+        """
+        if not factor > 0.0:
+            raise RobotModelError(f"mass scale must be > 0, got {factor}")
+        model = self.model
+        for k in range(1, len(model.inertias)):
+            inertia = model.inertias[k]
+            model.inertias[k] = pin.Inertia(inertia.mass * factor, inertia.lever.copy(),
+                                            inertia.inertia * factor)
+        self.mass = float(pin.computeTotalMass(model))
+        self.data = model.createData()
+
     def frame_id(self, name: str) -> int:
         """Return the Pinocchio id of contact frame `name` (RobotModelError if unknown)."""
         if name not in self._frame_ids:

@@ -14,6 +14,7 @@ from balance.sim.blas_threads import single_threaded_blas
 from balance.sim.contact_log import ContactLog, contact_forces_local, support_wrenches
 from balance.sim.frozen_gc import frozen_gc
 from balance.sim.pushes import Push
+from balance.sim.scene_loads import AppliedLoad, apply_loads
 from balance.sim.trajectory import Trajectory
 from balance.sim.world_builder import World
 
@@ -40,7 +41,7 @@ def measured_contact_wrenches(world: World, support_ids: tuple[np.ndarray, np.nd
 def run(world: World, controller: McbController, *, duration: float,
         pushes: Sequence[Push] = (),
         schedule: Callable[[float, McbController], None] | None = None,
-        qpos_every: int = 20) -> Trajectory:
+        qpos_every: int = 20, loads: Sequence[AppliedLoad] = ()) -> Trajectory:
     """Simulate `duration` [s] with `controller` at every simulator step (1 kHz by default).
 
     Args:
@@ -50,6 +51,7 @@ def run(world: World, controller: McbController, *, duration: float,
         pushes: pushes to apply.
         schedule: called as schedule(t, controller) before each step (moving set points).
         qpos_every: stride [steps] of the recorded configurations.
+        loads: the scene's loads, each a constant wrench at a point fixed on its body.
 
     Raises:
         SimulationError: the state becomes non-finite.
@@ -60,6 +62,7 @@ def run(world: World, controller: McbController, *, duration: float,
     psi = len(controller.frames)
     n = controller.robot.n_joints
     body_ids = {p.body: model.body(p.body).id for p in pushes}
+    applier = apply_loads(model, loads) if loads else None
     rec_t = np.zeros(steps)
     rec_com = np.zeros((steps, 3))
     rec_target = np.zeros((steps, 3))
@@ -76,6 +79,7 @@ def run(world: World, controller: McbController, *, duration: float,
     start_wall = time.perf_counter()
     with single_threaded_blas(), frozen_gc():
         normals = _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, names,
+                        applier,
                         (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, log, rec_tau,
                          rec_ok, rec_status, rec_time, rec_qpos))
     rec_meas = log.wrenches(world.support_ids(names), rec_pos)  # every step's, at once
@@ -86,7 +90,8 @@ def run(world: World, controller: McbController, *, duration: float,
                       rec_time, np.array(rec_qpos), qpos_every, wall)
 
 
-def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, names, records):
+def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, names, applier,
+          records):
     (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, log, rec_tau, rec_ok,
      rec_status, rec_time, rec_qpos) = records
     model, data = world.model, world.data
@@ -98,6 +103,8 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, name
         out = controller.step(data.qpos, data.qvel)
         data.ctrl[:] = out.torques
         data.xfrc_applied[:] = 0.0
+        if applier is not None:
+            applier(data)
         for push in pushes:
             if push.active(t):
                 data.xfrc_applied[body_ids[push.body], :3] += push.force
@@ -109,8 +116,8 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, name
         kinematics = controller.kinematics  # the robot state this step's control used
         positions = kinematics.positions[:len(names)]
         rec_rot[k] = kinematics.rotations[:len(names)]
-        if normals is None:
-            normals = kinematics.rotations[:len(names), :, 2].copy()
+        if normals is None:  # the surfaces' normals, fixed (Assumption 3.2)
+            normals = controller.surface_rotations[:, :, 2].copy()
         rec_t[k] = t
         rec_com[k] = kinematics.com
         rec_target[k] = controller.com_target

@@ -13,7 +13,10 @@
 * Friction cones are elliptic with impratio 10: MuJoCo's default soft pyramidal friction lets a
   palm under a steady tangential load creep at ~9 mm/s.
 * A floor plane 5 cm below the lowest surface catches falls.
-* Loads: :class:`AttachedMass` bodies fixed to robot frames (a box in the hands has mass).
+* Loads: :class:`AttachedMass` bodies fixed to robot frames (a box in the hands has mass); a
+  scene's loads are wrenches (:mod:`balance.sim.scene_loads`), applied by the harness.
+* ``mass_scale``: every robot body's mass and inertia scaled (a scene's mass that differs from
+  the model's, honoured in simulation).
 """
 
 from __future__ import annotations
@@ -166,7 +169,8 @@ def _add_load(spec: mujoco.MjSpec, profile: RobotProfile, k: int, load: Attached
 
 def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
                 frame_of: Mapping[str, str], soft: Mapping[str, SoftGround] | None = None,
-                attached: Sequence[AttachedMass] = (), timestep: float = 0.001) -> World:
+                attached: Sequence[AttachedMass] = (), timestep: float = 0.001,
+                mass_scale: float = 1.0) -> World:
     """Build the world of `scene` with the robot at `qpos`.
 
     Args:
@@ -177,6 +181,7 @@ def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
         soft: contact name -> soft surface parameters.
         attached: bodies fixed to robot frames (carried loads).
         timestep: simulator step [s].
+        mass_scale: factor on every robot body's mass and inertia (a scene's own mass).
 
     Raises:
         SimulationError: the spec does not compile or names a missing geom.
@@ -210,7 +215,14 @@ def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
     except Exception as exc:
         raise SimulationError(f"the MuJoCo world of scene {scene.name!r} does not compile: "
                               f"{exc}") from exc
+    if mass_scale != 1.0:
+        robot = (model.body_rootid == model.body(profile.base_body).id) & np.array(
+            [k > 0 and not model.body(k).name.startswith("load:") for k in range(model.nbody)])
+        model.body_mass[robot] *= mass_scale
+        model.body_inertia[robot] *= mass_scale
     data = mujoco.MjData(model)
+    if mass_scale != 1.0:
+        mujoco.mj_setConst(model, data)
     data.qpos[:] = qpos
     data.qvel[:] = 0.0
     mujoco.mj_forward(model, data)

@@ -73,12 +73,21 @@ def validate(
     raise typer.Exit(int(ExitCode.OK if report.passed else ExitCode.NEGATIVE))
 
 
+def _vec(values, digits: int) -> str:
+    return "(" + ", ".join(f"{v:.{digits}f}" for v in values) + ")"
+
+
 def _print_report(report) -> None:
     console = stdout_console()
     m = report.metrics
     console.print(f"scene {report.scene} on {report.robot}: {report.outcome.value.upper()}")
     for note in report.notes:
         console.print(f"  note: {note}")
+    console.print(f"  mass simulated: {report.mass_simulated:.2f} kg")
+    for load in report.loads_applied:
+        f, tau = load.wrench[:3], load.wrench[3:]
+        console.print(f"  load {load.name}: on {load.body} at {_vec(load.point, 3)} m, "
+                      f"f {_vec(f, 1)} N, tau {_vec(tau, 2)} N·m")
     console.print(f"  CoM error: max {m.com_error_max * 100:.2f} cm, "
                   f"final {m.com_error_final * 100:.2f} cm")
     console.print(f"  slip: max {m.slip_max * 1000:.1f} mm")

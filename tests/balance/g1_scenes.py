@@ -42,9 +42,11 @@ def hand_on_wall_scene() -> Scene:
 
 
 def lift_box_scene() -> Scene:
-    """Exp. 2: a box of 16 % of the robot's mass held in both hands 30 cm in front."""
-    box = 0.16 * G1_MASS * 9.81
+    """Exp. 2: a box of 16 % of the robot's mass held in both hands 30 cm in front, half its
+    weight on each hand (two loads, each naming its hand)."""
+    half = 0.16 * G1_MASS * 9.81 / 2
     return Scene(name="g1-lift-box", contacts=feet(fmin=50.0 * SCALE, friction=0.5657),
                  mass=G1_MASS, com=(0.0, 0.0, 0.66), robot="g1",
-                 loads=(SceneLoad(name="box", point=(0.3, 0.0, 0.8),
-                                  wrench=(0.0, 0.0, -box, 0.0, 0.0, 0.0)),))
+                 loads=tuple(SceneLoad(name=f"box_{side}", point=(0.3, y, 0.8), link=f"{side}_hand",
+                                       wrench=(0.0, 0.0, -half, 0.0, 0.0, 0.0))
+                             for side, y in (("left", 0.1), ("right", -0.1))))

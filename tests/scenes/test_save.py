@@ -49,3 +49,18 @@ def test_save_refuses_to_overwrite(tmp_path):
     save_scene(scene, path, overwrite=True)
     assert load_scene(path) == scene
     assert [p.name for p in tmp_path.iterdir()] == ["s.yaml"]  # no temporary file left
+
+
+def test_a_load_link_survives_the_round_trip(tmp_path):
+    """A load's optional `link` is read, saved and read back; a load without one saves none."""
+    path = tmp_path / "s.yaml"
+    path.write_text("name: s\nrobot: g1\ncontacts:\n  - {name: left_foot, type: point, "
+                    "position: [0, 0, 0], friction: 0.5}\nloads:\n"
+                    "  - {name: a, point: [0.3, -0.2, 0.9], wrench: [-10, 0, 0, 0, 0, 0], "
+                    "link: right_hand}\n"
+                    "  - {name: b, point: [0.3, 0.2, 0.9], wrench: [-5, 0, 0, 0, 0, 0]}\n")
+    scene = load_scene(path)
+    assert [ld.link for ld in scene.loads] == ["right_hand", None]
+    data = yaml.safe_load(scene_to_yaml(scene))
+    assert data["loads"][0]["link"] == "right_hand" and "link" not in data["loads"][1]
+    assert load_scene(save_scene(scene, tmp_path / "out.yaml")) == scene
