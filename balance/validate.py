@@ -79,6 +79,9 @@ class ValidationSettings:
         schedule: schedule(t, controller) before each step (moving set points).
         sole_margin: the controller's rectangle contacts are shrunk by this [m] on each side
             (CoP kept off the sole's edge; see the module docstring).
+        delta_c_limit: the balancing task counts as sacrificed (Assumption 6.1 violated) when
+            |delta_c| (6.10) exceeds this fraction of the weight m|g| [N] in force, or of
+            m|g| x 0.1 m [N·m] in torque, at any step after settling and before a fall.
     """
 
     duration: float = 5.0
@@ -94,6 +97,7 @@ class ValidationSettings:
     fall_distance: float = 0.25
     timestep: float = 0.001
     sole_margin: float = 0.005
+    delta_c_limit: float = 0.02
     schedule: Callable[[float, McbController], None] | None = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
@@ -103,6 +107,8 @@ class ValidationSettings:
             raise InvalidInputError(f"timestep must be in (0, 0.01] s, got {self.timestep}")
         if not 0.0 <= self.sole_margin < 0.05:
             raise InvalidInputError(f"sole_margin must be in [0, 0.05) m, got {self.sole_margin}")
+        if not self.delta_c_limit > 0.0:
+            raise InvalidInputError(f"delta_c_limit must be > 0, got {self.delta_c_limit}")
 
 
 @dataclass
@@ -135,6 +141,7 @@ class ValidationReport:
         model: the MuJoCo model that ran it (robot, surfaces), for rendering.
         loads_applied: every scene load as simulated (body, point, wrench).
         mass_simulated: the robot's mass in the simulation [kg].
+        balance_sacrificed: |delta_c| exceeded ``ValidationSettings.delta_c_limit``.
     """
 
     scene: str
@@ -148,6 +155,7 @@ class ValidationReport:
     model: object | None = field(default=None, repr=False, compare=False)
     loads_applied: tuple[AppliedLoad, ...] = field(default=(), compare=False)
     mass_simulated: float = 0.0
+    balance_sacrificed: bool = False
 
     @property
     def passed(self) -> bool:
@@ -169,7 +177,9 @@ class ValidationReport:
             "breakdown_ms": dict(m.breakdown_ms), "duration": self.trajectory.duration,
             "posture_residuals": dict(self.posture_residuals), "notes": list(self.notes),
             "loads_applied": [load.to_dict() for load in self.loads_applied],
-            "mass_simulated": self.mass_simulated,
+            "mass_simulated": self.mass_simulated, "fall_time": m.fall_time,
+            "delta_c_max": m.delta_c_max, "storage_increase_max": m.storage_increase_max,
+            "balance_sacrificed": self.balance_sacrificed,
         }
 
 
@@ -332,12 +342,37 @@ def _effective_contact(contact, profile: RobotProfile, notes: list[str], margin:
     return contact_from_scene(clipped)
 
 
-def _outcome(metrics: RunMetrics, trajectory: Trajectory, settings: ValidationSettings,
-             notes: list[str]) -> Outcome:
-    error = np.linalg.norm(trajectory.com - trajectory.com_target, axis=1)
+def balance_sacrificed(metrics: RunMetrics, weight: float, settings: ValidationSettings
+                       ) -> bool:
+    """Whether |delta_c| exceeded ``settings.delta_c_limit`` (of `weight` m|g| [N])."""
+    delta = metrics.delta_c_max
+    limit = settings.delta_c_limit * weight
+    return delta is not None and (delta["force"] > limit or delta["torque"] > 0.1 * limit)
+
+
+def _assumption_notes(metrics: RunMetrics, weight: float, settings: ValidationSettings,
+                      notes: list[str]) -> bool:
+    """Add the notes on Assumption 6.1 and QP failures; return whether balance was sacrificed."""
+    sacrificed = balance_sacrificed(metrics, weight, settings)
+    if sacrificed:
+        delta = metrics.delta_c_max
+        notes.append(f"the balancing task was sacrificed (Assumption 6.1): |delta_c| reached "
+                     f"{delta['force']:.1f} N, {delta['torque']:.1f} N·m (limit "
+                     f"{settings.delta_c_limit * weight:.1f} N, "
+                     f"{0.1 * settings.delta_c_limit * weight:.2f} N·m): the supports could not "
+                     "produce the wrench the CoM compliance asked for")
+    if metrics.qp_failures:
+        notes.append(f"the wrench-distribution QP failed at {metrics.qp_failures} steps, first at "
+                     f"t = {metrics.first_qp_failure:.3f} s (the last solution was held)")
+    if metrics.fall_time is not None:
+        notes.append(f"the robot fell at t = {metrics.fall_time:.3f} s; force minima and slip "
+                     "are read up to then")
+    return sacrificed
+
+
+def _outcome(metrics: RunMetrics, settings: ValidationSettings, notes: list[str]) -> Outcome:
     if metrics.fell:
-        fall_time = float(trajectory.time[np.argmax(error > settings.fall_distance)])
-        if metrics.first_qp_failure is not None and metrics.first_qp_failure <= fall_time:
+        if metrics.first_qp_failure is not None and metrics.first_qp_failure <= metrics.fall_time:
             return Outcome.QP_INFEASIBLE
         return Outcome.FELL
     if metrics.qp_failures:
@@ -374,13 +409,17 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
                      pushes=pushes, schedule=settings.schedule, loads=prepared.loads)
     metrics = compute_metrics(trajectory, settle=settings.settle,
-                              fall_distance=settings.fall_distance)
+                              fall_distance=settings.fall_distance,
+                              surface_supports=[c.type != "point" for c in scene.contacts])
     notes = list(prepared.notes)
-    outcome = _outcome(metrics, trajectory, settings, notes)
+    weight = prepared.robot.mass * float(np.linalg.norm(scene.gravity))
+    sacrificed = _assumption_notes(metrics, weight, settings, notes)
+    outcome = _outcome(metrics, settings, notes)
     fmin = {c.name: c.fmin for c in scene.contacts}
     return ValidationReport(scene.name, prepared.profile.name, outcome, metrics, fmin,
                             dict(prepared.posture_residuals), tuple(notes), trajectory,
-                            prepared.world.model, prepared.loads, prepared.mass_simulated)
+                            prepared.world.model, prepared.loads, prepared.mass_simulated,
+                            sacrificed)
 
 
 def with_settings(settings: ValidationSettings, **changes: object) -> ValidationSettings:

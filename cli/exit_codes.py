@@ -14,12 +14,16 @@ class ExitCode(enum.IntEnum):
 
     OK: feasible, or the command did its job. NEGATIVE: infeasible or uncertain (not shown
     feasible), or an empty polyhedron. BAD_INPUT: bad input or an IO error (one line on stderr,
-    no traceback). INTERNAL: a bug in stancelab (traceback on stderr).
+    no traceback). UNREACHABLE: the input is valid but the robot cannot take the posture
+    (``validate``: no joint configuration meets every contact with the CoM on target; one line
+    naming the contact that is off and by how much). INTERNAL: a bug in stancelab (traceback
+    on stderr).
     """
 
     OK = 0
     NEGATIVE = 1
     BAD_INPUT = 2
+    UNREACHABLE = 3
     INTERNAL = 101
 
 

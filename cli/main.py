@@ -15,6 +15,7 @@ import typer
 from typer.core import TyperGroup
 from typer.exceptions import TyperException
 
+from balance.exceptions import PostureUnreachable
 from cli.commands import check, convert, polygon, report, scenes, schema, validate, web
 from cli.console import print_error
 from cli.exit_codes import ExitCode
@@ -29,6 +30,9 @@ class _StancelabGroup(TyperGroup):
     def invoke(self, ctx: Any) -> Any:
         try:
             return super().invoke(ctx)
+        except PostureUnreachable as exc:  # valid input, a posture the robot cannot take
+            print_error(str(exc))
+            raise typer.Exit(int(ExitCode.UNREACHABLE)) from None
         except StancelabError as exc:
             print_error(str(exc))
             raise typer.Exit(int(ExitCode.BAD_INPUT)) from None

@@ -279,6 +279,23 @@ class McbController:
         """The frames' poses, Jacobians and the CoM at the last :meth:`step`'s state."""
         return self._kinematics
 
+    def storage_terms(self) -> tuple[float, float, float]:
+        """Return the passivity terms (6.23), (6.27) at the last :meth:`step`'s state.
+
+        (1/2 nu^T M nu [J], the kinetic part of V (the same in base or CoM coordinates);
+        v_c^T D_c v_c + v_int^T D_int v_int [W], the compliances' dissipation (v_d = 0);
+        v_sup^T F_sup [W], the power of the commanded support wrenches at the supports' twists).
+        The potential part V_c^K + V_int^K is :attr:`McbStep.energy`. Not part of the step
+        (the harness calls it to watch Assumption 6.1).
+        """
+        v, kin, n_sup = self._v, self._kinematics, len(self.supports)
+        kinetic = 0.5 * float(v @ self.robot.mass_matrix_view() @ v)
+        twists = self._c_twists
+        dissipation = float(np.einsum("ki,kij,kj->", twists, self._compliances.damping, twists))
+        support_twists = kin.frame_jacobians[:n_sup] @ v
+        support_power = float(np.vdot(support_twists, self._last[:6 * n_sup]))
+        return kinetic, dissipation, support_power
+
     def set_com_target(self, com_target: npt.ArrayLike) -> None:
         """Move the CoM set point x_c,d [m], world frame."""
         self.com_target = com_target

@@ -75,27 +75,33 @@ def run(world: World, controller: McbController, *, duration: float,
     rec_status: list[str] = []
     rec_time = np.zeros((steps, 3))
     rec_qpos = []
+    rec_delta = np.zeros((steps, 6))
+    rec_storage = np.zeros((steps, 4))
     normals = None
     start_wall = time.perf_counter()
     with single_threaded_blas(), frozen_gc():
         normals = _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, names,
                         applier,
                         (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, log, rec_tau,
-                         rec_ok, rec_status, rec_time, rec_qpos))
+                         rec_ok, rec_status, rec_time, rec_qpos, rec_delta, rec_storage))
     rec_meas = log.wrenches(world.support_ids(names), rec_pos)  # every step's, at once
     wall = time.perf_counter() - start_wall
     return Trajectory(rec_t, rec_com, rec_target, names, rec_pos, rec_rot, rec_cmd, rec_meas,
                       normals if normals is not None else np.zeros((len(names), 3)), rec_tau,
                       controller.robot.torque_limits.copy(), rec_ok, tuple(rec_status),
-                      rec_time, np.array(rec_qpos), qpos_every, wall)
+                      rec_time, np.array(rec_qpos), qpos_every, wall, rec_delta,
+                      rec_storage[:, 0], rec_storage[:, 1:])
 
 
 def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, names, applier,
           records):
     (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, log, rec_tau, rec_ok,
-     rec_status, rec_time, rec_qpos) = records
+     rec_status, rec_time, rec_qpos, rec_delta, rec_storage) = records
     model, data = world.model, world.data
     normals = None
+    driven = np.unique(np.array([*body_ids.values(), *(applier.ids if applier else ())],
+                                dtype=int))
+    velocity = np.zeros(6)
     for k in range(steps):
         t = data.time
         if schedule is not None:
@@ -108,6 +114,14 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, name
         for push in pushes:
             if push.active(t):
                 data.xfrc_applied[body_ids[push.body], :3] += push.force
+        external = 0.0  # nu^T tau_ext of the pushes and loads: f . v_com + tau . omega
+        for body in driven:
+            mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, body, velocity, 0)
+            applied = data.xfrc_applied[body]
+            external += applied[:3] @ velocity[3:] + applied[3:] @ velocity[:3]
+        kinetic, dissipation, support_power = controller.storage_terms()
+        rec_storage[k] = (kinetic + out.energy, dissipation, support_power, external)
+        rec_delta[k] = out.delta_c
         t0 = time.perf_counter()
         mujoco.mj_step(model, data)
         t_sim = time.perf_counter() - t0

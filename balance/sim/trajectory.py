@@ -31,6 +31,11 @@ class Trajectory:
         qpos: (T', nq) MuJoCo configurations every `qpos_every` steps (for video).
         qpos_every: stride of `qpos`.
         wall_time: total wall time of the run [s].
+        delta_c: (T, 6) delta_c = Ad^T F - m g0 - F_c^cpl [N, N·m] (6.10), Assumption 6.1.
+        storage: (T,) V = 1/2 nu^T M nu + V_c^K + V_int^K [J] (6.23).
+        power: (T, 3) [W]: the compliances' dissipation v_c^T D_c v_c + v_int^T D_int v_int,
+            the commanded supports' power v_sup^T F_sup, and the pushes' and loads' power
+            nu^T tau_ext: the terms of (6.27), V' = -dissipation - support + external.
     """
 
     time: np.ndarray
@@ -50,6 +55,9 @@ class Trajectory:
     qpos: np.ndarray
     qpos_every: int
     wall_time: float
+    delta_c: np.ndarray | None = None
+    storage: np.ndarray | None = None
+    power: np.ndarray | None = None
 
     @property
     def duration(self) -> float:

@@ -2,7 +2,8 @@
 
 Settles into the posture, holds, applies the pushes, and reports pass/fall, CoM error, slip,
 minimum normal forces against fmin, commanded vs simulated contact forces, torques against
-limits, controller time per step and the real-time factor. Exit 0 pass, 1 fail, 2 bad input.
+limits, controller time per step and the real-time factor. Exit 0 pass, 1 fail, 2 bad input,
+3 posture unreachable.
 """
 
 from __future__ import annotations
@@ -42,7 +43,11 @@ def validate(
                                                                "on EGL, encoded by PyAV).")] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite output files.")] = False,
 ) -> None:
-    """Validate a stance in simulation. Exit status: 0 pass, 1 fail, 2 bad input."""
+    """Validate a stance in simulation. Exit: 0 pass, 1 fail, 2 bad input, 3 posture unreachable.
+
+    Exit status 3: the scene is valid but the robot cannot meet every contact with the CoM on
+    target (the line says which contact is off by how much).
+    """
     from balance.sim.pushes import Push
     from balance.validate import ValidationSettings, validate_scene
 
@@ -57,7 +62,8 @@ def validate(
     if plot is not None:
         from cli.figures.trajectory_plots import save_trajectory_plots
 
-        save_trajectory_plots(report.trajectory, plot, title=f"{report.scene} ({report.robot})")
+        save_trajectory_plots(report.trajectory, plot, title=f"{report.scene} ({report.robot})",
+                              fall_time=report.metrics.fall_time)
     if video is not None:
         from balance.sim.render import RenderUnavailable, render_video
 

@@ -1,4 +1,4 @@
-"""Time plots of a validation run: CoM error, contact normal forces, CoPs (matplotlib, Agg).
+"""Time plots of a validation run: CoM, normal forces, CoPs, delta_c, storage (matplotlib, Agg).
 
 No pyplot: a plain ``matplotlib.figure.Figure`` so nothing global changes. Times in [s], CoM in
 [m] (world frame), forces in [N] along each contact normal, CoPs in world x/y [m].
@@ -17,28 +17,52 @@ from balance.sim.trajectory import Trajectory
 __all__ = ["save_trajectory_plots", "trajectory_figure"]
 
 
-def trajectory_figure(trajectory: Trajectory, *, title: str = "") -> Figure:
-    """Return a 3-row figure of CoM, normal forces and CoPs over time.
+def _fall_index(tr: Trajectory, fall_time: float | None) -> int:
+    return tr.time.size if fall_time is None else int(np.searchsorted(tr.time, fall_time))
 
-    Rows: CoM and its target; normal forces (simulated solid, commanded dashed); CoPs x and y
-    of the supports (simulated, while loaded).
+
+def _clip(axis, values: np.ndarray, end: int, *, floor: float | None = None) -> None:
+    """Limit `axis` to the range of `values` (T, ...) before step `end`, with a 10 % margin."""
+    shown = values[:max(end, 1)]
+    shown = shown[np.isfinite(shown)]
+    if shown.size == 0:
+        return
+    low, high = float(shown.min()), float(shown.max())
+    if floor is not None:
+        low = min(low, floor)
+    pad = 0.1 * max(high - low, 1e-3)
+    axis.set_ylim(low - pad, high + pad)
+
+
+def trajectory_figure(trajectory: Trajectory, *, title: str = "",
+                      fall_time: float | None = None) -> Figure:
+    """Return a figure of CoM, normal forces, CoPs and the controller's assumptions over time.
+
+    Rows: CoM and its target (dashed); normal forces (simulated solid, commanded dashed); CoPs
+    x and y of the supports (simulated, while loaded); |delta_c| (6.10) force and torque; the
+    storage V (6.23) and the work the pushes and loads put in. Each axis is scaled to the
+    values before `fall_time` [s] (the stance's scale), which a red line marks.
     """
     tr = trajectory
-    figure = Figure(figsize=(9, 8), constrained_layout=True)
-    axes = figure.subplots(3, 1, sharex=True)
+    end = _fall_index(tr, fall_time)
+    rows = 3 + (tr.delta_c is not None) + (tr.storage is not None)
+    figure = Figure(figsize=(9, 2.7 * rows), constrained_layout=True)
+    axes = figure.subplots(rows, 1, sharex=True)
     for k, axis_name in enumerate("xyz"):
         line, = axes[0].plot(tr.time, tr.com[:, k], label=f"CoM {axis_name}")
-        axes[0].plot(tr.time, tr.com_target[:, k], "--", color=line.get_color(), linewidth=0.8)
+        axes[0].plot(tr.time, tr.com_target[:, k], "--", color=line.get_color(), linewidth=0.8,
+                     label=f"CoM {axis_name} (commanded)")
     axes[0].set_ylabel("CoM [m]")
-    axes[0].legend(loc="upper right", fontsize=8)
+    _clip(axes[0], np.concatenate([tr.com, tr.com_target], axis=1), end)
     n_sup = len(tr.support_names)
     measured = np.einsum("tkj,kj->tk", tr.measured[:, :, :3], tr.normals)
     commanded = np.einsum("tkj,kj->tk", tr.commanded[:, :n_sup, :3], tr.normals)
     for k, name in enumerate(tr.support_names):
         line, = axes[1].plot(tr.time, measured[:, k], label=f"{name} (sim)")
-        axes[1].plot(tr.time, commanded[:, k], "--", color=line.get_color(), linewidth=0.8)
+        axes[1].plot(tr.time, commanded[:, k], "--", color=line.get_color(), linewidth=0.8,
+                     label=f"{name} (commanded)")
     axes[1].set_ylabel("normal force [N]")
-    axes[1].legend(loc="upper right", fontsize=8)
+    _clip(axes[1], np.concatenate([measured, commanded], axis=1), end, floor=0.0)
     cops = tr.cop("measured")
     for k, name in enumerate(tr.support_names):
         loaded = measured[:, k] > 1.0
@@ -46,15 +70,36 @@ def trajectory_figure(trajectory: Trajectory, *, title: str = "") -> Figure:
             values = np.where(loaded, cops[:, k, j], np.nan)
             axes[2].plot(tr.time, values, label=f"{name} CoP {axis_name}")
     axes[2].set_ylabel("CoP [m]")
-    axes[2].set_xlabel("time [s]")
-    axes[2].legend(loc="upper right", fontsize=7)
+    _clip(axes[2], np.where((measured > 1.0)[..., None], cops, np.nan), end)
+    row = 3
+    if tr.delta_c is not None:
+        force = np.linalg.norm(tr.delta_c[:, :3], axis=1)
+        torque = np.linalg.norm(tr.delta_c[:, 3:], axis=1)
+        axes[row].plot(tr.time, force, label="|delta_c| force [N]")
+        axes[row].plot(tr.time, torque, label="|delta_c| torque [N·m]")
+        axes[row].set_ylabel("delta_c (6.10)")
+        _clip(axes[row], np.stack([force, torque], axis=1), end, floor=0.0)
+        row += 1
+    if tr.storage is not None and tr.power is not None:
+        dt = np.diff(tr.time, prepend=tr.time[0])
+        supplied = np.cumsum((tr.power[:, 2] - tr.power[:, 1]) * dt)
+        axes[row].plot(tr.time, tr.storage - tr.storage[0], label="V - V(0)")
+        axes[row].plot(tr.time, supplied, "--", label="work of pushes, loads and supports")
+        axes[row].set_ylabel("storage [J]")
+        _clip(axes[row], np.stack([tr.storage - tr.storage[0], supplied], axis=1), end)
+    axes[-1].set_xlabel("time [s]")
+    for axis in axes:
+        if fall_time is not None:
+            axis.axvline(fall_time, color="red", linewidth=1.0, label="fall")
+        axis.legend(loc="upper right", fontsize=7)
     if title:
         figure.suptitle(title)
     return figure
 
 
-def save_trajectory_plots(trajectory: Trajectory, path: Path, *, title: str = "") -> None:
+def save_trajectory_plots(trajectory: Trajectory, path: Path, *, title: str = "",
+                          fall_time: float | None = None) -> None:
     """Write :func:`trajectory_figure` to `path` (format from the suffix: .png, .svg, .pdf)."""
-    figure = trajectory_figure(trajectory, title=title)
+    figure = trajectory_figure(trajectory, title=title, fall_time=fall_time)
     FigureCanvasAgg(figure)
     figure.savefig(path)

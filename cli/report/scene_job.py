@@ -199,7 +199,7 @@ def _validation(job: SceneJob, evaluation: Any, record: dict[str, Any],
     record["validation"] = report.to_dict()
     record["agreement"] = agreement(record["check"]["verdict"], passed=report.passed)
     title = f"{job.scene.name} ({report.robot}): {report.outcome.value}"
-    figure = trajectory_figure(report.trajectory, title=title)
+    figure = trajectory_figure(report.trajectory, title=title, fall_time=report.metrics.fall_time)
     FigureCanvasAgg(figure)
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=90)
