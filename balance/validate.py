@@ -31,9 +31,17 @@ import numpy as np
 from balance.control.gains import McbGains
 from balance.control.mcb_controller import InteractionTask, McbController, SupportTask
 from balance.dynamics.robot_model import RobotModel
-from balance.posture.scene_posture import contact_frame_name, solve_scene_posture
+from balance.posture.scene_posture import optimal_com_xy, solve_scene_posture
 from balance.robots import resolve_profile
 from balance.robots.profile import RobotProfile
+from balance.robots.soles import (
+    DEFAULT_ROBOT,
+    clip_to_robot_sole,
+    contact_frame_name,
+    robot_scene,
+    scene_on_soles,
+    sole_frame,
+)
 from balance.sim.harness import run
 from balance.sim.metrics import RunMetrics, compute_metrics
 from balance.sim.pushes import Push
@@ -47,7 +55,6 @@ from scenes.to_stance import contact_from_scene
 __all__ = ["Outcome", "PreparedRun", "ValidationReport", "ValidationSettings",
            "clip_to_robot_sole", "prepare_validation", "robot_scene", "validate_scene"]
 
-DEFAULT_ROBOT = "g1"
 
 
 class Outcome(enum.Enum):
@@ -212,16 +219,27 @@ def _mass_scales(scene: Scene, robot: RobotModel, notes: list[str], *, explicit_
     return 1.0, ratio
 
 
-def _standing_com_target(scene: Scene, robot: RobotModel) -> np.ndarray | None:
-    """The scene's horizontal CoM at the robot's standing CoM height above the contacts."""
-    if scene.com is None:
-        return None
+def _standing_com(scene: Scene, robot: RobotModel, xy) -> np.ndarray:
+    """The CoM at horizontal `xy` [m] and the robot's standing CoM height above the contacts."""
     profile = robot.profile
     robot.update(robot.configuration(base_position=[0, 0, profile.base_height],
                                      base_quat_wxyz=[1, 0, 0, 0],
                                      joints=profile.standing_vector(robot.joint_names)))
     height = float(robot.com()[2]) + float(np.mean([c.position[2] for c in scene.contacts]))
-    return np.array([scene.com[0], scene.com[1], height])
+    return np.array([xy[0], xy[1], height])
+
+
+def _optimal_com_target(scene: Scene, robot: RobotModel, notes: list[str]) -> np.ndarray:
+    """The CoM set point of a scene without ``com``: the most robust CoM on the robot's soles."""
+    best = optimal_com_xy(scene_on_soles(scene, robot.profile))
+    if best is None:
+        best = np.mean([c.position for c in scene.contacts], axis=0)[:2]
+        notes.append("the scene gives no CoM and no CoM is strictly feasible: the CoM set point "
+                     "is above the contacts' mean")
+    else:
+        notes.append(f"the scene gives no CoM: using the optimal CoM ({best[0]:.4f}, "
+                     f"{best[1]:.4f}) m (min sum 1/d_k over P(A, b)'s slice)")
+    return _standing_com(scene, robot, best)
 
 
 def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRun:
@@ -244,8 +262,10 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     if mass_scale != 1.0:
         robot.scale_mass(mass_scale)
     com_target = None if settings.com_target is None else np.array(settings.com_target, float)
-    if load_scale != 1.0 and com_target is None:
-        com_target = _standing_com_target(scene, robot)
+    if load_scale != 1.0 and com_target is None and scene.com is not None:
+        com_target = _standing_com(scene, robot, scene.com)
+    if com_target is None and scene.com is None:
+        com_target = _optimal_com_target(scene, robot, notes)
     frame_of = {c.name: contact_frame_name(c) for c in scene.contacts}
     targets = load_frame_targets(scene.loads, profile, set(frame_of.values()))
     posture = solve_scene_posture(scene, robot, com_target=com_target,
@@ -286,49 +306,13 @@ def simulated_mass(world: World, profile: RobotProfile) -> float:
     return float(model.body_subtreemass[model.body(profile.base_body).id])
 
 
-def _sole_frame(contact, profile: RobotProfile):
-    """The robot's rectangle frame under a rectangle scene contact, or None."""
-    frame = profile.frame(contact_frame_name(contact))
-    if contact.type != "rectangle" or frame.kind != "rectangle" or frame.extent_x is None:
-        return None
-    return frame
-
-
-def clip_to_robot_sole(contact, profile: RobotProfile):
-    """Return the scene contact intersected with the robot sole it is on.
-
-    Only a rectangle on a rectangle frame changes; other contacts are returned as they are.
-    The real foot cannot push beyond its collision geometry, so this is the contact the robot
-    makes; the support polygon of these contacts is the one simulation can be held to.
-    """
-    frame = _sole_frame(contact, profile)
-    if frame is None:
-        return contact
-    (x0, x1), (y0, y1) = contact.rectangle_extent
-    ex = (max(x0, frame.extent_x[0]), min(x1, frame.extent_x[1]))
-    ey = (max(y0, frame.extent_y[0]), min(y1, frame.extent_y[1]))
-    if (ex, ey) == ((x0, x1), (y0, y1)):
-        return contact
-    return dataclasses.replace(contact, size=None, extent_x=ex, extent_y=ey)
-
-
-def robot_scene(scene: Scene, robot: str | None = None) -> Scene:
-    """Return `scene` with every sole rectangle clipped to the robot's (:func:`clip_to_robot_sole`).
-
-    `robot` is a robot name or profile file (default: the scene's, else g1).
-    """
-    profile = resolve_profile(robot or scene.robot or DEFAULT_ROBOT)
-    return dataclasses.replace(scene, contacts=tuple(clip_to_robot_sole(c, profile)
-                                                     for c in scene.contacts))
-
-
 def _effective_contact(contact, profile: RobotProfile, notes: list[str], margin: float = 0.0):
     """Return the scene contact as the controller constrains it.
 
     A rectangle is clipped to the robot sole it is on (:func:`clip_to_robot_sole`), then shrunk
     by `margin` [m] on each side where it stays wider than 2 `margin`.
     """
-    if _sole_frame(contact, profile) is None:
+    if sole_frame(contact, profile) is None:
         return contact_from_scene(contact)
     clipped = clip_to_robot_sole(contact, profile)
     ex, ey = clipped.rectangle_extent

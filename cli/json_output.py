@@ -15,6 +15,12 @@ margin) are written as null. Keys of `check` (see :func:`evaluation_to_json`):
 - ``contacts``: per contact ``name``, ``type``, ``link``, ``friction``, ``pyramid`` {``kind``,
   ``edges``, ``default``}, ``model``, ``fmin`` [N], ``fmax`` [N], ``faces``, ``generators``;
 - ``loads``: per load ``name``, ``carried``, ``factor`` (largest carried multiple, or null);
+- ``optimal_com`` [x, y] [m] or null: the CoM minimising V_P = sum 1/d_k over the facets of the
+  slice of P(A, b) (6.96)-(6.99), the most robust CoM; ``optimal_com_status`` ("optimal",
+  "empty", "unbounded");
+- ``soles``: "robot" (the rectangles are the robot's soles: they lie within them, or
+  ``--soles robot`` clipped them, as ``validate`` does), "scene" (the scene's rectangles, which
+  extend beyond the robot's soles) or null (no robot); ``notes``: which, and why;
 - ``timings``: seconds per step.
 """
 
@@ -50,7 +56,8 @@ def _clean(value: Any) -> Any:
     return value
 
 
-def evaluation_to_json(evaluation: SceneEvaluation) -> dict[str, Any]:
+def evaluation_to_json(evaluation: SceneEvaluation, *, soles: str | None = None
+                       ) -> dict[str, Any]:
     """Return the `check` document of one evaluation (keys in the module docstring)."""
     scene, polygon = evaluation.scene, evaluation.polygon
     margin = evaluation.com_margin
@@ -86,6 +93,10 @@ def evaluation_to_json(evaluation: SceneEvaluation) -> dict[str, Any]:
         "contacts": [_contact_json(c) for c in evaluation.contacts],
         "loads": [{"name": ld.name, "carried": ld.carried, "factor": ld.factor}
                   for ld in evaluation.loads],
+        "optimal_com": evaluation.optimal_com,
+        "optimal_com_status": evaluation.optimal_com_status,
+        "soles": soles,
+        "notes": list(evaluation.notes),
         "timings": dict(evaluation.timings),
     })
 

@@ -104,6 +104,12 @@ def _result_rows(evaluation: SceneEvaluation) -> list[tuple[str, str | Text]]:
                             f"{shape} (method {evaluation.method})"),
     ]
     rows += [("", "  ".join(cells[i:i + 3])) for i in range(0, len(cells), 3)]
+    if evaluation.optimal_com is not None:
+        rows.append(("optimal CoM", f"({_num(evaluation.optimal_com[0], 4)}, "
+                                    f"{_num(evaluation.optimal_com[1], 4)}) m (min sum 1/d_k)"))
+    else:
+        rows.append(("optimal CoM", f"none ({evaluation.optimal_com_status} slice)"))
+    rows += [("note", note) for note in evaluation.notes]
     return rows + _com_rows(evaluation)
 
 

@@ -18,7 +18,7 @@ from typing import Any, Literal
 import numpy as np
 
 from feasibility.contacts import Contact
-from feasibility.exceptions import StancelabError
+from feasibility.exceptions import EmptySetError, NumericalError, StancelabError
 from feasibility.stance import (
     ComWrenchCheck,
     Stance,
@@ -26,6 +26,7 @@ from feasibility.stance import (
     build_stance_wrench_set,
     check_com_wrench,
     force_robustness,
+    optimal_com,
 )
 from feasibility.support_polygon import (
     ComMargin,
@@ -108,7 +109,12 @@ class SceneEvaluation:
             without fmax), "infeasible", "skipped" or "no com".
         loads: per-load capacities (empty without loads or without a CoM).
         timings: wall time [s] per step ("stance", "wrench_set", "polygon", "com", "robustness",
-            "loads", "total").
+            "loads", "optimal_com", "total").
+        optimal_com: the horizontal CoM [m] (world x, y) minimising V_P = sum 1/d_k over the
+            slice of P(A, b) (6.96)-(6.99), or None when the slice has no interior or V_P no
+            minimiser (``optimal_com_status`` says which).
+        optimal_com_status: "optimal", "empty" or "unbounded".
+        notes: what the caller changed before evaluating (e.g. soles clipped to the robot's).
     """
 
     scene: Scene
@@ -124,6 +130,9 @@ class SceneEvaluation:
     robustness_status: str
     loads: tuple[LoadCapacity, ...]
     timings: dict[str, float] = field(default_factory=dict)
+    optimal_com: np.ndarray | None = None
+    optimal_com_status: str = "optimal"
+    notes: tuple[str, ...] = ()
 
 
 def _timed(timings: dict[str, float], key: str, fn: Callable[[], Any]) -> Any:
@@ -205,10 +214,21 @@ def _evaluate(scene: Scene, *, method: PolygonMethod, robustness: bool,
         verdict = com_check.verdict
     else:
         verdict = Verdict.INFEASIBLE if polygon.empty else Verdict.FEASIBLE
+    best, best_status = _timed(timings, "optimal_com", lambda: _optimal_com(stance, wrench_set))
     timings["total"] = time.perf_counter() - start
     return SceneEvaluation(scene, polygon.method or method, verdict, summaries, wrench_set,
                            polygon, com, com_check, margin, robust_value, robust_status, loads,
-                           timings)
+                           timings, best, best_status)
+
+
+def _optimal_com(stance: Stance, wrench_set) -> tuple[np.ndarray | None, str]:
+    """Argmin V_P over the slice (feasibility.stance.optimal_com), or None and why not."""
+    try:
+        return optimal_com(stance, wrench_set).point, "optimal"
+    except EmptySetError:
+        return None, "empty"
+    except NumericalError:
+        return None, "unbounded"
 
 
 def _robustness(

@@ -133,13 +133,17 @@ def solve_posture(
     q = np.array(q_initial, dtype=float)
     iterations = 0
 
+    offsets: dict[str, str] = {}
+
     def off_target() -> dict[str, float]:
         bad = {}
         for task in contacts:
             err = task.compute_error(robot)
-            if (np.linalg.norm(err[:3]) > position_tolerance
-                    or np.linalg.norm(err[3:]) > angle_tolerance):
+            position, angle = float(np.linalg.norm(err[:3])), float(np.linalg.norm(err[3:]))
+            if position > position_tolerance or angle > angle_tolerance:
                 bad[task.name] = float(np.linalg.norm(err))
+                offsets[task.name] = (f"{position * 100:.1f} cm" if err.size == 3 else
+                                      f"{position * 100:.1f} cm and {np.degrees(angle):.1f} deg")
         if com_task.horizontal_error(robot) > com_tolerance:
             bad["com"] = com_task.horizontal_error(robot)
         if abs(com_task.height_error(robot)) > height_tolerance:
@@ -160,9 +164,11 @@ def solve_posture(
     residuals = MappingProxyType(residuals_all)
     bad = off_target()
     if bad:
-        contacts_off = [name for name in bad if name.startswith("contact:")]
+        contacts_off = [name for name in bad if name in offsets]
         worst = max(contacts_off or bad, key=bad.__getitem__)  # a missed contact is the cause
+        what = (f"{worst.removeprefix('contact:')} stays {offsets[worst]} off its pose"
+                if worst in offsets else f"the CoM ({worst}) stays {bad[worst] * 100:.1f} cm off")
         raise PostureUnreachable(
-            f"posture unreachable: {worst} stays {bad[worst]:.4f} off target after "
-            f"{iterations} iterations (off target: {', '.join(sorted(bad))})", residuals)
+            f"posture unreachable: {what} after {iterations} iterations (off target: "
+            f"{', '.join(sorted(bad))})", residuals)
     return PostureResult(q, residuals, iterations, converged=True)

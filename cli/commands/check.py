@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import enum
 from typing import Annotated
 
@@ -14,6 +15,7 @@ from cli.json_output import emit_json, evaluation_to_json
 from cli.text_output import print_evaluation
 from scenes import load_scene_reference
 from scenes.evaluation import evaluate_scene
+from scenes.scene import Scene
 
 
 class Method(enum.StrEnum):
@@ -48,6 +50,41 @@ def parse_com(text: str) -> tuple[float, float, float]:
     return values  # type: ignore[return-value]
 
 
+class Soles(enum.StrEnum):
+    """Which rectangles `check` evaluates on a scene that names a robot."""
+
+    SCENE = "scene"
+    ROBOT = "robot"
+
+
+def robot_soles(scene: Scene, soles: Soles) -> tuple[Scene, str | None, str | None]:
+    """Return (the scene to evaluate, "robot" | "scene" | None, a note or None).
+
+    With ``robot`` soles, each rectangle on a sole of a robot with a profile is clipped to the
+    sole (what ``validate`` simulates); with ``scene`` soles the rectangles stay as written and
+    the note says where the robot's soles differ. A scene without a robot: (scene, None, None).
+    """
+    if scene.robot is None:
+        return scene, None, None
+    from balance.exceptions import RobotModelError
+    from balance.robots.soles import robot_scene
+
+    try:
+        clipped = robot_scene(scene)
+    except RobotModelError as exc:
+        return scene, "scene", (f"evaluated the scene's rectangles, not robot {scene.robot}'s "
+                                f"soles: {exc}")
+    changed = [c.name for c, d in zip(scene.contacts, clipped.contacts, strict=True) if c != d]
+    if not changed:
+        return scene, "robot", f"the scene's rectangles lie within robot {scene.robot}'s soles"
+    names = ", ".join(changed)
+    if soles is Soles.ROBOT:
+        return clipped, "robot", f"evaluated with robot {scene.robot}'s soles: {names} clipped"
+    return scene, "scene", (f"evaluated the scene's rectangles: {names} extend beyond robot "
+                            f"{scene.robot}'s soles (validate clips them; --soles robot "
+                            "evaluates that)")
+
+
 def check(
     scene: Annotated[str, typer.Argument(help="Scene file (.yaml, .json) or built-in scene name.")],
     *,
@@ -62,6 +99,11 @@ def check(
     robustness: Annotated[
         bool, typer.Option("--robustness/--no-robustness", help="Solve the robustness SOCP.")
     ] = True,
+    soles: Annotated[
+        Soles, typer.Option("--soles", help="On a scene that names a robot: evaluate the scene's "
+                            "rectangles as written, or clipped to the robot's soles (what "
+                            "validate simulates).")
+    ] = Soles.SCENE,
 ) -> None:
     """Check a stance: contacts, wrench cone, support polygon, CoM margin, loads.
 
@@ -70,9 +112,12 @@ def check(
     loaded = load_scene_reference(scene)
     if com is not None:
         loaded = loaded.with_com(parse_com(com))
-    evaluation = evaluate_scene(loaded, method=library_method(method), robustness=robustness)
+    evaluated, used, note = robot_soles(loaded, soles)
+    evaluation = evaluate_scene(evaluated, method=library_method(method), robustness=robustness)
+    if note is not None:
+        evaluation = dataclasses.replace(evaluation, notes=(*evaluation.notes, note))
     if as_json:
-        emit_json(evaluation_to_json(evaluation))
+        emit_json(evaluation_to_json(evaluation, soles=used))
     else:
         print_evaluation(stdout_console(), evaluation)
     raise typer.Exit(int(exit_code_for(evaluation.verdict)))

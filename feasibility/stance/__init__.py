@@ -5,6 +5,7 @@ from feasibility.stance.com_wrench_check import (
     check_com_wrench,
     wrench_at_com_to_origin,
 )
+from feasibility.stance.optimal_com import BarrierOptimum, minimise_facet_barrier, optimal_com
 from feasibility.stance.robustness import ForceRobustness, RobustnessStatus, force_robustness
 from feasibility.stance.stance import ExternalLoad, Stance
 from feasibility.stance.wrench_distribution import (
@@ -20,6 +21,7 @@ from feasibility.stance.wrench_distribution import (
 from feasibility.stance.wrench_set import StanceWrenchSet, build_stance_wrench_set
 
 __all__ = [
+    "BarrierOptimum",
     "ComWrenchCheck",
     "ContactConstraints",
     "DistributionResiduals",
@@ -35,6 +37,8 @@ __all__ = [
     "build_wrench_distribution",
     "check_com_wrench",
     "force_robustness",
+    "minimise_facet_barrier",
+    "optimal_com",
     "solve_wrench_distribution",
     "solve_wrench_distribution_lp",
     "wrench_at_com_to_origin",

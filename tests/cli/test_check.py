@@ -204,3 +204,24 @@ def test_a_pipeline_failure_names_the_scene_and_exits_2(run_cli, monkeypatch):
         "hand_on_wall.yaml: cannot evaluate the scene: double description: input row 4 is "
         "ambiguous")
     assert "Traceback" not in result.stderr
+
+
+def test_optimal_com_and_the_robots_soles(run_cli):
+    """flat-double-support names the G1, whose soles (x -0.05..0.12) are shorter than the
+    scene's 20 cm feet: by default check evaluates the scene's rectangles and says so; with
+    --soles robot it evaluates the clipped soles (the polygon's x from -0.05 to 0.10 here, the
+    clipped feet's extent) and says that. The optimal CoM (min sum 1/d_k) lies strictly inside
+    the polygon in both, at the symmetric scene's centre (0, 0) as written."""
+    scene = json.loads(run_cli("check", "flat-double-support", "--json",
+                               "--no-robustness").stdout)
+    assert scene["soles"] == "scene" and "extend beyond robot g1's soles" in scene["notes"][0]
+    assert scene["optimal_com"] == pytest.approx([0.0, 0.0], abs=1e-9)
+    robot = json.loads(run_cli("check", "flat-double-support", "--json", "--no-robustness",
+                               "--soles", "robot").stdout)
+    assert robot["soles"] == "robot" and "clipped" in robot["notes"][0]
+    xs = [v[0] for v in robot["support_polygon"]["vertices"]]
+    assert min(xs) == pytest.approx(-0.05) and max(xs) == pytest.approx(0.10)
+    best = robot["optimal_com"]
+    assert -0.05 < best[0] < 0.10 and abs(best[1]) < 1e-9
+    bare = json.loads(run_cli("check", "lift-box", "--json", "--no-robustness").stdout)
+    assert bare["soles"] is None and bare["notes"] == []

@@ -7,8 +7,9 @@ from feasibility.verdict import Verdict
 
 
 def test_exit_code_values():
-    """0 ok, 1 negative verdict, 2 bad input, 101 internal error (ruff/ty convention)."""
-    assert [int(c) for c in ExitCode] == [0, 1, 2, 101]
+    """0 ok, 1 negative verdict, 2 bad input, 3 posture unreachable (validate), 101 internal
+    error (ruff/ty convention)."""
+    assert [int(c) for c in ExitCode] == [0, 1, 2, 3, 101]
 
 
 def test_verdicts_map_to_codes():

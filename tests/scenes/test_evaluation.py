@@ -80,4 +80,4 @@ def test_contact_summaries_count_faces_and_generators():
     assert summary.scene_contact.name == "left_foot"
     assert (summary.n_faces, summary.n_generators) == (11, 32)
     assert set(evaluation.timings) == {"stance", "wrench_set", "polygon", "com", "loads",
-                                       "total"}
+                                       "optimal_com", "total"}
