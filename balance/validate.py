@@ -50,7 +50,6 @@ from balance.sim.trajectory import Trajectory
 from balance.sim.world_builder import SoftGround, World, build_world
 from feasibility.exceptions import InvalidInputError
 from scenes.scene import Scene
-from scenes.to_stance import contact_from_scene
 
 __all__ = ["Outcome", "PreparedRun", "ValidationReport", "ValidationSettings",
            "clip_to_robot_sole", "prepare_validation", "robot_scene", "validate_scene"]
@@ -313,7 +312,7 @@ def _effective_contact(contact, profile: RobotProfile, notes: list[str], margin:
     by `margin` [m] on each side where it stays wider than 2 `margin`.
     """
     if sole_frame(contact, profile) is None:
-        return contact_from_scene(contact)
+        return contact.to_contact()
     clipped = clip_to_robot_sole(contact, profile)
     ex, ey = clipped.rectangle_extent
     if clipped is not contact:
@@ -322,8 +321,8 @@ def _effective_contact(contact, profile: RobotProfile, notes: list[str], margin:
         ex, ey = (ex[0] + margin, ex[1] - margin), (ey[0] + margin, ey[1] - margin)
         notes.append(f"contact {contact.name!r}: the controller keeps its CoP {margin * 1e3:g} mm "
                      "inside the rectangle's edges")
-        clipped = dataclasses.replace(contact, size=None, extent_x=ex, extent_y=ey)
-    return contact_from_scene(clipped)
+        clipped = clipped.with_extent(ex, ey)
+    return clipped.to_contact()
 
 
 def balance_sacrificed(metrics: RunMetrics, weight: float, settings: ValidationSettings
@@ -394,7 +393,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                      pushes=pushes, schedule=settings.schedule, loads=prepared.loads)
     metrics = compute_metrics(trajectory, settle=settings.settle,
                               fall_distance=settings.fall_distance,
-                              surface_supports=[c.type != "point" for c in scene.contacts])
+                              surface_supports=[c.has_area for c in scene.contacts])
     notes = list(prepared.notes)
     weight = prepared.robot.mass * float(np.linalg.norm(scene.gravity))
     sacrificed = _assumption_notes(metrics, weight, settings, notes)

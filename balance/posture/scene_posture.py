@@ -13,7 +13,8 @@ from balance.robots.soles import contact_frame_name
 from feasibility.exceptions import EmptySetError, NumericalError
 from feasibility.spatial import Transform
 from feasibility.stance import build_stance_wrench_set, optimal_com
-from scenes.scene import Scene, SceneContact
+from scenes.contacts import SceneContact
+from scenes.scene import Scene
 from scenes.to_stance import scene_to_stance
 
 __all__ = ["contact_frame_name", "default_com_target", "optimal_com_xy", "solve_scene_posture"]
@@ -51,7 +52,7 @@ def default_com_target(scene: Scene, *, height: float) -> np.ndarray:
 
 def _yaw_of(contacts: tuple[SceneContact, ...]) -> float:
     headings = [c.transform_contact_to_world.rotation[:, 0] for c in contacts
-                if c.type != "point" and abs(c.transform_contact_to_world.rotation[2, 2]) > 0.9]
+                if c.has_area and abs(c.transform_contact_to_world.rotation[2, 2]) > 0.9]
     if not headings:
         return 0.0
     mean = np.mean(headings, axis=0)
@@ -82,7 +83,7 @@ def solve_scene_posture(scene: Scene, robot: RobotModel, *,
     for contact in scene.contacts:
         frame = contact_frame_name(contact)
         robot.frame_id(frame)
-        mode = "normal" if contact.type == "point" else "pose"
+        mode = "pose" if contact.has_area else "normal"
         tasks.append(FramePoseTask(frame, contact.transform_contact_to_world, mode=mode))
     standing = profile.standing_vector(robot.joint_names)
     robot.update(robot.configuration(base_position=[0, 0, profile.base_height],
@@ -90,7 +91,7 @@ def solve_scene_posture(scene: Scene, robot: RobotModel, *,
     com_height = float(robot.com()[2])
     target = (default_com_target(scene, height=com_height) if com_target is None
               else np.array(com_target, dtype=float))
-    feet = [c for c in scene.contacts if c.type != "point"] or list(scene.contacts)
+    feet = [c for c in scene.contacts if c.has_area] or list(scene.contacts)
     centre = np.mean([c.position for c in feet], axis=0)
     yaw = _yaw_of(scene.contacts)
     quat = np.array([np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)])

@@ -10,7 +10,8 @@ import dataclasses
 
 from balance.robots import resolve_profile
 from balance.robots.profile import ContactFrame, RobotProfile
-from scenes.scene import Scene, SceneContact
+from scenes.contacts import RectangleSceneContact, SceneContact
+from scenes.scene import Scene
 
 __all__ = ["DEFAULT_ROBOT", "clip_to_robot_sole", "contact_frame_name", "robot_scene",
            "scene_on_soles", "sole_frame"]
@@ -27,7 +28,8 @@ def contact_frame_name(contact: SceneContact) -> str:
 def sole_frame(contact: SceneContact, profile: RobotProfile) -> ContactFrame | None:
     """The robot's rectangle frame under a rectangle scene contact, or None."""
     frame = profile.frame(contact_frame_name(contact))
-    if contact.type != "rectangle" or frame.kind != "rectangle" or frame.extent_x is None:
+    if (not isinstance(contact, RectangleSceneContact) or frame.kind != "rectangle"
+            or frame.extent_x is None):
         return None
     return frame
 
@@ -47,7 +49,7 @@ def clip_to_robot_sole(contact: SceneContact, profile: RobotProfile) -> SceneCon
     ey = (max(y0, frame.extent_y[0]), min(y1, frame.extent_y[1]))
     if (ex, ey) == ((x0, x1), (y0, y1)):
         return contact
-    return dataclasses.replace(contact, size=None, extent_x=ex, extent_y=ey)
+    return contact.with_extent(ex, ey)
 
 
 def robot_scene(scene: Scene, robot: str | None = None) -> Scene:

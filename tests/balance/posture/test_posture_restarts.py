@@ -10,14 +10,16 @@ from balance.dynamics.robot_model import RobotModel
 from balance.exceptions import PostureUnreachable
 from balance.posture.scene_posture import solve_scene_posture
 from balance.robots import builtin_profile
-from scenes.scene import DEFAULT_PYRAMID, Scene, SceneContact
+from scenes.contacts import RectangleSceneContact
+from scenes.scene import DEFAULT_PYRAMID, Scene
 from tests.balance.g1_scenes import G1_MASS, feet
 
 
 def _palm_on_wall(z: float) -> Scene:
-    palm = SceneContact(name="right_palm", link="right_palm", type="rectangle",
-                        position=(0.15, -0.33, z), rpy=(-math.pi / 2, 0.0, 0.0), size=(0.08, 0.06),
-                        friction=0.5, pyramid=DEFAULT_PYRAMID, model="corners")
+    palm = RectangleSceneContact.centred(
+        name="right_palm", link="right_palm", position=(0.15, -0.33, z),
+        rpy=(-math.pi / 2, 0.0, 0.0), size=(0.08, 0.06), friction=0.5, pyramid=DEFAULT_PYRAMID,
+        model="corners")
     return Scene(name="palm-on-wall", contacts=(*feet(), palm), mass=G1_MASS,
                  com=(0.0, -0.05, 0.66), robot="g1")
 
