@@ -10,8 +10,8 @@ from balance.dynamics.robot_model import RobotModel
 from balance.exceptions import PostureUnreachable
 from balance.posture.scene_posture import solve_scene_posture
 from balance.robots import builtin_profile
-from scenes.contacts import RectangleSceneContact
-from scenes.scene import DEFAULT_PYRAMID, Scene
+from scenes.contacts import DEFAULT_PYRAMID, RectangleSceneContact
+from scenes.scene import Scene
 from tests.balance.g1_scenes import G1_MASS, feet
 
 
