@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from scenes.controller_block import controller_problems
 from scenes.exceptions import SceneError
 
 if TYPE_CHECKING:
@@ -74,6 +75,8 @@ def scene_problems(scene: Scene) -> Iterator[tuple[str, str]]:
         yield from vector_problems(f"loads[{index}].point", load.point, 3)
         yield from vector_problems(f"loads[{index}].wrench", load.wrench, 6)
     yield from _duplicate_names([ld.name for ld in scene.loads], "loads", "load")
+    if scene.controller is not None:
+        yield from controller_problems(scene.controller, {c.name for c in scene.contacts})
 
 
 def vector_problems(path: str, values: Sequence[float], length: int) -> Iterator[tuple[str, str]]:

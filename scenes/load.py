@@ -18,6 +18,7 @@ from pydantic import ValidationError
 
 from feasibility.exceptions import InvalidInputError
 from scenes.contacts import contact_from_entry
+from scenes.controller_block import controller_from_model
 from scenes.exceptions import SceneError
 from scenes.pymanoid_json import is_pymanoid_stance, pymanoid_to_scene_data
 from scenes.robot_registry import read_robot_model, resolve_robot
@@ -180,6 +181,7 @@ def scene_from_data(
         description=model.description,
         source=model.source,
         expect=model.expect,
+        controller=None if model.controller is None else controller_from_model(model.controller),
         file=file,
     )
     if build_stance:

@@ -15,6 +15,7 @@ from typing import Any
 import yaml
 
 from scenes.contacts import SceneContact
+from scenes.controller_block import controller_data
 from scenes.exceptions import SceneError
 from scenes.scene import DEFAULT_GRAVITY, Scene
 
@@ -64,6 +65,8 @@ def scene_to_data(scene: Scene) -> dict[str, Any]:
     if scene.expect is not None:
         data["expect"] = scene.expect
     data["contacts"] = [_contact_data(c) for c in scene.contacts]
+    if scene.controller is not None:
+        data["controller"] = controller_data(scene.controller)
     if scene.loads:
         data["loads"] = [
             {"name": ld.name, "point": list(ld.point), "wrench": list(ld.wrench),

@@ -18,6 +18,7 @@ import numpy as np
 import numpy.typing as npt
 
 from scenes.contacts import SceneContact
+from scenes.controller_block import SceneController
 
 __all__ = ["DEFAULT_GRAVITY", "Scene", "SceneLoad"]
 
@@ -61,6 +62,7 @@ class Scene:
         description: one-line description, or None.
         source: provenance (thesis section, paper), or None.
         expect: the verdict the author expects at `com` ("feasible"/"infeasible"), or None.
+        controller: the ``controller:`` block (validation's MCB inputs), or None.
         file: where the scene was read from (for messages; not part of equality).
 
     Raises:
@@ -78,6 +80,7 @@ class Scene:
     description: str | None = None
     source: str | None = None
     expect: Literal["feasible", "infeasible"] | None = None
+    controller: SceneController | None = None
     file: str = field(default="<scene>", compare=False)
 
     def __post_init__(self) -> None:

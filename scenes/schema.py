@@ -10,7 +10,10 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, StrictFloat, StrictInt, StrictStr
+from pydantic import Field, StrictFloat, StrictInt, StrictStr
+
+from scenes.controller_block import ControllerModel
+from scenes.schema_types import Name, Vec2, Vec3, Vec4, Vec6, _Model
 
 __all__ = [
     "ContactModel",
@@ -20,17 +23,7 @@ __all__ = [
     "SceneModel",
 ]
 
-Vec2 = Annotated[list[StrictFloat], Field(min_length=2, max_length=2)]
-Vec3 = Annotated[list[StrictFloat], Field(min_length=3, max_length=3)]
-Vec4 = Annotated[list[StrictFloat], Field(min_length=4, max_length=4)]
-Vec6 = Annotated[list[StrictFloat], Field(min_length=6, max_length=6)]
-Name = Annotated[StrictStr, Field(min_length=1)]
-
-
-class _Model(BaseModel):
-    """Common configuration: unknown keys are errors, numbers must be finite."""
-
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+__all__ += ["Name", "Vec2", "Vec3", "Vec4", "Vec6"]
 
 
 class PyramidModel(_Model):
@@ -153,4 +146,8 @@ class SceneModel(_Model):
     )
     loads: list[LoadModel] = Field(
         default_factory=list, description="Interaction wrenches on the robot, world frame."
+    )
+    controller: ControllerModel | None = Field(
+        default=None, description="The stance's inputs to the balancing controller in "
+        "validation (weights, default wrenches, gains, interaction tasks; thesis Table 6.2).",
     )

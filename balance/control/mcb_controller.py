@@ -110,12 +110,16 @@ class InteractionTask:
         transform_target_to_world: set point pose.
         feedforward: wrench (6,) [N, N·m] the robot exerts on the environment, world axes, about
             the frame (e.g. +z to hold a box, Exp. 2's 62 N).
+        stiffness: diagonal (6,) [N/m, N·m/rad] of this task's compliance (default: the gains'
+            ``int_stiffness``); damping: its (6,) [N·s/m, N·m·s/rad] (default ``int_damping``).
     """
 
     name: str
     frame: str
     transform_target_to_world: Transform
     feedforward: np.ndarray = field(default_factory=lambda: np.zeros(6))
+    stiffness: np.ndarray | None = None
+    damping: np.ndarray | None = None
 
 
 @dataclass(slots=True)  # built at 1 kHz: a frozen dataclass costs ~3 us to build, this ~1
@@ -143,6 +147,13 @@ class McbStep:
     time_dynamics: float
     time_qp: float
     time_total: float
+
+
+def _interaction_compliance(task: InteractionTask, gains: McbGains) -> CartesianCompliance:
+    """The compliance (6.3) of `task`: its own diagonal gains, else the gains' int_*."""
+    stiffness = np.asarray(gains.int_stiffness if task.stiffness is None else task.stiffness)
+    damping = np.asarray(gains.int_damping if task.damping is None else task.damping)
+    return CartesianCompliance(np.diag(stiffness[:3]), np.diag(stiffness[3:]), np.diag(damping))
 
 
 class McbController:
@@ -175,6 +186,10 @@ class McbController:
             the last solution's active rows as equalities and keep that solution when the
             KKT conditions certify it (:class:`ActiveSetReuse`): the same solution in 0-1
             interior-point iterations while the active set holds; the screened QP otherwise.
+        support_weights: per support, the diagonal (6,) of its Q_sup block (world axes);
+            default ``gains.q_sup`` for every support.
+        support_default: F_sup^def (psi_sup, 6) [N, N·m], world axes about each support frame
+            (6.11); default zero.
     """
 
     #: The reduced cQP's Clarabel settings: its rows are unit-scaled and its variables in
@@ -195,7 +210,9 @@ class McbController:
                  formulation: Literal["reduced", "reference"] = "reduced",
                  torque_slots: int = 4, torque_hold_ratio: float = 0.8,
                  clarabel_options: ClarabelOptions | None = None,
-                 lifted: bool | None = None, active_set_reuse: bool = True) -> None:
+                 lifted: bool | None = None, active_set_reuse: bool = True,
+                 support_weights: Sequence[npt.ArrayLike] | None = None,
+                 support_default: npt.ArrayLike | None = None) -> None:
         self.robot = robot
         self.supports = tuple(supports)
         self.interactions = list(interactions)
@@ -206,12 +223,10 @@ class McbController:
         com_compliance = CartesianCompliance(
             np.diag(gains.com_stiffness), np.diag(gains.base_rot_stiffness),
             np.diag(gains.com_damping + gains.base_rot_damping))
-        int_compliance = CartesianCompliance(
-            np.diag(gains.int_stiffness[:3]), np.diag(gains.int_stiffness[3:]),
-            np.diag(gains.int_damping))
+        int_compliances = [_interaction_compliance(task, gains) for task in self.interactions]
         n_sup, n_int = len(self.supports), len(self.interactions)
         # row 0: the CoM/base compliance (6.1); rows 1..: the interaction compliances (6.3)
-        self._compliances = StackedCompliances([com_compliance] + [int_compliance] * n_int)
+        self._compliances = StackedCompliances([com_compliance, *int_compliances])
         self._c_positions = np.zeros((1 + n_int, 3))
         self._c_rotations = np.zeros((1 + n_int, 3, 3))
         self._c_twists = np.zeros((1 + n_int, 6))
@@ -223,7 +238,12 @@ class McbController:
         self.base_rotation_target = base_rotation_target
         self._feedforward = np.zeros((n_int, 6))
         self._refresh_interaction_targets()
-        self._q_sup = np.tile(gains.q_sup, n_sup)
+        self._q_sup = (np.tile(gains.q_sup, n_sup) if support_weights is None else
+                       np.concatenate([np.asarray(w, float) for w in support_weights]))
+        if self._q_sup.shape != (6 * n_sup,) or np.any(self._q_sup <= 0.0):
+            raise ValueError("support_weights: one positive 6-vector per support")
+        self._support_default = (None if support_default is None else
+                                 np.asarray(support_default, float).reshape(6 * n_sup).copy())
         self._q_int = np.tile(gains.q_int, n_int)
         self._tau_max = gains.torque_limit_fraction * robot.torque_limits
         self.qp_solver = qp_solver
@@ -381,7 +401,7 @@ class McbController:
         kin, rq = self._kinematics, self._reduced
         rq.update(wrench_map=kin.wrench_map, joint_jacobian=kin.joint,
                   support_rotations=self._surface_rotations, com_wrench=w,
-                  interaction_wrench=self._f_int)
+                  interaction_wrench=self._f_int, support_default=self._support_default)
         if not isinstance(self._solver, TorqueScreenedSolver):
             self._solver = self._screened_solver()
         solution = self._solver.solve()
@@ -429,7 +449,9 @@ class McbController:
         n_sup = len(self.supports)
         qp = build_wrench_qp(
             adjoint=kin.adjoint(), joint_jacobian=kin.joint, contact_rows=rows, com_wrench=w,
-            interaction_wrench=self._f_int.copy(), support_default=np.zeros(6 * n_sup),
+            interaction_wrench=self._f_int.copy(),
+            support_default=(np.zeros(6 * n_sup) if self._support_default is None
+                             else self._support_default),
             q_com=self.gains.q_com, q_sup=self._q_sup, q_int=self._q_int,
             torque_limits=self._tau_max)
         if self._solver is None or isinstance(self._solver, TorqueScreenedSolver):

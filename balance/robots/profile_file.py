@@ -43,6 +43,7 @@ PROFILE_SUFFIXES = (".yaml", ".yml")
 
 _Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
 _Vec2 = Annotated[list[float], Field(min_length=2, max_length=2)]
+_Vec6 = Annotated[list[float], Field(min_length=6, max_length=6)]
 
 
 class ProfileFileError(RobotModelError):
@@ -75,6 +76,11 @@ class _GainsModel(_Strict):
     com_damping: _Vec3 | None = None
     base_rot_stiffness: _Vec3 | None = None
     base_rot_damping: _Vec3 | None = None
+    int_stiffness: _Vec6 | None = None
+    int_damping: _Vec6 | None = None
+    q_com: _Vec6 | None = None
+    q_int: _Vec6 | None = None
+    q_sup: _Vec6 | None = None
     posture_stiffness: float | None = None
     posture_damping: float | None = None
     torque_limit_fraction: float | None = None

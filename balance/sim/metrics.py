@@ -30,7 +30,7 @@ class RunMetrics:
         com_error_max: max ||x_c - x_c,d|| [m] after settling.
         com_error_final: mean ||x_c - x_c,d|| [m] over the last 0.1 s.
         slip_max: max tangential displacement [m] (in the contact plane) of a support frame
-            from its start, any support.
+            from its start while loaded, any support with friction.
         slip: support name -> its max displacement [m].
         min_normal_force: support name -> min simulated normal force [N].
         min_commanded_normal_force: support name -> min commanded normal force [N].
@@ -73,12 +73,15 @@ TIP_ANGLE = 0.35
 
 def compute_metrics(trajectory: Trajectory, *, settle: float = 0.2,
                     fall_distance: float = 0.25,
-                    surface_supports: Sequence[bool] | None = None) -> RunMetrics:
+                    surface_supports: Sequence[bool] | None = None,
+                    frictionless: Sequence[bool] | None = None) -> RunMetrics:
     """Return the :class:`RunMetrics` of `trajectory`.
 
     The robot falls at the first step whose CoM error exceeds `fall_distance` [m] or where a
     surface support (`surface_supports`: one flag per support, default all) tilts more than
     :data:`TIP_ANGLE` off its surface (a toppling foot; point contacts may turn freely).
+    A `frictionless` support (one flag per support) may slide (its model (3.44) allows it):
+    its displacement is reported in ``slip`` but not counted in ``slip_max``.
     """
     tr = trajectory
     error = np.linalg.norm(tr.com - tr.com_target, axis=1)
@@ -100,6 +103,8 @@ def compute_metrics(trajectory: Trajectory, *, settle: float = 0.2,
     moved -= np.einsum("tkj,kj->tk", moved, tr.normals)[..., None] * tr.normals[None]
     displacement = np.linalg.norm(moved, axis=2)  # tangential: sinking into soft ground is not slip
     displacement[~((normal_meas > 1.0) & standing[:, None])] = 0.0
+    sliding = np.zeros(len(names), dtype=bool) if frictionless is None \
+        else np.asarray(frictionless, dtype=bool)
     force_gap = np.linalg.norm(tr.measured[:, :, :3] - tr.commanded[:, :len(names), :3], axis=2)
     ratio = np.abs(tr.torques) / np.maximum(tr.torque_limits, 1e-9)
     step_ms = (tr.step_time[:, 0] + tr.step_time[:, 1]) * 1e3
@@ -109,7 +114,7 @@ def compute_metrics(trajectory: Trajectory, *, settle: float = 0.2,
         fell=bool(fallen.size),
         com_error_max=float(error[settled].max()),
         com_error_final=float(error[last].mean()),
-        slip_max=float(displacement.max()),
+        slip_max=float(displacement[:, ~sliding].max(initial=0.0)),
         slip={n: float(displacement[:, k].max()) for k, n in enumerate(names)},
         min_normal_force={n: float(normal_meas[after, k].min()) for k, n in enumerate(names)},
         min_commanded_normal_force={n: float(normal_cmd[after, k].min())

@@ -5,12 +5,15 @@ Each run is a few seconds of simulated time at 1 kHz under the MCB controller.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
 from balance.sim.pushes import Push
 from balance.validate import ValidationSettings, validate_scene
 from feasibility.spatial import Transform
+from scenes.controller_block import SceneController
 from tests.balance.g1_scenes import (
     SOLE_X,
     SOLE_Y,
@@ -147,3 +150,26 @@ def test_kick_on_soft_ground_does_not_topple() -> None:
     assert not m.fell and m.com_error_final < 0.01 and m.qp_failures == 0
     static_share = 33.341142 * 9.81 / 2
     assert m.min_commanded_normal_force["left_foot"] < 0.6 * static_share
+
+
+def test_weighting_foot_torques_keeps_the_feet_cop_centred() -> None:
+    """Exp. 1's observation with a Q_sup that weights foot torques (1.0) a thousand times above
+    every force and the hand (1e-3), given in the scene's controller block: with the CoM 10 cm
+    toward the wall the commanded feet CoPs stay within 2 mm of the sole frames' y = 0 (the
+    default weights put them 2 cm off, at the sole's edge less its margin), the simulated ones
+    follow (3 mm), and the hand carries more (> 35 N against the default's 31 N)."""
+    def schedule(t, controller):
+        y = -0.10 * min(1.0, max(0.0, (t - 0.3) / 1.0))
+        controller.set_com_target([controller.com_target[0], y, controller.com_target[2]])
+
+    weights = (("default", (1e-3, 1e-3, 1e-3, 1.0, 1.0, 1.0)), ("right_hand", (1e-3,) * 6))
+    scene = dataclasses.replace(hand_on_wall_scene(), controller=SceneController(q_sup=weights))
+    report = validate_scene(scene, settings=ValidationSettings(duration=2.0, schedule=schedule))
+    tr = report.trajectory
+    window = slice(_at(tr, 1.85), _at(tr, 1.9) + 1)
+    commanded = tr.cop_local("commanded")[window, :2].mean(axis=0)
+    measured = tr.cop_local("measured")[window, :2].mean(axis=0)
+    assert np.abs(commanded[:, 1]).max() < 0.002
+    assert np.abs(measured[:, 1]).max() < 0.003
+    assert np.linalg.norm(tr.commanded[window, 2, :3], axis=1).mean() > 35.0
+    assert report.metrics.qp_failures == 0 and not report.metrics.fell

@@ -94,7 +94,8 @@ def test_schema_structure():
     assert schema["required"] == ["name", "contacts"]
     objects = [schema, *schema["$defs"].values()]
     assert all(o.get("additionalProperties") is False for o in objects)
-    assert set(schema["$defs"]) == {"ContactModel", "ExtentModel", "LoadModel", "PyramidModel"}
+    assert set(schema["$defs"]) == {"ContactModel", "ExtentModel", "LoadModel", "PyramidModel",
+                                    "ControllerModel", "InteractionTaskModel"}
     contact = schema["$defs"]["ContactModel"]["properties"]
     assert contact["type"]["enum"] == ["rectangle", "point", "polygon"]
     assert "[N]" in contact["fmin"]["description"]
