@@ -23,14 +23,22 @@ from __future__ import annotations
 
 import dataclasses
 import enum
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from balance.control.gains import McbGains
 from balance.control.mcb_controller import InteractionTask, McbController, SupportTask
+from balance.dynamics.com_jacobian_workspace import ComJacobianWorkspace
 from balance.dynamics.robot_model import RobotModel
+from balance.dynamics.support_rank import (
+    BlindDirections,
+    SupportRank,
+    blind_directions,
+    constrained_rows,
+    support_rank,
+)
 from balance.posture.scene_posture import optimal_com_xy, solve_scene_posture
 from balance.robots import resolve_profile
 from balance.robots.profile import RobotProfile
@@ -149,6 +157,9 @@ class ValidationReport:
         loads_applied: every scene load as simulated (body, point, wrench).
         mass_simulated: the robot's mass in the simulation [kg].
         balance_sacrificed: |delta_c| exceeded ``ValidationSettings.delta_c_limit``.
+        support_rank: rank of J_sup and J'_sup at the posture (7.31).
+        blind_directions: per body in contact with nothing, the force directions routed into
+            the supports unseen by the controller (7.32); bodies with none are left out.
     """
 
     scene: str
@@ -163,6 +174,8 @@ class ValidationReport:
     loads_applied: tuple[AppliedLoad, ...] = field(default=(), compare=False)
     mass_simulated: float = 0.0
     balance_sacrificed: bool = False
+    support_rank: SupportRank | None = None
+    blind_directions: tuple[BlindDirections, ...] = field(default=(), compare=False)
 
     @property
     def passed(self) -> bool:
@@ -187,6 +200,8 @@ class ValidationReport:
             "mass_simulated": self.mass_simulated, "fall_time": m.fall_time,
             "delta_c_max": m.delta_c_max, "storage_increase_max": m.storage_increase_max,
             "balance_sacrificed": self.balance_sacrificed,
+            "support_rank": None if self.support_rank is None else self.support_rank.to_dict(),
+            "blind_directions": [b.to_dict() for b in self.blind_directions],
         }
 
 
@@ -361,6 +376,34 @@ def _block_interactions(block, robot: RobotModel, profile: RobotProfile
     return tasks
 
 
+def stance_analysis(prepared: PreparedRun, disturbance_bodies: Sequence[str] | None = None
+                    ) -> tuple[SupportRank, list[BlindDirections]]:
+    """Return rank(J_sup), rank(J'_sup) and the blind force directions at the posture.
+
+    (7.31)-(7.32), :mod:`balance.dynamics.support_rank`. `disturbance_bodies` default: every
+    robot body that carries no support.
+    """
+    robot, controller = prepared.robot, prepared.controller
+    q = np.concatenate([robot.q[:7], controller.joint_targets])
+    robot.update(q)
+    robot.update_dynamics(q, np.zeros(robot.model.nv))
+    names = [s.frame for s in controller.supports]
+    kin = ComJacobianWorkspace(robot, names)
+    kin.update()
+    bases = [s.reduction().basis for s in controller.supports]
+    rotations = controller.surface_rotations
+    joint = kin.joint.reshape(len(names), 6, -1)
+    rank = support_rank([s.name for s in controller.supports], bases, rotations,
+                        kin.frame_jacobians, joint)
+    j_sup = np.vstack(constrained_rows(bases, rotations, kin.frame_jacobians))
+    carrying = {prepared.profile.frame(name).body for name in names}
+    bodies = [b for b in (disturbance_bodies or robot.body_names()) if b not in carrying
+              and b != "universe"]
+    robot.update(q)
+    disturbances = {b: robot.body_linear_jacobian(b) for b in bodies}
+    return rank, blind_directions(j_sup, robot.mass_matrix_view(), disturbances)
+
+
 def simulated_mass(world: World, profile: RobotProfile) -> float:
     """Return the robot's total mass [kg] in the MuJoCo world (its base body's subtree)."""
     model = world.model
@@ -446,6 +489,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
             raise InvalidInputError(f"push on {push.body!r} starts at {push.start:g} s, after the "
                                     f"end of the {settings.duration:g} s run")
     prepared = prepare_validation(scene, settings)
+    rank, blind = stance_analysis(prepared)
     pushes = settings.pushes
     for push in pushes:
         if push.body not in {prepared.world.model.body(i).name
@@ -458,6 +502,10 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                               surface_supports=[c.has_area for c in scene.contacts],
                               frictionless=[c.friction == 0.0 for c in scene.contacts])
     notes = list(prepared.notes)
+    if not rank.full:
+        notes.append(f"the support Jacobian has rank {rank.rank} of {rank.rows} rows (7.31; "
+                     f"redundant: {', '.join('-'.join(p) for p in rank.redundant) or 'none'}): "
+                     "the commanded and the simulated contact wrenches can differ at rest")
     weight = prepared.robot.mass * float(np.linalg.norm(scene.gravity))
     sacrificed = _assumption_notes(metrics, weight, settings, notes)
     outcome = _outcome(metrics, settings, notes)
@@ -465,7 +513,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     return ValidationReport(scene.name, prepared.profile.name, outcome, metrics, fmin,
                             dict(prepared.posture_residuals), tuple(notes), trajectory,
                             prepared.world.model, prepared.loads, prepared.mass_simulated,
-                            sacrificed)
+                            sacrificed, rank, tuple(b for b in blind if b.directions.size))
 
 
 def with_settings(settings: ValidationSettings, **changes: object) -> ValidationSettings:

@@ -105,6 +105,19 @@ class RobotModel:
         self._frame_ids[name] = model.addFrame(new, append_inertia=False)
         self.data = model.createData()
 
+    def body_names(self) -> tuple[str, ...]:
+        """Return the model's body names (its BODY frames), the floating base first."""
+        return tuple(f.name for f in self.model.frames if f.type == pin.FrameType.BODY)
+
+    def body_linear_jacobian(self, body: str) -> np.ndarray:
+        """Return the linear velocity Jacobian (3, nv) of body `body`'s origin, world axes.
+
+        At the last :meth:`update` (joint Jacobians computed there).
+        """
+        frame_id = self.model.getFrameId(body, pin.FrameType.BODY)
+        pin.updateFramePlacement(self.model, self.data, frame_id)
+        return np.array(pin.getFrameJacobian(self.model, self.data, frame_id, _LWA)[:3])
+
     def scale_mass(self, factor: float) -> None:
         """Multiply every body's mass and rotational inertia by `factor` (> 0); CoMs stay.
 

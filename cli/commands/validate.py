@@ -101,6 +101,13 @@ def _print_report(report) -> None:
         console.print(f"  {name}: min normal force {value:.1f} N (fmin {report.fmin[name]:g} N, "
                       f"commanded min {m.min_commanded_normal_force[name]:.1f} N, "
                       f"sim-vs-commanded rms {m.force_error_rms[name]:.1f} N)")
+    rank = report.support_rank
+    if rank is not None:
+        state = "full" if rank.full else "RANK-DEFICIENT: commanded and simulated can differ"
+        console.print(f"  support Jacobian: rank {rank.rank} of {rank.rows} rows ({state})")
+    for blind in report.blind_directions:
+        console.print(f"  blind to forces on {blind.body} along "
+                      + ", ".join(_vec(d, 2) for d in blind.directions))
     console.print(f"  torques: max {m.torque_ratio_max * 100:.0f} % of the limit")
     console.print(f"  QP failures: {m.qp_failures}")
     b = m.breakdown_ms

@@ -1,0 +1,81 @@
+"""Rank of the support Jacobian (7.31) and the controller's blind force directions (7.32).
+
+Offline at the validation posture, and in MuJoCo on the kneeling stance (7.3.2 E2): a push
+along the thigh goes unseen, a vertical push on the hand does not.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from balance.sim.pushes import Push
+from balance.validate import ValidationSettings, prepare_validation, stance_analysis, validate_scene
+from scenes import load_library_scene
+from scenes.contacts import DEFAULT_PYRAMID, PointSceneContact
+from tests.balance.g1_scenes import flat_feet_scene
+
+
+@pytest.fixture(scope="module")
+def kneeling():
+    scene = load_library_scene("knees_confined_space")
+    prepared = prepare_validation(scene, ValidationSettings())
+    return scene, prepared, *stance_analysis(prepared)
+
+
+def test_feet_are_full_rank_and_a_second_contact_on_a_foot_is_redundant() -> None:
+    """Two soles: rank 12 of 12. A point contact with friction on the left sole's own frame
+    adds 3 rows that the sole's 6 already hold (Fig. 7.5 a): rank 12 of 15, the pair named."""
+    rank, _ = stance_analysis(prepare_validation(flat_feet_scene(0.02), ValidationSettings()))
+    assert (rank.rank, rank.rows, rank.full, rank.redundant) == (12, 12, True, ())
+    toe = PointSceneContact(name="left_toe", link="left_foot", position=(0.0, 0.1, 0.0),
+                            friction=0.5, pyramid=DEFAULT_PYRAMID)
+    scene = flat_feet_scene(0.02)
+    scene = dataclasses.replace(scene, contacts=(*scene.contacts, toe))
+    rank, _ = stance_analysis(prepare_validation(scene, ValidationSettings()))
+    assert (rank.rank, rank.rows, rank.full) == (12, 15, False)
+    assert rank.redundant == (("left_foot", "left_toe"),)
+
+
+def test_kneeling_is_blind_along_the_thighs_and_not_at_the_hands(kneeling) -> None:
+    """Feet (6 rows each) and frictionless knees (their normal each): rank 14 of 14. At each
+    hip (the thigh's top) one force direction is blind, along the thigh (within 1 deg of the
+    hip-to-knee axis); the hands, free to move, have none."""
+    _, prepared, rank, blind = kneeling
+    assert (rank.rank, rank.rows, rank.full) == (14, 14, True)
+    by_body = {b.body: b.directions for b in blind}
+    model, data = prepared.world.model, prepared.world.data
+    for side in ("left", "right"):
+        directions = by_body[f"{side}_hip_yaw_link"]
+        axis = data.xpos[model.body(f"{side}_knee_link").id] - data.xpos[
+            model.body(f"{side}_hip_yaw_link").id]
+        axis /= np.linalg.norm(axis)
+        assert directions.shape == (1, 3)
+        assert np.degrees(np.arccos(min(1.0, abs(directions[0] @ axis)))) < 1.0
+        assert by_body[f"{side}_wrist_yaw_link"].shape[0] == 0
+
+
+def test_a_thigh_push_goes_unseen_and_a_hand_push_does_not(kneeling) -> None:
+    """30 N from 0.6 s: along the blind thigh direction, the simulated support forces differ
+    from the commanded ones by the push (25-32 N, mean over 1.1-1.4 s); a
+    vertical push on the left hand is seen (gap < 5 N). Neither run falls."""
+    scene, _, _, blind = kneeling
+    thigh = next(b for b in blind if b.body == "left_hip_yaw_link").directions[0]
+    thigh = -thigh if thigh[2] > 0 else thigh  # down the thigh, into the knee
+    gaps = {}
+    for label, push in (("thigh", Push("left_hip_yaw_link", start=0.6, duration=1.0,
+                                       force=30.0 * thigh)),
+                        ("hand", Push("left_wrist_yaw_link", start=0.6, duration=1.0,
+                                      force=[0.0, 0.0, -30.0]))):
+        report = validate_scene(scene, settings=ValidationSettings(duration=1.4, pushes=(push,)))
+        tr = report.trajectory
+        n = len(tr.support_names)
+        window = tr.time >= 1.1
+        total = tr.measured[window, :, :3].sum(axis=1) - tr.commanded[window, :n, :3].sum(axis=1)
+        gaps[label] = float(np.linalg.norm(total.mean(axis=0)))
+        assert not report.metrics.fell
+    assert 25.0 < gaps["thigh"] < 32.0
+    assert gaps["hand"] < 5.0
+    assert report.to_dict()["support_rank"]["full"] is True
