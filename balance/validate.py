@@ -126,9 +126,17 @@ class ValidationSettings:
             raise InvalidInputError(f"delta_c_limit must be > 0, got {self.delta_c_limit}")
 
 
-@dataclass
+@dataclass(frozen=True, kw_only=True)
 class PreparedRun:
-    """Everything :func:`validate_scene` builds before simulating (tests drive it directly)."""
+    """Everything :func:`validate_scene` builds before simulating (tests drive it directly).
+
+    Attributes:
+        scene, profile, robot, world, controller: what runs.
+        posture_residuals: task -> residual of the initial posture.
+        notes: decisions taken for this scene (scaling, soles, the CoM set point).
+        loads: every scene load as simulated (body, point, wrench).
+        mass_simulated: the robot's mass in the simulation [kg].
+    """
 
     scene: Scene
     profile: RobotProfile
@@ -136,7 +144,7 @@ class PreparedRun:
     world: World
     controller: McbController
     posture_residuals: Mapping[str, float]
-    notes: list[str]
+    notes: tuple[str, ...]
     loads: tuple[AppliedLoad, ...] = ()
     mass_simulated: float = 0.0
 
@@ -317,8 +325,10 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         base_rotation_target=robot.base_rotation(), joint_targets=posture.q[7:], gains=gains,
         gravity=gravity, support_weights=_support_weights(scene, gains),
         support_default=_support_default(scene, robot, frame_of, gravity))
-    return PreparedRun(scene, profile, robot, world, controller, posture.residuals, notes,
-                       tuple(loads), simulated_mass(world, profile))
+    return PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
+                       controller=controller, posture_residuals=posture.residuals,
+                       notes=tuple(notes), loads=tuple(loads),
+                       mass_simulated=simulated_mass(world, profile))
 
 
 def _support_weights(scene: Scene, gains: McbGains) -> list[tuple[float, ...]]:
@@ -514,8 +524,3 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                             dict(prepared.posture_residuals), tuple(notes), trajectory,
                             prepared.world.model, prepared.loads, prepared.mass_simulated,
                             sacrificed, rank, tuple(b for b in blind if b.directions.size))
-
-
-def with_settings(settings: ValidationSettings, **changes: object) -> ValidationSettings:
-    """Return a copy of `settings` with `changes` (keyword-only dataclass replace)."""
-    return dataclasses.replace(settings, **changes)

@@ -17,7 +17,7 @@ class ExitCode(enum.IntEnum):
     no traceback). UNREACHABLE: the input is valid but the robot cannot take the posture
     (``validate``: no joint configuration meets every contact with the CoM on target; one line
     naming the contact that is off and by how much). INTERNAL: a bug in stancelab (traceback
-    on stderr).
+    on stderr). INTERRUPTED: Ctrl-C (128 + SIGINT, the shell convention; one line on stderr).
     """
 
     OK = 0
@@ -25,6 +25,7 @@ class ExitCode(enum.IntEnum):
     BAD_INPUT = 2
     UNREACHABLE = 3
     INTERNAL = 101
+    INTERRUPTED = 130
 
 
 _VERDICT_CODES = {

@@ -15,7 +15,7 @@ from balance.sim.pushes import Push
 from balance.validate import ValidationSettings, prepare_validation, stance_analysis, validate_scene
 from scenes import load_library_scene
 from scenes.contacts import DEFAULT_PYRAMID, PointSceneContact
-from tests.balance.g1_scenes import flat_feet_scene
+from scenes.g1_samples import flat_feet_scene
 
 
 @pytest.fixture(scope="module")

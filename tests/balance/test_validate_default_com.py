@@ -10,7 +10,7 @@ from balance.posture.scene_posture import optimal_com_xy
 from balance.robots import builtin_profile
 from balance.robots.soles import scene_on_soles
 from balance.validate import ValidationSettings, prepare_validation
-from tests.balance.g1_scenes import feet, hand_on_wall_scene
+from scenes.g1_samples import feet, hand_on_wall_scene
 
 
 def test_validation_targets_the_optimal_com_on_the_robots_soles() -> None:

@@ -14,9 +14,9 @@ from balance.validate import Outcome, ValidationSettings, prepare_validation, va
 from feasibility.exceptions import InvalidInputError
 from feasibility.verdict import Verdict
 from scenes import SceneError, load_library_scene
-from scenes.evaluation import evaluate_scene
+from scenes.evaluation import AnalysisOptions, analyse
+from scenes.g1_samples import G1_MASS, flat_feet_scene, hand_on_wall_scene
 from scenes.scene import SceneLoad
-from tests.balance.g1_scenes import G1_MASS, flat_feet_scene, hand_on_wall_scene
 
 SHORT = ValidationSettings(duration=1.5)
 
@@ -52,7 +52,7 @@ def test_a_pull_that_check_calls_infeasible_does_not_pass() -> None:
     pull = SceneLoad(name="pull", point=(0.0, 0.0, 0.75), wrench=(250.0, 0, 0, 0, 0, 0),
                      link="pelvis")
     scene = dataclasses.replace(hand_on_wall_scene(), loads=(pull,))
-    assert evaluate_scene(scene, robustness=False).verdict is Verdict.INFEASIBLE
+    assert analyse(scene, AnalysisOptions(robustness=False)).verdict is Verdict.INFEASIBLE
     report = validate_scene(scene, settings=SHORT)
     assert report.outcome is not Outcome.PASSED
     assert [load.body for load in report.loads_applied] == ["pelvis"]
@@ -65,7 +65,7 @@ def test_a_scene_mass_of_50_kg_is_simulated_at_50_kg() -> None:
     (within 1 %) and balance the push (within 2 N), and the run passes."""
     push = SceneLoad(name="table", point=(0.25, 0.0, 0.7), wrench=(-60.0, 0, 0, 0, 0, 0))
     scene = dataclasses.replace(flat_feet_scene(0.06), mass=50.0, loads=(push,))
-    assert evaluate_scene(scene, robustness=False).verdict is Verdict.FEASIBLE
+    assert analyse(scene, AnalysisOptions(robustness=False)).verdict is Verdict.FEASIBLE
     report = validate_scene(scene, settings=SHORT)
     assert report.mass_simulated == pytest.approx(50.0, rel=1e-9)
     assert report.to_dict()["mass_simulated"] == pytest.approx(50.0, rel=1e-9)

@@ -21,7 +21,7 @@ from balance.control.reduced_wrench_qp import ReducedWrenchQp
 from balance.robots import builtin_profile
 from balance.sim.world_builder import AttachedMass, build_world
 from balance.validate import ValidationSettings, prepare_validation
-from tests.balance.g1_scenes import hand_on_wall_scene, lift_box_scene
+from scenes.g1_samples import hand_on_wall_scene, lift_box_scene
 
 TIGHT = 1e-11
 #: the controller against interior-point solutions at TIGHT [N, N·m] (measured 6.2e-4 N). The
@@ -77,9 +77,9 @@ def _prepared(scene):
     if prepared.loads:
         boxes = [AttachedMass(load.frame, -load.wrench[2] / 9.81) for load in prepared.loads]
         qpos = prepared.world.data.qpos.copy()
-        prepared.world = build_world(scene, prepared.profile, qpos,
-                                     frame_of={c.name: c.link or c.name for c in scene.contacts},
-                                     attached=boxes)
+        prepared = dataclasses.replace(prepared, world=build_world(
+            scene, prepared.profile, qpos,
+            frame_of={c.name: c.link or c.name for c in scene.contacts}, attached=boxes))
     return prepared
 
 

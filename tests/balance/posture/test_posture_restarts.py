@@ -11,8 +11,8 @@ from balance.exceptions import PostureUnreachable
 from balance.posture.scene_posture import solve_scene_posture
 from balance.robots import builtin_profile
 from scenes.contacts import DEFAULT_PYRAMID, RectangleSceneContact
+from scenes.g1_samples import G1_MASS, feet
 from scenes.scene import Scene
-from tests.balance.g1_scenes import G1_MASS, feet
 
 
 def _palm_on_wall(z: float) -> Scene:
