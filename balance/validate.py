@@ -30,6 +30,7 @@ import numpy as np
 
 from balance.control.gains import McbGains
 from balance.control.mcb_controller import InteractionTask, McbController, SupportTask
+from balance.control.scene_inputs import block_interactions, support_default, support_weights
 from balance.dynamics.com_jacobian_workspace import ComJacobianWorkspace
 from balance.dynamics.robot_model import RobotModel
 from balance.dynamics.support_rank import (
@@ -57,7 +58,6 @@ from balance.sim.scene_loads import AppliedLoad, load_frame_targets, place_loads
 from balance.sim.trajectory import Trajectory
 from balance.sim.world_builder import SoftGround, World, build_world
 from feasibility.exceptions import InvalidInputError
-from feasibility.spatial import Transform, rpy_to_matrix
 from scenes.scene import Scene
 
 __all__ = ["Outcome", "PreparedRun", "ValidationReport", "ValidationSettings",
@@ -319,71 +319,16 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     block = scene.controller
     if block is not None:
         gains = dataclasses.replace(gains, **block.gain_overrides)
-        interactions += _block_interactions(block, robot, profile)
+        interactions += block_interactions(block, robot, profile)
     controller = McbController(
         robot, supports=supports, interactions=interactions, com_target=robot.com(),
         base_rotation_target=robot.base_rotation(), joint_targets=posture.q[7:], gains=gains,
-        gravity=gravity, support_weights=_support_weights(scene, gains),
-        support_default=_support_default(scene, robot, frame_of, gravity))
+        gravity=gravity, support_weights=support_weights(scene, gains),
+        support_default=support_default(scene, robot, frame_of, gravity))
     return PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
                        controller=controller, posture_residuals=posture.residuals,
                        notes=tuple(notes), loads=tuple(loads),
                        mass_simulated=simulated_mass(world, profile))
-
-
-def _support_weights(scene: Scene, gains: McbGains) -> list[tuple[float, ...]]:
-    """Q_sup's diagonal per contact: the block's entry for it, its 'default', else the gains'."""
-    given = dict(scene.controller.q_sup) if scene.controller is not None else {}
-    fallback = given.get("default", gains.q_sup)
-    return [given.get(c.name, fallback) for c in scene.contacts]
-
-
-def _support_default(scene: Scene, robot: RobotModel, frame_of: Mapping[str, str],
-                     gravity: float) -> np.ndarray | None:
-    """F_sup^def (psi_sup, 6) world axes (6.11) from the block, or None (zero).
-
-    ``auto``: the minimum-norm distribution of the weight in the posture, F = (Ad_sup^T)^+ m g0;
-    explicit: each contact's wrench in its contact axes, rotated to the world.
-    """
-    block = scene.controller
-    if block is None or block.support_default == "zero":
-        return None
-    if block.support_default == "auto":
-        com = robot.com()
-        columns = []
-        for contact in scene.contacts:
-            r = robot.frame_position(frame_of[contact.name]) - com
-            cross = np.array([[0, -r[2], r[1]], [r[2], 0, -r[0]], [-r[1], r[0], 0]])
-            columns.append(np.block([[np.eye(3), np.zeros((3, 3))], [cross, np.eye(3)]]))
-        weight = np.array([0.0, 0.0, robot.mass * gravity, 0.0, 0.0, 0.0])
-        return (np.linalg.pinv(np.hstack(columns)) @ weight).reshape(-1, 6)
-    given = dict(block.support_default)
-    out = np.zeros((len(scene.contacts), 6))
-    for k, contact in enumerate(scene.contacts):
-        if contact.name in given:
-            rotation = contact.transform_contact_to_world.rotation
-            local = np.asarray(given[contact.name], float)
-            out[k] = np.concatenate([rotation @ local[:3], rotation @ local[3:]])
-    return out
-
-
-def _block_interactions(block, robot: RobotModel, profile: RobotProfile
-                        ) -> list[InteractionTask]:
-    """The block's explicit interaction tasks (frames of the profile; set points world)."""
-    frames = {f.name for f in profile.contact_frames}
-    tasks = []
-    for k, task in enumerate(block.interactions):
-        if task.frame not in frames:
-            raise InvalidInputError(f"controller.interactions[{k}].frame: {task.frame!r} is not a "
-                                    f"contact frame of robot {profile.name!r}")
-        rotation = (robot.frame_transform(task.frame).rotation if task.rpy is None
-                    else rpy_to_matrix(task.rpy))
-        tasks.append(InteractionTask(
-            task.name, task.frame, Transform(rotation, np.array(task.position, float)),
-            np.zeros(6) if task.feedforward is None else np.array(task.feedforward, float),
-            None if task.stiffness is None else np.array(task.stiffness, float),
-            None if task.damping is None else np.array(task.damping, float)))
-    return tasks
 
 
 def stance_analysis(prepared: PreparedRun, disturbance_bodies: Sequence[str] | None = None
