@@ -16,7 +16,7 @@ from feasibility.verdict import Verdict
 from web.geometry import closed_loop_segments, fan_mesh
 from web.live_analysis import LiveAnalysis
 
-__all__ = ["POLYGON_COLOR", "VERDICT_COLORS", "PolygonView"]
+__all__ = ["OPTIMAL_COLOR", "POLYGON_COLOR", "VERDICT_COLORS", "PolygonView"]
 
 POLYGON_COLOR = (230, 0, 230)
 """RGB of the polygon outline (a colour nothing else in the view uses)."""
@@ -28,6 +28,8 @@ VERDICT_COLORS = {
 """RGB of the CoM marker per verdict."""
 PENDING_COLOR = (150, 150, 150)
 """RGB of the CoM marker while the verdict is pending (a contact is being dragged)."""
+OPTIMAL_COLOR = (0, 120, 255)
+"""RGB of the optimal-CoM marker (the CoM minimising V_P = sum 1/d_k, thesis 6.99)."""
 GROUND_LIFT = 0.003
 """Height [m] above the lowest contact at which the ground copy of the polygon is drawn."""
 
@@ -52,6 +54,9 @@ class PolygonView:
                                            color=VERDICT_COLORS[Verdict.FEASIBLE])
         self.drop = scene_api.add_line_segments("/com_drop", empty, (90, 90, 90), thickness=1.5,
                                                 thickness_units="screen")
+        # the most robust CoM (min sum 1/d_k over P(A, b)'s slice, 6.99) on the ground
+        self.optimal = scene_api.add_icosphere("/optimal_com", radius=0.015,
+                                               color=OPTIMAL_COLOR)
 
     def show(self, analysis: LiveAnalysis) -> None:
         """Redraw for a new analysis (polygon [m] world x-y, CoM [m] world)."""
@@ -64,6 +69,11 @@ class PolygonView:
             self.fill.vertices, self.fill.faces = fan_mesh(vertices, z=ground_z - 0.001)
         self.ground.visible = visible
         self.fill.visible = visible and vertices.shape[0] >= 3
+        evaluation = analysis.evaluation
+        best = None if evaluation is None else evaluation.optimal_com
+        self.optimal.visible = best is not None
+        if best is not None:
+            self.optimal.position = np.array([best[0], best[1], ground_z], dtype=float)
         has_com = scene.com is not None
         self.com.visible = self.drop.visible = has_com
         self.at_com.visible = has_com and visible

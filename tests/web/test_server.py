@@ -143,3 +143,17 @@ def test_loading_another_scene_replaces_contacts_and_gizmos() -> None:
             assert session.snapshot()["area"] == pytest.approx(expected.polygon.area, rel=1e-9)
     finally:
         app.stop()
+
+
+def test_the_optimal_com_is_marked_on_the_ground() -> None:
+    """flat-double-support (symmetric feet): the marker of the most robust CoM (min sum 1/d_k)
+    sits at the polygon's centre (0, 0) on the ground, as `check` reports it."""
+    app = start_app("flat_double_support", settings=FAST)
+    try:
+        with _tab(app):
+            (session,) = app.wait_for_sessions(1)
+            marker = session.polygon_view.optimal
+            assert marker.visible
+            np.testing.assert_allclose(marker.position[:2], [0.0, 0.0], atol=1e-6)
+    finally:
+        app.stop()
