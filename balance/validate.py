@@ -25,6 +25,7 @@ import dataclasses
 import enum
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import Literal
 
 import numpy as np
 
@@ -51,6 +52,7 @@ from balance.robots.soles import (
     scene_on_soles,
     sole_frame,
 )
+from balance.sim.base_estimation import ImuModel, table_5_1_estimator
 from balance.sim.harness import run
 from balance.sim.metrics import RunMetrics, compute_metrics
 from balance.sim.pushes import Push
@@ -97,6 +99,10 @@ class ValidationSettings:
         delta_c_limit: the balancing task counts as sacrificed (Assumption 6.1 violated) when
             |delta_c| (6.10) exceeds this fraction of the weight m|g| [N] in force, or of
             m|g| x 0.1 m [N·m] in torque, at any step after settling and before a fall.
+        state: the base state the controller reads: "true" (the simulator's) or "estimated"
+            (thesis 5.2: contact kinematics and an IMU, :mod:`balance.sim.base_estimation`).
+        alpha_imu: with "estimated", the trust in the IMU's tilt and rate (Table 5.1: 1).
+        imu: with "estimated", the simulated IMU's noise and yaw drift.
     """
 
     duration: float = 5.0
@@ -113,6 +119,9 @@ class ValidationSettings:
     timestep: float = 0.001
     sole_margin: float = 0.005
     delta_c_limit: float = 0.02
+    state: Literal["true", "estimated"] = "true"
+    alpha_imu: float = 1.0
+    imu: ImuModel = ImuModel()
     schedule: Callable[[float, McbController], None] | None = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
@@ -122,6 +131,10 @@ class ValidationSettings:
             raise InvalidInputError(f"timestep must be in (0, 0.01] s, got {self.timestep}")
         if not 0.0 <= self.sole_margin < 0.05:
             raise InvalidInputError(f"sole_margin must be in [0, 0.05) m, got {self.sole_margin}")
+        if self.state not in ("true", "estimated"):
+            raise InvalidInputError(f"state must be 'true' or 'estimated', got {self.state!r}")
+        if not 0.0 <= self.alpha_imu <= 1.0:
+            raise InvalidInputError(f"alpha_imu must be in [0, 1], got {self.alpha_imu}")
         if not self.delta_c_limit > 0.0:
             raise InvalidInputError(f"delta_c_limit must be > 0, got {self.delta_c_limit}")
 
@@ -168,6 +181,8 @@ class ValidationReport:
         support_rank: rank of J_sup and J'_sup at the posture (7.31).
         blind_directions: per body in contact with nothing, the force directions routed into
             the supports unseen by the controller (7.32); bodies with none are left out.
+        base_orientation_error_max: with an estimated base state, the largest angle [rad]
+            between the estimated and the true base orientation; None otherwise.
     """
 
     scene: str
@@ -184,6 +199,7 @@ class ValidationReport:
     balance_sacrificed: bool = False
     support_rank: SupportRank | None = None
     blind_directions: tuple[BlindDirections, ...] = field(default=(), compare=False)
+    base_orientation_error_max: float | None = None
 
     @property
     def passed(self) -> bool:
@@ -210,6 +226,7 @@ class ValidationReport:
             "balance_sacrificed": self.balance_sacrificed,
             "support_rank": None if self.support_rank is None else self.support_rank.to_dict(),
             "blind_directions": [b.to_dict() for b in self.blind_directions],
+            "base_orientation_error_max": self.base_orientation_error_max,
         }
 
 
@@ -445,13 +462,17 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                                     f"end of the {settings.duration:g} s run")
     prepared = prepare_validation(scene, settings)
     rank, blind = stance_analysis(prepared)
+    estimator = None if settings.state == "true" else table_5_1_estimator(
+        prepared.robot, prepared.scene, prepared.controller.supports, prepared.world.data.qpos,
+        alpha_imu=settings.alpha_imu, imu=settings.imu)
     pushes = settings.pushes
     for push in pushes:
         if push.body not in {prepared.world.model.body(i).name
                              for i in range(prepared.world.model.nbody)}:
             raise InvalidInputError(f"push body {push.body!r} is not a body of the robot")
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
-                     pushes=pushes, schedule=settings.schedule, loads=prepared.loads)
+                     pushes=pushes, schedule=settings.schedule, loads=prepared.loads,
+                     estimator=estimator)
     metrics = compute_metrics(trajectory, settle=settings.settle,
                               fall_distance=settings.fall_distance,
                               surface_supports=[c.has_area for c in scene.contacts],
@@ -468,4 +489,5 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     return ValidationReport(scene.name, prepared.profile.name, outcome, metrics, fmin,
                             dict(prepared.posture_residuals), tuple(notes), trajectory,
                             prepared.world.model, prepared.loads, prepared.mass_simulated,
-                            sacrificed, rank, tuple(b for b in blind if b.directions.size))
+                            sacrificed, rank, tuple(b for b in blind if b.directions.size),
+                            None if estimator is None else estimator.orientation_error_max)

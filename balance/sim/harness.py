@@ -10,6 +10,7 @@ import numpy as np
 
 from balance.control.mcb_controller import McbController
 from balance.exceptions import SimulationError
+from balance.sim.base_estimation import BaseStateEstimator
 from balance.sim.blas_threads import single_threaded_blas
 from balance.sim.contact_log import ContactLog, contact_forces_local, support_wrenches
 from balance.sim.frozen_gc import frozen_gc
@@ -41,7 +42,8 @@ def measured_contact_wrenches(world: World, support_ids: tuple[np.ndarray, np.nd
 def run(world: World, controller: McbController, *, duration: float,
         pushes: Sequence[Push] = (),
         schedule: Callable[[float, McbController], None] | None = None,
-        qpos_every: int = 20, loads: Sequence[AppliedLoad] = ()) -> Trajectory:
+        qpos_every: int = 20, loads: Sequence[AppliedLoad] = (),
+        estimator: BaseStateEstimator | None = None) -> Trajectory:
     """Simulate `duration` [s] with `controller` at every simulator step (1 kHz by default).
 
     Args:
@@ -52,6 +54,8 @@ def run(world: World, controller: McbController, *, duration: float,
         schedule: called as schedule(t, controller) before each step (moving set points).
         qpos_every: stride [steps] of the recorded configurations.
         loads: the scene's loads, each a constant wrench at a point fixed on its body.
+        estimator: when given, the controller reads its base estimate (thesis 5.2) instead of
+            the simulator's true base state.
 
     Raises:
         SimulationError: the state becomes non-finite.
@@ -81,7 +85,7 @@ def run(world: World, controller: McbController, *, duration: float,
     start_wall = time.perf_counter()
     with single_threaded_blas(), frozen_gc():
         normals = _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, names,
-                        applier,
+                        applier, estimator,
                         (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, log, rec_tau,
                          rec_ok, rec_status, rec_time, rec_qpos, rec_delta, rec_storage))
     rec_meas = log.wrenches(world.support_ids(names), rec_pos)  # every step's, at once
@@ -94,7 +98,7 @@ def run(world: World, controller: McbController, *, duration: float,
 
 
 def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, names, applier,
-          records):
+          estimator, records):
     (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, log, rec_tau, rec_ok,
      rec_status, rec_time, rec_qpos, rec_delta, rec_storage) = records
     model, data = world.model, world.data
@@ -102,11 +106,17 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, name
     driven = np.unique(np.array([*body_ids.values(), *(applier.ids if applier else ())],
                                 dtype=int))
     velocity = np.zeros(6)
+    base = int(model.jnt_bodyid[0])  # the free joint's body
     for k in range(steps):
         t = data.time
         if schedule is not None:
             schedule(t, controller)
-        out = controller.step(data.qpos, data.qvel)
+        if estimator is None:
+            out = controller.step(data.qpos, data.qvel)
+        else:  # lifted supports (no commanded normal force) get alpha_i = 0
+            loaded = (rec_cmd[k - 1, :len(names), :3] * normals).sum(axis=1) > 1.0 \
+                if k and normals is not None else None
+            out = controller.step(*estimator.estimate(data.qpos, data.qvel, t, loaded))
         data.ctrl[:] = out.torques
         data.xfrc_applied[:] = 0.0
         if applier is not None:
@@ -133,7 +143,8 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, name
         if normals is None:  # the surfaces' normals, fixed (Assumption 3.2)
             normals = controller.surface_rotations[:, :, 2].copy()
         rec_t[k] = t
-        rec_com[k] = kinematics.com
+        # the true CoM (MuJoCo's, at the state this step read) when the controller estimates
+        rec_com[k] = kinematics.com if estimator is None else data.subtree_com[base]
         rec_target[k] = controller.com_target
         rec_pos[k] = positions
         rec_cmd[k] = out.wrenches

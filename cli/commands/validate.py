@@ -42,6 +42,14 @@ def validate(
     video: Annotated[Path | None, typer.Option("--video", help="Render an H.264 .mp4 (MuJoCo "
                                                                "on EGL, encoded by PyAV).")] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite output files.")] = False,
+    state: Annotated[str, typer.Option("--state", metavar="true|estimated",
+                                       help="Base state the controller reads: true (the "
+                                            "simulator's, default) or estimated (contact "
+                                            "kinematics and a simulated IMU, thesis 5.2).")
+                     ] = "true",
+    alpha_imu: Annotated[float, typer.Option("--alpha-imu", help="With --state estimated: "
+                                             "trust in the IMU's tilt and rate, 0..1 (thesis "
+                                             "Table 5.1: 1).")] = 1.0,
 ) -> None:
     """Validate a stance in simulation. Exit: 0 pass, 1 fail, 2 bad input, 3 posture unreachable.
 
@@ -57,7 +65,8 @@ def validate(
             check_output_path(output, force=force, suffixes=suffixes)
     settings = ValidationSettings(duration=duration,
                                   pushes=tuple(Push.parse(p) for p in push or ()),
-                                  robot=robot, soft_contacts=tuple(soft or ()))
+                                  robot=robot, soft_contacts=tuple(soft or ()),
+                                  state=state, alpha_imu=alpha_imu)
     report = validate_scene(loaded, settings=settings)
     if plot is not None:
         from cli.figures.trajectory_plots import save_trajectory_plots
