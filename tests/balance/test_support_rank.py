@@ -79,3 +79,23 @@ def test_a_thigh_push_goes_unseen_and_a_hand_push_does_not(kneeling) -> None:
     assert 25.0 < gaps["thigh"] < 32.0
     assert gaps["hand"] < 5.0
     assert report.to_dict()["support_rank"]["full"] is True
+
+
+def test_the_knee_stance_validates_with_commanded_forces(kneeling) -> None:
+    """7.3.2 E1: the knees as frictionless point contacts on their surfaces (one constrained
+    row each: J_sup of rank 14 of 14, not overdetermined). Over 1-2 s of a 2 s hold, each
+    contact's mean simulated force is within 10 % (or 15 N) of the commanded one (measured
+    < 1 N), the RMS gap under 15 N, and the knees carry more than their fmin (20 N)."""
+    scene = kneeling[0]
+    report = validate_scene(scene, settings=ValidationSettings(duration=2.0))
+    assert report.passed and report.support_rank.full
+    tr = report.trajectory
+    window = tr.time > 1.0
+    for k, name in enumerate(tr.support_names):
+        commanded = tr.commanded[window, k, :3].mean(axis=0)
+        measured = tr.measured[window, k, :3].mean(axis=0)
+        gap = float(np.linalg.norm(measured - commanded))
+        assert gap < max(0.1 * float(np.linalg.norm(commanded)), 15.0), name
+        assert report.metrics.force_error_rms[name] < 15.0
+    for knee in ("left_knee", "right_knee"):
+        assert report.metrics.min_normal_force[knee] > 20.0
