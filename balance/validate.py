@@ -30,8 +30,15 @@ from typing import Literal
 import numpy as np
 
 from balance.control.gains import McbGains
-from balance.control.mcb_controller import InteractionTask, McbController, SupportTask
+from balance.control.mcb_controller import (
+    InteractionTask,
+    McbController,
+    McbOptions,
+    SupportTask,
+)
+from balance.control.mpc_setup import ComStep, locked_inertia_controller
 from balance.control.scene_inputs import block_interactions, support_default, support_weights
+from balance.controller_names import CONTROLLERS
 from balance.dynamics.com_jacobian_workspace import ComJacobianWorkspace
 from balance.dynamics.robot_model import RobotModel
 from balance.dynamics.support_rank import (
@@ -65,15 +72,30 @@ from scenes.scene import Scene
 __all__ = ["Outcome", "PreparedRun", "ValidationReport", "ValidationSettings",
            "clip_to_robot_sole", "prepare_validation", "robot_scene", "validate_scene"]
 
+MAX_DURATION = 3600.0
+"""Longest validation [s] of simulated time (an hour; the default is 5 s)."""
 
 
 class Outcome(enum.Enum):
-    """How a validation run ended."""
+    """How a validation run ended (an enum with a message table, like the feasibility verdict)."""
 
     PASSED = "passed"
     FELL = "fell"
     SLIPPED = "slipped"
     QP_INFEASIBLE = "qp_infeasible"
+
+    @property
+    def message(self) -> str:
+        """One-line human explanation of the outcome."""
+        return _OUTCOME_MESSAGES[self]
+
+
+_OUTCOME_MESSAGES = {
+    Outcome.PASSED: "passed: the robot held the stance, no contact slipped",
+    Outcome.FELL: "fell: the CoM left its set point (or did not return to it)",
+    Outcome.SLIPPED: "slipped: a support moved more than the slip tolerance",
+    Outcome.QP_INFEASIBLE: "qp infeasible: the controller found no admissible contact wrenches",
+}
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -103,6 +125,10 @@ class ValidationSettings:
             (thesis 5.2: contact kinematics and an IMU, :mod:`balance.sim.base_estimation`).
         alpha_imu: with "estimated", the trust in the IMU's tilt and rate (Table 5.1: 1).
         imu: with "estimated", the simulated IMU's noise and yaw drift.
+        controller: "mcb" (6.1), "li-mpc" (8.2, the locked-inertia cQP-MPC),
+            "li-mpc-reduced" (8.2.2, later steps' resultant in P(A, b)) or "lipm-mpc" (8.1, the
+            LIPM MPC with a momentum observer on position-actuated legs); docs/controllers.md.
+        com_step: a step in the CoM set point (the MPCs preview it over their horizon).
     """
 
     duration: float = 5.0
@@ -123,10 +149,16 @@ class ValidationSettings:
     alpha_imu: float = 1.0
     imu: ImuModel = ImuModel()
     schedule: Callable[[float, McbController], None] | None = field(default=None, compare=False)
+    controller: str = "mcb"
+    com_step: ComStep | None = None
 
     def __post_init__(self) -> None:
-        if not self.duration > 0.0:
-            raise InvalidInputError(f"duration must be > 0, got {self.duration}")
+        if self.controller not in CONTROLLERS:
+            raise InvalidInputError(f"--controller must be one of {', '.join(CONTROLLERS)}, got "
+                                    f"{self.controller!r}")
+        if not 0.0 < self.duration <= MAX_DURATION:
+            raise InvalidInputError(f"duration must be > 0 and at most {MAX_DURATION:g} s "
+                                    f"(simulated), got {self.duration}")
         if not 0.0 < self.timestep <= 0.01:
             raise InvalidInputError(f"timestep must be in (0, 0.01] s, got {self.timestep}")
         if not 0.0 <= self.sole_margin < 0.05:
@@ -149,6 +181,8 @@ class PreparedRun:
         notes: decisions taken for this scene (scaling, soles, the CoM set point).
         loads: every scene load as simulated (body, point, wrench).
         mass_simulated: the robot's mass in the simulation [kg].
+        contacts: the feasibility contacts the controller constrains (clipped, sole margin
+            applied): the reduced MPC's P(A, b).
     """
 
     scene: Scene
@@ -160,9 +194,10 @@ class PreparedRun:
     notes: tuple[str, ...]
     loads: tuple[AppliedLoad, ...] = ()
     mass_simulated: float = 0.0
+    contacts: tuple = ()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class ValidationReport:
     """The verdict and the metrics of a validation run.
 
@@ -327,10 +362,10 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     robot.update(posture.q)
     interactions = [InteractionTask(load.name, load.frame, robot.frame_transform(load.frame),
                                     -load.wrench) for load in loads]
-    supports = [SupportTask.from_contact(_effective_contact(c, profile, notes,
-                                                            settings.sole_margin),
-                                         frame_of[c.name])
-                for c in scene.contacts]
+    effective = [_effective_contact(c, profile, notes, settings.sole_margin)
+                 for c in scene.contacts]
+    supports = [SupportTask.from_contact(contact, frame_of[c.name])
+                for contact, c in zip(effective, scene.contacts, strict=True)]
     gains = settings.gains or (profile.gains if mass_scale == 1.0
                                else profile.gains.scaled(mass_ratio=mass_scale))
     block = scene.controller
@@ -339,13 +374,30 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         interactions += block_interactions(block, robot, profile)
     controller = McbController(
         robot, supports=supports, interactions=interactions, com_target=robot.com(),
-        base_rotation_target=robot.base_rotation(), joint_targets=posture.q[7:], gains=gains,
-        gravity=gravity, support_weights=support_weights(scene, gains),
+        base_rotation_target=robot.base_rotation(), joint_targets=posture.q[7:],
+        options=McbOptions(gains=gains, gravity=gravity),
+        support_weights=support_weights(scene, gains),
         support_default=support_default(scene, robot, frame_of, gravity))
-    return PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
-                       controller=controller, posture_residuals=posture.residuals,
-                       notes=tuple(notes), loads=tuple(loads),
-                       mass_simulated=simulated_mass(world, profile))
+    if settings.controller in ("li-mpc", "li-mpc-reduced"):
+        preview = (settings.com_step.preview(controller.com_target)
+                   if settings.com_step is not None else None)
+        controller = locked_inertia_controller(  # type: ignore[assignment]
+            controller, effective, reduced=settings.controller == "li-mpc-reduced",
+            com_preview=preview, gravity=gravity, timestep=settings.timestep)
+        notes.append(f"controller {settings.controller} (thesis 8.2)")
+    if settings.controller == "lipm-mpc":
+        notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos")
+    prepared = PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
+                           controller=controller, posture_residuals=posture.residuals,
+                           notes=tuple(notes), loads=tuple(loads),
+                           mass_simulated=simulated_mass(world, profile),
+                           contacts=tuple(effective))
+    if settings.controller == "lipm-mpc":
+        from balance.control.lipm_validation import lipm_validation_controller
+
+        lipm_world, lipm = lipm_validation_controller(prepared, controller)
+        prepared = dataclasses.replace(prepared, world=lipm_world, controller=lipm)
+    return prepared
 
 
 def stance_analysis(prepared: PreparedRun, disturbance_bodies: Sequence[str] | None = None
@@ -461,7 +513,11 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
             raise InvalidInputError(f"push on {push.body!r} starts at {push.start:g} s, after the "
                                     f"end of the {settings.duration:g} s run")
     prepared = prepare_validation(scene, settings)
-    rank, blind = stance_analysis(prepared)
+    mcb = isinstance(prepared.controller, McbController)  # the MPCs have their own models
+    rank, blind = stance_analysis(prepared) if mcb else (None, [])
+    if settings.state == "estimated" and not mcb:
+        raise InvalidInputError(f"--state estimated needs the mcb controller, not "
+                                f"{settings.controller!r}")
     estimator = None if settings.state == "true" else table_5_1_estimator(
         prepared.robot, prepared.scene, prepared.controller.supports, prepared.world.data.qpos,
         alpha_imu=settings.alpha_imu, imu=settings.imu)
@@ -470,15 +526,18 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
         if push.body not in {prepared.world.model.body(i).name
                              for i in range(prepared.world.model.nbody)}:
             raise InvalidInputError(f"push body {push.body!r} is not a body of the robot")
+    schedule = settings.schedule
+    if settings.com_step is not None and settings.controller in ("mcb", "lipm-mpc"):
+        schedule = _step_schedule(settings.com_step, prepared.controller, schedule)
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
-                     pushes=pushes, schedule=settings.schedule, loads=prepared.loads,
+                     pushes=pushes, schedule=schedule, loads=prepared.loads,
                      estimator=estimator)
     metrics = compute_metrics(trajectory, settle=settings.settle,
                               fall_distance=settings.fall_distance,
                               surface_supports=[c.has_area for c in scene.contacts],
                               frictionless=[c.friction == 0.0 for c in scene.contacts])
     notes = list(prepared.notes)
-    if not rank.full:
+    if rank is not None and not rank.full:
         notes.append(f"the support Jacobian has rank {rank.rank} of {rank.rows} rows (7.31; "
                      f"redundant: {', '.join('-'.join(p) for p in rank.redundant) or 'none'}): "
                      "the commanded and the simulated contact wrenches can differ at rest")
@@ -486,8 +545,26 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     sacrificed = _assumption_notes(metrics, weight, settings, notes)
     outcome = _outcome(metrics, settings, notes)
     fmin = {c.name: c.fmin for c in scene.contacts}
-    return ValidationReport(scene.name, prepared.profile.name, outcome, metrics, fmin,
-                            dict(prepared.posture_residuals), tuple(notes), trajectory,
-                            prepared.world.model, prepared.loads, prepared.mass_simulated,
-                            sacrificed, rank, tuple(b for b in blind if b.directions.size),
-                            None if estimator is None else estimator.orientation_error_max)
+    return ValidationReport(scene=scene.name, robot=prepared.profile.name, outcome=outcome,
+                            metrics=metrics, fmin=fmin,
+                            posture_residuals=dict(prepared.posture_residuals),
+                            notes=tuple(notes), trajectory=trajectory,
+                            model=prepared.world.model, loads_applied=prepared.loads,
+                            mass_simulated=prepared.mass_simulated,
+                            balance_sacrificed=sacrificed, support_rank=rank,
+                            blind_directions=tuple(b for b in blind if b.directions.size),
+                            base_orientation_error_max=None if estimator is None
+                            else estimator.orientation_error_max)
+
+
+def _step_schedule(step: ComStep, controller: McbController,
+                   inner: Callable[[float, McbController], None] | None):
+    """Return schedule(t, controller) applying `step` to the MCB's set point (then `inner`)."""
+    target = step.preview(controller.com_target)
+
+    def schedule(t: float, ctl: McbController) -> None:
+        ctl.set_com_target(target(t))
+        if inner is not None:
+            inner(t, ctl)
+
+    return schedule

@@ -21,7 +21,9 @@ margin) are written as null. Keys of `check` (see :func:`evaluation_to_json`):
 - ``soles``: "robot" (the rectangles are the robot's soles: they lie within them, or
   ``--soles robot`` clipped them, as ``validate`` does), "scene" (the scene's rectangles, which
   extend beyond the robot's soles) or null (no robot); ``notes``: which, and why;
-- ``timings``: seconds per step.
+- ``timings``: seconds per step;
+- with the region options, ``acceleration_region``, ``robust_region``, ``height_region``,
+  ``zmp_area``, ``torque_region`` (keys in :mod:`cli.region_report`, docs/regions.md).
 """
 
 from __future__ import annotations

@@ -4,18 +4,20 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
+from dataclasses import InitVar, dataclass, field
 
 import mujoco
 import numpy as np
 
 from balance.control.mcb_controller import McbController
+from balance.control.qp_status import QpStatus
 from balance.exceptions import SimulationError
 from balance.sim.base_estimation import BaseStateEstimator
 from balance.sim.blas_threads import single_threaded_blas
 from balance.sim.contact_log import ContactLog, contact_forces_local, support_wrenches
 from balance.sim.frozen_gc import frozen_gc
 from balance.sim.pushes import Push
-from balance.sim.scene_loads import AppliedLoad, apply_loads
+from balance.sim.scene_loads import AppliedLoad, LoadApplier, apply_loads
 from balance.sim.trajectory import Trajectory
 from balance.sim.world_builder import World
 
@@ -55,7 +57,7 @@ def run(world: World, controller: McbController, *, duration: float,
         qpos_every: stride [steps] of the recorded configurations.
         loads: the scene's loads, each a constant wrench at a point fixed on its body.
         estimator: when given, the controller reads its base estimate (thesis 5.2) instead of
-            the simulator's true base state.
+            the simulator's true base state (the recorded CoM stays the true one).
 
     Raises:
         SimulationError: the state becomes non-finite.
@@ -63,50 +65,83 @@ def run(world: World, controller: McbController, *, duration: float,
     model = world.model
     steps = int(round(duration / world.timestep))
     names = tuple(s.name for s in controller.supports)
-    psi = len(controller.frames)
-    n = controller.robot.n_joints
     body_ids = {p.body: model.body(p.body).id for p in pushes}
-    applier = apply_loads(model, loads) if loads else None
-    rec_t = np.zeros(steps)
-    rec_com = np.zeros((steps, 3))
-    rec_target = np.zeros((steps, 3))
-    rec_pos = np.zeros((steps, len(names), 3))
-    rec_rot = np.zeros((steps, len(names), 3, 3))
-    rec_cmd = np.zeros((steps, psi, 6))
-    log = ContactLog(model)
-    rec_tau = np.zeros((steps, n))
-    rec_ok = np.zeros(steps, dtype=bool)
-    rec_status: list[str] = []
-    rec_time = np.zeros((steps, 3))
-    rec_qpos = []
-    rec_delta = np.zeros((steps, 6))
-    rec_storage = np.zeros((steps, 4))
-    normals = None
+    extras = _Extras(apply_loads(model, loads) if loads else None, estimator)
+    records = _Records(steps=steps, n_supports=len(names), n_tasks=len(controller.frames),
+                       n_joints=controller.robot.n_joints, log=ContactLog(model))
     start_wall = time.perf_counter()
     with single_threaded_blas(), frozen_gc():
-        normals = _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, names,
-                        applier, estimator,
-                        (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, log, rec_tau,
-                         rec_ok, rec_status, rec_time, rec_qpos, rec_delta, rec_storage))
-    rec_meas = log.wrenches(world.support_ids(names), rec_pos)  # every step's, at once
-    wall = time.perf_counter() - start_wall
-    return Trajectory(rec_t, rec_com, rec_target, names, rec_pos, rec_rot, rec_cmd, rec_meas,
-                      normals if normals is not None else np.zeros((len(names), 3)), rec_tau,
-                      controller.robot.torque_limits.copy(), rec_ok, tuple(rec_status),
-                      rec_time, np.array(rec_qpos), qpos_every, wall, rec_delta,
-                      rec_storage[:, 0], rec_storage[:, 1:])
+        normals = _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids,
+                        len(names), records, extras)
+    measured = records.log.wrenches(world.support_ids(names), records.positions)  # at once
+    return Trajectory(
+        time=records.time, com=records.com, com_target=records.com_target,
+        support_names=names, frame_positions=records.positions,
+        frame_rotations=records.rotations, commanded=records.commanded, measured=measured,
+        normals=normals if normals is not None else np.zeros((len(names), 3)),
+        torques=records.torques, torque_limits=controller.robot.torque_limits.copy(),
+        qp_solved=records.qp_solved, qp_status=tuple(records.qp_status),
+        step_time=records.step_time, qpos=np.array(records.qpos), qpos_every=qpos_every,
+        wall_time=time.perf_counter() - start_wall, delta_c=records.delta_c,
+        storage=records.storage[:, 0], power=records.storage[:, 1:])
 
 
-def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, names, applier,
-          estimator, records):
-    (rec_t, rec_com, rec_target, rec_pos, rec_rot, rec_cmd, log, rec_tau, rec_ok,
-     rec_status, rec_time, rec_qpos, rec_delta, rec_storage) = records
+@dataclass(frozen=True)
+class _Extras:
+    """What a run adds to the plain loop: the scene's loads, a base-state estimator."""
+
+    loads: LoadApplier | None
+    estimator: BaseStateEstimator | None
+
+
+@dataclass
+class _Records:
+    """The run's preallocated per-step buffers (T steps), filled by :func:`_loop`."""
+
+    steps: InitVar[int]
+    n_supports: InitVar[int]
+    n_tasks: InitVar[int]
+    n_joints: InitVar[int]
+    log: ContactLog
+    time: np.ndarray = field(init=False)
+    com: np.ndarray = field(init=False)
+    com_target: np.ndarray = field(init=False)
+    positions: np.ndarray = field(init=False)
+    rotations: np.ndarray = field(init=False)
+    commanded: np.ndarray = field(init=False)
+    torques: np.ndarray = field(init=False)
+    qp_solved: np.ndarray = field(init=False)
+    step_time: np.ndarray = field(init=False)
+    delta_c: np.ndarray = field(init=False)
+    storage: np.ndarray = field(init=False)
+    qp_status: list[QpStatus] = field(init=False, default_factory=list)
+    qpos: list[np.ndarray] = field(init=False, default_factory=list)
+
+    def __post_init__(self, steps: int, n_supports: int, n_tasks: int, n_joints: int) -> None:
+        self.time = np.zeros(steps)
+        self.com = np.zeros((steps, 3))
+        self.com_target = np.zeros((steps, 3))
+        self.positions = np.zeros((steps, n_supports, 3))
+        self.rotations = np.zeros((steps, n_supports, 3, 3))
+        self.commanded = np.zeros((steps, n_tasks, 6))
+        self.torques = np.zeros((steps, n_joints))
+        self.qp_solved = np.zeros(steps, dtype=bool)
+        self.step_time = np.zeros((steps, 3))
+        self.delta_c = np.zeros((steps, 6))
+        self.storage = np.zeros((steps, 4))  # V, dissipation, support power, external power
+
+
+def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, n_sup,  # noqa: PLR0913
+          records: _Records, extras: _Extras):
     model, data = world.model, world.data
     normals = None
-    driven = np.unique(np.array([*body_ids.values(), *(applier.ids if applier else ())],
-                                dtype=int))
+    surfaces = getattr(controller, "surface_rotations", None)  # the MCB's fixed surface axes
+    storage_terms = getattr(controller, "storage_terms", None)
+    driven = np.unique(np.array([*body_ids.values(),
+                                 *(extras.loads.ids if extras.loads else ())], dtype=int))
     velocity = np.zeros(6)
     base = int(model.jnt_bodyid[0])  # the free joint's body
+    estimator = extras.estimator
     for k in range(steps):
         t = data.time
         if schedule is not None:
@@ -114,45 +149,55 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, name
         if estimator is None:
             out = controller.step(data.qpos, data.qvel)
         else:  # lifted supports (no commanded normal force) get alpha_i = 0
-            loaded = (rec_cmd[k - 1, :len(names), :3] * normals).sum(axis=1) > 1.0 \
-                if k and normals is not None else None
+            loaded = ((records.commanded[k - 1, :n_sup, :3] * normals).sum(axis=1) > 1.0
+                      if k and normals is not None else None)
             out = controller.step(*estimator.estimate(data.qpos, data.qvel, t, loaded))
-        data.ctrl[:] = out.torques
+        ctrl = getattr(out, "ctrl", None)  # a position-actuated robot's servo angles
+        data.ctrl[:] = out.torques if ctrl is None else ctrl
         data.xfrc_applied[:] = 0.0
-        if applier is not None:
-            applier(data)
+        if extras.loads is not None:
+            extras.loads(data)
         for push in pushes:
             if push.active(t):
                 data.xfrc_applied[body_ids[push.body], :3] += push.force
-        external = 0.0  # nu^T tau_ext of the pushes and loads: f . v_com + tau . omega
-        for body in driven:
-            mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, body, velocity, 0)
-            applied = data.xfrc_applied[body]
-            external += applied[:3] @ velocity[3:] + applied[3:] @ velocity[:3]
-        kinetic, dissipation, support_power = controller.storage_terms()
-        rec_storage[k] = (kinetic + out.energy, dissipation, support_power, external)
-        rec_delta[k] = out.delta_c
+        _record_assumptions(records, k, out, storage_terms, model, data, driven, velocity)
         t0 = time.perf_counter()
         mujoco.mj_step(model, data)
         t_sim = time.perf_counter() - t0
         if not np.all(np.isfinite(data.qpos)):
             raise SimulationError(f"the simulation diverged at t = {t:.3f} s")
         kinematics = controller.kinematics  # the robot state this step's control used
-        positions = kinematics.positions[:len(names)]
-        rec_rot[k] = kinematics.rotations[:len(names)]
+        records.rotations[k] = kinematics.rotations[:n_sup]
         if normals is None:  # the surfaces' normals, fixed (Assumption 3.2)
-            normals = controller.surface_rotations[:, :, 2].copy()
-        rec_t[k] = t
+            normals = (surfaces[:, :, 2] if surfaces is not None
+                       else kinematics.rotations[:n_sup, :, 2]).copy()
+        records.time[k] = t
         # the true CoM (MuJoCo's, at the state this step read) when the controller estimates
-        rec_com[k] = kinematics.com if estimator is None else data.subtree_com[base]
-        rec_target[k] = controller.com_target
-        rec_pos[k] = positions
-        rec_cmd[k] = out.wrenches
-        log.record(k, data)  # measured wrenches: after the run (ContactLog)
-        rec_tau[k] = out.torques
-        rec_ok[k] = out.qp_solved
-        rec_status.append(out.qp_status)
-        rec_time[k] = (out.time_dynamics, out.time_qp, t_sim)
+        records.com[k] = kinematics.com if estimator is None else data.subtree_com[base]
+        records.com_target[k] = controller.com_target
+        records.positions[k] = kinematics.positions[:n_sup]
+        records.commanded[k] = out.wrenches
+        records.log.record(k, data)  # measured wrenches: after the run (ContactLog)
+        records.torques[k] = out.torques
+        records.qp_solved[k] = out.qp_solved
+        records.qp_status.append(out.qp_status)
+        records.step_time[k] = (out.time_dynamics, out.time_qp, t_sim)
         if k % qpos_every == 0:
-            rec_qpos.append(data.qpos.copy())
+            records.qpos.append(data.qpos.copy())
     return normals
+
+
+def _record_assumptions(records: _Records, k: int, out, storage_terms, model, data, driven,
+                        velocity) -> None:
+    """Record delta_c (6.10) and the storage V with the power terms of (6.27) at step k."""
+    external = 0.0  # nu^T tau_ext of the pushes and loads: f . v_com + tau . omega
+    for body in driven:
+        mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, body, velocity, 0)
+        applied = data.xfrc_applied[body]
+        external += applied[:3] @ velocity[3:] + applied[3:] @ velocity[:3]
+    if storage_terms is not None:
+        kinetic, dissipation, support_power = storage_terms()
+        records.storage[k] = (kinetic + out.energy, dissipation, support_power, external)
+    delta = getattr(out, "delta_c", None)
+    if delta is not None:
+        records.delta_c[k] = delta

@@ -8,10 +8,12 @@ from typing import Annotated
 
 import typer
 
+from cli import region_options as ro
 from cli.console import stdout_console
 from cli.exceptions import CliInputError
 from cli.exit_codes import exit_code_for
 from cli.json_output import emit_json, evaluation_to_json
+from cli.region_report import compute_regions, print_regions, regions_to_json
 from cli.text_output import print_evaluation
 from feasibility.exceptions import InvalidInputError
 from feasibility.support_polygon.polygon_method import PolygonMethod
@@ -106,11 +108,22 @@ def check(
                             "rectangles as written, or clipped to the robot's soles (what "
                             "validate simulates).")
     ] = Soles.SCENE,
+    acceleration: ro.AccelerationOption = None,
+    accel_box: ro.AccelBoxOption = None,
+    heights: ro.HeightsOption = None,
+    zmp: ro.ZmpOption = False,
+    torque_limits: ro.TorqueLimitsOption = False,
+    torque_fraction: ro.TorqueFractionOption = 1.0,
 ) -> None:
     """Check a stance: contacts, wrench cone, support polygon, CoM margin, loads.
 
-    Exit status: 0 feasible, 1 infeasible (or uncertain), 2 bad input.
+    The region options add regions beyond the static polygon (docs/regions.md); the exit
+    status stays the static verdict's. Exit status: 0 feasible, 1 infeasible (or uncertain),
+    2 bad input.
     """
+    request = ro.region_request(acceleration=acceleration, accel_box=accel_box,
+                                heights=heights, zmp=zmp, torque_limits=torque_limits,
+                                torque_fraction=torque_fraction)
     options = AnalysisOptions(method=polygon_method(method), robustness=robustness)
     loaded = load_scene_reference(scene)
     if com is not None:
@@ -119,8 +132,10 @@ def check(
     evaluation = analyse(evaluated, options)
     if note is not None:
         evaluation = dataclasses.replace(evaluation, notes=(*evaluation.notes, note))
+    regions = compute_regions(evaluation, request)
     if as_json:
-        emit_json(evaluation_to_json(evaluation, soles=used))
+        emit_json({**evaluation_to_json(evaluation, soles=used), **regions_to_json(regions)})
     else:
         print_evaluation(stdout_console(), evaluation)
+        print_regions(stdout_console(), regions)
     raise typer.Exit(int(exit_code_for(evaluation.verdict)))
