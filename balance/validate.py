@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import dataclasses
 import enum
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -39,16 +39,12 @@ from balance.control.mcb_controller import (
 from balance.control.mpc_setup import ComStep, locked_inertia_controller
 from balance.control.scene_inputs import block_interactions, support_default, support_weights
 from balance.controller_names import CONTROLLERS
-from balance.dynamics.com_jacobian_workspace import ComJacobianWorkspace
 from balance.dynamics.robot_model import RobotModel
 from balance.dynamics.support_rank import (
     BlindDirections,
     SupportRank,
-    blind_directions,
-    constrained_rows,
-    support_rank,
 )
-from balance.posture.scene_posture import optimal_com_xy, solve_scene_posture
+from balance.posture.scene_posture import solve_scene_posture
 from balance.robots import resolve_profile
 from balance.robots.profile import RobotProfile
 from balance.robots.soles import (
@@ -56,9 +52,9 @@ from balance.robots.soles import (
     clip_to_robot_sole,
     contact_frame_name,
     robot_scene,
-    scene_on_soles,
     sole_frame,
 )
+from balance.scene_mass import mass_scales, optimal_com_target, standing_com
 from balance.sim.base_estimation import ImuModel, table_5_1_estimator
 from balance.sim.harness import run
 from balance.sim.metrics import RunMetrics, compute_metrics
@@ -66,6 +62,7 @@ from balance.sim.pushes import Push
 from balance.sim.scene_loads import AppliedLoad, load_frame_targets, place_loads
 from balance.sim.trajectory import Trajectory
 from balance.sim.world_builder import SoftGround, World, build_world
+from balance.stance_analysis import stance_analysis
 from feasibility.exceptions import InvalidInputError
 from scenes.scene import Scene
 
@@ -265,58 +262,6 @@ class ValidationReport:
         }
 
 
-def _mass_scales(scene: Scene, robot: RobotModel, notes: list[str], *, explicit_robot: bool
-                 ) -> tuple[float, float]:
-    """Return (load scale, model mass scale) that make the run honour the scene's mass.
-
-    A scene without a robot is a stance at its own scale: run on the default robot with its
-    loads scaled by robot mass / scene mass (when they differ by > 5 %). A scene that names a
-    robot and a mass: the model's masses are scaled to it (0.5x-2x; else a one-line refusal).
-    """
-    if scene.mass_from_robot:
-        return 1.0, 1.0
-    ratio = scene.mass / robot.mass
-    if not explicit_robot:
-        if abs(ratio - 1.0) <= 0.05:
-            return 1.0, 1.0
-        notes.append(f"scene mass {scene.mass:g} kg scaled to the robot's {robot.mass:.1f} kg "
-                     "(loads scaled, CoM height from the standing posture)")
-        return 1.0 / ratio, 1.0
-    if abs(ratio - 1.0) <= 1e-4:
-        return 1.0, 1.0
-    if not 0.5 <= ratio <= 2.0:
-        raise InvalidInputError(f"scene mass {scene.mass:g} kg is {ratio:.2f} times robot "
-                                f"{robot.profile.name!r}'s {robot.mass:.2f} kg: validation scales "
-                                "the model's masses only from 0.5 to 2 times")
-    notes.append(f"the model's masses scaled by {ratio:.4f} to the scene's {scene.mass:g} kg "
-                 f"(robot {robot.profile.name!r}: {robot.mass:.2f} kg; gains scaled alike, "
-                 "torque limits kept)")
-    return 1.0, ratio
-
-
-def _standing_com(scene: Scene, robot: RobotModel, xy) -> np.ndarray:
-    """The CoM at horizontal `xy` [m] and the robot's standing CoM height above the contacts."""
-    profile = robot.profile
-    robot.update(robot.configuration(base_position=[0, 0, profile.base_height],
-                                     base_quat_wxyz=[1, 0, 0, 0],
-                                     joints=profile.standing_vector(robot.joint_names)))
-    height = float(robot.com()[2]) + float(np.mean([c.position[2] for c in scene.contacts]))
-    return np.array([xy[0], xy[1], height])
-
-
-def _optimal_com_target(scene: Scene, robot: RobotModel, notes: list[str]) -> np.ndarray:
-    """The CoM set point of a scene without ``com``: the most robust CoM on the robot's soles."""
-    best = optimal_com_xy(scene_on_soles(scene, robot.profile))
-    if best is None:
-        best = np.mean([c.position for c in scene.contacts], axis=0)[:2]
-        notes.append("the scene gives no CoM and no CoM is strictly feasible: the CoM set point "
-                     "is above the contacts' mean")
-    else:
-        notes.append(f"the scene gives no CoM: using the optimal CoM ({best[0]:.4f}, "
-                     f"{best[1]:.4f}) m (min sum 1/d_k over P(A, b)'s slice)")
-    return _standing_com(scene, robot, best)
-
-
 def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRun:
     """Solve the posture, build the world and the controller of `scene`.
 
@@ -332,15 +277,15 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         notes.append(f"the scene names no robot; using {DEFAULT_ROBOT}")
     profile = resolve_profile(robot_name)
     robot = RobotModel(profile)
-    load_scale, mass_scale = _mass_scales(scene, robot, notes,
+    load_scale, mass_scale = mass_scales(scene, robot, notes,
                                           explicit_robot=scene.robot is not None)
     if mass_scale != 1.0:
         robot.scale_mass(mass_scale)
     com_target = None if settings.com_target is None else np.array(settings.com_target, float)
     if load_scale != 1.0 and com_target is None and scene.com is not None:
-        com_target = _standing_com(scene, robot, scene.com)
+        com_target = standing_com(scene, robot, scene.com)
     if com_target is None and scene.com is None:
-        com_target = _optimal_com_target(scene, robot, notes)
+        com_target = optimal_com_target(scene, robot, notes)
     frame_of = {c.name: contact_frame_name(c) for c in scene.contacts}
     targets = load_frame_targets(scene.loads, profile, set(frame_of.values()))
     posture = solve_scene_posture(scene, robot, com_target=com_target,
@@ -398,34 +343,6 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         lipm_world, lipm = lipm_validation_controller(prepared, controller)
         prepared = dataclasses.replace(prepared, world=lipm_world, controller=lipm)
     return prepared
-
-
-def stance_analysis(prepared: PreparedRun, disturbance_bodies: Sequence[str] | None = None
-                    ) -> tuple[SupportRank, list[BlindDirections]]:
-    """Return rank(J_sup), rank(J'_sup) and the blind force directions at the posture.
-
-    (7.31)-(7.32), :mod:`balance.dynamics.support_rank`. `disturbance_bodies` default: every
-    robot body that carries no support.
-    """
-    robot, controller = prepared.robot, prepared.controller
-    q = np.concatenate([robot.q[:7], controller.joint_targets])
-    robot.update(q)
-    robot.update_dynamics(q, np.zeros(robot.model.nv))
-    names = [s.frame for s in controller.supports]
-    kin = ComJacobianWorkspace(robot, names)
-    kin.update()
-    bases = [s.reduction().basis for s in controller.supports]
-    rotations = controller.surface_rotations
-    joint = kin.joint.reshape(len(names), 6, -1)
-    rank = support_rank([s.name for s in controller.supports], bases, rotations,
-                        kin.frame_jacobians, joint)
-    j_sup = np.vstack(constrained_rows(bases, rotations, kin.frame_jacobians))
-    carrying = {prepared.profile.frame(name).body for name in names}
-    bodies = [b for b in (disturbance_bodies or robot.body_names()) if b not in carrying
-              and b != "universe"]
-    robot.update(q)
-    disturbances = {b: robot.body_linear_jacobian(b) for b in bodies}
-    return rank, blind_directions(j_sup, robot.mass_matrix_view(), disturbances)
 
 
 def simulated_mass(world: World, profile: RobotProfile) -> float:
@@ -514,7 +431,8 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                                     f"end of the {settings.duration:g} s run")
     prepared = prepare_validation(scene, settings)
     mcb = isinstance(prepared.controller, McbController)  # the MPCs have their own models
-    rank, blind = stance_analysis(prepared) if mcb else (None, [])
+    rank, blind = stance_analysis(prepared.robot, prepared.controller, prepared.profile) \
+        if mcb else (None, [])
     if settings.state == "estimated" and not mcb:
         raise InvalidInputError(f"--state estimated needs the mcb controller, not "
                                 f"{settings.controller!r}")

@@ -12,29 +12,34 @@ import numpy as np
 import pytest
 
 from balance.sim.pushes import Push
-from balance.validate import ValidationSettings, prepare_validation, stance_analysis, validate_scene
+from balance.stance_analysis import stance_analysis
+from balance.validate import ValidationSettings, prepare_validation, validate_scene
 from scenes import load_library_scene
 from scenes.contacts import DEFAULT_PYRAMID, PointSceneContact
 from scenes.g1_samples import flat_feet_scene
+
+
+def _analysis(prepared):
+    return stance_analysis(prepared.robot, prepared.controller, prepared.profile)
 
 
 @pytest.fixture(scope="module")
 def kneeling():
     scene = load_library_scene("knees_confined_space")
     prepared = prepare_validation(scene, ValidationSettings())
-    return scene, prepared, *stance_analysis(prepared)
+    return scene, prepared, *_analysis(prepared)
 
 
 def test_feet_are_full_rank_and_a_second_contact_on_a_foot_is_redundant() -> None:
     """Two soles: rank 12 of 12. A point contact with friction on the left sole's own frame
     adds 3 rows that the sole's 6 already hold (Fig. 7.5 a): rank 12 of 15, the pair named."""
-    rank, _ = stance_analysis(prepare_validation(flat_feet_scene(0.02), ValidationSettings()))
+    rank, _ = _analysis(prepare_validation(flat_feet_scene(0.02), ValidationSettings()))
     assert (rank.rank, rank.rows, rank.full, rank.redundant) == (12, 12, True, ())
     toe = PointSceneContact(name="left_toe", link="left_foot", position=(0.0, 0.1, 0.0),
                             friction=0.5, pyramid=DEFAULT_PYRAMID)
     scene = flat_feet_scene(0.02)
     scene = dataclasses.replace(scene, contacts=(*scene.contacts, toe))
-    rank, _ = stance_analysis(prepare_validation(scene, ValidationSettings()))
+    rank, _ = _analysis(prepare_validation(scene, ValidationSettings()))
     assert (rank.rank, rank.rows, rank.full) == (12, 15, False)
     assert rank.redundant == (("left_foot", "left_toe"),)
 

@@ -1,0 +1,49 @@
+"""A validated stance's support rank and blind force directions at its posture (7.31)-(7.32)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from balance.control.mcb_controller import McbController
+from balance.dynamics.com_jacobian_workspace import ComJacobianWorkspace
+from balance.dynamics.robot_model import RobotModel
+from balance.dynamics.support_rank import (
+    BlindDirections,
+    SupportRank,
+    blind_directions,
+    constrained_rows,
+    support_rank,
+)
+from balance.robots.profile import RobotProfile
+
+__all__ = ["stance_analysis"]
+
+
+def stance_analysis(robot: RobotModel, controller: McbController, profile: RobotProfile,
+                    disturbance_bodies: Sequence[str] | None = None
+                    ) -> tuple[SupportRank, list[BlindDirections]]:
+    """Return rank(J_sup), rank(J'_sup) and the blind force directions at the posture.
+
+    (7.31)-(7.32), :mod:`balance.dynamics.support_rank`. `disturbance_bodies` default: every
+    robot body that carries no support.
+    """
+    q = np.concatenate([robot.q[:7], controller.joint_targets])
+    robot.update(q)
+    robot.update_dynamics(q, np.zeros(robot.model.nv))
+    names = [s.frame for s in controller.supports]
+    kin = ComJacobianWorkspace(robot, names)
+    kin.update()
+    bases = [s.reduction().basis for s in controller.supports]
+    rotations = controller.surface_rotations
+    joint = kin.joint.reshape(len(names), 6, -1)
+    rank = support_rank([s.name for s in controller.supports], bases, rotations,
+                        kin.frame_jacobians, joint)
+    j_sup = np.vstack(constrained_rows(bases, rotations, kin.frame_jacobians))
+    carrying = {profile.frame(name).body for name in names}
+    bodies = [b for b in (disturbance_bodies or robot.body_names()) if b not in carrying
+              and b != "universe"]
+    robot.update(q)
+    disturbances = {b: robot.body_linear_jacobian(b) for b in bodies}
+    return rank, blind_directions(j_sup, robot.mass_matrix_view(), disturbances)
