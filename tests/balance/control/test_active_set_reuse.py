@@ -19,9 +19,9 @@ from scipy.optimize import nnls
 from balance.control.mcb_controller import McbController
 from balance.control.reduced_wrench_qp import ReducedWrenchQp
 from balance.robots import builtin_profile
-from balance.sim.world_builder import AttachedMass, build_world
 from balance.validate import ValidationSettings, prepare_validation
 from scenes.g1_samples import hand_on_wall_scene, lift_box_scene
+from tests.balance.control.box_in_hands import boxes_in_hands
 
 TIGHT = 1e-11
 #: the controller against interior-point solutions at TIGHT [N, N·m] (measured 6.2e-4 N). The
@@ -64,24 +64,9 @@ def kkt_residual(qp: ReducedWrenchQp, wrenches: np.ndarray) -> tuple[float, floa
 
 
 def _prepared(scene):
-    """The prepared run at TIGHT; a scene with loads gets them as bodies in the hands.
-
-    Each load becomes a box of its weight's mass fixed at its hand (MuJoCo only: the
-    controller's model lacks it, and its feedforward carries it), as the validation built the
-    box before loads became wrenches: with it the wrists reach their torque limits within
-    0.06 s (with the loads as wrenches at the hands they stay below 20 %), so that the working
-    sets hold torque rows.
-    """
+    """The prepared run at TIGHT; a scene with loads gets them as boxes in the hands."""
     gains = dataclasses.replace(builtin_profile("g1").gains, qp_tolerance=TIGHT)
-    prepared = prepare_validation(scene, ValidationSettings(gains=gains))
-    if prepared.loads:
-        boxes = [AttachedMass(load.frame, -load.wrench[2] / 9.81) for load in prepared.loads]
-        qpos = prepared.world.data.qpos.copy()
-        prepared = dataclasses.replace(prepared, world=build_world(
-            scene, prepared.profile, qpos,
-            frame_of={c.name: c.link or c.name for c in scene.contacts}, attached=boxes))
-    return prepared
-
+    return boxes_in_hands(prepare_validation(scene, ValidationSettings(gains=gains)))
 
 def _interior_point_twin(controller: McbController) -> McbController:
     return controller.with_options(dataclasses.replace(controller.options,

@@ -24,6 +24,7 @@ from feasibility.contacts import PointContact
 from feasibility.contacts.friction_pyramid import PyramidSpec
 from feasibility.spatial import Transform
 from scenes.g1_samples import hand_on_wall_scene, lift_box_scene
+from tests.balance.control.box_in_hands import boxes_in_hands
 
 # Reference and reduced solutions at the same state agree to this [N, N·m]: both solvers stop at
 # a relative gap of 1e-9 on costs of ~1e5, which leaves the small-weight (Q_sup = 1e-3) part of
@@ -59,7 +60,7 @@ def _states(scene, seconds: float):
     from balance.robots import builtin_profile
 
     gains = dataclasses.replace(builtin_profile("g1").gains, qp_tolerance=CROSS_CHECK_TOLERANCE)
-    prepared = prepare_validation(scene, ValidationSettings(gains=gains))
+    prepared = boxes_in_hands(prepare_validation(scene, ValidationSettings(gains=gains)))
     trajectory = run(prepared.world, prepared.controller, duration=seconds, qpos_every=25)
     return prepared.controller, trajectory.qpos
 
