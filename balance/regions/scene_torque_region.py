@@ -21,7 +21,8 @@ from balance.dynamics.robot_model import RobotModel
 from balance.posture.scene_posture import contact_frame_name, solve_scene_posture
 from balance.regions.torque_rows import static_torque_rows
 from balance.robots import resolve_profile
-from balance.validate import DEFAULT_ROBOT, _held_load, robot_scene
+from balance.robots.profile import RobotProfile
+from balance.robots.soles import DEFAULT_ROBOT, robot_scene
 from feasibility.regions.torque_region import ConstrainedRegion, WrenchRows, constrained_region
 from feasibility.stance.stance import Stance
 from feasibility.support_polygon import SupportPolygon, compute_support_polygon
@@ -63,6 +64,31 @@ class SceneTorqueRegion:
     seconds: Mapping[str, float]
 
 
+def _held_load(loads, profile: RobotProfile, frames: set[str], notes: list[str]):
+    """Return (hand -> target point, hand -> force (3,)) of the pure-force loads, or None.
+
+    A load whose ``link`` is a hand frame is held by that hand at its point (as ``validate``
+    holds it); the first load without a ``link`` (when no contact is on a hand) is held by both
+    hands 10 cm either side of its point, half the force each (the region's convention;
+    ``validate`` applies such a load on the body nearest its point).
+    """
+    hands = profile.hand_frames
+    targets: dict[str, np.ndarray] = {}
+    forces: dict[str, np.ndarray] = {}
+    for load in loads:
+        if not np.allclose(load.wrench[3:], 0.0):
+            continue
+        point, force = np.array(load.point), np.array(load.wrench[:3])
+        if load.link in hands:
+            targets[load.link] = point
+            forces[load.link] = forces.get(load.link, np.zeros(3)) + force
+        elif load.link is None and not targets and not frames & set(hands):
+            notes.append(f"load {load.name!r} is held by both hands at {point.round(3).tolist()}")
+            targets = {hands[0]: point + [0.0, 0.1, 0.0], hands[1]: point - [0.0, 0.1, 0.0]}
+            forces = {hand: force / 2.0 for hand in hands}
+    return (targets, forces) if targets else None
+
+
 def scene_torque_region(scene: Scene, *, robot: str | None = None, limit_fraction: float = 1.0,
                         load_factor: float = 1.0,
                         tolerances: Tolerances = DEFAULT_TOLERANCES) -> SceneTorqueRegion:
@@ -102,14 +128,14 @@ def scene_torque_region(scene: Scene, *, robot: str | None = None, limit_fractio
     loads = tuple(dataclasses.replace(ld, wrench=tuple((scale * np.array(ld.wrench)).tolist()))
                   for ld in scene.loads)
     frames = [contact_frame_name(c) for c in scene.contacts]
-    held = _held_load(dataclasses.replace(scene, loads=loads), profile, set(frames), notes, 1.0)
+    held = _held_load(loads, profile, set(frames), notes)
     posture = solve_scene_posture(scene, model, com_target=com_target,
                                   hand_targets=held[0] if held else None)
     model.update(posture.q)
     posed = time.perf_counter()
     clipped = robot_scene(scene, name)
     stance = scene_to_stance(dataclasses.replace(clipped, mass=model.mass, loads=loads))
-    held_wrenches = ({hand: np.concatenate([held[1], np.zeros(3)]) for hand in held[0]}
+    held_wrenches = ({hand: np.concatenate([held[1][hand], np.zeros(3)]) for hand in held[0]}
                      if held else {})
     rows = static_torque_rows(model, stance, frames, held=held_wrenches,
                               limit_fraction=limit_fraction)

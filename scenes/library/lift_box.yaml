@@ -1,5 +1,6 @@
-# TORO scale (76.4 kg). The 12.2 kg box held in both hands is an interaction load on the robot,
-# 30 cm in front of the ankles, which moves the combined CoP of the feet 4.1 cm forward.
+# TORO scale (76.4 kg). The 12.2 kg box held in both hands is an interaction load on the robot
+# (half at each hand, 10 cm either side of its centre), 30 cm in front of the ankles, which
+# moves the combined CoP of the feet 4.1 cm forward.
 name: lift-box
 description: Lifting a 12.2 kg box with both hands, the box weight as a load on the robot.
 source: thesis 6.1.3, experiment 2 (Fig. 6.4; Henze et al. 2016b)
@@ -23,7 +24,12 @@ contacts:
     pyramid: {kind: inner, edges: 4}
     model: thesis
     fmin: 50.0
-loads:
-  - name: box
-    point: [0.3, 0.0, 1.0]
-    wrench: [0.0, 0.0, -119.682, 0.0, 0.0, 0.0]   # 12.2 kg x 9.81 m/s^2, downward
+loads:   # 12.2 kg x 9.81 m/s^2 = 119.682 N downward, half in each hand
+  - name: box_left
+    point: [0.3, 0.1, 1.0]
+    wrench: [0.0, 0.0, -59.841, 0.0, 0.0, 0.0]
+    link: left_hand
+  - name: box_right
+    point: [0.3, -0.1, 1.0]
+    wrench: [0.0, 0.0, -59.841, 0.0, 0.0, 0.0]
+    link: right_hand
