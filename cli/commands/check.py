@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-import enum
 from typing import Annotated
 
 import typer
@@ -14,12 +13,12 @@ from cli.exceptions import CliInputError
 from cli.exit_codes import exit_code_for
 from cli.json_output import emit_json, evaluation_to_json
 from cli.region_report import compute_regions, print_regions, regions_to_json
+from cli.robot_soles import Soles, robot_soles
 from cli.text_output import print_evaluation
 from feasibility.exceptions import InvalidInputError
 from feasibility.support_polygon.polygon_method import PolygonMethod
 from scenes import load_scene_reference
 from scenes.evaluation import AnalysisOptions, analyse
-from scenes.scene import Scene
 
 MethodOption = Annotated[str, typer.Option(
     "--method", metavar="slice|ray_shooting|lp",
@@ -54,41 +53,6 @@ def parse_com(text: str) -> tuple[float, float, float]:
     if len(values) != 3 or not all(abs(v) < float("inf") for v in values):
         raise CliInputError("--com", f"expected three numbers X,Y,Z in metres, got {text!r}")
     return values  # type: ignore[return-value]
-
-
-class Soles(enum.StrEnum):
-    """Which rectangles `check` evaluates on a scene that names a robot."""
-
-    SCENE = "scene"
-    ROBOT = "robot"
-
-
-def robot_soles(scene: Scene, soles: Soles) -> tuple[Scene, str | None, str | None]:
-    """Return (the scene to evaluate, "robot" | "scene" | None, a note or None).
-
-    With ``robot`` soles, each rectangle on a sole of a robot with a profile is clipped to the
-    sole (what ``validate`` simulates); with ``scene`` soles the rectangles stay as written and
-    the note says where the robot's soles differ. A scene without a robot: (scene, None, None).
-    """
-    if scene.robot is None:
-        return scene, None, None
-    from balance.exceptions import RobotModelError
-    from balance.robots.soles import robot_scene
-
-    try:
-        clipped = robot_scene(scene)
-    except RobotModelError as exc:
-        return scene, "scene", (f"evaluated the scene's rectangles, not robot {scene.robot}'s "
-                                f"soles: {exc}")
-    changed = [c.name for c, d in zip(scene.contacts, clipped.contacts, strict=True) if c != d]
-    if not changed:
-        return scene, "robot", f"the scene's rectangles lie within robot {scene.robot}'s soles"
-    names = ", ".join(changed)
-    if soles is Soles.ROBOT:
-        return clipped, "robot", f"evaluated with robot {scene.robot}'s soles: {names} clipped"
-    return scene, "scene", (f"evaluated the scene's rectangles: {names} extend beyond robot "
-                            f"{scene.robot}'s soles (validate clips them; --soles robot "
-                            "evaluates that)")
 
 
 def check(

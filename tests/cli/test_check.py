@@ -165,11 +165,13 @@ def test_other_methods_agree_with_the_slice(run_cli, method):
 
 
 def test_loads_report_capacity(run_cli):
-    """lift-box: the 12.2 kg box is carried, with a capacity factor above 1."""
+    """lift-box: the 12.2 kg box, half in each hand, is carried, each half with a capacity
+    factor above 1."""
     document = json.loads(run_cli("check", "lift-box", "--json", "--no-robustness").stdout)
-    (box,) = document["loads"]
-    assert box["name"] == "box" and box["carried"] is True
-    assert box["factor"] > 1 and math.isfinite(box["factor"])
+    assert [box["name"] for box in document["loads"]] == ["box_left", "box_right"]
+    for box in document["loads"]:
+        assert box["carried"] is True
+        assert box["factor"] > 1 and math.isfinite(box["factor"])
 
 
 def test_text_names_the_pyramid_of_each_contact(run_cli, tmp_path):
