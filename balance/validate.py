@@ -6,10 +6,12 @@ Decisions (recorded in the report's ``notes``):
   robot's by more than 5 % (the library's TORO-scale scenes, 76.4 kg), loads are scaled by
   robot mass / scene mass and the CoM height is the robot's standing height (the horizontal CoM
   is kept: static balance depends on it only, Sec. 3.6).
-* A load that is a pure force is held by both hands (when the scene has no hand contact): the
-  posture puts the hands 10 cm either side of the load point; each hand is an interaction task
-  (6.3) with feedforward -f/2 (Exp. 2), and in the simulator carries a body of half the load's
-  mass (a vertical load) or a constant force f/2 (otherwise).
+* A scene that names a robot and a mass other than the model's runs with the model's masses
+  (and the gains) scaled to it, 0.5x-2x; outside that range validation refuses (one line).
+* Every load acts at its own point on one robot body (its ``link``, else the body nearest the
+  point; :mod:`balance.sim.scene_loads`): in the simulator a constant wrench at that
+  body-fixed point, in the controller an interaction task (6.3) on a frame there with
+  feedforward -wrench (Exp. 2). A load whose ``link`` is a hand frame puts the hand there.
 * The controller's rectangle contacts are shrunk by ``sole_margin`` (5 mm) on every side. At
   the sole's edge the simulated foot stands on one or two of its contact spheres (condim 3: no
   torsional friction), so a CoP that the cQP puts on a corner leaves no yaw or tipping reserve:
@@ -23,6 +25,7 @@ import dataclasses
 import enum
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from typing import Literal
 
 import numpy as np
 
@@ -34,18 +37,33 @@ from balance.control.mcb_controller import (
     SupportTask,
 )
 from balance.control.mpc_setup import ComStep, locked_inertia_controller
+from balance.control.scene_inputs import block_interactions, support_default, support_weights
 from balance.controller_names import CONTROLLERS
 from balance.dynamics.robot_model import RobotModel
-from balance.posture.scene_posture import contact_frame_name, solve_scene_posture
+from balance.dynamics.support_rank import (
+    BlindDirections,
+    SupportRank,
+)
+from balance.posture.scene_posture import solve_scene_posture
 from balance.robots import resolve_profile
 from balance.robots.profile import RobotProfile
+from balance.robots.soles import (
+    DEFAULT_ROBOT,
+    clip_to_robot_sole,
+    contact_frame_name,
+    robot_scene,
+    sole_frame,
+)
+from balance.scene_mass import mass_scales, optimal_com_target, standing_com
+from balance.sim.base_estimation import ImuModel, table_5_1_estimator
 from balance.sim.harness import run
 from balance.sim.metrics import RunMetrics, compute_metrics
 from balance.sim.pushes import Push
+from balance.sim.scene_loads import AppliedLoad, load_frame_targets, place_loads
 from balance.sim.trajectory import Trajectory
-from balance.sim.world_builder import AttachedMass, SoftGround, World, build_world
+from balance.sim.world_builder import SoftGround, World, build_world
+from balance.stance_analysis import stance_analysis
 from feasibility.exceptions import InvalidInputError
-from scenes.contacts import RectangleSceneContact
 from scenes.scene import Scene
 
 __all__ = ["Outcome", "PreparedRun", "ValidationReport", "ValidationSettings",
@@ -53,8 +71,6 @@ __all__ = ["Outcome", "PreparedRun", "ValidationReport", "ValidationSettings",
 
 MAX_DURATION = 3600.0
 """Longest validation [s] of simulated time (an hour; the default is 5 s)."""
-
-DEFAULT_ROBOT = "g1"
 
 
 class Outcome(enum.Enum):
@@ -99,6 +115,13 @@ class ValidationSettings:
         schedule: schedule(t, controller) before each step (moving set points).
         sole_margin: the controller's rectangle contacts are shrunk by this [m] on each side
             (CoP kept off the sole's edge; see the module docstring).
+        delta_c_limit: the balancing task counts as sacrificed (Assumption 6.1 violated) when
+            |delta_c| (6.10) exceeds this fraction of the weight m|g| [N] in force, or of
+            m|g| x 0.1 m [N·m] in torque, at any step after settling and before a fall.
+        state: the base state the controller reads: "true" (the simulator's) or "estimated"
+            (thesis 5.2: contact kinematics and an IMU, :mod:`balance.sim.base_estimation`).
+        alpha_imu: with "estimated", the trust in the IMU's tilt and rate (Table 5.1: 1).
+        imu: with "estimated", the simulated IMU's noise and yaw drift.
         controller: "mcb" (6.1), "li-mpc" (8.2, the locked-inertia cQP-MPC),
             "li-mpc-reduced" (8.2.2, later steps' resultant in P(A, b)) or "lipm-mpc" (8.1, the
             LIPM MPC with a momentum observer on position-actuated legs); docs/controllers.md.
@@ -118,6 +141,10 @@ class ValidationSettings:
     fall_distance: float = 0.25
     timestep: float = 0.001
     sole_margin: float = 0.005
+    delta_c_limit: float = 0.02
+    state: Literal["true", "estimated"] = "true"
+    alpha_imu: float = 1.0
+    imu: ImuModel = ImuModel()
     schedule: Callable[[float, McbController], None] | None = field(default=None, compare=False)
     controller: str = "mcb"
     com_step: ComStep | None = None
@@ -133,6 +160,12 @@ class ValidationSettings:
             raise InvalidInputError(f"timestep must be in (0, 0.01] s, got {self.timestep}")
         if not 0.0 <= self.sole_margin < 0.05:
             raise InvalidInputError(f"sole_margin must be in [0, 0.05) m, got {self.sole_margin}")
+        if self.state not in ("true", "estimated"):
+            raise InvalidInputError(f"state must be 'true' or 'estimated', got {self.state!r}")
+        if not 0.0 <= self.alpha_imu <= 1.0:
+            raise InvalidInputError(f"alpha_imu must be in [0, 1], got {self.alpha_imu}")
+        if not self.delta_c_limit > 0.0:
+            raise InvalidInputError(f"delta_c_limit must be > 0, got {self.delta_c_limit}")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -142,8 +175,9 @@ class PreparedRun:
     Attributes:
         scene, profile, robot, world, controller: what runs.
         posture_residuals: task -> residual of the initial posture.
-        notes: decisions taken for this scene (scaling, held loads).
-        load_pushes: constant forces standing for held loads that are not a carried mass.
+        notes: decisions taken for this scene (scaling, soles, the CoM set point).
+        loads: every scene load as simulated (body, point, wrench).
+        mass_simulated: the robot's mass in the simulation [kg].
         contacts: the feasibility contacts the controller constrains (clipped, sole margin
             applied): the reduced MPC's P(A, b).
     """
@@ -155,7 +189,8 @@ class PreparedRun:
     controller: McbController
     posture_residuals: Mapping[str, float]
     notes: tuple[str, ...]
-    load_pushes: tuple[Push, ...] = ()
+    loads: tuple[AppliedLoad, ...] = ()
+    mass_simulated: float = 0.0
     contacts: tuple = ()
 
 
@@ -169,9 +204,17 @@ class ValidationReport:
         metrics: the :class:`RunMetrics`.
         fmin: contact name -> its scene fmin [N].
         posture_residuals: task -> residual of the initial posture.
-        notes: decisions taken for this scene (scaling, held loads).
+        notes: decisions taken for this scene (scaling, where each load acts).
         trajectory: the recorded run.
-        model: the MuJoCo model that ran it (robot, surfaces, held loads), for rendering.
+        model: the MuJoCo model that ran it (robot, surfaces), for rendering.
+        loads_applied: every scene load as simulated (body, point, wrench).
+        mass_simulated: the robot's mass in the simulation [kg].
+        balance_sacrificed: |delta_c| exceeded ``ValidationSettings.delta_c_limit``.
+        support_rank: rank of J_sup and J'_sup at the posture (7.31).
+        blind_directions: per body in contact with nothing, the force directions routed into
+            the supports unseen by the controller (7.32); bodies with none are left out.
+        base_orientation_error_max: with an estimated base state, the largest angle [rad]
+            between the estimated and the true base orientation; None otherwise.
     """
 
     scene: str
@@ -183,6 +226,12 @@ class ValidationReport:
     notes: tuple[str, ...]
     trajectory: Trajectory = field(repr=False, compare=False)
     model: object | None = field(default=None, repr=False, compare=False)
+    loads_applied: tuple[AppliedLoad, ...] = field(default=(), compare=False)
+    mass_simulated: float = 0.0
+    balance_sacrificed: bool = False
+    support_rank: SupportRank | None = None
+    blind_directions: tuple[BlindDirections, ...] = field(default=(), compare=False)
+    base_orientation_error_max: float | None = None
 
     @property
     def passed(self) -> bool:
@@ -203,28 +252,24 @@ class ValidationReport:
             "controller_step_ms": dict(m.controller_step_ms),
             "breakdown_ms": dict(m.breakdown_ms), "duration": self.trajectory.duration,
             "posture_residuals": dict(self.posture_residuals), "notes": list(self.notes),
+            "loads_applied": [load.to_dict() for load in self.loads_applied],
+            "mass_simulated": self.mass_simulated, "fall_time": m.fall_time,
+            "delta_c_max": m.delta_c_max, "storage_increase_max": m.storage_increase_max,
+            "balance_sacrificed": self.balance_sacrificed,
+            "support_rank": None if self.support_rank is None else self.support_rank.to_dict(),
+            "blind_directions": [b.to_dict() for b in self.blind_directions],
+            "base_orientation_error_max": self.base_orientation_error_max,
         }
-
-
-def _held_load(scene: Scene, profile: RobotProfile, frames: set[str], notes: list[str],
-               scale: float):
-    """Return (hand targets, per-hand load force (3,)) of the first pure-force load, or None."""
-    hands = profile.hand_frames
-    for load in scene.loads:
-        force = scale * np.array(load.wrench[:3])
-        if np.allclose(load.wrench[3:], 0.0) and not frames & set(hands):
-            point = np.array(load.point)
-            targets = {hands[0]: point + [0.0, 0.1, 0.0], hands[1]: point - [0.0, 0.1, 0.0]}
-            notes.append(f"load {load.name!r} is held by both hands at {point.round(3).tolist()}")
-            return targets, force / 2.0
-    return None
 
 
 def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRun:
     """Solve the posture, build the world and the controller of `scene`.
 
+    Every load becomes a wrench at its point on a robot body (:mod:`balance.sim.scene_loads`)
+    and an interaction task on a frame there with feedforward -wrench (Exp. 2's form, 6.3).
+
     Raises:
-        RobotModelError, PostureUnreachable, SimulationError: with a one-line reason.
+        RobotModelError, PostureUnreachable, SimulationError, InvalidInputError: one line.
     """
     notes: list[str] = []
     robot_name = settings.robot or scene.robot or DEFAULT_ROBOT
@@ -232,52 +277,52 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         notes.append(f"the scene names no robot; using {DEFAULT_ROBOT}")
     profile = resolve_profile(robot_name)
     robot = RobotModel(profile)
-    scale = 1.0
+    load_scale, mass_scale = mass_scales(scene, robot, notes,
+                                          explicit_robot=scene.robot is not None)
+    if mass_scale != 1.0:
+        robot.scale_mass(mass_scale)
     com_target = None if settings.com_target is None else np.array(settings.com_target, float)
-    if (scene.robot is None and not scene.mass_from_robot
-            and abs(scene.mass - robot.mass) > 0.05 * robot.mass):
-        scale = robot.mass / scene.mass
-        notes.append(f"scene mass {scene.mass:g} kg scaled to the robot's {robot.mass:.1f} kg "
-                     "(loads scaled, CoM height from the standing posture)")
-        if com_target is None and scene.com is not None:
-            robot.update(robot.configuration(base_position=[0, 0, profile.base_height],
-                                             base_quat_wxyz=[1, 0, 0, 0],
-                                             joints=profile.standing_vector(robot.joint_names)))
-            height = float(robot.com()[2]) + float(np.mean([c.position[2]
-                                                             for c in scene.contacts]))
-            com_target = np.array([scene.com[0], scene.com[1], height])
+    if load_scale != 1.0 and com_target is None and scene.com is not None:
+        com_target = standing_com(scene, robot, scene.com)
+    if com_target is None and scene.com is None:
+        com_target = optimal_com_target(scene, robot, notes)
     frame_of = {c.name: contact_frame_name(c) for c in scene.contacts}
-    held = _held_load(scene, profile, set(frame_of.values()), notes, scale)
+    targets = load_frame_targets(scene.loads, profile, set(frame_of.values()))
     posture = solve_scene_posture(scene, robot, com_target=com_target,
-                                  hand_targets=held[0] if held else None)
+                                  hand_targets=targets or None)
     gravity = float(np.linalg.norm(scene.gravity))
-    attached, interactions, pushes = [], [], []
     robot.update(posture.q)
-    if held:
-        for hand in held[0]:
-            force = held[1]
-            if np.allclose(force[:2], 0.0) and force[2] < 0.0:
-                attached.append(AttachedMass(hand, -force[2] / gravity))
-            else:
-                pushes.append(Push(profile.frame(hand).body, start=0.0, duration=1e9,
-                                   force=force))
-            interactions.append(InteractionTask(hand, hand, robot.frame_transform(hand),
-                                                np.concatenate([-force, np.zeros(3)])))
     soft = {name: settings.soft_ground for name in settings.soft_contacts}
     unknown = set(soft) - set(frame_of)
     if unknown:
         raise InvalidInputError(f"soft contacts {sorted(unknown)} are not contacts of the scene")
     world = build_world(scene, profile, posture.qpos, frame_of=frame_of, soft=soft,
-                        attached=attached, timestep=settings.timestep)
+                        timestep=settings.timestep, mass_scale=mass_scale)
+    loads = place_loads(scene.loads, profile, world.model, world.data,
+                        frame_origin=robot.frame_position, scale=load_scale,
+                        root_body=profile.base_body, file=scene.file)
+    for load in loads:
+        if load.frame not in {f.name for f in profile.contact_frames}:
+            robot.add_frame(load.frame, load.body, load.local_point)
+    robot.update(posture.q)
+    interactions = [InteractionTask(load.name, load.frame, robot.frame_transform(load.frame),
+                                    -load.wrench) for load in loads]
     effective = [_effective_contact(c, profile, notes, settings.sole_margin)
                  for c in scene.contacts]
     supports = [SupportTask.from_contact(contact, frame_of[c.name])
                 for contact, c in zip(effective, scene.contacts, strict=True)]
-    gains = settings.gains or profile.gains
-    controller = McbController(robot, supports=supports, interactions=interactions,
-                               com_target=robot.com(), base_rotation_target=robot.base_rotation(),
-                               joint_targets=posture.q[7:],
-                               options=McbOptions(gains=gains, gravity=gravity))
+    gains = settings.gains or (profile.gains if mass_scale == 1.0
+                               else profile.gains.scaled(mass_ratio=mass_scale))
+    block = scene.controller
+    if block is not None:
+        gains = dataclasses.replace(gains, **block.gain_overrides)
+        interactions += block_interactions(block, robot, profile)
+    controller = McbController(
+        robot, supports=supports, interactions=interactions, com_target=robot.com(),
+        base_rotation_target=robot.base_rotation(), joint_targets=posture.q[7:],
+        options=McbOptions(gains=gains, gravity=gravity),
+        support_weights=support_weights(scene, gains),
+        support_default=support_default(scene, robot, frame_of, gravity))
     if settings.controller in ("li-mpc", "li-mpc-reduced"):
         preview = (settings.com_step.preview(controller.com_target)
                    if settings.com_step is not None else None)
@@ -289,7 +334,8 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos")
     prepared = PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
                            controller=controller, posture_residuals=posture.residuals,
-                           notes=tuple(notes), load_pushes=tuple(pushes),
+                           notes=tuple(notes), loads=tuple(loads),
+                           mass_simulated=simulated_mass(world, profile),
                            contacts=tuple(effective))
     if settings.controller == "lipm-mpc":
         from balance.control.lipm_validation import lipm_validation_controller
@@ -299,41 +345,10 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     return prepared
 
 
-def _sole_frame(contact, profile: RobotProfile):
-    """The robot's rectangle frame under a rectangle scene contact, or None."""
-    frame = profile.frame(contact_frame_name(contact))
-    if (not isinstance(contact, RectangleSceneContact) or frame.kind != "rectangle"
-            or frame.extent_x is None):
-        return None
-    return frame
-
-
-def clip_to_robot_sole(contact, profile: RobotProfile):
-    """Return the scene contact intersected with the robot sole it is on.
-
-    Only a rectangle on a rectangle frame changes; other contacts are returned as they are.
-    The real foot cannot push beyond its collision geometry, so this is the contact the robot
-    makes; the support polygon of these contacts is the one simulation can be held to.
-    """
-    frame = _sole_frame(contact, profile)
-    if frame is None:
-        return contact
-    (x0, x1), (y0, y1) = contact.rectangle_extent
-    ex = (max(x0, frame.extent_x[0]), min(x1, frame.extent_x[1]))
-    ey = (max(y0, frame.extent_y[0]), min(y1, frame.extent_y[1]))
-    if (ex, ey) == ((x0, x1), (y0, y1)):
-        return contact
-    return contact.with_extent(ex, ey)
-
-
-def robot_scene(scene: Scene, robot: str | None = None) -> Scene:
-    """Return `scene` with every sole rectangle clipped to the robot's (:func:`clip_to_robot_sole`).
-
-    `robot` is a robot name or profile file (default: the scene's, else g1).
-    """
-    profile = resolve_profile(robot or scene.robot or DEFAULT_ROBOT)
-    return dataclasses.replace(scene, contacts=tuple(clip_to_robot_sole(c, profile)
-                                                     for c in scene.contacts))
+def simulated_mass(world: World, profile: RobotProfile) -> float:
+    """Return the robot's total mass [kg] in the MuJoCo world (its base body's subtree)."""
+    model = world.model
+    return float(model.body_subtreemass[model.body(profile.base_body).id])
 
 
 def _effective_contact(contact, profile: RobotProfile, notes: list[str], margin: float = 0.0):
@@ -342,7 +357,7 @@ def _effective_contact(contact, profile: RobotProfile, notes: list[str], margin:
     A rectangle is clipped to the robot sole it is on (:func:`clip_to_robot_sole`), then shrunk
     by `margin` [m] on each side where it stays wider than 2 `margin`.
     """
-    if _sole_frame(contact, profile) is None:
+    if sole_frame(contact, profile) is None:
         return contact.to_contact()
     clipped = clip_to_robot_sole(contact, profile)
     ex, ey = clipped.rectangle_extent
@@ -356,12 +371,37 @@ def _effective_contact(contact, profile: RobotProfile, notes: list[str], margin:
     return clipped.to_contact()
 
 
-def _outcome(metrics: RunMetrics, trajectory: Trajectory, settings: ValidationSettings,
-             notes: list[str]) -> Outcome:
-    error = np.linalg.norm(trajectory.com - trajectory.com_target, axis=1)
+def balance_sacrificed(metrics: RunMetrics, weight: float, settings: ValidationSettings
+                       ) -> bool:
+    """Whether |delta_c| exceeded ``settings.delta_c_limit`` (of `weight` m|g| [N])."""
+    delta = metrics.delta_c_max
+    limit = settings.delta_c_limit * weight
+    return delta is not None and (delta["force"] > limit or delta["torque"] > 0.1 * limit)
+
+
+def _assumption_notes(metrics: RunMetrics, weight: float, settings: ValidationSettings,
+                      notes: list[str]) -> bool:
+    """Add the notes on Assumption 6.1 and QP failures; return whether balance was sacrificed."""
+    sacrificed = balance_sacrificed(metrics, weight, settings)
+    if sacrificed:
+        delta = metrics.delta_c_max
+        notes.append(f"the balancing task was sacrificed (Assumption 6.1): |delta_c| reached "
+                     f"{delta['force']:.1f} N, {delta['torque']:.1f} N·m (limit "
+                     f"{settings.delta_c_limit * weight:.1f} N, "
+                     f"{0.1 * settings.delta_c_limit * weight:.2f} N·m): the supports could not "
+                     "produce the wrench the CoM compliance asked for")
+    if metrics.qp_failures:
+        notes.append(f"the wrench-distribution QP failed at {metrics.qp_failures} steps, first at "
+                     f"t = {metrics.first_qp_failure:.3f} s (the last solution was held)")
+    if metrics.fall_time is not None:
+        notes.append(f"the robot fell at t = {metrics.fall_time:.3f} s; force minima and slip "
+                     "are read up to then")
+    return sacrificed
+
+
+def _outcome(metrics: RunMetrics, settings: ValidationSettings, notes: list[str]) -> Outcome:
     if metrics.fell:
-        fall_time = float(trajectory.time[np.argmax(error > settings.fall_distance)])
-        if metrics.first_qp_failure is not None and metrics.first_qp_failure <= fall_time:
+        if metrics.first_qp_failure is not None and metrics.first_qp_failure <= metrics.fall_time:
             return Outcome.QP_INFEASIBLE
         return Outcome.FELL
     if metrics.qp_failures:
@@ -385,8 +425,21 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
         RobotModelError, PostureUnreachable, SimulationError, InvalidInputError.
     """
     settings = settings or ValidationSettings()
+    for push in settings.pushes:
+        if push.start >= settings.duration:
+            raise InvalidInputError(f"push on {push.body!r} starts at {push.start:g} s, after the "
+                                    f"end of the {settings.duration:g} s run")
     prepared = prepare_validation(scene, settings)
-    pushes = (*settings.pushes, *prepared.load_pushes)
+    mcb = isinstance(prepared.controller, McbController)  # the MPCs have their own models
+    rank, blind = stance_analysis(prepared.robot, prepared.controller, prepared.profile) \
+        if mcb else (None, [])
+    if settings.state == "estimated" and not mcb:
+        raise InvalidInputError(f"--state estimated needs the mcb controller, not "
+                                f"{settings.controller!r}")
+    estimator = None if settings.state == "true" else table_5_1_estimator(
+        prepared.robot, prepared.scene, prepared.controller.supports, prepared.world.data.qpos,
+        alpha_imu=settings.alpha_imu, imu=settings.imu)
+    pushes = settings.pushes
     for push in pushes:
         if push.body not in {prepared.world.model.body(i).name
                              for i in range(prepared.world.model.nbody)}:
@@ -395,17 +448,31 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     if settings.com_step is not None and settings.controller in ("mcb", "lipm-mpc"):
         schedule = _step_schedule(settings.com_step, prepared.controller, schedule)
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
-                     pushes=pushes, schedule=schedule)
+                     pushes=pushes, schedule=schedule, loads=prepared.loads,
+                     estimator=estimator)
     metrics = compute_metrics(trajectory, settle=settings.settle,
-                              fall_distance=settings.fall_distance)
+                              fall_distance=settings.fall_distance,
+                              surface_supports=[c.has_area for c in scene.contacts],
+                              frictionless=[c.friction == 0.0 for c in scene.contacts])
     notes = list(prepared.notes)
-    outcome = _outcome(metrics, trajectory, settings, notes)
+    if rank is not None and not rank.full:
+        notes.append(f"the support Jacobian has rank {rank.rank} of {rank.rows} rows (7.31; "
+                     f"redundant: {', '.join('-'.join(p) for p in rank.redundant) or 'none'}): "
+                     "the commanded and the simulated contact wrenches can differ at rest")
+    weight = prepared.robot.mass * float(np.linalg.norm(scene.gravity))
+    sacrificed = _assumption_notes(metrics, weight, settings, notes)
+    outcome = _outcome(metrics, settings, notes)
     fmin = {c.name: c.fmin for c in scene.contacts}
     return ValidationReport(scene=scene.name, robot=prepared.profile.name, outcome=outcome,
                             metrics=metrics, fmin=fmin,
                             posture_residuals=dict(prepared.posture_residuals),
                             notes=tuple(notes), trajectory=trajectory,
-                            model=prepared.world.model)
+                            model=prepared.world.model, loads_applied=prepared.loads,
+                            mass_simulated=prepared.mass_simulated,
+                            balance_sacrificed=sacrificed, support_rank=rank,
+                            blind_directions=tuple(b for b in blind if b.directions.size),
+                            base_orientation_error_max=None if estimator is None
+                            else estimator.orientation_error_max)
 
 
 def _step_schedule(step: ComStep, controller: McbController,

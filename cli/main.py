@@ -42,6 +42,18 @@ def _usage_error(exc: TyperException) -> typer.Exit:
     return typer.Exit(getattr(exc, "exit_code", int(ExitCode.BAD_INPUT)))
 
 
+def _exit_code_of(exc: StancelabError) -> ExitCode:
+    """UNREACHABLE for a posture the robot cannot take (valid input), BAD_INPUT otherwise.
+
+    ``balance`` is imported only by the commands that simulate, so an error raised before it
+    was imported cannot be balance's ``PostureUnreachable``.
+    """
+    balance_exceptions = sys.modules.get("balance.exceptions")
+    if balance_exceptions is not None and isinstance(exc, balance_exceptions.PostureUnreachable):
+        return ExitCode.UNREACHABLE
+    return ExitCode.BAD_INPUT
+
+
 class _StancelabGroup(TyperGroup):
     """Command group that turns our exceptions into exit codes (the single handler)."""
 
@@ -63,7 +75,7 @@ class _StancelabGroup(TyperGroup):
             raise _usage_error(exc) from None
         except StancelabError as exc:
             _print_error(str(exc))
-            raise typer.Exit(int(ExitCode.BAD_INPUT)) from None
+            raise typer.Exit(int(_exit_code_of(exc))) from None
         except KeyboardInterrupt as exc:  # Ctrl-C; Interrupted says what was kept
             _print_error(str(exc) or "interrupted")
             raise typer.Exit(int(ExitCode.INTERRUPTED)) from None

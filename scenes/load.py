@@ -18,6 +18,7 @@ from pydantic import ValidationError
 
 from feasibility.exceptions import InvalidInputError
 from scenes.contacts import contact_from_entry
+from scenes.controller_block import controller_from_model
 from scenes.exceptions import SceneError
 from scenes.input_limits import (
     MAX_DEPTH,
@@ -257,12 +258,14 @@ def scene_from_data(
         mass_from_robot=mass_from_robot,
         com=_tuple(model.com),
         gravity=_tuple(model.gravity) or DEFAULT_GRAVITY,
-        loads=tuple(SceneLoad(name=ld.name, point=_tuple(ld.point), wrench=_tuple(ld.wrench))
+        loads=tuple(SceneLoad(name=ld.name, point=_tuple(ld.point), wrench=_tuple(ld.wrench),
+                              link=ld.link)
                     for ld in model.loads),
         robot=model.robot,
         description=model.description,
         source=model.source,
         expect=model.expect,
+        controller=None if model.controller is None else controller_from_model(model.controller),
         file=file,
     )
     if build_stance:

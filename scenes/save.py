@@ -17,6 +17,7 @@ from typing import Any
 import yaml
 
 from scenes.contacts import SceneContact
+from scenes.controller_block import controller_data
 from scenes.exceptions import SceneError
 from scenes.scene import DEFAULT_GRAVITY, Scene
 
@@ -66,9 +67,12 @@ def scene_to_data(scene: Scene) -> dict[str, Any]:
     if scene.expect is not None:
         data["expect"] = scene.expect
     data["contacts"] = [_contact_data(c) for c in scene.contacts]
+    if scene.controller is not None:
+        data["controller"] = controller_data(scene.controller)
     if scene.loads:
         data["loads"] = [
-            {"name": ld.name, "point": list(ld.point), "wrench": list(ld.wrench)}
+            {"name": ld.name, "point": list(ld.point), "wrench": list(ld.wrench),
+             **({"link": ld.link} if ld.link is not None else {})}
             for ld in scene.loads
         ]
     return data

@@ -19,6 +19,7 @@ import numpy as np
 import numpy.typing as npt
 
 from scenes.contacts import SceneContact
+from scenes.controller_block import SceneController
 
 if TYPE_CHECKING:
     from feasibility.stance.stance import Stance
@@ -39,11 +40,14 @@ class SceneLoad:
         name: unique name within the scene.
         point: application point [m], world frame.
         wrench: (f [N], tau [N·m]) on the robot about `point`, world axes.
+        link: the robot frame or body it acts on in simulation, or None (the body nearest
+            `point`).
     """
 
     name: str
     point: Vec3
     wrench: tuple[float, float, float, float, float, float]
+    link: str | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -62,6 +66,7 @@ class Scene:
         description: one-line description, or None.
         source: provenance (thesis section, paper), or None.
         expect: the verdict the author expects at `com` ("feasible"/"infeasible"), or None.
+        controller: the ``controller:`` block (validation's MCB inputs), or None.
         file: where the scene was read from (for messages; not part of equality).
 
     Raises:
@@ -79,6 +84,7 @@ class Scene:
     description: str | None = None
     source: str | None = None
     expect: Literal["feasible", "infeasible"] | None = None
+    controller: SceneController | None = None
     file: str = field(default="<scene>", compare=False)
 
     def __post_init__(self) -> None:

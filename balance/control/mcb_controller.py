@@ -4,7 +4,8 @@ One :meth:`McbController.step`:
 1. kinematics and M(q) at (q, v), one Pinocchio pass (MuJoCo state converted in
    :mod:`balance.conventions`), into a preallocated :class:`ComJacobianWorkspace`;
 2. CoM/base compliance F_c^cpl (6.1) and interaction compliances F_int^cpl (6.3)-(6.5);
-3. the cQP (6.9)-(6.14) on Clarabel, built once and updated. By default in its reduced form
+3. the cQP (6.9)-(6.14) on Clarabel, built once and updated, each support's rows in its
+   surface's axes fixed when the contact is made (Assumption 3.2). By default in its reduced form
    (:class:`ReducedWrenchQp`: support equalities substituted, wrenches in contact axes) with
    screened torque rows (:class:`TorqueScreenedSolver`), which gives the full cQP's solution
    (Clarabel sees its cost times 1 / min(Q): the same minimiser, resolved in fewer
@@ -113,6 +114,10 @@ class SupportTask:
         a_eq_local: equality rows (e, 6), same axes (a frictionless point contact's); may be
             empty.
         b_eq: (e,).
+        surface_rotation: R_S (3, 3), the surface's contact axes to world (z the normal into
+            the robot), fixed when the contact is made (Assumption 3.2, thesis 3.4.3): the rows
+            act on the wrench in these axes, whatever the link's rotation. None: the link's
+            rotation at the controller's first step.
     """
 
     name: str
@@ -121,14 +126,19 @@ class SupportTask:
     b: np.ndarray
     a_eq_local: np.ndarray = field(default_factory=lambda: np.zeros((0, 6)))
     b_eq: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    surface_rotation: np.ndarray | None = None
 
     @classmethod
     def from_contact(cls, contact: Contact, frame: str) -> SupportTask:
-        """Build from a feasibility contact (its face matrix, (3.42) / (3.44) / polygon)."""
+        """Build from a feasibility contact (its face matrix, (3.42) / (3.44) / polygon).
+
+        The rows are held in the contact's own axes (its surface), not the link's.
+        """
         face = contact.face_matrix()
         return cls(contact.name, frame, np.asarray(face.A, float), np.asarray(face.b, float),
                    np.asarray(face.A_eq, float).reshape(-1, 6),
-                   np.asarray(face.b_eq, float).reshape(-1))
+                   np.asarray(face.b_eq, float).reshape(-1),
+                   np.array(contact.transform_contact_to_world.rotation, dtype=float))
 
     def stacked_rows(self) -> tuple[np.ndarray, np.ndarray]:
         """Return (A, b) with the equalities as +- inequality pairs (the reference cQP's rows)."""
@@ -150,12 +160,16 @@ class InteractionTask:
         transform_target_to_world: set point pose.
         feedforward: wrench (6,) [N, N·m] the robot exerts on the environment, world axes, about
             the frame (e.g. +z to hold a box, Exp. 2's 62 N).
+        stiffness: diagonal (6,) [N/m, N·m/rad] of this task's compliance (default: the gains'
+            ``int_stiffness``); damping: its (6,) [N·s/m, N·m·s/rad] (default ``int_damping``).
     """
 
     name: str
     frame: str
     transform_target_to_world: Transform
     feedforward: np.ndarray = field(default_factory=lambda: np.zeros(6))
+    stiffness: np.ndarray | None = None
+    damping: np.ndarray | None = None
 
 
 @dataclass(slots=True)  # built at 1 kHz: a frozen dataclass costs ~3 us to build, this ~1
@@ -186,6 +200,13 @@ class McbStep:
     time_total: float
 
 
+def _interaction_compliance(task: InteractionTask, gains: McbGains) -> CartesianCompliance:
+    """The compliance (6.3) of `task`: its own diagonal gains, else the gains' int_*."""
+    stiffness = np.asarray(gains.int_stiffness if task.stiffness is None else task.stiffness)
+    damping = np.asarray(gains.int_damping if task.damping is None else task.damping)
+    return CartesianCompliance(np.diag(stiffness[:3]), np.diag(stiffness[3:]), np.diag(damping))
+
+
 class McbController:
     """MCB for fixed supports and interaction tasks (regulation: v_d = 0).
 
@@ -197,12 +218,18 @@ class McbController:
         base_rotation_target: R_c,d = R_b,d (3, 3).
         joint_targets: q_d (n,) [rad] of the null-space posture controller.
         options: gains, gravity and the solver choices (:class:`McbOptions`).
+        support_weights: per support, the diagonal (6,) of its Q_sup block (world axes);
+            default ``gains.q_sup`` for every support.
+        support_default: F_sup^def (psi_sup, 6) [N, N·m], world axes about each support frame
+            (6.11); default zero.
     """
 
     def __init__(self, robot: RobotModel, *, supports: Sequence[SupportTask],
                  interactions: Sequence[InteractionTask] = (), com_target: npt.ArrayLike,
                  base_rotation_target: npt.ArrayLike, joint_targets: npt.ArrayLike,
-                 options: McbOptions) -> None:
+                 options: McbOptions,
+                 support_weights: Sequence[npt.ArrayLike] | None = None,
+                 support_default: npt.ArrayLike | None = None) -> None:
         self.options = options
         gains, gravity = options.gains, options.gravity
         self.robot = robot
@@ -215,12 +242,10 @@ class McbController:
         com_compliance = CartesianCompliance(
             np.diag(gains.com_stiffness), np.diag(gains.base_rot_stiffness),
             np.diag(gains.com_damping + gains.base_rot_damping))
-        int_compliance = CartesianCompliance(
-            np.diag(gains.int_stiffness[:3]), np.diag(gains.int_stiffness[3:]),
-            np.diag(gains.int_damping))
+        int_compliances = [_interaction_compliance(task, gains) for task in self.interactions]
         n_sup, n_int = len(self.supports), len(self.interactions)
         # row 0: the CoM/base compliance (6.1); rows 1..: the interaction compliances (6.3)
-        self._compliances = StackedCompliances([com_compliance] + [int_compliance] * n_int)
+        self._compliances = StackedCompliances([com_compliance, *int_compliances])
         self._c_positions = np.zeros((1 + n_int, 3))
         self._c_rotations = np.zeros((1 + n_int, 3, 3))
         self._c_twists = np.zeros((1 + n_int, 6))
@@ -232,7 +257,12 @@ class McbController:
         self.base_rotation_target = base_rotation_target
         self._feedforward = np.zeros((n_int, 6))
         self._refresh_interaction_targets()
-        self._q_sup = np.tile(gains.q_sup, n_sup)
+        self._q_sup = (np.tile(gains.q_sup, n_sup) if support_weights is None else
+                       np.concatenate([np.asarray(w, float) for w in support_weights]))
+        if self._q_sup.shape != (6 * n_sup,) or np.any(self._q_sup <= 0.0):
+            raise ValueError("support_weights: one positive 6-vector per support")
+        self._support_default = (None if support_default is None else
+                                 np.asarray(support_default, float).reshape(6 * n_sup).copy())
         self._q_int = np.tile(gains.q_int, n_int)
         self._tau_max = gains.torque_limit_fraction * robot.torque_limits
         self._kinematics = ComJacobianWorkspace(robot, self.frames)
@@ -248,6 +278,16 @@ class McbController:
         self._v = np.zeros(robot.model.nv)
         self._null_space = NullSpaceTorque(6 * (n_sup + n_int), robot.n_joints)
         self._neg_torque_limits = -robot.torque_limits
+        # R_S of every support, fixed; supports without one take the link's at the first step
+        self._surface_rotations = np.stack([np.eye(3) if s.surface_rotation is None
+                                            else s.surface_rotation for s in self.supports])
+        self._surfaces_pending = [k for k, s in enumerate(self.supports)
+                                  if s.surface_rotation is None]
+
+    @property
+    def surface_rotations(self) -> np.ndarray:
+        """R_S (psi_sup, 3, 3): each support's fixed contact axes to world (a copy)."""
+        return self._surface_rotations.copy()
 
     def with_options(self, options: McbOptions) -> McbController:
         """A new controller for the same robot, tasks and current set points, with `options`."""
@@ -278,6 +318,23 @@ class McbController:
     def kinematics(self) -> ComJacobianWorkspace:
         """The frames' poses, Jacobians and the CoM at the last :meth:`step`'s state."""
         return self._kinematics
+
+    def storage_terms(self) -> tuple[float, float, float]:
+        """Return the passivity terms (6.23), (6.27) at the last :meth:`step`'s state.
+
+        (1/2 nu^T M nu [J], the kinetic part of V (the same in base or CoM coordinates);
+        v_c^T D_c v_c + v_int^T D_int v_int [W], the compliances' dissipation (v_d = 0);
+        v_sup^T F_sup [W], the power of the commanded support wrenches at the supports' twists).
+        The potential part V_c^K + V_int^K is :attr:`McbStep.energy`. Not part of the step
+        (the harness calls it to watch Assumption 6.1).
+        """
+        v, kin, n_sup = self._v, self._kinematics, len(self.supports)
+        kinetic = 0.5 * float(v @ self.robot.mass_matrix_view() @ v)
+        twists = self._c_twists
+        dissipation = float(np.einsum("ki,kij,kj->", twists, self._compliances.damping, twists))
+        support_twists = kin.frame_jacobians[:n_sup] @ v
+        support_power = float(np.vdot(support_twists, self._last[:6 * n_sup]))
+        return kinetic, dissipation, support_power
 
     def set_com_target(self, com_target: npt.ArrayLike) -> None:
         """Move the CoM set point x_c,d [m], world frame."""
@@ -319,6 +376,10 @@ class McbController:
         robot.update_dynamics(q, v)
         kin.update()
         n_sup = len(self.supports)
+        if self._surfaces_pending:  # the contact is made now: its axes stay these
+            for k in self._surfaces_pending:
+                self._surface_rotations[k] = kin.rotations[k]
+            self._surfaces_pending = []
         positions, rotations, twists = self._c_positions, self._c_rotations, self._c_twists
         positions[0] = kin.com
         rotations[0] = kin.base_rotation
@@ -360,7 +421,8 @@ class McbController:
         """Solve the reduced cQP; return (solution, F (6 psi,) world axes)."""
         kin, rq = self._kinematics, self._reduced
         rq.update(wrench_map=kin.wrench_map, joint_jacobian=kin.joint,
-                  support_rotations=kin.rotations, com_wrench=w, interaction_wrench=self._f_int)
+                  support_rotations=self._surface_rotations, com_wrench=w,
+                  interaction_wrench=self._f_int, support_default=self._support_default)
         if not isinstance(self._solver, TorqueScreenedSolver):
             self._solver = self._screened_solver()
         solution = self._solver.solve()
@@ -403,13 +465,15 @@ class McbController:
         rows = []
         for k, (support, (a_local, b)) in enumerate(zip(self.supports, self._stacked_rows,
                                                         strict=True)):
-            r_t = kin.rotations[k].T
+            r_t = self._surface_rotations[k].T
             rows.append((support.name, np.hstack([a_local[:, :3] @ r_t, a_local[:, 3:] @ r_t]),
                          b))
         n_sup = len(self.supports)
         qp = build_wrench_qp(
             adjoint=kin.adjoint(), joint_jacobian=kin.joint, contact_rows=rows, com_wrench=w,
-            interaction_wrench=self._f_int.copy(), support_default=np.zeros(6 * n_sup),
+            interaction_wrench=self._f_int.copy(),
+            support_default=(np.zeros(6 * n_sup) if self._support_default is None
+                             else self._support_default),
             q_com=self.gains.q_com, q_sup=self._q_sup, q_int=self._q_int,
             torque_limits=self._tau_max)
         if self._solver is None or isinstance(self._solver, TorqueScreenedSolver):

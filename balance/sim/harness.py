@@ -12,10 +12,12 @@ import numpy as np
 from balance.control.mcb_controller import McbController
 from balance.control.qp_status import QpStatus
 from balance.exceptions import SimulationError
+from balance.sim.base_estimation import BaseStateEstimator
 from balance.sim.blas_threads import single_threaded_blas
 from balance.sim.contact_log import ContactLog, contact_forces_local, support_wrenches
 from balance.sim.frozen_gc import frozen_gc
 from balance.sim.pushes import Push
+from balance.sim.scene_loads import AppliedLoad, LoadApplier, apply_loads
 from balance.sim.trajectory import Trajectory
 from balance.sim.world_builder import World
 
@@ -42,7 +44,8 @@ def measured_contact_wrenches(world: World, support_ids: tuple[np.ndarray, np.nd
 def run(world: World, controller: McbController, *, duration: float,
         pushes: Sequence[Push] = (),
         schedule: Callable[[float, McbController], None] | None = None,
-        qpos_every: int = 20) -> Trajectory:
+        qpos_every: int = 20, loads: Sequence[AppliedLoad] = (),
+        estimator: BaseStateEstimator | None = None) -> Trajectory:
     """Simulate `duration` [s] with `controller` at every simulator step (1 kHz by default).
 
     Args:
@@ -52,6 +55,9 @@ def run(world: World, controller: McbController, *, duration: float,
         pushes: pushes to apply.
         schedule: called as schedule(t, controller) before each step (moving set points).
         qpos_every: stride [steps] of the recorded configurations.
+        loads: the scene's loads, each a constant wrench at a point fixed on its body.
+        estimator: when given, the controller reads its base estimate (thesis 5.2) instead of
+            the simulator's true base state (the recorded CoM stays the true one).
 
     Raises:
         SimulationError: the state becomes non-finite.
@@ -60,12 +66,13 @@ def run(world: World, controller: McbController, *, duration: float,
     steps = int(round(duration / world.timestep))
     names = tuple(s.name for s in controller.supports)
     body_ids = {p.body: model.body(p.body).id for p in pushes}
+    extras = _Extras(apply_loads(model, loads) if loads else None, estimator)
     records = _Records(steps=steps, n_supports=len(names), n_tasks=len(controller.frames),
                        n_joints=controller.robot.n_joints, log=ContactLog(model))
     start_wall = time.perf_counter()
     with single_threaded_blas(), frozen_gc():
         normals = _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids,
-                        len(names), records)
+                        len(names), records, extras)
     measured = records.log.wrenches(world.support_ids(names), records.positions)  # at once
     return Trajectory(
         time=records.time, com=records.com, com_target=records.com_target,
@@ -75,7 +82,16 @@ def run(world: World, controller: McbController, *, duration: float,
         torques=records.torques, torque_limits=controller.robot.torque_limits.copy(),
         qp_solved=records.qp_solved, qp_status=tuple(records.qp_status),
         step_time=records.step_time, qpos=np.array(records.qpos), qpos_every=qpos_every,
-        wall_time=time.perf_counter() - start_wall)
+        wall_time=time.perf_counter() - start_wall, delta_c=records.delta_c,
+        storage=records.storage[:, 0], power=records.storage[:, 1:])
+
+
+@dataclass(frozen=True)
+class _Extras:
+    """What a run adds to the plain loop: the scene's loads, a base-state estimator."""
+
+    loads: LoadApplier | None
+    estimator: BaseStateEstimator | None
 
 
 @dataclass
@@ -96,6 +112,8 @@ class _Records:
     torques: np.ndarray = field(init=False)
     qp_solved: np.ndarray = field(init=False)
     step_time: np.ndarray = field(init=False)
+    delta_c: np.ndarray = field(init=False)
+    storage: np.ndarray = field(init=False)
     qp_status: list[QpStatus] = field(init=False, default_factory=list)
     qpos: list[np.ndarray] = field(init=False, default_factory=list)
 
@@ -109,23 +127,40 @@ class _Records:
         self.torques = np.zeros((steps, n_joints))
         self.qp_solved = np.zeros(steps, dtype=bool)
         self.step_time = np.zeros((steps, 3))
+        self.delta_c = np.zeros((steps, 6))
+        self.storage = np.zeros((steps, 4))  # V, dissipation, support power, external power
 
 
 def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, n_sup,  # noqa: PLR0913
-          records: _Records):
+          records: _Records, extras: _Extras):
     model, data = world.model, world.data
     normals = None
+    surfaces = getattr(controller, "surface_rotations", None)  # the MCB's fixed surface axes
+    storage_terms = getattr(controller, "storage_terms", None)
+    driven = np.unique(np.array([*body_ids.values(),
+                                 *(extras.loads.ids if extras.loads else ())], dtype=int))
+    velocity = np.zeros(6)
+    base = int(model.jnt_bodyid[0])  # the free joint's body
+    estimator = extras.estimator
     for k in range(steps):
         t = data.time
         if schedule is not None:
             schedule(t, controller)
-        out = controller.step(data.qpos, data.qvel)
+        if estimator is None:
+            out = controller.step(data.qpos, data.qvel)
+        else:  # lifted supports (no commanded normal force) get alpha_i = 0
+            loaded = ((records.commanded[k - 1, :n_sup, :3] * normals).sum(axis=1) > 1.0
+                      if k and normals is not None else None)
+            out = controller.step(*estimator.estimate(data.qpos, data.qvel, t, loaded))
         ctrl = getattr(out, "ctrl", None)  # a position-actuated robot's servo angles
         data.ctrl[:] = out.torques if ctrl is None else ctrl
         data.xfrc_applied[:] = 0.0
+        if extras.loads is not None:
+            extras.loads(data)
         for push in pushes:
             if push.active(t):
                 data.xfrc_applied[body_ids[push.body], :3] += push.force
+        _record_assumptions(records, k, out, storage_terms, model, data, driven, velocity)
         t0 = time.perf_counter()
         mujoco.mj_step(model, data)
         t_sim = time.perf_counter() - t0
@@ -133,10 +168,12 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, n_su
             raise SimulationError(f"the simulation diverged at t = {t:.3f} s")
         kinematics = controller.kinematics  # the robot state this step's control used
         records.rotations[k] = kinematics.rotations[:n_sup]
-        if normals is None:
-            normals = kinematics.rotations[:n_sup, :, 2].copy()
+        if normals is None:  # the surfaces' normals, fixed (Assumption 3.2)
+            normals = (surfaces[:, :, 2] if surfaces is not None
+                       else kinematics.rotations[:n_sup, :, 2]).copy()
         records.time[k] = t
-        records.com[k] = kinematics.com
+        # the true CoM (MuJoCo's, at the state this step read) when the controller estimates
+        records.com[k] = kinematics.com if estimator is None else data.subtree_com[base]
         records.com_target[k] = controller.com_target
         records.positions[k] = kinematics.positions[:n_sup]
         records.commanded[k] = out.wrenches
@@ -148,3 +185,19 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, n_su
         if k % qpos_every == 0:
             records.qpos.append(data.qpos.copy())
     return normals
+
+
+def _record_assumptions(records: _Records, k: int, out, storage_terms, model, data, driven,
+                        velocity) -> None:
+    """Record delta_c (6.10) and the storage V with the power terms of (6.27) at step k."""
+    external = 0.0  # nu^T tau_ext of the pushes and loads: f . v_com + tau . omega
+    for body in driven:
+        mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, body, velocity, 0)
+        applied = data.xfrc_applied[body]
+        external += applied[:3] @ velocity[3:] + applied[3:] @ velocity[:3]
+    if storage_terms is not None:
+        kinetic, dissipation, support_power = storage_terms()
+        records.storage[k] = (kinetic + out.energy, dissipation, support_power, external)
+    delta = getattr(out, "delta_c", None)
+    if delta is not None:
+        records.delta_c[k] = delta

@@ -5,14 +5,18 @@
   over the robot geoms'), optionally soft (``SoftGround``: solref timeconst/dampratio).
 * Point contacts get a 1 cm sphere on the robot touching the plane at the frame origin, and
   surface contacts on frames without sole geometry (a palm) a 1 cm thick pad with the contact's
-  outline; their surfaces collide only with those (contype/conaffinity bit 2). The point model
-  (3.44) is frictionless by choice (a conservative model); the simulated surface gets at least
-  ``POINT_SURFACE_FRICTION`` so that a hand does not slide along a wall it leans on (the thesis's
-  TORO hands had friction too).
+  outline; their surfaces collide only with those (contype/conaffinity bit 2).
+* Every surface carries exactly the scene's friction: a frictionless contact (the point model
+  (3.44), mu = 0) touches a frictionless surface (condim 1), a contact with mu gets mu (condim 3).
+  No hidden extra friction: the controller commands point-contact forces along the surface
+  normal (its rows are fixed in the surface's axes), which a frictionless surface supplies.
 * Friction cones are elliptic with impratio 10: MuJoCo's default soft pyramidal friction lets a
   palm under a steady tangential load creep at ~9 mm/s.
 * A floor plane 5 cm below the lowest surface catches falls.
-* Loads: :class:`AttachedMass` bodies fixed to robot frames (a box in the hands has mass).
+* Loads: :class:`AttachedMass` bodies fixed to robot frames (a box in the hands has mass); a
+  scene's loads are wrenches (:mod:`balance.sim.scene_loads`), applied by the harness.
+* ``mass_scale``: every robot body's mass and inertia scaled (a scene's mass that differs from
+  the model's, honoured in simulation).
 """
 
 from __future__ import annotations
@@ -35,8 +39,6 @@ __all__ = ["AttachedMass", "SoftGround", "World", "build_world"]
 _SURFACE_MARGIN = 0.10
 _SURFACE_HALF_THICKNESS = 0.02
 _HAND_SPHERE = 0.01
-POINT_SURFACE_FRICTION = 1.0
-"""Least Coulomb friction of a simulated surface under a point contact."""
 
 
 @dataclass(frozen=True)
@@ -99,8 +101,6 @@ def _add_surface(spec: mujoco.MjSpec, contact, soft: SoftGround | None, *, padde
     geom.pos = transform.apply(np.array([[0.0, 0.0, -_SURFACE_HALF_THICKNESS]]))[0]
     geom.quat = matrix_to_quat_wxyz(transform.rotation)
     friction = contact.friction
-    if not contact.has_area:
-        friction = max(friction, POINT_SURFACE_FRICTION)
     geom.friction = [friction, 0.005, 0.0001]
     geom.priority = 2
     geom.condim = 3 if friction > 0 else 1
@@ -171,6 +171,7 @@ def _add_load(spec: mujoco.MjSpec, profile: RobotProfile, k: int, load: Attached
 def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
                 frame_of: Mapping[str, str], soft: Mapping[str, SoftGround] | None = None,
                 attached: Sequence[AttachedMass] = (), timestep: float = 0.001,
+                mass_scale: float = 1.0,
                 load_robot: Callable[[Path], tuple[mujoco.MjSpec, dict[str, float]]]
                 = load_spec_with_torque_motors) -> World:
     """Build the world of `scene` with the robot at `qpos`.
@@ -183,6 +184,7 @@ def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
         soft: contact name -> soft surface parameters.
         attached: bodies fixed to robot frames (carried loads).
         timestep: simulator step [s].
+        mass_scale: factor on every robot body's mass and inertia (a scene's own mass).
         load_robot: reads the robot file with its actuators (default: torque motors; the
             position-actuated variant:
             :func:`~balance.robots.position_servos.position_servo_loader`).
@@ -219,7 +221,14 @@ def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
     except ValueError as exc:  # MuJoCo's compiler message
         raise SimulationError(f"the MuJoCo world of scene {scene.name!r} does not compile: "
                               f"{exc}") from exc
+    if mass_scale != 1.0:
+        robot = (model.body_rootid == model.body(profile.base_body).id) & np.array(
+            [k > 0 and not model.body(k).name.startswith("load:") for k in range(model.nbody)])
+        model.body_mass[robot] *= mass_scale
+        model.body_inertia[robot] *= mass_scale
     data = mujoco.MjData(model)
+    if mass_scale != 1.0:
+        mujoco.mj_setConst(model, data)
     data.qpos[:] = qpos
     data.qvel[:] = 0.0
     mujoco.mj_forward(model, data)

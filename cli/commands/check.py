@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import dataclasses
 from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from cli import region_options as ro
 from cli.exceptions import CliInputError
+from cli.robot_soles import Soles
 
 if TYPE_CHECKING:
     from feasibility.support_polygon.polygon_method import PolygonMethod
@@ -66,6 +68,11 @@ def check(
     robustness: Annotated[
         bool, typer.Option("--robustness/--no-robustness", help="Solve the robustness SOCP.")
     ] = True,
+    soles: Annotated[
+        Soles, typer.Option("--soles", help="On a scene that names a robot: evaluate the scene's "
+                            "rectangles as written, or clipped to the robot's soles (what "
+                            "validate simulates).")
+    ] = Soles.SCENE,
     acceleration: ro.AccelerationOption = None,
     accel_box: ro.AccelBoxOption = None,
     heights: ro.HeightsOption = None,
@@ -83,6 +90,7 @@ def check(
     from cli.exit_codes import exit_code_for
     from cli.json_output import emit_json, evaluation_to_json
     from cli.region_report import compute_regions, print_regions, regions_to_json
+    from cli.robot_soles import robot_soles
     from cli.text_output import print_evaluation
     from scenes import load_scene_reference
     from scenes.evaluation import AnalysisOptions, analyse
@@ -94,10 +102,13 @@ def check(
     loaded = load_scene_reference(scene)
     if com is not None:
         loaded = loaded.with_com(parse_com(com))
-    evaluation = analyse(loaded, options)
+    evaluated, used, note = robot_soles(loaded, soles)
+    evaluation = analyse(evaluated, options)
+    if note is not None:
+        evaluation = dataclasses.replace(evaluation, notes=(*evaluation.notes, note))
     regions = compute_regions(evaluation, request)
     if as_json:
-        emit_json({**evaluation_to_json(evaluation), **regions_to_json(regions)})
+        emit_json({**evaluation_to_json(evaluation, soles=used), **regions_to_json(regions)})
     else:
         print_evaluation(stdout_console(), evaluation)
         print_regions(stdout_console(), regions)

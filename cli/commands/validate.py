@@ -2,7 +2,8 @@
 
 Settles into the posture, holds, applies the pushes, and reports pass/fall, CoM error, slip,
 minimum normal forces against fmin, commanded vs simulated contact forces, torques against
-limits, controller time per step and the real-time factor. Exit 0 pass, 1 fail, 2 bad input.
+limits, controller time per step and the real-time factor. Exit 0 pass, 1 fail, 2 bad input,
+3 posture unreachable.
 """
 
 from __future__ import annotations
@@ -42,8 +43,20 @@ def validate(
     com_step: Annotated[str | None, typer.Option(
         "--com-step", help="Step the CoM set point by DX,DY,DZ [m] at T [s] (the MPCs preview "
         "it), e.g. 0.05,0,0@1")] = None,
+    state: Annotated[str, typer.Option("--state", metavar="true|estimated",
+                                       help="Base state the controller reads: true (the "
+                                            "simulator's, default) or estimated (contact "
+                                            "kinematics and a simulated IMU, thesis 5.2).")
+                     ] = "true",
+    alpha_imu: Annotated[float, typer.Option("--alpha-imu", help="With --state estimated: "
+                                             "trust in the IMU's tilt and rate, 0..1 (thesis "
+                                             "Table 5.1: 1).")] = 1.0,
 ) -> None:
-    """Validate a stance in simulation. Exit status: 0 pass, 1 fail, 2 bad input."""
+    """Validate a stance in simulation. Exit: 0 pass, 1 fail, 2 bad input, 3 posture unreachable.
+
+    Exit status 3: the scene is valid but the robot cannot meet every contact with the CoM on
+    target (the line says which contact is off by how much).
+    """
     from balance.control.mpc_setup import ComStep
     from balance.sim.pushes import Push
     from balance.validate import ValidationSettings, validate_scene
@@ -61,12 +74,14 @@ def validate(
                                   pushes=tuple(Push.parse(p) for p in push or ()),
                                   robot=robot, soft_contacts=tuple(soft or ()),
                                   controller=controller,
-                                  com_step=ComStep.parse(com_step) if com_step else None)
+                                  com_step=ComStep.parse(com_step) if com_step else None,
+                                  state=state, alpha_imu=alpha_imu)
     report = validate_scene(loaded, settings=settings)
     if plot is not None:
         from cli.figures.trajectory_plots import save_trajectory_plots
 
-        save_trajectory_plots(report.trajectory, plot, title=f"{report.scene} ({report.robot})")
+        save_trajectory_plots(report.trajectory, plot, title=f"{report.scene} ({report.robot})",
+                              fall_time=report.metrics.fall_time)
     if video is not None:
         from balance.sim.render import RenderUnavailable, render_video
 
@@ -82,6 +97,10 @@ def validate(
     raise typer.Exit(int(ExitCode.OK if report.passed else ExitCode.NEGATIVE))
 
 
+def _vec(values, digits: int) -> str:
+    return "(" + ", ".join(f"{v:.{digits}f}" for v in values) + ")"
+
+
 def _print_report(report) -> None:
     from cli.console import stdout_console
 
@@ -90,6 +109,11 @@ def _print_report(report) -> None:
     console.print(f"scene {report.scene} on {report.robot}: {report.outcome.value.upper()}")
     for note in report.notes:
         console.print(f"  note: {note}")
+    console.print(f"  mass simulated: {report.mass_simulated:.2f} kg")
+    for load in report.loads_applied:
+        f, tau = load.wrench[:3], load.wrench[3:]
+        console.print(f"  load {load.name}: on {load.body} at {_vec(load.point, 3)} m, "
+                      f"f {_vec(f, 1)} N, tau {_vec(tau, 2)} N·m")
     console.print(f"  CoM error: max {m.com_error_max * 100:.2f} cm, "
                   f"final {m.com_error_final * 100:.2f} cm")
     console.print(f"  slip: max {m.slip_max * 1000:.1f} mm")
@@ -97,6 +121,13 @@ def _print_report(report) -> None:
         console.print(f"  {name}: min normal force {value:.1f} N (fmin {report.fmin[name]:g} N, "
                       f"commanded min {m.min_commanded_normal_force[name]:.1f} N, "
                       f"sim-vs-commanded rms {m.force_error_rms[name]:.1f} N)")
+    rank = report.support_rank
+    if rank is not None:
+        state = "full" if rank.full else "RANK-DEFICIENT: commanded and simulated can differ"
+        console.print(f"  support Jacobian: rank {rank.rank} of {rank.rows} rows ({state})")
+    for blind in report.blind_directions:
+        console.print(f"  blind to forces on {blind.body} along "
+                      + ", ".join(_vec(d, 2) for d in blind.directions))
     console.print(f"  torques: max {m.torque_ratio_max * 100:.0f} % of the limit")
     console.print(f"  QP failures: {m.qp_failures}")
     b = m.breakdown_ms

@@ -5,12 +5,15 @@ Each run is a few seconds of simulated time at 1 kHz under the MCB controller.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
 from balance.sim.pushes import Push
 from balance.validate import ValidationSettings, validate_scene
 from feasibility.spatial import Transform
+from scenes.controller_block import SceneController
 from scenes.g1_samples import (
     SOLE_X,
     SOLE_Y,
@@ -49,9 +52,10 @@ def test_hand_takes_load_as_the_com_approaches_it(hand_on_wall) -> None:
     scene, report = hand_on_wall
     tr = report.trajectory
     fmin = scene.contact("right_hand").fmin
-    # the point contact (3.44) carries a force along its (rolling) normal only: |f| = f_n
+    # the point contact (3.44) carries a force along the wall's normal only: |f| = f_n
     commanded = np.linalg.norm(tr.commanded[:, 2, :3], axis=1)
-    measured = np.einsum("tj,tj->t", tr.measured[:, 2, :3], tr.frame_rotations[:, 2, :, 2])
+    measured = tr.measured[:, 2, :3] @ scene.contact("right_hand").transform_contact_to_world \
+        .rotation[:, 2]
 
     def held(values, t):
         return float(values[_at(tr, t - 0.05):_at(tr, t) + 1].mean())
@@ -61,6 +65,26 @@ def test_hand_takes_load_as_the_com_approaches_it(hand_on_wall) -> None:
     assert abs(held(measured, 1.9) - held(commanded, 1.9)) < 3.0
     assert abs(held(measured, 4.4) - held(commanded, 4.4)) < 3.0
     assert report.metrics.qp_failures == 0 and not report.metrics.fell
+
+
+def test_hand_force_stays_on_the_wall_normal(hand_on_wall) -> None:
+    """Thesis 3.4.3 / Assumption 3.2: the point contact's rows are fixed in the wall's axes, so
+    the commanded hand force stays within 1 degree of the wall normal (+y) at every step with a
+    hand force above 1 N, however the hand turns; the simulated wall is frictionless (mu = 0,
+    condim 1) and the run holds (no fall, no QP failure, feet slip < 5 mm)."""
+    scene, report = hand_on_wall
+    tr = report.trajectory
+    normal = scene.contact("right_hand").transform_contact_to_world.rotation[:, 2]
+    force = tr.commanded[:, 2, :3]
+    size = np.linalg.norm(force, axis=1)
+    loaded = size > 1.0
+    assert loaded.mean() > 0.99
+    cosine = force[loaded] @ normal / size[loaded]
+    assert np.degrees(np.arccos(np.clip(cosine, -1.0, 1.0))).max() < 1.0
+    wall = report.model.geom("surface:right_hand")
+    assert wall.friction[0] == 0.0 and wall.condim[0] == 1
+    assert not report.metrics.fell and report.metrics.qp_failures == 0
+    assert max(report.metrics.slip[n] for n in ("left_foot", "right_foot")) < 0.005
 
 
 def test_feet_keep_their_cop_inside_and_the_com_on_target(hand_on_wall) -> None:
@@ -126,3 +150,26 @@ def test_kick_on_soft_ground_does_not_topple() -> None:
     assert not m.fell and m.com_error_final < 0.01 and m.qp_failures == 0
     static_share = 33.341142 * 9.81 / 2
     assert m.min_commanded_normal_force["left_foot"] < 0.6 * static_share
+
+
+def test_weighting_foot_torques_keeps_the_feet_cop_centred() -> None:
+    """Exp. 1's observation with a Q_sup that weights foot torques (1.0) a thousand times above
+    every force and the hand (1e-3), given in the scene's controller block: with the CoM 10 cm
+    toward the wall the commanded feet CoPs stay within 2 mm of the sole frames' y = 0 (the
+    default weights put them 2 cm off, at the sole's edge less its margin), the simulated ones
+    follow (3 mm), and the hand carries more (> 35 N against the default's 31 N)."""
+    def schedule(t, controller):
+        y = -0.10 * min(1.0, max(0.0, (t - 0.3) / 1.0))
+        controller.set_com_target([controller.com_target[0], y, controller.com_target[2]])
+
+    weights = (("default", (1e-3, 1e-3, 1e-3, 1.0, 1.0, 1.0)), ("right_hand", (1e-3,) * 6))
+    scene = dataclasses.replace(hand_on_wall_scene(), controller=SceneController(q_sup=weights))
+    report = validate_scene(scene, settings=ValidationSettings(duration=2.0, schedule=schedule))
+    tr = report.trajectory
+    window = slice(_at(tr, 1.85), _at(tr, 1.9) + 1)
+    commanded = tr.cop_local("commanded")[window, :2].mean(axis=0)
+    measured = tr.cop_local("measured")[window, :2].mean(axis=0)
+    assert np.abs(commanded[:, 1]).max() < 0.002
+    assert np.abs(measured[:, 1]).max() < 0.003
+    assert np.linalg.norm(tr.commanded[window, 2, :3], axis=1).mean() > 35.0
+    assert report.metrics.qp_failures == 0 and not report.metrics.fell
