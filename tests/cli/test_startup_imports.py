@@ -50,7 +50,26 @@ def test_check_imports_the_geometry_and_its_solvers_only(args):
     """`stancelab check` loads numpy, highspy, Clarabel and the scene code; nothing heavy."""
     modules = _imported(*args)
     assert {"numpy", "highspy", "clarabel", "scenes", "feasibility"} <= modules
-    assert not modules & HEAVY, sorted(modules & HEAVY)
+    # a scene naming a robot is checked against the robot's soles (its profile: data only)
+    assert not modules & (HEAVY - {"balance"}), sorted(modules & HEAVY)
+
+
+def test_check_of_a_robot_scene_reads_only_the_robot_profile():
+    """The soles come from balance's robot profile; nothing of the dynamics or the simulator."""
+    code = ("import json, sys; from cli.main import app\n"
+            "try:\n    app(['check', 'toe-off'], prog_name='stancelab')\n"
+            "except SystemExit:\n    pass\n"
+            "print(json.dumps(sorted(m for m in sys.modules if m.startswith('balance'))), "
+            "file=sys.stderr)")
+    done = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True,
+                          timeout=120, env={"PATH": "/usr/bin:/bin", "NO_COLOR": "1"},
+                          check=False)
+    loaded = json.loads(done.stderr.strip().splitlines()[-1])
+    allowed = ("balance", "balance.exceptions", "balance.robots", "balance.control",
+               "balance.control.gains")
+    assert "balance.robots.soles" in loaded
+    assert all(m in allowed or m.startswith("balance.robots.") for m in loaded), loaded
+    assert not {"balance.dynamics", "balance.sim", "balance.validate"} & set(loaded)
 
 
 def test_convert_and_scenes_import_nothing_heavy(tmp_path):
