@@ -16,6 +16,7 @@ from balance.dynamics.support_rank import (
     constrained_rows,
     support_rank,
 )
+from balance.exceptions import RobotModelError
 from balance.robots.profile import RobotProfile
 
 __all__ = ["stance_analysis"]
@@ -28,6 +29,10 @@ def stance_analysis(robot: RobotModel, controller: McbController, profile: Robot
 
     (7.31)-(7.32), :mod:`balance.dynamics.support_rank`. `disturbance_bodies` default: every
     robot body that carries no support.
+
+    Raises:
+        RobotModelError: a named disturbance body is not a body of the robot, or carries a
+            support.
     """
     q = np.concatenate([robot.q[:7], controller.joint_targets])
     robot.update(q)
@@ -42,7 +47,15 @@ def stance_analysis(robot: RobotModel, controller: McbController, profile: Robot
                         kin.frame_jacobians, joint)
     j_sup = np.vstack(constrained_rows(bases, rotations, kin.frame_jacobians))
     carrying = {profile.frame(name).body for name in names}
-    bodies = [b for b in (disturbance_bodies or robot.body_names()) if b not in carrying
+    known = robot.body_names()
+    for body in disturbance_bodies or ():
+        if body not in known or body == "universe":
+            raise RobotModelError(f"--disturbance: {body!r} is not a body of robot "
+                                  f"{profile.name} (bodies: {', '.join(known[1:])})")
+        if body in carrying:
+            raise RobotModelError(f"--disturbance: {body!r} carries a support; name a body in "
+                                  "contact with nothing")
+    bodies = [b for b in (disturbance_bodies or known) if b not in carrying
               and b != "universe"]
     robot.update(q)
     disturbances = {b: robot.body_linear_jacobian(b) for b in bodies}

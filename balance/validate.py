@@ -126,6 +126,8 @@ class ValidationSettings:
             "li-mpc-reduced" (8.2.2, later steps' resultant in P(A, b)) or "lipm-mpc" (8.1, the
             LIPM MPC with a momentum observer on position-actuated legs); docs/controllers.md.
         com_step: a step in the CoM set point (the MPCs preview it over their horizon).
+        disturbance_bodies: the robot bodies whose blind force directions (7.32) are reported
+            (default: every body in contact with nothing).
     """
 
     duration: float = 5.0
@@ -148,6 +150,7 @@ class ValidationSettings:
     schedule: Callable[[float, McbController], None] | None = field(default=None, compare=False)
     controller: str = "mcb"
     com_step: ComStep | None = None
+    disturbance_bodies: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         if self.controller not in CONTROLLERS:
@@ -431,8 +434,8 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                                     f"end of the {settings.duration:g} s run")
     prepared = prepare_validation(scene, settings)
     mcb = isinstance(prepared.controller, McbController)  # the MPCs have their own models
-    rank, blind = stance_analysis(prepared.robot, prepared.controller, prepared.profile) \
-        if mcb else (None, [])
+    rank, blind = stance_analysis(prepared.robot, prepared.controller, prepared.profile,
+                                  settings.disturbance_bodies or None) if mcb else (None, [])
     if settings.state == "estimated" and not mcb:
         raise InvalidInputError(f"--state estimated needs the mcb controller, not "
                                 f"{settings.controller!r}")

@@ -51,6 +51,10 @@ def validate(
     alpha_imu: Annotated[float, typer.Option("--alpha-imu", help="With --state estimated: "
                                              "trust in the IMU's tilt and rate, 0..1 (thesis "
                                              "Table 5.1: 1).")] = 1.0,
+    disturbance: Annotated[list[str] | None, typer.Option(
+        "--disturbance", metavar="BODY", help="Robot body whose blind force directions "
+        "(thesis 7.32) to report (repeatable; default: every body in contact with nothing).")
+    ] = None,
 ) -> None:
     """Validate a stance in simulation. Exit: 0 pass, 1 fail, 2 bad input, 3 posture unreachable.
 
@@ -75,7 +79,8 @@ def validate(
                                   robot=robot, soft_contacts=tuple(soft or ()),
                                   controller=controller,
                                   com_step=ComStep.parse(com_step) if com_step else None,
-                                  state=state, alpha_imu=alpha_imu)
+                                  state=state, alpha_imu=alpha_imu,
+                                  disturbance_bodies=tuple(disturbance or ()))
     report = validate_scene(loaded, settings=settings)
     if plot is not None:
         from cli.figures.trajectory_plots import save_trajectory_plots

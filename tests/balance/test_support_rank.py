@@ -104,3 +104,23 @@ def test_the_knee_stance_validates_with_commanded_forces(kneeling) -> None:
         assert report.metrics.force_error_rms[name] < 15.0
     for knee in ("left_knee", "right_knee"):
         assert report.metrics.min_normal_force[knee] > 20.0
+
+
+def test_named_disturbance_bodies_are_the_ones_reported(kneeling) -> None:
+    """`disturbance_bodies` restricts the analysis to the bodies a user names: the thigh's
+    blind direction is the same as in the default analysis; an unknown body or one carrying a
+    support is a one-line RobotModelError naming it."""
+    from balance.exceptions import RobotModelError
+
+    _, prepared, _, blind = kneeling
+    default = next(b for b in blind if b.body == "left_hip_yaw_link").directions
+    _, named = stance_analysis(prepared.robot, prepared.controller, prepared.profile,
+                               ["left_hip_yaw_link"])
+    assert [b.body for b in named] == ["left_hip_yaw_link"]
+    np.testing.assert_allclose(np.abs(named[0].directions), np.abs(default), atol=1e-9)
+    with pytest.raises(RobotModelError, match="'elbow_of_nobody' is not a body of robot g1"):
+        stance_analysis(prepared.robot, prepared.controller, prepared.profile,
+                        ["elbow_of_nobody"])
+    carrying = prepared.profile.frame(prepared.controller.supports[0].frame).body
+    with pytest.raises(RobotModelError, match="carries a support"):
+        stance_analysis(prepared.robot, prepared.controller, prepared.profile, [carrying])

@@ -17,3 +17,12 @@ def test_verdicts_map_to_codes():
     assert exit_code_for(Verdict.FEASIBLE) is ExitCode.OK
     assert exit_code_for(Verdict.INFEASIBLE) is ExitCode.NEGATIVE
     assert exit_code_for(Verdict.UNCERTAIN) is ExitCode.NEGATIVE
+
+
+def test_validate_names_an_unknown_disturbance_body_in_one_line(run_cli):
+    """`validate --disturbance` takes robot bodies only: one line naming it, exit 2."""
+    result = run_cli("validate", "flat-double-support", "--duration", "0.05",
+                     "--disturbance", "nobody")
+    assert result.exit_code == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and "'nobody' is not a body of robot g1" in lines[0]
