@@ -57,8 +57,7 @@ def _clean(value: Any) -> Any:
     return value
 
 
-def evaluation_to_json(evaluation: SceneEvaluation, *, soles: str | None = None
-                       ) -> dict[str, Any]:
+def evaluation_to_json(evaluation: SceneEvaluation) -> dict[str, Any]:
     """Return the `check` document of one evaluation (keys in the module docstring)."""
     scene, polygon = evaluation.scene, evaluation.polygon
     margin = evaluation.com_margin
@@ -96,7 +95,7 @@ def evaluation_to_json(evaluation: SceneEvaluation, *, soles: str | None = None
                   for ld in evaluation.loads],
         "optimal_com": evaluation.optimal_com,
         "optimal_com_status": evaluation.optimal_com_status,
-        "soles": soles,
+        "soles": evaluation.soles,
         "notes": list(evaluation.notes),
         "timings": dict(evaluation.timings),
     })

@@ -143,6 +143,9 @@ class SceneEvaluation:
             minimiser (``optimal_com_status`` says which).
         optimal_com_status: "optimal", "empty", "unbounded" or "skipped" (no P(A, b) built).
         notes: what the caller changed before evaluating (e.g. soles clipped to the robot's).
+        soles: "robot" (the robot's soles), "scene" (the scene's rectangles, which extend
+            beyond them) or None (no robot, or not asked): see
+            ``balance.robots.scene_soles.analyse_on_robot``.
     """
 
     scene: Scene
@@ -161,6 +164,7 @@ class SceneEvaluation:
     optimal_com: np.ndarray | None = None
     optimal_com_status: str = "optimal"
     notes: tuple[str, ...] = ()
+    soles: str | None = None
 
 
 def _timed(timings: dict[str, float], key: str, fn: Callable[[], Any]) -> Any:

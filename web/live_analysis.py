@@ -18,13 +18,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from balance.robots.scene_soles import analyse_on_robot
 from feasibility.exceptions import StancelabError
 from feasibility.stance import StanceWrenchSet
 from feasibility.stance.stance import Stance
 from feasibility.support_polygon import ComMargin, PolygonMethod, SupportPolygon
 from feasibility.verdict import Verdict
 from scenes.contacts import SceneContact
-from scenes.evaluation import AnalysisOptions, SceneEvaluation, analyse, robustness_at
+from scenes.evaluation import AnalysisOptions, SceneEvaluation, robustness_at
 from scenes.scene import Scene
 
 __all__ = ["LiveAnalysis", "LiveAnalyzer"]
@@ -99,7 +100,7 @@ class LiveAnalyzer:
         options = self.options
         if live and wrench_set is None:
             options = dataclasses.replace(options, wrench_check=False)
-        evaluation = analyse(scene, options, wrench_set=wrench_set)
+        evaluation = analyse_on_robot(scene, options, wrench_set=wrench_set)  # as `check` does
         if evaluation.wrench_set is not None and wrench_set is None:
             if len(self._wrench_sets) >= _CACHE_LIMIT:
                 self._wrench_sets.clear()

@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import dataclasses
 from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from cli import region_options as ro
 from cli.exceptions import CliInputError
-from cli.robot_soles import Soles
 
 if TYPE_CHECKING:
     from feasibility.support_polygon.polygon_method import PolygonMethod
@@ -69,10 +67,11 @@ def check(
         bool, typer.Option("--robustness/--no-robustness", help="Solve the robustness SOCP.")
     ] = True,
     soles: Annotated[
-        Soles, typer.Option("--soles", help="On a scene that names a robot: evaluate the scene's "
-                            "rectangles as written, or clipped to the robot's soles (what "
-                            "validate simulates).")
-    ] = Soles.SCENE,
+        str, typer.Option("--soles", metavar="scene|robot",
+                          help="On a scene that names a robot: evaluate the scene's rectangles "
+                               "as written, or clipped to the robot's soles (what validate "
+                               "simulates).")
+    ] = "scene",
     acceleration: ro.AccelerationOption = None,
     accel_box: ro.AccelBoxOption = None,
     heights: ro.HeightsOption = None,
@@ -86,14 +85,14 @@ def check(
     status stays the static verdict's. Exit status: 0 feasible, 1 infeasible (or uncertain),
     2 bad input.
     """
+    from balance.robots.scene_soles import Soles, analyse_on_robot
     from cli.console import stdout_console
     from cli.exit_codes import exit_code_for
     from cli.json_output import emit_json, evaluation_to_json
     from cli.region_report import compute_regions, print_regions, regions_to_json
-    from cli.robot_soles import robot_soles
     from cli.text_output import print_evaluation
     from scenes import load_scene_reference
-    from scenes.evaluation import AnalysisOptions, analyse
+    from scenes.evaluation import AnalysisOptions
 
     request = ro.region_request(acceleration=acceleration, accel_box=accel_box,
                                 heights=heights, zmp=zmp, torque_limits=torque_limits,
@@ -102,13 +101,12 @@ def check(
     loaded = load_scene_reference(scene)
     if com is not None:
         loaded = loaded.with_com(parse_com(com))
-    evaluated, used, note = robot_soles(loaded, soles)
-    evaluation = analyse(evaluated, options)
-    if note is not None:
-        evaluation = dataclasses.replace(evaluation, notes=(*evaluation.notes, note))
+    if soles not in tuple(Soles):
+        raise CliInputError("--soles", f"must be scene or robot, got {soles!r}")
+    evaluation = analyse_on_robot(loaded, options, soles=Soles(soles))
     regions = compute_regions(evaluation, request)
     if as_json:
-        emit_json({**evaluation_to_json(evaluation, soles=used), **regions_to_json(regions)})
+        emit_json({**evaluation_to_json(evaluation), **regions_to_json(regions)})
     else:
         print_evaluation(stdout_console(), evaluation)
         print_regions(stdout_console(), regions)

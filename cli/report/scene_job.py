@@ -9,7 +9,6 @@ bad scene cannot stop a batch.
 
 from __future__ import annotations
 
-import dataclasses
 import io
 import time
 import traceback
@@ -154,19 +153,16 @@ def _internal(exc: Exception) -> str:
 
 
 def _run(job: SceneJob) -> SceneOutcome:
+    from balance.robots.scene_soles import analyse_on_robot
     from cli.figures.polygon_figure import polygon_figure
     from cli.json_output import evaluation_to_json
-    from cli.robot_soles import Soles, robot_soles
-    from scenes.evaluation import AnalysisOptions, analyse
+    from scenes.evaluation import AnalysisOptions
 
     settings = job.settings
-    evaluated, soles, note = robot_soles(job.scene, Soles.SCENE)  # as `check` evaluates it
-    evaluation = analyse(evaluated, AnalysisOptions(method=settings.method,
-                                                    robustness=settings.robustness))
-    if note is not None:
-        evaluation = dataclasses.replace(evaluation, notes=(*evaluation.notes, note))
+    evaluation = analyse_on_robot(job.scene, AnalysisOptions(  # as `check` evaluates it
+        method=settings.method, robustness=settings.robustness))
     record = _base_record(job.id, job.file, job.scene.name, job.parameters)
-    record["check"] = evaluation_to_json(evaluation, soles=soles)
+    record["check"] = evaluation_to_json(evaluation)
     figures = {"polygon.svg": _svg_bytes(polygon_figure(evaluation))}
     if settings.regions:
         _regions(evaluation, record, figures)

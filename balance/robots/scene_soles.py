@@ -1,14 +1,21 @@
-"""Which rectangles ``check`` (and ``report``'s check record) evaluates on a robot's scene."""
+"""Which rectangles a robot's scene is analysed with (the robot's soles or the scene's).
+
+The one step ``check``, ``report`` and the web app take before :func:`scenes.analyse`
+(:func:`analyse_on_robot`), so all three agree.
+"""
 
 from __future__ import annotations
 
+import dataclasses
 import enum
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
+    from feasibility.stance import StanceWrenchSet
+    from scenes.evaluation import AnalysisOptions, SceneEvaluation
     from scenes.scene import Scene
 
-__all__ = ["Soles", "robot_soles"]
+__all__ = ["Soles", "analyse_on_robot", "robot_soles"]
 
 
 class Soles(enum.StrEnum):
@@ -44,3 +51,19 @@ def robot_soles(scene: Scene, soles: Soles) -> tuple[Scene, str | None, str | No
     return scene, "scene", (f"evaluated the scene's rectangles: {names} extend beyond robot "
                             f"{scene.robot}'s soles (validate clips them; --soles robot "
                             "evaluates that)")
+
+
+def analyse_on_robot(scene: Scene, options: AnalysisOptions, *, soles: Soles = Soles.SCENE,
+                     wrench_set: StanceWrenchSet | None = None) -> SceneEvaluation:
+    """Return :func:`scenes.analyse` of `scene` with the rectangles `soles` says (world frame).
+
+    The evaluation's ``soles`` is "robot", "scene" or None (no robot) and its ``notes`` say
+    why (:func:`robot_soles`); `wrench_set` is a P(A, b) already built for the evaluated
+    contacts (the web app's cache), as :func:`scenes.analyse` takes it.
+    """
+    from scenes.evaluation import analyse
+
+    evaluated, used, note = robot_soles(scene, soles)
+    evaluation = analyse(evaluated, options, wrench_set=wrench_set)
+    notes = evaluation.notes if note is None else (*evaluation.notes, note)
+    return dataclasses.replace(evaluation, notes=notes, soles=used)
