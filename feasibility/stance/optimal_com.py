@@ -86,7 +86,7 @@ def facet_barrier(a: np.ndarray, b: np.ndarray, offset: np.ndarray, gain: np.nda
 
 
 def minimise_facet_barrier(a: npt.ArrayLike, b: npt.ArrayLike, offset: npt.ArrayLike,
-                           gain: npt.ArrayLike, *, tolerance: float = 1e-20,
+                           gain: npt.ArrayLike, *, tolerance: float = 1e-15,
                            max_iterations: int = 100) -> BarrierOptimum:
     """Return argmin_x sum_k 1/d_k(x), d_k = (b_k - a_k^T (offset + gain x)) / |a_k| (6.96).
 
