@@ -69,6 +69,9 @@ def _wait(condition, *, timeout: float) -> bool:
 def _start_report(out: Path) -> tuple[subprocess.Popen, list[int]]:
     """Start the long report; return it and its two ready workers."""
     env = {k: v for k, v in {**os.environ, **CLI_ENV}.items() if v is not None}
+    # The child gets SIGINT as from a terminal (default): an ignored SIGINT is inherited across
+    # exec, a handled one is reset, and something earlier in this process may have ignored it.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     process = subprocess.Popen([sys.executable, "-m", "cli.main", "report", *_LONG, "-o",
                                 str(out)], cwd=REPO, env=env, stdout=subprocess.PIPE,
                                stderr=subprocess.PIPE, text=True, start_new_session=True)
