@@ -277,7 +277,7 @@ class McbController:
         self._q = np.zeros(robot.model.nq)
         self._v = np.zeros(robot.model.nv)
         self._null_space = NullSpaceTorque(6 * (n_sup + n_int), robot.n_joints)
-        self._neg_torque_limits = -robot.torque_limits
+        self._neg_torque_limits = np.empty_like(robot.torque_limits)  # -tau_max, each step
         # R_S of every support, fixed; supports without one take the link's at the first step
         self._surface_rotations = np.stack([np.eye(3) if s.surface_rotation is None
                                             else s.surface_rotation for s in self.supports])
@@ -409,8 +409,8 @@ class McbController:
         m_qq = kin.joint_inertia(robot.mass_matrix_view(), lower_only=True)
         tau = self._null_space(kin.joint, m_qq, tau_pose)
         tau -= kin.joint.T @ wrenches  # -J'^T F_opt (6.17)
-        np.minimum(tau, robot.torque_limits, out=tau)
-        np.maximum(tau, self._neg_torque_limits, out=tau)
+        np.minimum(tau, robot.torque_limits, out=tau)  # the motors' clamp: the robot's limits
+        np.maximum(tau, np.negative(robot.torque_limits, out=self._neg_torque_limits), out=tau)
         end = time.perf_counter()
         return McbStep(tau, wrenches.reshape(-1, 6).copy(), w,
                        kin.wrench_map @ wrenches - w, QpStatus.from_solver(solution.status),

@@ -32,9 +32,8 @@ def _weak_g1_run(scene):
                                 torque_limit_fraction=0.95 * FRACTION)
     prepared = prepare_validation(scene, ValidationSettings(duration=DURATION, gains=gains))
     prepared.robot.torque_limits *= FRACTION  # the controller's output clamp reads these
-    prepared.controller._neg_torque_limits *= FRACTION  # noqa: SLF001 (its lower clamp)
     trajectory = run(prepared.world, prepared.controller, duration=DURATION,
-                     pushes=getattr(prepared, "extra_pushes", ()))
+                     loads=prepared.loads)  # as validate_scene runs it
     return trajectory, compute_metrics(trajectory, settle=0.2, fall_distance=0.25)
 
 
