@@ -8,7 +8,7 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from cli.exceptions import CliInputError
-from scenes.save import write_bytes_atomically, write_text_atomically
+from scenes.save import write_bytes_atomically
 
 __all__ = ["check_output_path", "write_bytes_atomically", "write_bytes_output",
            "write_text_output"]
@@ -54,20 +54,8 @@ def check_output_path(
         raise CliInputError(str(output), f"directory {str(output.parent)!r} does not exist")
 
 
-def write_text_output(output: Path, text: str) -> None:
-    """Write `text` to `output` atomically (temporary file, then rename).
-
-    Raises:
-        CliInputError: the file cannot be written.
-    """
-    try:
-        write_text_atomically(output, text)
-    except OSError as exc:
-        raise CliInputError(str(output), f"cannot be written: {exc.strerror or exc}") from exc
-
-
 def write_bytes_output(output: Path, data: bytes) -> None:
-    """Write `data` to `output` like :func:`write_text_output` (a figure, an archive).
+    """Write `data` to `output` atomically (:func:`scenes.save.write_bytes_atomically`).
 
     Raises:
         CliInputError: the file cannot be written.
@@ -76,3 +64,8 @@ def write_bytes_output(output: Path, data: bytes) -> None:
         write_bytes_atomically(output, data)
     except OSError as exc:
         raise CliInputError(str(output), f"cannot be written: {exc.strerror or exc}") from exc
+
+
+def write_text_output(output: Path, text: str) -> None:
+    """Write `text` (UTF-8) to `output` like :func:`write_bytes_output`."""
+    write_bytes_output(output, text.encode("utf-8"))

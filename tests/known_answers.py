@@ -2,9 +2,10 @@
 
 Every function returns a fresh stance and what it must give. Polygon answers are
 :class:`ExpectedPolygon` (kind and ccw vertices [m], world x-y); the tolerance each method must
-meet is stated in the tests. The numbers come from the thesis notes
-(/work/shared/spec/thesis-ch3.md, section 8 "Scenarios in the range, as validation cases") or
-from closed forms derived in the docstrings.
+meet is stated in the tests. The numbers come from the project's thesis notes
+on chapter 3 (thesis-ch3.md, section 8 "Scenarios in the range, as validation cases"; each value
+is written out here, nothing is read from the notes) or from closed forms derived in the
+docstrings.
 
 Friction pyramids are explicit: every point contact here uses PyramidSpec("inner", 4), the
 inscribed square pyramid |f_x|, |f_y| <= (mu / sqrt 2) f_z of thesis (3.37).

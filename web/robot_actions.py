@@ -63,7 +63,7 @@ def availability() -> dict[str, str | None]:
             imported = __import__(module, fromlist=[name])
             getattr(imported, name)
             out[key] = None
-        except Exception as exc:  # noqa: BLE001 - any import failure means "not available"
+        except ImportError as exc:  # a missing simulation dependency (MuJoCo, Pinocchio)
             out[key] = _import_error(module, exc).message
     return out
 
@@ -78,7 +78,7 @@ def solve_posture_qpos(scene: Scene) -> PostureOutcome | ActionFailed:
         from balance.dynamics.robot_model import RobotModel
         from balance.posture.scene_posture import solve_scene_posture
         from balance.robots import builtin_profile
-    except Exception as exc:  # noqa: BLE001 - balance/ missing or broken
+    except ImportError as exc:  # a missing simulation dependency (MuJoCo, Pinocchio)
         return _import_error("balance posture generation", exc)
     robot_name = scene.robot or DEFAULT_ROBOT
     try:
@@ -101,7 +101,7 @@ def parse_pushes(text: str) -> tuple[Any, ...] | ActionFailed:
         return ()
     try:
         from balance.sim.pushes import Push
-    except Exception as exc:  # noqa: BLE001 - balance/ missing or broken
+    except ImportError as exc:  # a missing simulation dependency (MuJoCo, Pinocchio)
         return _import_error("balance.sim.pushes", exc)
     try:
         return tuple(Push.parse(item) for item in items)
@@ -126,7 +126,7 @@ def run_validation(scene: Scene, *, duration: float,
     """
     try:
         from balance.validate import ValidationSettings, validate_scene
-    except Exception as exc:  # noqa: BLE001 - balance/ missing or broken
+    except ImportError as exc:  # a missing simulation dependency (MuJoCo, Pinocchio)
         return _import_error("balance.validate", exc)
     last = [-1.0]
 

@@ -1,7 +1,8 @@
 """Browser fixtures: Debian's chromium (/usr/bin/chromium) driven by Playwright, and the app.
 
 Every page opened through :func:`open_page` records console errors and page errors; a test
-that uses the ``console_errors`` fixture fails on any of them. Never `playwright install`.
+that uses the ``console_errors`` fixture fails on any of them. Playwright drives Debian's
+chromium only; it never downloads a browser of its own.
 """
 
 from __future__ import annotations
