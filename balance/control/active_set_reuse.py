@@ -142,13 +142,12 @@ class ActiveSetReuse:
         self.cache_size = max(1, int(cache_size))
         r, n = qp.contact_a.shape[0], qp.torque_limits.shape[0]
         self._r = r
-        upper = np.concatenate([qp.contact_unit_b, qp.torque_limits])
-        self._upper_active = upper - self.active_tolerance
         self._lower_active = self.active_tolerance - qp.torque_limits
-        self._upper_violation = upper + self.primal_tolerance
         self._lower_violation = -qp.torque_limits - self.primal_tolerance
+        self._read_bounds()
         self._p = np.zeros((qp.n_vars, qp.n_vars))
         self._q = np.zeros(qp.n_vars)
+        self._p_version = qp.p_version
         if qp.p_constant:
             np.multiply(qp.p, self.cost_scale, out=self._p)
         self._values = np.zeros(r + n)
@@ -165,6 +164,14 @@ class ActiveSetReuse:
         self.iterations = 0
         self.refused_dual = 0
         self.refused_primal = 0
+
+    def _read_bounds(self) -> None:
+        """Take the rows' upper bounds from the workspace (its contact b can be relaxed)."""
+        qp = self.qp
+        upper = np.concatenate([qp.contact_unit_b, qp.torque_limits])
+        self._upper_active = upper - self.active_tolerance
+        self._upper_violation = upper + self.primal_tolerance
+        self._b_version = qp.b_version
 
     @property
     def torque(self) -> np.ndarray:
@@ -243,7 +250,14 @@ class ActiveSetReuse:
         start = time.perf_counter()
         self.attempts += 1
         qp = self.qp
-        if not qp.p_constant:
+        if qp.b_version != self._b_version:  # a contact switch: the cached rows are stale
+            self._read_bounds()
+            self._problems.clear()
+        if qp.p_version != self._p_version:  # new weights: rebuild the solvers with them
+            np.multiply(qp.p, self.cost_scale, out=self._p)
+            self._p_version = qp.p_version
+            self._problems.clear()
+        elif not qp.p_constant:
             np.multiply(qp.p, self.cost_scale, out=self._p)
         np.multiply(qp.q, self.cost_scale, out=self._q)
         releases = self.releases

@@ -32,6 +32,8 @@ class McbGains:
         int_stiffness: diagonal (trans, trans, trans, rot, rot, rot) of an interaction compliance
             [N/m, N·m/rad].
         int_damping: its damping [N·s/m, N·m·s/rad].
+        sup_stiffness: diagonal of a support compliance (6.107) [N/m, N·m/rad] (only with
+            ``McbOptions.support_compliance``); sup_damping: its damping.
         q_com: diagonal of Q_c (6.9), weight of delta_c [1/N^2, 1/(N·m)^2].
         q_int: diagonal of Q_int for one interaction frame.
         q_sup: diagonal of Q_sup for one support (forces then torques).
@@ -48,6 +50,8 @@ class McbGains:
     base_rot_damping: _Vec3 = (30.0, 30.0, 15.0)
     int_stiffness: _Vec6 = (800.0, 800.0, 800.0, 20.0, 20.0, 20.0)
     int_damping: _Vec6 = (30.0, 30.0, 30.0, 1.0, 1.0, 1.0)
+    sup_stiffness: _Vec6 = (3000.0, 3000.0, 3000.0, 100.0, 100.0, 100.0)
+    sup_damping: _Vec6 = (100.0, 100.0, 100.0, 2.0, 2.0, 2.0)
     q_com: _Vec6 = (10.0, 10.0, 10.0, 10.0, 10.0, 10.0)
     q_int: _Vec6 = (1.0, 1.0, 1.0, 1.0, 1.0, 1.0)
     q_sup: _Vec6 = (1e-3, 1e-3, 1e-3, 3e-3, 3e-3, 3e-3)

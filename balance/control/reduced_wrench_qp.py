@@ -24,6 +24,11 @@ cost is
 whose P = blkdiag(T^T Q T, I) is block diagonal (constant for isotropic support weights): the
 interior-point KKT systems factor with less fill. The minimiser's x is the same. Which form
 is faster depends on the size (bench/README.md, dense against lifted on the G1).
+
+Fixed size (6.108)-(6.112): every support stays in the QP; an inactive one's contact rows are
+relaxed to b_i + RELAXED_SLACK |a_i| (:meth:`ReducedWrenchQp.relax_support`), so that a contact
+switch changes only the weights (:meth:`ReducedWrenchQp.set_weights`), F^def and b, never the
+structure. The solvers re-read P and b when ``p_version`` or ``b_version`` changes.
 """
 
 from __future__ import annotations
@@ -35,7 +40,11 @@ import numpy.typing as npt
 
 from balance.control.support_reduction import SupportReduction
 
-__all__ = ["ReducedWrenchQp"]
+__all__ = ["RELAXED_SLACK", "ReducedWrenchQp"]
+
+#: How far [N, N·m per unit-norm row] an inactive support's rows are moved out (b_i -> "an
+#: unrealistically high value", 6.7.2, finite for the solvers: AMB-21 of the thesis notes).
+RELAXED_SLACK = 1e6
 
 #: Above this many reduced variables the lifted form is the default (measured on the G1:
 #: bench/README.md).
@@ -89,6 +98,7 @@ class ReducedWrenchQp:
         self.offset = np.zeros(6 * psi)
         self.has_offset = any(np.any(r.offset != 0.0) for r in self.reductions)
         self.contact_a, self.contact_b = self._contact_rows()
+        self._init_relaxation()
         self.reference = np.zeros(6 * psi)
         self._gram = self._constant_gram()
         self.p = np.zeros((nv, nv))
@@ -115,6 +125,47 @@ class ReducedWrenchQp:
         self._torque_map_stale = True
         self.joint_jacobian = np.zeros((6 * psi, n))
         self.torque_offset = np.zeros(n)
+
+    def _init_relaxation(self) -> None:
+        """Every support active; each one's slice of the contact rows; versions at 0."""
+        self._support_rows, start = [], 0
+        for r in self.reductions:
+            self._support_rows.append(slice(start, start + r.a.shape[0]))
+            start += r.a.shape[0]
+        self._b_active = self.contact_b.copy()
+        self.relaxed = np.zeros(self.n_support, dtype=bool)
+        #: bumped whenever P's constant part or the contact b change (the solvers re-read them)
+        self.p_version = 0
+        self.b_version = 0
+
+    def relax_support(self, k: int, *, relaxed: bool) -> None:
+        """Relax (or restore) support k's contact rows: b_i + RELAXED_SLACK |a_i| (6.111).
+
+        Raises:
+            ValueError: support k has equality rows (substituted out: they cannot be relaxed).
+        """
+        if bool(self.relaxed[k]) == bool(relaxed):
+            return
+        if relaxed and self.reductions[k].size < 6:
+            raise ValueError("a support with equality rows cannot be made inactive")
+        rows = self._support_rows[k]
+        norms = np.linalg.norm(self.contact_a[rows], axis=1)
+        self.contact_b[rows] = self._b_active[rows] + (RELAXED_SLACK * norms if relaxed else 0.0)
+        self.contact_unit_b[rows] = self.contact_b[rows] / np.maximum(norms, 1e-300)
+        self.relaxed[k] = relaxed
+        self.b_version += 1
+
+    def set_weights(self, k: int, weights: npt.ArrayLike) -> None:
+        """Set task k's diagonal (6,) of Q (supports first, then interactions), world axes."""
+        w = np.asarray(weights, float)
+        if w.shape != (6,) or np.any(w <= 0.0):
+            raise ValueError("a weight is a positive 6-vector")
+        self.weights[6 * k:6 * k + 6] = w
+        self._gram = self._constant_gram()
+        self.p_constant = self.lifted and self._gram is not None
+        if self.lifted and self._gram is not None:
+            self.p[:self.nx, :self.nx] = self._gram
+        self.p_version += 1
 
     def _rotation_blocks(self) -> tuple[np.ndarray | None, tuple[int, ...]]:
         """Return a view of T's R_i blocks, and the supports written one by one.

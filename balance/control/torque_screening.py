@@ -91,12 +91,21 @@ class _ScreenedQp:
         #: which of A and b change between steps (the equality and slack rows, the bounds)
         self.a_varies = e + k > 0
         self.b_varies = k > 0
+        #: the workspace's P and b versions last copied (a contact switch bumps them)
+        self.p_version, self.b_version = qp.p_version, qp.b_version
+        self.p_fresh = self.b_fresh = False
 
     def fill(self, qp: ReducedWrenchQp, joints: np.ndarray) -> None:
         """Write this step's P, q, equalities and the torque rows of `joints`."""
         nv, e = self._nv, self._e
-        if not qp.p_constant:
+        self.p_fresh = qp.p_version != self.p_version
+        if not qp.p_constant or self.p_fresh:
             np.multiply(qp.p, self.cost_scale, out=self.p[:nv, :nv])
+            self.p_version = qp.p_version
+        self.b_fresh = qp.b_version != self.b_version
+        if self.b_fresh:  # a support relaxed or restored (6.111)
+            self.b[self._contact] = qp.contact_b
+            self.b_version = qp.b_version
         np.multiply(qp.q, self.cost_scale, out=self.q[:nv])
         if e:
             self.a[:e, :nv] = qp.eq_a
@@ -178,9 +187,9 @@ class TorqueScreenedSolver:
             solver = factory(screened.p, screened.q, screened.a, screened.b,
                              a_mask=screened.mask, p_mask=screened.p_mask, n_eq=screened.n_eq)
             self._solvers[k] = solver
-        solver.update(None if self.qp.p_constant else screened.p, screened.q,
-                      screened.a if screened.a_varies else None,
-                      screened.b if screened.b_varies else None)
+        solver.update(None if self.qp.p_constant and not screened.p_fresh else screened.p,
+                      screened.q, screened.a if screened.a_varies else None,
+                      screened.b if screened.b_varies or screened.b_fresh else None)
         x, status, solved, its = solver.solve()
         return (x[:self.qp.n_vars] if solved else x, status, solved, its), solver
 
