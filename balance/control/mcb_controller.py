@@ -43,6 +43,7 @@ from balance.control.qp_status import QpStatus
 from balance.control.reduced_wrench_qp import ReducedWrenchQp
 from balance.control.support_compliance import SupportCompliance
 from balance.control.torque_screening import TorqueScreenedSolver
+from balance.control.tracking import TrackingFeedforward
 from balance.control.wrench_qp import build_wrench_qp
 from balance.conventions import mujoco_to_pinocchio_state
 from balance.dynamics.com_jacobian_workspace import ComJacobianWorkspace
@@ -112,17 +113,7 @@ class McbController:
         n_sup, n_int = len(self.supports), len(self.interactions)
         # row 0: the CoM/base compliance (6.1); rows 1..: the interaction compliances (6.3)
         self._compliances = StackedCompliances([com_compliance, *int_compliances])
-        self._c_positions = np.zeros((1 + n_int, 3))
-        self._c_rotations = np.zeros((1 + n_int, 3, 3))
-        self._c_twists = np.zeros((1 + n_int, 6))
-        self._c_errors = np.zeros((1 + n_int, 6))  # Delta v = v - Omega v_d
-        # set points stacked like the tasks; row 0 (x_c,d, R_c,d) is com_target and
-        # base_rotation_target; v_d and v_d_dot (world axes), zero while regulating
-        self._c_position_targets = np.zeros((1 + n_int, 3))
-        self._c_rotation_targets = np.zeros((1 + n_int, 3, 3))
-        self._c_twist_targets = np.zeros((1 + n_int, 6))
-        self._c_accel_targets = np.zeros((1 + n_int, 6))
-        self._moving = False
+        self._init_task_arrays(1 + n_int)
         self.com_target = com_target
         self.base_rotation_target = base_rotation_target
         self._feedforward = np.zeros((n_int, 6))
@@ -159,6 +150,24 @@ class McbController:
                                   if s.surface_rotation is None]
         self._support_compliance = SupportCompliance(n_sup, gains) \
             if options.support_compliance else None
+        self._tracking = TrackingFeedforward(robot, options.pinv_damping, options.timestep) \
+            if options.tracking else None
+        self._s = np.zeros(6 * (1 + n_sup + n_int))  # Omega xi_d (MCB+), then its derivative
+        self._s_dot = np.zeros_like(self._s)
+
+    def _init_task_arrays(self, m: int) -> None:
+        """Allocate the compliance tasks' stacked states and set points (m = 1 + psi_int)."""
+        self._c_positions = np.zeros((m, 3))
+        self._c_rotations = np.zeros((m, 3, 3))
+        self._c_twists = np.zeros((m, 6))
+        self._c_errors = np.zeros((m, 6))  # Delta v = v - Omega v_d
+        # set points stacked like the tasks; row 0 (x_c,d, R_c,d) is com_target and
+        # base_rotation_target; v_d and v_d_dot (world axes), zero while regulating
+        self._c_position_targets = np.zeros((m, 3))
+        self._c_rotation_targets = np.zeros((m, 3, 3))
+        self._c_twist_targets = np.zeros((m, 6))
+        self._c_accel_targets = np.zeros((m, 6))
+        self._moving = False
 
     @property
     def surface_rotations(self) -> np.ndarray:
@@ -266,7 +275,30 @@ class McbController:
         self._update_moving()
 
     def _update_moving(self) -> None:
-        self._moving = bool(np.any(self._c_twist_targets))
+        self._moving = bool(np.any(self._c_twist_targets) or np.any(self._c_accel_targets))
+
+    def _feedforward_terms(self) -> tuple[np.ndarray, np.ndarray]:
+        """Return MCB+'s (F_ff (6,), tau_ff (n,)) (6.43), (6.51) at the last kinematics.
+
+        s = Omega xi_d with the supports' v_sup,d = 0 (stationary ground, (6.38)) and its
+        derivative Omega xi_d_dot + Omega_dot xi_d, Omega_dot = blkdiag(0, S(omega_A) R_A R_D^T)
+        on omega_d (the desired frame turning at omega_d itself).
+        """
+        n_sup, kin = len(self.supports), self._kinematics
+        if self._tracking is None or not self._moving:
+            if self._tracking is not None:
+                self._tracking.reset()
+            return np.zeros(6), np.zeros(self.robot.n_joints)
+        rows = np.r_[0, np.arange(1 + n_sup, 1 + n_sup + len(self.interactions))]
+        s, s_dot = self._s.reshape(-1, 6), self._s_dot.reshape(-1, 6)
+        relative = self._c_rotations @ self._c_rotation_targets.transpose(0, 2, 1)
+        targets, accels = self._c_twist_targets, self._c_accel_targets
+        s[rows, :3] = targets[:, :3]
+        s[rows, 3:] = np.einsum("kij,kj->ki", relative, targets[:, 3:])
+        s_dot[rows, :3] = accels[:, :3]
+        s_dot[rows, 3:] = (np.einsum("kij,kj->ki", relative, accels[:, 3:])
+                           + np.cross(self._c_twists[:, 3:], s[rows, 3:]))
+        return self._tracking.compute(kin.wrench_map.T, kin.joint, self._s, self._s_dot)
 
     def _interaction_index(self, name: str) -> int:
         for k, task in enumerate(self.interactions):
@@ -342,6 +374,20 @@ class McbController:
             self._c_rotation_targets[1 + k] = target.rotation
             self._feedforward[k] = task.feedforward
 
+    def _read_task_states(self, n_sup: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Fill and return the compliance tasks' (positions, rotations, twists), world axes."""
+        kin = self._kinematics
+        positions, rotations, twists = self._c_positions, self._c_rotations, self._c_twists
+        positions[0] = kin.com
+        rotations[0] = kin.base_rotation
+        twists[0, :3] = kin.com_velocity
+        twists[0, 3:] = kin.base_angular_velocity
+        if self.interactions:
+            positions[1:] = kin.positions[n_sup:]
+            rotations[1:] = kin.rotations[n_sup:]
+            np.matmul(kin.frame_jacobians[n_sup:], self._v, out=twists[1:])
+        return positions, rotations, twists
+
     def _twist_errors(self) -> np.ndarray:
         """Return Delta v = v - Omega v_d (1 + psi_int, 6), Omega = blkdiag(I, R_A R_D^T)."""
         errors, targets = self._c_errors, self._c_twist_targets
@@ -368,15 +414,7 @@ class McbController:
             for k in self._surfaces_pending:
                 self._surface_rotations[k] = kin.rotations[k]
             self._surfaces_pending = []
-        positions, rotations, twists = self._c_positions, self._c_rotations, self._c_twists
-        positions[0] = kin.com
-        rotations[0] = kin.base_rotation
-        twists[0, :3] = kin.com_velocity
-        twists[0, 3:] = kin.base_angular_velocity
-        if self.interactions:
-            positions[1:] = kin.positions[n_sup:]
-            rotations[1:] = kin.rotations[n_sup:]
-            np.matmul(kin.frame_jacobians[n_sup:], v, out=twists[1:])
+        positions, rotations, twists = self._read_task_states(n_sup)
         errors = self._twist_errors() if self._moving else twists
         compliance, energy = self._compliances.evaluate(
             positions, rotations, errors, self._c_position_targets, self._c_rotation_targets)
@@ -386,7 +424,8 @@ class McbController:
             damping = -(self._compliances.damping[0] @ errors[0])
             f_c = np.asarray(self.com_wrench_hook(kin.com.copy(), twists[0].copy(),
                                                   f_c - damping, damping), dtype=float)
-        w = self.gravity_wrench + f_c
+        f_ff, tau_ff = self._feedforward_terms()
+        w = self.gravity_wrench + f_c + f_ff  # (6.45)
         support_reference = self._support_default
         if self._support_compliance is not None:
             support_reference = self._support_compliance.reference(kin, v, support_reference)
@@ -407,13 +446,14 @@ class McbController:
         m_qq = kin.joint_inertia(robot.mass_matrix_view(), lower_only=True)
         tau = self._null_space(kin.joint, m_qq, tau_pose)
         tau -= kin.joint.T @ wrenches  # -J'^T F_opt (6.17)
+        tau += tau_ff  # (6.50)
         np.minimum(tau, robot.torque_limits, out=tau)  # the motors' clamp: the robot's limits
         np.maximum(tau, np.negative(robot.torque_limits, out=self._neg_torque_limits), out=tau)
         end = time.perf_counter()
         return McbStep(tau, wrenches.reshape(-1, 6).copy(), w,
                        kin.wrench_map @ wrenches - w, QpStatus.from_solver(solution.status),
                        solution.solved,
-                       energy, end - start - t_qp, t_qp, end - start)
+                       energy, end - start - t_qp, t_qp, end - start, f_ff, tau_ff)
 
     def _distribute_reduced(self, w: np.ndarray, support_reference: np.ndarray | None
                             ) -> tuple[QpSolution, np.ndarray]:

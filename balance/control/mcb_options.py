@@ -53,6 +53,13 @@ class McbOptions:
             by a compliance at its contact pose (gains ``sup_stiffness``, ``sup_damping``),
             GRF convention, added to F_sup^def in delta_sup. Off by default (the thesis
             proposes it as a robustness measure, 6.7.1).
+        tracking: MCB+ (thesis 6.3): the feedforward wrench F_ff (6.43) enters delta_c (6.45)
+            and tau_ff (6.51) is added to the torques (6.50) (:mod:`balance.control.tracking`).
+            False, plain MCB: F_ff = 0 and tau_ff = 0 (the feedback branch is the same: set
+            points and their velocities drive the compliances either way).
+        pinv_damping: rho [-] of the damped pseudo-inverse (J')^+_rho (6.52) (the thesis
+            gives no value; J' is 6 psi x n, not square, on the robots here).
+        timestep: the control period [s] (MCB+'s backward differences of T_bc, T_TS^-1).
     """
 
     gains: McbGains
@@ -65,6 +72,9 @@ class McbOptions:
     lifted: bool | None = None
     active_set_reuse: bool = True
     support_compliance: bool = False
+    tracking: bool = False
+    pinv_damping: float = 1e-3
+    timestep: float = 0.001
 
 
 @dataclass(slots=True)  # built at 1 kHz: a frozen dataclass costs ~3 us to build, this ~1
