@@ -122,7 +122,8 @@ class ValidationSettings:
             (thesis 5.2: contact kinematics and an IMU, :mod:`balance.sim.base_estimation`).
         alpha_imu: with "estimated", the trust in the IMU's tilt and rate (Table 5.1: 1).
         imu: with "estimated", the simulated IMU's noise and yaw drift.
-        controller: "mcb" (6.1), "li-mpc" (8.2, the locked-inertia cQP-MPC),
+        controller: "mcb" (6.1), "mcb+" (6.3: MCB with the tracking feedforward F_ff,
+            tau_ff), "li-mpc" (8.2, the locked-inertia cQP-MPC),
             "li-mpc-reduced" (8.2.2, later steps' resultant in P(A, b)) or "lipm-mpc" (8.1, the
             LIPM MPC with a momentum observer on position-actuated legs); docs/controllers.md.
         com_step: a step in the CoM set point (the MPCs preview it over their horizon).
@@ -323,7 +324,9 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     controller = McbController(
         robot, supports=supports, interactions=interactions, com_target=robot.com(),
         base_rotation_target=robot.base_rotation(), joint_targets=posture.q[7:],
-        options=McbOptions(gains=gains, gravity=gravity),
+        options=McbOptions(gains=gains, gravity=gravity, tracking=settings.controller == "mcb+",
+                           timestep=settings.timestep,
+                           support_compliance=block is not None and block.support_compliance),
         support_weights=support_weights(scene, gains),
         support_default=support_default(scene, robot, frame_of, gravity))
     if settings.controller in ("li-mpc", "li-mpc-reduced"):
@@ -448,7 +451,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                              for i in range(prepared.world.model.nbody)}:
             raise InvalidInputError(f"push body {push.body!r} is not a body of the robot")
     schedule = settings.schedule
-    if settings.com_step is not None and settings.controller in ("mcb", "lipm-mpc"):
+    if settings.com_step is not None and settings.controller in ("mcb", "mcb+", "lipm-mpc"):
         schedule = _step_schedule(settings.com_step, prepared.controller, schedule)
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
                      pushes=pushes, schedule=schedule, loads=prepared.loads,

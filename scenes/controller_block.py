@@ -11,7 +11,7 @@ from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Annotated, Literal
 
-from pydantic import Field, StrictFloat, StrictStr
+from pydantic import Field, StrictBool, StrictFloat, StrictStr
 
 from scenes.schema_types import Name, Vec3, Vec6, _Model
 
@@ -25,8 +25,8 @@ __all__ = ["ControllerModel", "InteractionTaskModel", "SceneController", "SceneI
 
 #: the gain keys, named as McbGains's fields and a robot profile's ``gains``
 GAIN_KEYS = ("q_com", "q_int", "com_stiffness", "com_damping", "base_rot_stiffness",
-             "base_rot_damping", "int_stiffness", "int_damping", "posture_stiffness",
-             "posture_damping")
+             "base_rot_damping", "int_stiffness", "int_damping", "sup_stiffness", "sup_damping",
+             "posture_stiffness", "posture_damping")
 
 class InteractionTaskModel(_Model):
     """An explicit interaction task (6.3): a robot frame held by a compliance at a set point."""
@@ -64,6 +64,13 @@ class ControllerModel(_Model):
                                           "[N·m·s/rad].")
     int_stiffness: Gain6 | None = Field(default=None, description="Interaction stiffness (6.3).")
     int_damping: Gain6 | None = Field(default=None, description="Interaction damping.")
+    support_compliance: StrictBool = Field(
+        default=False, description="Hold every support by a compliance at its contact pose "
+        "(thesis 6.107: the cQP moves load off a support that slips); default off.")
+    sup_stiffness: Gain6 | None = Field(default=None, description="Support compliance stiffness "
+                                       "[N/m, N·m/rad] (6.107), with support_compliance.")
+    sup_damping: Gain6 | None = Field(default=None, description="Support compliance damping "
+                                     "[N·s/m, N·m·s/rad].")
     posture_stiffness: StrictFloat | None = Field(default=None, ge=0.0, description="K_pose "
                                                   "[N·m/rad] (6.33).")
     posture_damping: StrictFloat | None = Field(default=None, ge=0.0, description="D_pose "
@@ -94,12 +101,14 @@ class SceneController:
         q_sup: contact name or "default" -> Q_sup diagonal (6,).
         support_default: "zero", "auto", or contact name -> F^def (6,) in contact axes.
         interactions: explicit interaction tasks.
+        support_compliance: the support compliances (6.107) are on.
     """
 
     gains: tuple[tuple[str, object], ...] = ()
     q_sup: tuple[tuple[str, tuple[float, ...]], ...] = ()
     support_default: str | tuple[tuple[str, tuple[float, ...]], ...] = "zero"
     interactions: tuple[SceneInteraction, ...] = field(default=())
+    support_compliance: bool = False
 
     @property
     def gain_overrides(self) -> Mapping[str, object]:
@@ -133,7 +142,7 @@ def controller_from_model(model: ControllerModel) -> SceneController:
                                    None if t.damping is None else _vector(t.damping),
                                    None if t.feedforward is None else _vector(t.feedforward))
                   for t in model.interactions)
-    return SceneController(gains, q_sup, default, tasks)
+    return SceneController(gains, q_sup, default, tasks, model.support_compliance)
 
 
 def controller_data(controller: SceneController) -> dict[str, object]:
@@ -146,6 +155,8 @@ def controller_data(controller: SceneController) -> dict[str, object]:
         data["support_default"] = (controller.support_default
                                    if isinstance(controller.support_default, str) else
                                    {name: list(v) for name, v in controller.support_default})
+    if controller.support_compliance:
+        data["support_compliance"] = True
     if controller.interactions:
         data["interactions"] = [
             {k: list(v) if isinstance(v, tuple) else v

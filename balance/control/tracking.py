@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 import pinocchio as pin
+from scipy.linalg import cho_factor, cho_solve
 
 from balance.dynamics.robot_model import RobotModel
 
@@ -93,8 +94,41 @@ def task_space_feedforward(m_bar: np.ndarray, c_bar: np.ndarray, t: np.ndarray,
     return upper + adjoint.T @ lower, joint.T @ lower
 
 
+class _Frame:
+    """One step's T_bc and T_TS^-1 as factors (applied to vectors, never formed)."""
+
+    def __init__(self, data, adjoint: np.ndarray, joint: np.ndarray, rho: float) -> None:
+        self.rotation = data.oMi[1].rotation.copy()
+        self.lever = data.com[0] - data.oMi[1].translation  # x_c - x_b
+        self.j_bc = data.Jcom[:, 6:].copy()
+        self.adjoint, self.joint = adjoint.copy(), joint.copy()
+        gram = joint @ joint.T
+        gram[np.diag_indices(gram.shape[0])] += rho * rho
+        self.gram = cho_factor(gram)
+
+    def t_inv(self, s: np.ndarray) -> np.ndarray:
+        """T_TS^-1 s = (s_c; (J')^+ (s_t - Ad s_c)) (6 + n,)."""
+        tail = s[6:] - self.adjoint @ s[:6]
+        return np.concatenate([s[:6], self.joint.T @ cho_solve(self.gram, tail)])
+
+    def t_bc(self, nu: np.ndarray) -> np.ndarray:
+        """T_bc nu = (R^T (v + (x_c - x_b) x omega - J_bc q_dot); R^T omega; q_dot) (nv,)."""
+        r_t = self.rotation.T
+        linear = nu[:3] + np.cross(self.lever, nu[3:6]) - self.j_bc @ nu[6:]
+        return np.concatenate([r_t @ linear, r_t @ nu[3:6], nu[6:]])
+
+    def t_bc_transpose(self, y: np.ndarray) -> np.ndarray:
+        """T_bc^T y (nv,): (R y_l; R y_w - (x_c - x_b) x R y_l; y_q - J_bc^T R y_l)."""
+        force = self.rotation @ y[:3]
+        return np.concatenate([force, self.rotation @ y[3:6] - np.cross(self.lever, force),
+                               y[6:] - self.j_bc.T @ force])
+
+
 class TrackingFeedforward:
     """F_ff and tau_ff of one step by the shortcut (module docstring), from the robot's state.
+
+    T_bc and T_TS^-1 are applied as factors (one Cholesky of J' J'^T + rho^2 I per step); the
+    last step's are kept for the backward differences.
 
     Args:
         robot: the Pinocchio model (after :meth:`RobotModel.update_dynamics` at the step's
@@ -107,9 +141,7 @@ class TrackingFeedforward:
         self.robot = robot
         self.rho = float(rho)
         self.timestep = float(timestep)
-        self._previous: tuple[np.ndarray, np.ndarray] | None = None
-        self.t_bc = self.t_inv = np.zeros((0, 0))
-        self.t_bc_dot = self.t_inv_dot = np.zeros((0, 0))
+        self._previous: _Frame | None = None
 
     def reset(self) -> None:
         """Forget the last step (the next one takes zero time derivatives)."""
@@ -120,29 +152,19 @@ class TrackingFeedforward:
         """Return (F_ff (6,) [N, N·m] at the CoM, world axes; tau_ff (n,) [N·m]).
 
         `adjoint` Ad (6 psi, 6), `joint` J' (6 psi, n) at this step; s = Omega xi_d and its
-        derivative (6 + 6 psi,), world axes. Keeps T_bc, T_TS^-1 and their derivatives of this
-        step as attributes.
+        derivative (6 + 6 psi,), world axes.
         """
         robot = self.robot
-        data = robot.data
-        self.t_bc = base_to_com_transform(data.oMi[1].rotation,
-                                          data.com[0] - data.oMi[1].translation,
-                                          data.Jcom[:, 6:])
-        _, self.t_inv = task_space_transform(adjoint, joint, self.rho)
-        if self._previous is None:
-            self.t_bc_dot = np.zeros_like(self.t_bc)
-            self.t_inv_dot = np.zeros_like(self.t_inv)
-        else:
-            self.t_bc_dot = (self.t_bc - self._previous[0]) / self.timestep
-            self.t_inv_dot = (self.t_inv - self._previous[1]) / self.timestep
-        self._previous = (self.t_bc, self.t_inv)
-        nu_d = self.t_inv @ s
-        nu_d_dot = self.t_inv @ s_dot + self.t_inv_dot @ s
-        mass = robot.mass_matrix_view()
-        coriolis = pin.computeCoriolisMatrix(robot.model, data, robot.q, robot.v)
-        base_nu_d = self.t_bc @ nu_d
-        w = self.t_bc.T @ (mass @ (self.t_bc @ nu_d_dot + self.t_bc_dot @ nu_d)
-                           + coriolis @ base_nu_d)
-        pinv = self.t_inv[6:, 6:]
-        tau_ff = joint.T @ (pinv.T @ w[6:])
-        return w[:6].copy(), tau_ff
+        now = _Frame(robot.data, adjoint, joint, self.rho)
+        before, self._previous = self._previous, now
+        nu_d, nu_d_dot = now.t_inv(s), now.t_inv(s_dot)
+        base_nu_d = now.t_bc(nu_d)
+        t_bc_dot_nu_d = 0.0
+        if before is not None:  # + d/dt(T^-1) s and d/dt(T_bc) nu_d, backward differences
+            nu_d_dot += (nu_d - before.t_inv(s)) / self.timestep
+            t_bc_dot_nu_d = (base_nu_d - before.t_bc(nu_d)) / self.timestep
+        base_nu_d_dot = now.t_bc(nu_d_dot) + t_bc_dot_nu_d
+        coriolis = pin.computeCoriolisMatrix(robot.model, robot.data, robot.q, robot.v)
+        w = now.t_bc_transpose(robot.mass_matrix_view() @ base_nu_d_dot + coriolis @ base_nu_d)
+        tau_ff = joint.T @ cho_solve(now.gram, joint @ w[6:])  # ((J')^+ J')^T w_q
+        return w[:6], tau_ff

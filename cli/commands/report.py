@@ -113,7 +113,7 @@ def report(
     duration: Annotated[float, typer.Option(
         "--duration", help="Simulated time of each validation [s].")] = 5.0,
     controller: Annotated[str, typer.Option(
-        "--controller", help="Balancing controller of the validations: mcb, li-mpc, "
+        "--controller", help="Balancing controller of the validations: mcb, mcb+, li-mpc, "
         "li-mpc-reduced or lipm-mpc (docs/controllers.md).")] = "mcb",
     workers: Annotated[int | None, typer.Option(
         "--workers", help="Scenes run in parallel (default: the CPU count).")] = None,

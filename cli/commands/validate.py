@@ -37,7 +37,8 @@ def validate(
                                                                "on EGL, encoded by PyAV).")] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite output files.")] = False,
     controller: Annotated[str, typer.Option(
-        "--controller", help="mcb (6.1), li-mpc (8.2 locked-inertia cQP-MPC), li-mpc-reduced "
+        "--controller", help="mcb (6.1), mcb+ (6.3, MCB with tracking feedforward), li-mpc "
+        "(8.2 locked-inertia cQP-MPC), li-mpc-reduced "
         "(8.2.2, later steps in P(A, b)) or lipm-mpc (8.1, LIPM MPC + momentum observer, legs "
         "on position servos); docs/controllers.md.")] = "mcb",
     com_step: Annotated[str | None, typer.Option(

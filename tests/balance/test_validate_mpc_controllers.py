@@ -34,7 +34,7 @@ def test_com_step_parses_and_previews() -> None:
 
 def test_unknown_controller_is_refused() -> None:
     """An unknown --controller lists the known ones."""
-    with pytest.raises(InvalidInputError, match="mcb, li-mpc, li-mpc-reduced, lipm-mpc"):
+    with pytest.raises(InvalidInputError, match=r"mcb, mcb\+, li-mpc, li-mpc-reduced, lipm-mpc"):
         ValidationSettings(controller="hmcb")
 
 

@@ -18,6 +18,8 @@ controller:
   support_default: {left_foot: [0, 0, 200, 0, 0, 0]}
   com_stiffness: [1200, 1200, 1800]
   posture_stiffness: 30.0
+  support_compliance: true
+  sup_stiffness: [2000, 2000, 2000, 50, 50, 50]
   interactions:
     - {name: reach, frame: right_hand, position: [0.25, -0.2, 0.8],
        stiffness: [300, 300, 300, 10, 10, 10]}
@@ -34,6 +36,8 @@ def test_the_block_round_trips(tmp_path) -> None:
     assert dict(block.q_sup)["left_foot"] == (1.0,) * 6
     assert dict(block.support_default)["left_foot"][2] == 200.0
     assert block.interactions[0].frame == "right_hand"
+    assert block.support_compliance is True
+    assert block.gain_overrides["sup_stiffness"] == (2000.0,) * 3 + (50.0,) * 3
     assert load_scene(save_scene(scene, tmp_path / "out.yaml")) == scene
     assert "controller" in scene_json_schema()["properties"]
 
@@ -47,6 +51,7 @@ def test_the_block_round_trips(tmp_path) -> None:
      "controller.support_default"),
     ("q_com: [10, 10, 10, 10, 10, 10]", "q_com: [10, 0, 10, 10, 10, 10]",
      "controller.q_com[1]: must be > 0, got 0"),
+    ("support_compliance: true", "support_compliance: often", "controller.support_compliance"),
 ])
 def test_bad_values_are_one_line(tmp_path, old: str, new: str, message: str) -> None:
     """A wrong contact name, a negative gain, an unknown F^def mode, a zero weight: one line

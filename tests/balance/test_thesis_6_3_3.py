@@ -1,0 +1,85 @@
+"""Thesis 6.3.3 on the G1: MCB against MCB+ on a CoM sinusoid along y (1/3 Hz, 0 -> A -> 0).
+
+The thesis (TORO): at A = 6 cm the MCB overshoots by 2.5 cm and MCB+ stays under 0.7 cm with
+12-14 % less contact-wrench and 50-59 % less CoP excitation; at 8 cm the MCB's left foot reaches
+f_min, both CoPs their edges and TORO falls, while MCB+ holds with a 0.9 cm error. On the G1
+(feet f_min 50 N scaled by mass, 21.8 N; ramps of 5 s as the thesis's, the hold shortened from
+10 s to 1 s, the 8 cm runs stopped 0.5 s after the hold, where the MCB has failed):
+- A = 6 cm: MCB+'s largest horizontal CoM error is under 1 cm and under 0.4 times the MCB's
+  (measured 0.25 against 0.76 cm), its normal forces and CoPs vary less on both feet;
+- A = 8 cm: the MCB lifts a foot off (simulated normal force under half of f_min) and gives up
+  the CoM wrench (|delta_c| > 5 N), while MCB+ keeps both feet at f_min or above (2 N
+  tolerance on the simulated contact) with |delta_c| under 2 N and a CoM error under 1 cm.
+(`mcb` is MCB+ without F_ff and tau_ff: both damp v - v_d; regulating to the moving point alone,
+v_d = 0, gives the 2.5 cm that the issue reports for today's MCB.)
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from balance.sim.harness import run
+from balance.validate import ValidationSettings, prepare_validation
+from scenes import Scene
+from scenes.g1_samples import G1_MASS, SCALE, feet
+from tests.balance.com_sinusoid import com_sinusoid
+
+FMIN = 50.0 * SCALE  # TORO's 50 N foot f_min scaled to the G1's mass
+RAMP, HOLD = 5.0, 1.0
+
+
+def _run(amplitude: float, controller: str, duration: float):
+    scene = Scene(name="g1-com-sinusoid", contacts=feet(fmin=FMIN, friction=0.5657),
+                  mass=G1_MASS, com=(0.0, 0.0, 0.66), robot="g1")
+    prepared = prepare_validation(scene, ValidationSettings(controller=controller))
+    ctl = prepared.controller
+    schedule = com_sinusoid(ctl.com_target.copy(), amplitude, RAMP, HOLD)
+    return run(prepared.world, ctl, duration=duration, schedule=schedule)
+
+
+@pytest.fixture(scope="module")
+def six_cm():
+    """A = 6 cm, the whole envelope 5/1/5 s: {controller: trajectory}."""
+    return {name: _run(0.06, name, 2 * RAMP + HOLD) for name in ("mcb", "mcb+")}
+
+
+@pytest.fixture(scope="module")
+def eight_cm():
+    """A = 8 cm until 0.5 s after the hold: {controller: trajectory}."""
+    return {name: _run(0.08, name, RAMP + HOLD + 0.5) for name in ("mcb", "mcb+")}
+
+
+def _com_error(trajectory) -> float:
+    return float(np.linalg.norm((trajectory.com - trajectory.com_target)[:, :2], axis=1).max())
+
+
+def _cop_y(trajectory) -> np.ndarray:
+    """(T, 2) lateral CoP of each foot [m] in its frame (tau_x = y f_z about the frame)."""
+    measured = trajectory.measured
+    fz = np.maximum(measured[:, :, 2], 1e-6)
+    return measured[:, :, 3] / fz - 0.0
+
+
+def test_mcb_plus_tracks_the_6_cm_sinusoid(six_cm) -> None:
+    mcb, plus = six_cm["mcb"], six_cm["mcb+"]
+    e_mcb, e_plus = _com_error(mcb), _com_error(plus)
+    assert e_plus < 0.01
+    assert e_plus < 0.4 * e_mcb
+    assert 0.005 < e_mcb < 0.03  # the MCB lags, but holds
+    # contact-wrench variation (std of the simulated normal force) and CoP excitation per foot
+    fz_mcb, fz_plus = np.std(mcb.measured[:, :, 2], axis=0), np.std(plus.measured[:, :, 2],
+                                                                        axis=0)
+    assert np.all(fz_plus < fz_mcb)
+    assert np.all(np.std(_cop_y(plus), axis=0) < np.std(_cop_y(mcb), axis=0))
+
+
+def test_at_8_cm_the_mcb_breaks_and_mcb_plus_holds(eight_cm) -> None:
+    mcb, plus = eight_cm["mcb"], eight_cm["mcb+"]
+    assert mcb.measured[:, :, 2].min() < 0.5 * FMIN  # a foot lifts off
+    assert np.abs(mcb.delta_c[:, :3]).max() > 5.0  # and the cQP gives up the CoM wrench
+    assert plus.measured[:, :, 2].min() > FMIN - 2.0
+    assert np.abs(plus.delta_c[:, :3]).max() < 2.0
+    assert _com_error(plus) < 0.01
