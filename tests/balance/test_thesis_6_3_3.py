@@ -16,8 +16,6 @@ v_d = 0, gives the 2.5 cm that the issue reports for today's MCB.)
 
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 import pytest
 
@@ -60,7 +58,7 @@ def _cop_y(trajectory) -> np.ndarray:
     """(T, 2) lateral CoP of each foot [m] in its frame (tau_x = y f_z about the frame)."""
     measured = trajectory.measured
     fz = np.maximum(measured[:, :, 2], 1e-6)
-    return measured[:, :, 3] / fz - 0.0
+    return measured[:, :, 3] / fz
 
 
 def test_mcb_plus_tracks_the_6_cm_sinusoid(six_cm) -> None:
