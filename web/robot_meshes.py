@@ -12,12 +12,15 @@ from __future__ import annotations
 import threading
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
-import trimesh
 
 from feasibility.exceptions import InvalidInputError
+
+if TYPE_CHECKING:
+    import trimesh
 
 __all__ = ["GeomMesh", "RobotMeshCache", "RobotMeshes", "load_robot_meshes"]
 
@@ -44,6 +47,8 @@ class GeomMesh:
 
 
 def _primitive(mujoco: object, geom_type: int, size: np.ndarray) -> trimesh.Trimesh | None:
+    import trimesh  # 0.7 s: only when a robot is shown, not at the app's start
+
     types = mujoco.mjtGeom  # type: ignore[attr-defined]
     if geom_type == types.mjGEOM_BOX:
         return trimesh.creation.box(extents=2.0 * size[:3])

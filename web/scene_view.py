@@ -157,6 +157,11 @@ class SceneView:
             handle.wxyz = wxyz
 
     @property
+    def robot_positions(self) -> np.ndarray:
+        """The drawn robot geoms' positions (k, 3) [m], world frame (empty without a robot)."""
+        return np.array([handle.position for handle in self._robot], dtype=float).reshape(-1, 3)
+
+    @property
     def robot(self) -> RobotMeshes | None:
         """The drawn robot's meshes, or None."""
         return self._robot_meshes

@@ -38,7 +38,7 @@ from web.polygon_view import PolygonView
 from web.robot_actions import ActionFailed, solve_posture_qpos
 from web.scene_view import SceneView
 from web.svg_export import polygon_svg
-from web.tab_storage import restore_scene, store_scene
+from web.tab_storage import restore_scene, store_scene, tab_id
 
 if TYPE_CHECKING:
     from web.app import AppContext
@@ -59,14 +59,15 @@ class Session:
         robustness: the robustness line shown in the panel.
         message: the last message shown ("" for none) and whether it was an error.
         report: the last validation report, or None.
+        tab: this tab's id (its sessionStorage's, kept across reloads), or None.
     """
 
     def __init__(self, client: Any, app: AppContext) -> None:
         self.client = client
         self.app = app
         self.scene: Scene = app.scene
-        restored = (restore_scene(client, app.token, app.scene) if app.settings.keep_edits
-                    else None)
+        self.tab = tab_id(client) if app.settings.keep_edits else None
+        restored = restore_scene(client, app.token, self.tab, app.scene)
         if restored is not None and restored != app.scene:
             self.scene = restored
         self.analyzer = LiveAnalyzer(method=app.settings.live_method)
@@ -185,7 +186,7 @@ class Session:
             self.com_gizmo.position = scene.com
         self.stance_panel.show_warnings(plausibility_warnings(scene))
         if not live and self.app.settings.keep_edits:
-            store_scene(self.client, self.app.token, scene)
+            store_scene(self.client, self.app.token, self.tab, scene)
         self._generation += 1
         self._background.submit(self._forces, scene, self._generation)
         self.robustness = "..." if self.app.settings.robustness else "off"
@@ -273,6 +274,7 @@ class Session:
             self._background.submit(self._load_robot, scene.robot)
         else:
             self.view.set_robot_pose(None)
+            self._pose_on_load()
 
     def _sync_gizmos(self, scene: Scene) -> None:
         names = {c.name for c in scene.contacts}
@@ -329,6 +331,15 @@ class Session:
         self.view.set_robot(meshes)
         if self.qpos is not None and self.qpos.shape == meshes.qpos0.shape:
             self.view.set_robot_pose(self.qpos)
+        elif self.qpos is None:
+            self._pose_on_load()
+
+    def _pose_on_load(self) -> None:
+        """Stand the robot in the scene's solved posture (``ServerSettings.pose_on_load``)."""
+        settings = self.app.settings
+        if (settings.pose_on_load and settings.show_robot and self.scene.robot is not None
+                and self.app.availability.result()["posture"] is None):
+            self.solve_posture()
 
     def request_slice(self) -> None:
         """Recompute the wrench slice of the current scene in the background."""

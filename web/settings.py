@@ -37,6 +37,8 @@ class ServerSettings:
         live_method: support polygon method used while dragging (ray shooting is the fastest).
         robustness: also solve the force-robustness SOCP after each edit (in the background).
         show_robot: draw the robot's meshes (loading a model takes about a second).
+        pose_on_load: when a scene with a robot is opened or loaded (and `show_robot`), solve
+            its posture in the background and stand the robot in it.
         validation_duration: simulated time [s] of a "Validate" run.
         graphics: "light" (no shadows, no environment map, half resolution: for software
             WebGL, where each full frame takes about a second), "full", or "auto" (light on a
@@ -54,6 +56,7 @@ class ServerSettings:
     live_method: LivePolygonMethod = "ray_shooting"
     robustness: bool = True
     show_robot: bool = True
+    pose_on_load: bool = True
     validation_duration: float = 2.0
     graphics: Graphics = "auto"
     save_dir: str | None = None

@@ -4,6 +4,7 @@ kept across a reload. Every test fails on a browser console error."""
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from scenes import load_scene
@@ -146,3 +147,60 @@ def test_edits_survive_a_reload(browser, app, console_errors) -> None:
     reloaded.undo()
     assert reloaded.scene.contact("left_foot").friction == 0.7
     page.close()
+
+
+def test_edits_are_kept_per_tab(browser, app, console_errors) -> None:
+    """Two tabs of one browser: each reload restores that tab's own edits; a new tab the file's."""
+    context = browser.new_context(viewport={"width": 1280, "height": 800})
+    pages = []
+    for n, friction in enumerate(("0.25", "0.35"), start=1):
+        page = context.new_page()
+        page.on("console", lambda m: console_errors.append(m.text) if m.type == "error" else None)
+        page.goto(app.url)
+        wait_for(lambda n=n: len(app.sessions) == n, timeout=20.0)
+        field(page, "Friction").wait_for(timeout=20000)
+        set_text(page, "Friction", friction)
+        wait_for(lambda f=float(friction): any(
+            s.scene.contact("left_foot").friction == f for s in app.sessions.values()))
+        page.wait_for_timeout(500)
+        pages.append(page)
+    tabs = {s.tab for s in app.sessions.values()}
+    assert len(tabs) == 2 and None not in tabs
+    before = {id(s) for s in app.sessions.values()}
+    pages[0].reload()
+    wait_for(lambda: len(app.sessions) == 2
+             and {id(s) for s in app.sessions.values()} != before, timeout=20.0)
+    assert sorted(s.scene.contact("left_foot").friction
+                  for s in app.sessions.values()) == [0.25, 0.35]
+    fresh = context.new_page()
+    fresh.goto(app.url)
+    wait_for(lambda: len(app.sessions) == 3, timeout=20.0)
+    frictions = sorted(s.scene.contact("left_foot").friction for s in app.sessions.values())
+    assert frictions == [0.25, 0.35, 0.7]
+    context.close()
+
+
+def test_the_robot_stands_in_its_solved_posture_on_load(browser, console_errors) -> None:
+    """Opening a scene with a robot solves its posture and poses the meshes in it (no click)."""
+    from web.app import start_app
+    from web.robot_actions import solve_posture_qpos
+    from web.settings import ServerSettings
+
+    settings = ServerSettings(port=0, show_robot=True, robustness=False, graphics="light",
+                              validation_duration=0.4)
+    server = start_app("flat_double_support", settings=settings)
+    try:
+        page, session = open_page(browser, server, console_errors)
+        wait_for(lambda: session.qpos is not None and session.view.robot is not None,
+                 timeout=60.0)
+        expected = solve_posture_qpos(session.scene)
+        assert np.allclose(session.qpos, expected.qpos, atol=1e-9)
+        meshes = session.view.robot
+        solved = np.array([p for p, _ in meshes.geom_poses(session.qpos)])
+        standing = np.array([p for p, _ in meshes.geom_poses(None)])
+        assert np.abs(solved - standing).max() > 1e-2  # the posture is not the default pose
+        wait_for(lambda: np.allclose(session.view.robot_positions, solved, atol=1e-6))
+        wait_for(lambda: "Posture solved" in session.validation_panel.result.content)
+        page.close()
+    finally:
+        server.stop()
