@@ -22,8 +22,9 @@ import yaml
 
 import scenes.library
 from feasibility.exceptions import InvalidInputError
-from scenes import list_library, load_scene, load_scene_reference
+from scenes import load_scene, load_scene_reference
 from scenes.exceptions import SceneError
+from scenes.library import library_names
 from scenes.save import scene_to_data, scene_to_yaml, write_text_atomically
 from scenes.scene import Scene
 
@@ -146,7 +147,7 @@ def load_in_folder(reference: str, folder: Path) -> Scene | str:
     The reason names the file and the problem, never the file's contents.
     """
     reference = reference.strip()
-    builtin = {entry.file.stem for entry in list_library()}
+    builtin = set(library_names())
     if reference in builtin:
         return load_scene_reference(reference)
     problem = check_name(reference)
@@ -179,7 +180,7 @@ class FilesPanel:
                  on_load: Callable[[Scene], None], current: Callable[[], Scene],
                  notify: Callable[..., None], download: Callable[[str, bytes], None],
                  polygon_svg: Callable[[], str]) -> None:
-        library = tuple(entry.file.stem for entry in list_library())
+        library = library_names()
         self.folder = folder
         with gui.add_folder("File", expand_by_default=False):
             gui.add_markdown(f"Folder: `{folder}`")

@@ -38,7 +38,7 @@ from web.polygon_view import PolygonView
 from web.robot_actions import ActionFailed, solve_posture_qpos
 from web.scene_view import SceneView
 from web.svg_export import polygon_svg
-from web.tab_storage import restore_scene, store_scene, tab_id
+from web.tab_storage import restore_scene, store_scene, tab_state
 
 if TYPE_CHECKING:
     from web.app import AppContext
@@ -66,8 +66,9 @@ class Session:
         self.client = client
         self.app = app
         self.scene: Scene = app.scene
-        self.tab = tab_id(client) if app.settings.keep_edits else None
-        restored = restore_scene(client, app.token, self.tab, app.scene)
+        state = tab_state(client, app.token) if app.settings.keep_edits else None
+        self.tab = None if state is None else state.tab
+        restored = restore_scene(state, app.scene)
         if restored is not None and restored != app.scene:
             self.scene = restored
         self.analyzer = LiveAnalyzer(method=app.settings.live_method)

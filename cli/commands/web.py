@@ -61,9 +61,8 @@ def web(
     until Ctrl-C.
     """
     _check(port, save_dir, graphics)
-    from scenes import load_scene_reference
-
-    load_scene_reference(scene)  # raises SceneError: one stderr line, exit 2
+    # the child loads the scene before it binds a port: a bad scene is its one stderr line and
+    # exit 2 (the same line `check` prints), and this process never imports numpy
     command = [sys.executable, "-m", "web", scene, "--port", str(port), "--host", host,
                "--graphics", graphics, "--parent", str(os.getpid())]
     command += [] if save_dir is None else ["--save-dir", save_dir]

@@ -15,6 +15,7 @@ from scenes.scene import Scene
 __all__ = [
     "LIBRARY_DIR",
     "LibraryEntry",
+    "library_names",
     "library_path",
     "list_library",
     "load_library_scene",
@@ -46,6 +47,11 @@ class LibraryEntry:
 
 def _files() -> list[Path]:
     return sorted(LIBRARY_DIR.glob("*.yaml"))
+
+
+def library_names() -> tuple[str, ...]:
+    """Return the built-in scenes' file stems, sorted (no file is read: for menus)."""
+    return tuple(file.stem for file in _files())
 
 
 def list_library() -> tuple[LibraryEntry, ...]:

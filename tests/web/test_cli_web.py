@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
+
 from typer.testing import CliRunner
 
 from cli.main import app
@@ -26,8 +29,10 @@ def test_web_bad_options_are_one_line_exit_2(tmp_path) -> None:
 
 
 def test_web_with_unknown_scene_exits_2() -> None:
-    """An unknown scene fails before the server starts, with the scene layer's message."""
-    result = CliRunner().invoke(app, ["web", "no_such_scene", "--port", "0"])
-    assert result.exit_code == 2
+    """An unknown scene fails before the server binds a port, with the scene layer's message."""
+    result = subprocess.run([sys.executable, "-m", "cli.main", "web", "no_such_scene", "--port",
+                             "0"], capture_output=True, text=True, timeout=60, check=False)
+    assert result.returncode == 2
     assert result.stderr == ("error: no_such_scene: file not found, and no built-in scene has "
                              "that name (`stancelab scenes` lists them)\n")
+    assert "http://" not in result.stdout + result.stderr
