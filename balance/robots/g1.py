@@ -15,16 +15,28 @@ are where a ray from inside the mesh leaves it, tests/balance/robots):
   z along the body's -y (right) or +y (left).
 * Knees: the front of the shin 5 cm below the knee axis, 61 mm in front of it on the knee-link
   mesh (whose outward normal there is the body's +x within 3 degrees); z along the body's -x.
+* Shins (``*_shin``): 6-D rectangles on the flat front of the knee-link mesh, TORO's 3 x 18 cm
+  plate (7.3.2 E4) scaled by (33.3 / 76.4)^(1/3) to 2.3 x 13.6 cm, from 1.2 cm below the knee
+  axis down; the plane fitted to the mesh (it tilts 3.8 degrees from the body's z) through its
+  outermost point, so the mesh lies at most 2.3 mm behind it; x up the shin.
+* Thighs (``*_thigh``): the front of the hip-yaw (thigh) mesh 7 cm below its origin, whose
+  outward normal there leans 17.5 degrees down; z against it, x up the thigh.
+* Forearms (``*_forearm``): the underside (body -z) of the elbow-link mesh 8 cm along the
+  forearm; x along the forearm.
+* Toes (``*_toe``): the toe-off frames (9.1.2) of the soles, d_toe = 0.12 m (the sole's front
+  edge), beta_toe = 20 degrees; z supported, the other 5 DoF compliant.
 """
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 from balance.control.gains import McbGains
+from balance.robots.body_frames import frame_on_surface, shin_plate_extent, toe_off_frame
 from balance.robots.profile import ContactFrame, RobotProfile
 
-__all__ = ["G1_PROFILE"]
+__all__ = ["G1_PROFILE", "TOE_BETA"]
 
 _S = 0.7071067811865476
 _HAND_X = 0.08
@@ -35,6 +47,14 @@ _PALM = 0.006
 """Distance [m] of the inner side (palm) of the rubber hand from that axis (mesh, x = 0.08)."""
 _KNEE_FRONT = (0.061, 0.0, -0.05)
 """Front of the knee-link mesh [m] 5 cm below the knee axis, in the knee-link body frame."""
+_MASS = 33.3
+_SHIN_PLATE = frame_on_surface((0.059644, 0.0, -0.080238), (0.997823, 0.0, -0.065945),
+                               (0.0, 0.0, 1.0))
+"""Centre and axes of the shin plate in the knee-link frame (plane fitted to the mesh)."""
+_THIGH = frame_on_surface((0.0365, 0.0, -0.07), (0.953, 0.0, -0.301), (0.0, 0.0, 1.0))
+_FOREARM = frame_on_surface((0.08, 0.0, -0.039), (0.0, 0.0, -1.0), (1.0, 0.0, 0.0))
+TOE_BETA = math.radians(20.0)
+"""beta_toe [rad] of the G1's toe-off frames (heel lifted 20 degrees)."""
 
 
 def _model_path() -> Path:
@@ -71,6 +91,18 @@ def _knee(side: str) -> ContactFrame:
                         translation=_KNEE_FRONT, quat_wxyz=(_S, 0.0, -_S, 0.0), kind="point")
 
 
+def _shin(side: str) -> ContactFrame:
+    extent_x, extent_y = shin_plate_extent(_MASS)
+    return ContactFrame(name=f"{side}_shin", body=f"{side}_knee_link",
+                        translation=_SHIN_PLATE[0], quat_wxyz=_SHIN_PLATE[1], kind="rectangle",
+                        extent_x=extent_x, extent_y=extent_y, pad=True)
+
+
+def _on(name: str, body: str, surface: tuple) -> ContactFrame:
+    return ContactFrame(name=name, body=body, translation=surface[0], quat_wxyz=surface[1],
+                        kind="point")
+
+
 def _elbow(side: str) -> ContactFrame:
     return ContactFrame(name=f"{side}_elbow", body=f"{side}_elbow_link", kind="point",
                         quat_wxyz=(_S, 0.0, _S, 0.0))
@@ -94,6 +126,13 @@ G1_PROFILE = RobotProfile(
         _hand("left", "left_wrist_yaw_link"), _hand("right", "right_wrist_yaw_link"),
         _palm("left"), _palm("right"),
         _knee("left"), _knee("right"), _elbow("left"), _elbow("right"),
+        _shin("left"), _shin("right"),
+        _on("left_thigh", "left_hip_yaw_link", _THIGH),
+        _on("right_thigh", "right_hip_yaw_link", _THIGH),
+        _on("left_forearm", "left_elbow_link", _FOREARM),
+        _on("right_forearm", "right_elbow_link", _FOREARM),
+        toe_off_frame(_sole("left"), name="left_toe", d_toe=0.12, beta_toe=TOE_BETA),
+        toe_off_frame(_sole("right"), name="right_toe", d_toe=0.12, beta_toe=TOE_BETA),
     ),
     standing_posture=_STANDING,
     base_height=0.76,

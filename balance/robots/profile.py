@@ -36,6 +36,12 @@ class ContactFrame:
             "polygon".
         extent_x: (x_min, x_max) [m] of a sole in this frame, matching the collision geometry.
         extent_y: (y_min, y_max) [m].
+        pad: whether validation gives the frame a contact pad (a sphere at a point, a thin box
+            with a surface contact's outline); default: every frame but a rectangle (a sole,
+            whose collision geometry touches).
+        compliant_axes: the frame's axes (0-2 translation x, y, z, 3-5 rotation) held by a
+            Cartesian compliance rather than by its support, where the support transmits no
+            wrench (toe-off, 9.1.2: all but z); () for an ordinary support frame.
     """
 
     name: str
@@ -45,6 +51,13 @@ class ContactFrame:
     kind: Literal["rectangle", "point", "polygon"] = "point"
     extent_x: tuple[float, float] | None = None
     extent_y: tuple[float, float] | None = None
+    pad: bool | None = None
+    compliant_axes: tuple[int, ...] = ()
+
+    @property
+    def needs_pad(self) -> bool:
+        """Whether validation adds a contact pad on the robot (see ``pad``)."""
+        return self.kind != "rectangle" if self.pad is None else self.pad
 
     @property
     def transform_frame_to_body(self) -> Transform:

@@ -4,15 +4,18 @@
   extending 10 cm beyond it), friction from the scene (priority 2, so the scene's friction wins
   over the robot geoms'), optionally soft (``SoftGround``: solref timeconst/dampratio).
 * Point contacts get a 1 cm sphere on the robot touching the plane at the frame origin, and
-  surface contacts on frames without sole geometry (a palm) a 1 cm thick pad with the contact's
-  outline; their surfaces collide only with those (contype/conaffinity bit 2).
+  surface contacts on frames without sole geometry (a palm, a shin plate: ``needs_pad``) a 2 cm
+  thick pad with the contact's outline, its face on the frame's plane; their surfaces collide
+  only with those (contype/conaffinity bit 2).
 * Every surface carries exactly the scene's friction: a frictionless contact (the point model
   (3.44), mu = 0) touches a frictionless surface (condim 1), a contact with mu gets mu (condim 3).
   No hidden extra friction: the controller commands point-contact forces along the surface
   normal (its rows are fixed in the surface's axes), which a frictionless surface supplies.
 * Friction cones are elliptic with impratio 10: MuJoCo's default soft pyramidal friction lets a
   palm under a steady tangential load creep at ~9 mm/s.
-* A floor plane 5 cm below the lowest surface catches falls.
+* A floor plane catches falls, 5 cm below the lowest surface and below every robot collision
+  geom at the posture (bounding spheres), so that it touches nothing at the start (feet in the
+  air behind kneeling shins).
 * Loads: :class:`AttachedMass` bodies fixed to robot frames (a box in the hands has mass); a
   scene's loads are wrenches (:mod:`balance.sim.scene_loads`), applied by the harness.
 * ``mass_scale``: every robot body's mass and inertia scaled (a scene's mass that differs from
@@ -149,6 +152,20 @@ def _add_floor(spec: mujoco.MjSpec, height: float) -> None:
     floor.group = 0
 
 
+def _lower_floor_below_robot(model: mujoco.MjModel, data: mujoco.MjData, base_body: str
+                             ) -> None:
+    """Move the floor 5 cm below the robot's lowest collision geom (bounding sphere) if higher."""
+    robot = model.body_rootid[model.geom_bodyid] == model.body(base_body).id
+    colliding = robot & ((model.geom_contype != 0) | (model.geom_conaffinity != 0))
+    if not colliding.any():
+        return
+    lowest = float(np.min(data.geom_xpos[colliding, 2] - model.geom_rbound[colliding]))
+    floor = model.geom("floor").id
+    if model.geom_pos[floor, 2] > lowest - 0.05:
+        model.geom_pos[floor, 2] = lowest - 0.05
+        mujoco.mj_forward(model, data)
+
+
 def _add_load(spec: mujoco.MjSpec, profile: RobotProfile, k: int, load: AttachedMass) -> None:
     frame = profile.frame(load.frame)
     body = spec.body(frame.body).add_body()
@@ -208,7 +225,7 @@ def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
     lowest = np.inf
     for contact in scene.contacts:
         frame = profile.frame(frame_of[contact.name])
-        padded = not contact.has_area or frame.kind != "rectangle"
+        padded = not contact.has_area or frame.needs_pad
         _add_surface(spec, contact, soft.get(contact.name), padded=padded)
         lowest = min(lowest, float(np.min(contact.outline_world()[:, 2])))
         if padded:
@@ -232,6 +249,7 @@ def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
     data.qpos[:] = qpos
     data.qvel[:] = 0.0
     mujoco.mj_forward(model, data)
+    _lower_floor_below_robot(model, data, profile.base_body)
     surfaces = {c.name: model.geom(f"surface:{c.name}").id for c in scene.contacts}
     bodies = {c.name: model.body(profile.frame(frame_of[c.name]).body).id for c in scene.contacts}
     return World(model, data, surfaces, timestep, bodies)

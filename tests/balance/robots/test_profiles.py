@@ -15,6 +15,7 @@ from balance.validate import Outcome, ValidationSettings, validate_scene
 from scenes.contacts import DEFAULT_PYRAMID, RectangleSceneContact
 from scenes.scene import Scene
 from tests.balance.robot_params import robot_params
+from tests.balance.robots.mesh_rays import last_exit, mesh_triangles_in_body
 
 
 @pytest.mark.parametrize("name", robot_params())
@@ -74,62 +75,26 @@ def test_apollo_holds_flat_double_support_with_a_push() -> None:
     assert report.metrics.com_error_final < 0.01
 
 
-def _mesh_triangles_in_body(model: mujoco.MjModel, body: str, mesh: str) -> np.ndarray:
-    """Return the triangles (n, 3, 3) [m] of the geom of `body` that uses `mesh`, body frame."""
-    body_id = model.body(body).id
-    mesh_id = model.mesh(mesh).id
-    for g in range(model.ngeom):
-        if model.geom_bodyid[g] == body_id and model.geom_dataid[g] == mesh_id:
-            start, count = model.mesh_vertadr[mesh_id], model.mesh_vertnum[mesh_id]
-            vertices = model.mesh_vert[start:start + count].astype(float)
-            rotation = np.zeros(9)
-            mujoco.mju_quat2Mat(rotation, model.geom_quat[g])
-            vertices = vertices @ rotation.reshape(3, 3).T + model.geom_pos[g]
-            first, faces = model.mesh_faceadr[mesh_id], model.mesh_facenum[mesh_id]
-            return vertices[model.mesh_face[first:first + faces]]
-    raise AssertionError(f"{body} has no geom with mesh {mesh}")
-
-
-def _last_exit(triangles: np.ndarray, origin: np.ndarray, direction: np.ndarray
-               ) -> tuple[float, np.ndarray]:
-    """Moller-Trumbore: distance along the ray to the farthest triangle (where the ray leaves
-    the mesh for good) and that triangle's unit normal."""
-    v0 = triangles[:, 0]
-    e1, e2 = triangles[:, 1] - v0, triangles[:, 2] - v0
-    p = np.cross(direction, e2)
-    det = np.einsum("ij,ij->i", e1, p)
-    ok = np.abs(det) > 1e-14
-    inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
-    s = origin - v0
-    u = np.einsum("ij,ij->i", s, p) * inv
-    q = np.cross(s, e1)
-    v = q @ direction * inv
-    t = np.einsum("ij,ij->i", q, e2) * inv
-    hit = ok & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > 0)
-    assert hit.any(), "the ray leaves the mesh nowhere"
-    k = np.flatnonzero(hit)[np.argmax(t[hit])]
-    normal = np.cross(e1[k], e2[k])
-    return float(t[k]), normal / np.linalg.norm(normal)
-
-
 @pytest.mark.parametrize(("frame_name", "mesh"), [
     ("left_hand", "left_rubber_hand"), ("right_hand", "right_rubber_hand"),
     ("left_palm", "left_rubber_hand"), ("right_palm", "right_rubber_hand"),
     ("left_knee", "left_knee_link"), ("right_knee", "right_knee_link"),
+    ("left_thigh", "left_hip_yaw_link"), ("right_thigh", "right_hip_yaw_link"),
+    ("left_forearm", "left_elbow_link"), ("right_forearm", "right_elbow_link"),
 ])
 def test_g1_point_frames_lie_on_the_surface_with_z_into_the_body(frame_name: str,
                                                                   mesh: str) -> None:
     """A ray from 1 cm inside the body (along the frame's +z, into the robot) back along -z
     leaves the G1 mesh at the frame origin (1.5 mm), through a face whose outward normal is
-    the frame's -z within 10 degrees: hands, palms and knees touch where the robot's surface
-    is, pushed on along its normal."""
+    the frame's -z within 10 degrees: hands, palms, knees, thighs and forearms touch where the
+    robot's surface is, pushed on along its normal."""
     profile = builtin_profile("g1")
     frame = profile.frame(frame_name)
     model = mujoco.MjModel.from_xml_path(str(profile.model_path()))
-    triangles = _mesh_triangles_in_body(model, frame.body, mesh)
+    triangles = mesh_triangles_in_body(model, frame.body, mesh)
     to_body = frame.transform_frame_to_body
     z = to_body.rotation[:, 2]
     inside = np.array(frame.translation) + 0.01 * z
-    distance, normal = _last_exit(triangles, inside, -z)
+    distance, normal = last_exit(triangles, inside, -z)
     assert distance == pytest.approx(0.01, abs=1.5e-3)
     assert abs(normal @ z) > np.cos(np.radians(10.0))
