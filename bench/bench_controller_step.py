@@ -12,6 +12,8 @@ time, on the same machine in the same run, with
 * ``clarabel-ref``: the reference formulation (`build_wrench_qp`: world axes, +- equality pairs,
   all 2 n torque rows) on Clarabel's robust settings, the controller before this change;
 * ``osqp``: the reduced cQP on the optional OSQP adapter (warm-started ADMM, 1e-6);
+* ``mcb+``: the default with MCB+'s tracking on (thesis 6.3; on a static stance its feedforward
+  is zero and skipped: the same step as ``clarabel``'s, side by side);
 
 and prints the median and p99 of each part [ms] (``qp`` = assembly + update + solve), the
 minimum step (the least-disturbed one on a shared machine), the real-time factor of the whole
@@ -25,8 +27,10 @@ statistics pool the steps of all its runs; ``runs`` gives the range of the per-r
 window); ``/ref`` is the step median over the reference formulation's in the same alternating
 runs, which changes far less with the machine's speed than either does.
 Goal: controller step (dynamics + QP) median < 0.5 ms; simulation faster than real time.
-After the table, the reduced locked-inertia MPC's step next to the MCB's on the V10 wall stance
-(``bench_mpc_step.step_rows``).
+Then MCB against MCB+ on the thesis's 20 s CoM sinusoid (6.3.3: 6 cm along y at 1/3 Hz, 5/10/5 s
+envelope) on the feet: step median and p99 [ms] and the real-time factor of the whole loop on
+one core (BLAS single-threaded, as every run here). After the table, the reduced locked-inertia
+MPC's step next to the MCB's on the V10 wall stance (``bench_mpc_step.step_rows``).
 Run: .venv/bin/python bench/bench_controller_step.py [REPEATS]
 """
 
@@ -51,17 +55,18 @@ from scenes.g1_samples import (  # noqa: E402
 
 DURATION = 1.0
 REPEATS = 3
-VARIANTS = (("clarabel-ref", "clarabel", "reference", False),
-            ("clarabel", "clarabel", "reduced", True),
-            ("clarabel-ipm", "clarabel", "reduced", False),
-            ("osqp", "osqp", "reduced", False))
+VARIANTS = (("clarabel-ref", "clarabel", "reference", False, False),
+            ("clarabel", "clarabel", "reduced", True, False),
+            ("clarabel-ipm", "clarabel", "reduced", False, False),
+            ("osqp", "osqp", "reduced", False, False),
+            ("mcb+", "clarabel", "reduced", True, True))
 
 
-def _run(scene, solver: str, formulation: str, reuse: bool):  # noqa: FBT001
+def _run(scene, solver: str, formulation: str, reuse: bool, tracking: bool):  # noqa: FBT001
     prepared = prepare_validation(scene, ValidationSettings())
     controller = prepared.controller.with_options(dataclasses.replace(
         prepared.controller.options, qp_solver=solver, formulation=formulation,
-        active_set_reuse=reuse))
+        active_set_reuse=reuse, tracking=tracking))
     first = controller.step(prepared.world.data.qpos, prepared.world.data.qvel)
     controller._solver = None  # noqa: SLF001 - rebuild inside the timed run
     trajectory = run(prepared.world, controller, duration=DURATION)
@@ -84,8 +89,8 @@ def main(repeats: int = REPEATS) -> None:
         first: dict[str, np.ndarray] = {}
         certified: dict[str, list[float]] = {v[0]: [] for v in VARIANTS}
         for _ in range(repeats):
-            for label, solver, formulation, reuse in VARIANTS:
-                trajectory, wrenches, share = _run(scene, solver, formulation, reuse)
+            for label, *variant in VARIANTS:
+                trajectory, wrenches, share = _run(scene, *variant)
                 certified[label].append(share)
                 times[label].append(trajectory.step_time * 1e3)
                 rtf[label].append(trajectory.duration / trajectory.wall_time)
@@ -105,6 +110,29 @@ def main(repeats: int = REPEATS) -> None:
                   f"{diff:13.3g}{_percent(certified[label]):>6}", flush=True)
 
 
+def motion_rows(repeats: int = 1) -> None:
+    """Print MCB and MCB+ on the 20 s CoM sinusoid of 6.3.3 (step median, p99, RTF)."""
+    from tests.balance.com_sinusoid import com_sinusoid
+
+    print(f"{'motion':<22}{'controller':<12}{'step med':>9}{'step p99':>9}{'RTF':>7}"
+          f"{'CoM err max':>13}")
+    rows: dict[str, list] = {"mcb": [], "mcb+": []}
+    for _ in range(repeats):
+        for name in rows:
+            prepared = prepare_validation(flat_feet_scene(0.0),
+                                          ValidationSettings(controller=name))
+            ctl = prepared.controller
+            schedule = com_sinusoid(ctl.com_target.copy(), 0.06, 5.0, 10.0)
+            rows[name].append(run(prepared.world, ctl, duration=20.0, schedule=schedule))
+    for name, runs in rows.items():
+        step = np.concatenate([(r.step_time[:, 0] + r.step_time[:, 1]) * 1e3 for r in runs])
+        rtf = np.median([r.duration / r.wall_time for r in runs])
+        error = max(float(np.linalg.norm((r.com - r.com_target)[:, :2], axis=1).max())
+                    for r in runs)
+        print(f"{'CoM sinusoid 6 cm 20 s':<22}{name:<12}{np.median(step):9.3f}"
+              f"{np.percentile(step, 99):9.3f}{rtf:7.2f}{100 * error:11.2f} cm", flush=True)
+
+
 def _percent(shares: list[float]) -> str:
     """The mean share of certified steps, as a percentage ('-' without the reuse)."""
     share = float(np.mean(shares))
@@ -113,6 +141,7 @@ def _percent(shares: list[float]) -> str:
 
 if __name__ == "__main__":
     main(int(sys.argv[1]) if len(sys.argv) > 1 else REPEATS)
+    motion_rows()
     from bench_mpc_step import print_step_rows  # the 8.2 MPCs next to the MCB, same run
 
     print_step_rows()

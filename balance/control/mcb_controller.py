@@ -43,7 +43,7 @@ from balance.control.qp_status import QpStatus
 from balance.control.reduced_wrench_qp import ReducedWrenchQp
 from balance.control.support_compliance import SupportCompliance
 from balance.control.torque_screening import TorqueScreenedSolver
-from balance.control.tracking import TrackingFeedforward
+from balance.control.tracking import TrackingFeedforward, desired_task_velocities
 from balance.control.wrench_qp import build_wrench_qp
 from balance.conventions import mujoco_to_pinocchio_state
 from balance.dynamics.com_jacobian_workspace import ComJacobianWorkspace
@@ -278,26 +278,15 @@ class McbController:
         self._moving = bool(np.any(self._c_twist_targets) or np.any(self._c_accel_targets))
 
     def _feedforward_terms(self) -> tuple[np.ndarray, np.ndarray]:
-        """Return MCB+'s (F_ff (6,), tau_ff (n,)) (6.43), (6.51) at the last kinematics.
-
-        s = Omega xi_d with the supports' v_sup,d = 0 (stationary ground, (6.38)) and its
-        derivative Omega xi_d_dot + Omega_dot xi_d, Omega_dot = blkdiag(0, S(omega_A) R_A R_D^T)
-        on omega_d (the desired frame turning at omega_d itself).
-        """
-        n_sup, kin = len(self.supports), self._kinematics
+        """Return MCB+'s (F_ff (6,), tau_ff (n,)) (6.43), (6.51); zeros for plain MCB or at rest."""
         if self._tracking is None or not self._moving:
             if self._tracking is not None:
                 self._tracking.reset()
             return np.zeros(6), np.zeros(self.robot.n_joints)
-        rows = np.r_[0, np.arange(1 + n_sup, 1 + n_sup + len(self.interactions))]
-        s, s_dot = self._s.reshape(-1, 6), self._s_dot.reshape(-1, 6)
-        relative = self._c_rotations @ self._c_rotation_targets.transpose(0, 2, 1)
-        targets, accels = self._c_twist_targets, self._c_accel_targets
-        s[rows, :3] = targets[:, :3]
-        s[rows, 3:] = np.einsum("kij,kj->ki", relative, targets[:, 3:])
-        s_dot[rows, :3] = accels[:, :3]
-        s_dot[rows, 3:] = (np.einsum("kij,kj->ki", relative, accels[:, 3:])
-                           + np.cross(self._c_twists[:, 3:], s[rows, 3:]))
+        desired_task_velocities(self._c_rotations, self._c_rotation_targets, self._c_twists,
+                                self._c_twist_targets, self._c_accel_targets,
+                                len(self.supports), self._s, self._s_dot)
+        kin = self._kinematics
         return self._tracking.compute(kin.wrench_map.T, kin.joint, self._s, self._s_dot)
 
     def _interaction_index(self, name: str) -> int:

@@ -20,12 +20,12 @@ from __future__ import annotations
 
 import numpy as np
 import pinocchio as pin
-from scipy.linalg import cho_factor, cho_solve
+from scipy.linalg import lapack
 
 from balance.dynamics.robot_model import RobotModel
 
 __all__ = ["TrackingFeedforward", "base_to_com_transform", "damped_pseudo_inverse",
-           "task_space_feedforward", "task_space_transform"]
+           "desired_task_velocities", "task_space_feedforward", "task_space_transform"]
 
 
 def damped_pseudo_inverse(jacobian: np.ndarray, rho: float) -> np.ndarray:
@@ -76,6 +76,29 @@ def base_to_com_transform(base_rotation: np.ndarray, com_from_base: np.ndarray,
     return t
 
 
+def desired_task_velocities(rotations: np.ndarray, rotation_targets: np.ndarray,
+                            twists: np.ndarray, twist_targets: np.ndarray,
+                            accel_targets: np.ndarray, n_support: int, s: np.ndarray,
+                            s_dot: np.ndarray) -> None:
+    """Write s = Omega xi_d and s_dot = Omega xi_d_dot + Omega_dot xi_d (6 + 6 psi,), world.
+
+    Inputs stacked over the compliance tasks (the CoM/base first, then the interactions):
+    actual rotations R_A and twists (m, 3, 3), (m, 6), set-point rotations R_D, twists v_d and
+    their derivatives. The supports' rows stay zero (v_sup,d = 0 on stationary ground, (6.38)).
+    Omega = blkdiag(I, R_A R_D^T) (Table 4.4, parameters in W); Omega_dot acts on omega_d as
+    omega_A x (R_A R_D^T omega_d) (the desired frame turning at omega_d itself).
+    """
+    s_rows, s_dot_rows = s.reshape(-1, 6), s_dot.reshape(-1, 6)
+    for k in range(twists.shape[0]):  # the CoM/base (row 0), the interactions after the supports
+        row = 0 if k == 0 else n_support + k
+        relative = rotations[k] @ rotation_targets[k].T
+        omega = relative @ twist_targets[k, 3:]
+        s_rows[row, :3] = twist_targets[k, :3]
+        s_rows[row, 3:] = omega
+        s_dot_rows[row, :3] = accel_targets[k, :3]
+        s_dot_rows[row, 3:] = relative @ accel_targets[k, 3:] + _cross(twists[k, 3:], omega)
+
+
 def task_space_feedforward(m_bar: np.ndarray, c_bar: np.ndarray, t: np.ndarray,
                            t_inv: np.ndarray, t_inv_dot: np.ndarray, s: np.ndarray,
                            s_dot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -94,41 +117,58 @@ def task_space_feedforward(m_bar: np.ndarray, c_bar: np.ndarray, t: np.ndarray,
     return upper + adjoint.T @ lower, joint.T @ lower
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Return a x b of two 3-vectors (np.cross costs ~10 us a call)."""
+    a0, a1, a2 = a.tolist()
+    b0, b1, b2 = b.tolist()
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
+def _skew(p: np.ndarray) -> np.ndarray:
+    """Return S(p) (3, 3) with S(p) x = p x x."""
+    x, y, z = p.tolist()
+    return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+
+
 class _Frame:
-    """One step's T_bc and T_TS^-1 as factors (applied to vectors, never formed)."""
+    """One step's T_bc and T_TS^-1 as factors, applied to vectors or (., k) stacks of them."""
 
     def __init__(self, data, adjoint: np.ndarray, joint: np.ndarray, rho: float) -> None:
         self.rotation = data.oMi[1].rotation.copy()
-        self.lever = data.com[0] - data.oMi[1].translation  # x_c - x_b
+        self.lever = _skew(data.com[0] - data.oMi[1].translation)  # S(x_c - x_b)
         self.j_bc = data.Jcom[:, 6:].copy()
-        self.adjoint, self.joint = adjoint.copy(), joint.copy()
+        self.adjoint = adjoint.copy()
         gram = joint @ joint.T
-        gram[np.diag_indices(gram.shape[0])] += rho * rho
-        self.gram = cho_factor(gram)
+        gram.flat[::gram.shape[0] + 1] += rho * rho
+        # (J')^+_rho = J'^T (J' J'^T + rho^2 I)^-1: one LAPACK Cholesky solve (numpy's inv
+        # costs several times as much in call overhead at this size)
+        _, solved, info = lapack.dposv(gram, joint, lower=1)
+        if info != 0:
+            raise np.linalg.LinAlgError(f"J' J'^T + rho^2 I is not positive definite ({info})")
+        self.pinv = solved.T
 
     def t_inv(self, s: np.ndarray) -> np.ndarray:
-        """T_TS^-1 s = (s_c; (J')^+ (s_t - Ad s_c)) (6 + n,)."""
-        tail = s[6:] - self.adjoint @ s[:6]
-        return np.concatenate([s[:6], self.joint.T @ cho_solve(self.gram, tail)])
+        """T_TS^-1 s = (s_c; (J')^+ (s_t - Ad s_c)) (6 + n, ...)."""
+        return np.concatenate([s[:6], self.pinv @ (s[6:] - self.adjoint @ s[:6])])
 
     def t_bc(self, nu: np.ndarray) -> np.ndarray:
-        """T_bc nu = (R^T (v + (x_c - x_b) x omega - J_bc q_dot); R^T omega; q_dot) (nv,)."""
+        """T_bc nu = (R^T (v + (x_c - x_b) x omega - J_bc q_dot); R^T omega; q_dot) (nv, ...)."""
         r_t = self.rotation.T
-        linear = nu[:3] + np.cross(self.lever, nu[3:6]) - self.j_bc @ nu[6:]
+        linear = nu[:3] + self.lever @ nu[3:6] - self.j_bc @ nu[6:]
         return np.concatenate([r_t @ linear, r_t @ nu[3:6], nu[6:]])
 
     def t_bc_transpose(self, y: np.ndarray) -> np.ndarray:
         """T_bc^T y (nv,): (R y_l; R y_w - (x_c - x_b) x R y_l; y_q - J_bc^T R y_l)."""
         force = self.rotation @ y[:3]
-        return np.concatenate([force, self.rotation @ y[3:6] - np.cross(self.lever, force),
+        return np.concatenate([force, self.rotation @ y[3:6] - self.lever @ force,
                                y[6:] - self.j_bc.T @ force])
 
 
 class TrackingFeedforward:
     """F_ff and tau_ff of one step by the shortcut (module docstring), from the robot's state.
 
-    T_bc and T_TS^-1 are applied as factors (one Cholesky of J' J'^T + rho^2 I per step); the
-    last step's are kept for the backward differences.
+    T_bc and T_TS^-1 are applied as factors ((J')^+_rho formed once per step); the last step's
+    are kept for the backward differences.
 
     Args:
         robot: the Pinocchio model (after :meth:`RobotModel.update_dynamics` at the step's
@@ -157,14 +197,15 @@ class TrackingFeedforward:
         robot = self.robot
         now = _Frame(robot.data, adjoint, joint, self.rho)
         before, self._previous = self._previous, now
-        nu_d, nu_d_dot = now.t_inv(s), now.t_inv(s_dot)
-        base_nu_d = now.t_bc(nu_d)
-        t_bc_dot_nu_d = 0.0
-        if before is not None:  # + d/dt(T^-1) s and d/dt(T_bc) nu_d, backward differences
-            nu_d_dot += (nu_d - before.t_inv(s)) / self.timestep
-            t_bc_dot_nu_d = (base_nu_d - before.t_bc(nu_d)) / self.timestep
-        base_nu_d_dot = now.t_bc(nu_d_dot) + t_bc_dot_nu_d
+        desired = now.t_inv(np.stack([s, s_dot], axis=1))  # (nu_d, T^-1 s_dot)
+        nu_d = desired[:, 0]
+        if before is not None:  # + d/dt(T^-1) s, a backward difference
+            desired[:, 1] += (nu_d - before.t_inv(s)) / self.timestep
+        base = now.t_bc(desired)  # (T_bc nu_d, T_bc nu_d_dot)
+        base_nu_d, base_nu_d_dot = base[:, 0], base[:, 1]
+        if before is not None:  # + d/dt(T_bc) nu_d
+            base_nu_d_dot += (base_nu_d - before.t_bc(nu_d)) / self.timestep
         coriolis = pin.computeCoriolisMatrix(robot.model, robot.data, robot.q, robot.v)
         w = now.t_bc_transpose(robot.mass_matrix_view() @ base_nu_d_dot + coriolis @ base_nu_d)
-        tau_ff = joint.T @ cho_solve(now.gram, joint @ w[6:])  # ((J')^+ J')^T w_q
+        tau_ff = joint.T @ (now.pinv.T @ w[6:])  # ((J')^+ J')^T w_q
         return w[:6], tau_ff
