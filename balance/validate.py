@@ -30,6 +30,7 @@ from typing import Literal
 import numpy as np
 
 from balance.control.gains import McbGains
+from balance.control.hmcb_setup import hmcb_for_validation, hmcb_residuals
 from balance.control.mcb_controller import (
     InteractionTask,
     McbController,
@@ -128,6 +129,7 @@ class ValidationSettings:
         com_step: a step in the CoM set point (the MPCs preview it over their horizon).
         disturbance_bodies: the robot bodies whose blind force directions (7.32) are reported
             (default: every body in contact with nothing).
+        hierarchy: with hmcb (7.2), a Table 7.2 preset (default: the scene's levels, confined).
     """
 
     duration: float = 5.0
@@ -151,6 +153,7 @@ class ValidationSettings:
     controller: str = "mcb"
     com_step: ComStep | None = None
     disturbance_bodies: tuple[str, ...] = ()
+    hierarchy: str | None = None
 
     def __post_init__(self) -> None:
         if self.controller not in CONTROLLERS:
@@ -218,6 +221,7 @@ class ValidationReport:
             the supports unseen by the controller (7.32); bodies with none are left out.
         base_orientation_error_max: with an estimated base state, the largest angle [rad]
             between the estimated and the true base orientation; None otherwise.
+        task_residuals: hmcb's per-task residuals delta_k over the run (hmcb_setup); else None.
     """
 
     scene: str
@@ -235,6 +239,7 @@ class ValidationReport:
     support_rank: SupportRank | None = None
     blind_directions: tuple[BlindDirections, ...] = field(default=(), compare=False)
     base_orientation_error_max: float | None = None
+    task_residuals: Mapping[str, Mapping[str, object]] | None = None
 
     @property
     def passed(self) -> bool:
@@ -262,6 +267,7 @@ class ValidationReport:
             "support_rank": None if self.support_rank is None else self.support_rank.to_dict(),
             "blind_directions": [b.to_dict() for b in self.blind_directions],
             "base_orientation_error_max": self.base_orientation_error_max,
+            "task_residuals": None if self.task_residuals is None else dict(self.task_residuals),
         }
 
 
@@ -333,6 +339,7 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
             controller, effective, reduced=settings.controller == "li-mpc-reduced",
             com_preview=preview, gravity=gravity, timestep=settings.timestep)
         notes.append(f"controller {settings.controller} (thesis 8.2)")
+    controller = hmcb_for_validation(controller, scene, settings, frame_of, gravity, notes)
     if settings.controller == "lipm-mpc":
         notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos")
     prepared = PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
@@ -433,7 +440,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
             raise InvalidInputError(f"push on {push.body!r} starts at {push.start:g} s, after the "
                                     f"end of the {settings.duration:g} s run")
     prepared = prepare_validation(scene, settings)
-    mcb = isinstance(prepared.controller, McbController)  # the MPCs have their own models
+    mcb = isinstance(prepared.controller, McbController) or settings.controller == "hmcb"
     rank, blind = stance_analysis(prepared.robot, prepared.controller, prepared.profile,
                                   settings.disturbance_bodies or None) if mcb else (None, [])
     if settings.state == "estimated" and not mcb:
@@ -448,7 +455,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                              for i in range(prepared.world.model.nbody)}:
             raise InvalidInputError(f"push body {push.body!r} is not a body of the robot")
     schedule = settings.schedule
-    if settings.com_step is not None and settings.controller in ("mcb", "lipm-mpc"):
+    if settings.com_step is not None and settings.controller in ("mcb", "hmcb", "lipm-mpc"):
         schedule = _step_schedule(settings.com_step, prepared.controller, schedule)
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
                      pushes=pushes, schedule=schedule, loads=prepared.loads,
@@ -475,7 +482,9 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                             balance_sacrificed=sacrificed, support_rank=rank,
                             blind_directions=tuple(b for b in blind if b.directions.size),
                             base_orientation_error_max=None if estimator is None
-                            else estimator.orientation_error_max)
+                            else estimator.orientation_error_max,
+                            task_residuals=hmcb_residuals(prepared, trajectory, settings, weight,
+                                                          metrics.fall_time))
 
 
 def _step_schedule(step: ComStep, controller: McbController,

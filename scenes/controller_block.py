@@ -1,8 +1,10 @@
 """A scene's optional ``controller:`` block: the stance's inputs to the MCB (thesis Table 6.2).
 
-Weights Q_c, Q_int and Q_sup (per contact) of the cQP (6.9), the default support wrenches
-F_sup^def (6.11), the compliances' stiffness and damping (6.1), (6.3), the null-space posture
-gains (6.33) and explicit interaction tasks. Keys missing here come from the robot profile.
+``kind`` names the controller `validate` runs by default; ``levels`` an HMCB task hierarchy
+(thesis 7.2, Table 7.2). Weights Q_c, Q_int and Q_sup (per contact) of the cQP (6.9), the
+default support wrenches F_sup^def (6.11), the compliances' stiffness and damping (6.1), (6.3),
+the null-space posture gains (6.33) and explicit interaction tasks. Keys missing here come from
+the robot profile.
 """
 
 from __future__ import annotations
@@ -20,8 +22,14 @@ Gain3 = Annotated[list[_Gain], Field(min_length=3, max_length=3)]
 Gain6 = Annotated[list[_Gain], Field(min_length=6, max_length=6)]
 Weight6 = Annotated[list[Annotated[StrictFloat, Field(gt=0.0)]], Field(min_length=6, max_length=6)]
 
-__all__ = ["ControllerModel", "InteractionTaskModel", "SceneController", "SceneInteraction",
-           "controller_data", "controller_from_model", "controller_problems"]
+__all__ = ["CONTROLLER_KINDS", "HMCB_TASKS", "ControllerModel", "InteractionTaskModel",
+           "SceneController", "SceneInteraction", "controller_data", "controller_from_model",
+           "controller_problems", "levels_problems"]
+
+#: the controllers a scene may name (balance.controller_names.CONTROLLERS)
+CONTROLLER_KINDS = ("mcb", "hmcb", "li-mpc", "li-mpc-reduced", "lipm-mpc")
+#: the HMCB tasks of thesis Table 7.3
+HMCB_TASKS = ("support", "com", "interaction", "posture")
 
 #: the gain keys, named as McbGains's fields and a robot profile's ``gains``
 GAIN_KEYS = ("q_com", "q_int", "com_stiffness", "com_damping", "base_rot_stiffness",
@@ -46,6 +54,14 @@ class InteractionTaskModel(_Model):
 
 class ControllerModel(_Model):
     """The ``controller:`` block (every key optional; the robot profile gives the rest)."""
+
+    kind: Literal["mcb", "hmcb", "li-mpc", "li-mpc-reduced", "lipm-mpc"] | None = Field(
+        default=None, description="The controller `validate` runs when --controller is not "
+        "given (default mcb).")
+    levels: list[list[Literal["support", "com", "interaction", "posture"]]] | None = Field(
+        default=None, description="HMCB task hierarchy, highest priority first, e.g. "
+        "[[support], [com, interaction], [posture]]: support at level 1, com present, each task "
+        "once (thesis 7.2); used when --hierarchy is not given.")
 
     q_com: Weight6 | None = Field(default=None, description="Diagonal of Q_c (6.9).")
     q_int: Weight6 | None = Field(default=None, description="Diagonal of Q_int per task.")
@@ -94,12 +110,16 @@ class SceneController:
         q_sup: contact name or "default" -> Q_sup diagonal (6,).
         support_default: "zero", "auto", or contact name -> F^def (6,) in contact axes.
         interactions: explicit interaction tasks.
+        kind: the controller `validate` runs by default (None: mcb).
+        levels: the HMCB hierarchy, task names per level (None: the preset).
     """
 
     gains: tuple[tuple[str, object], ...] = ()
     q_sup: tuple[tuple[str, tuple[float, ...]], ...] = ()
     support_default: str | tuple[tuple[str, tuple[float, ...]], ...] = "zero"
     interactions: tuple[SceneInteraction, ...] = field(default=())
+    kind: str | None = None
+    levels: tuple[tuple[str, ...], ...] | None = None
 
     @property
     def gain_overrides(self) -> Mapping[str, object]:
@@ -133,7 +153,8 @@ def controller_from_model(model: ControllerModel) -> SceneController:
                                    None if t.damping is None else _vector(t.damping),
                                    None if t.feedforward is None else _vector(t.feedforward))
                   for t in model.interactions)
-    return SceneController(gains, q_sup, default, tasks)
+    levels = None if model.levels is None else tuple(tuple(level) for level in model.levels)
+    return SceneController(gains, q_sup, default, tasks, model.kind, levels)
 
 
 def controller_data(controller: SceneController) -> dict[str, object]:
@@ -146,6 +167,10 @@ def controller_data(controller: SceneController) -> dict[str, object]:
         data["support_default"] = (controller.support_default
                                    if isinstance(controller.support_default, str) else
                                    {name: list(v) for name, v in controller.support_default})
+    if controller.kind is not None:
+        data["kind"] = controller.kind
+    if controller.levels is not None:
+        data["levels"] = [list(level) for level in controller.levels]
     if controller.interactions:
         data["interactions"] = [
             {k: list(v) if isinstance(v, tuple) else v
@@ -165,11 +190,37 @@ def controller_problems(controller: SceneController, contacts: set[str]
             if name not in contacts:
                 yield (f"controller.support_default.{name}",
                        f"is not a contact of the scene ({_names(contacts)})")
+    if controller.levels is not None:
+        yield from levels_problems(controller.levels, "controller.levels")
     seen: set[str] = set()
     for k, task in enumerate(controller.interactions):
         if task.name in seen:
             yield f"controller.interactions[{k}].name", f"repeats {task.name!r}"
         seen.add(task.name)
+
+
+def levels_problems(levels: Iterable[Iterable[str]], where: str = "levels"
+                    ) -> Iterator[tuple[str, str]]:
+    """Yield (field path, problem) of an HMCB hierarchy (thesis 7.2).
+
+    Support at level 1, a com task, each task once, no empty level, tasks of
+    :data:`HMCB_TASKS`.
+    """
+    out = [list(level) for level in levels]
+    seen: list[str] = []
+    for k, level in enumerate(out):
+        if not level:
+            yield f"{where}[{k}]", "is an empty level"
+        for name in level:
+            if name not in HMCB_TASKS:
+                yield f"{where}[{k}]", f"unknown task {name!r} (tasks: {', '.join(HMCB_TASKS)})"
+            elif name in seen:
+                yield f"{where}[{k}]", f"task {name!r} appears twice"
+            seen.append(name)
+    if not out or "support" not in out[0]:
+        yield where, "the support task must be at level 1 (thesis 7.2)"
+    if "com" not in seen:
+        yield where, "the com task is missing (thesis 7.2 needs a CoM task)"
 
 
 def _names(contacts: set[str]) -> str:

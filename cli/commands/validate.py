@@ -36,10 +36,14 @@ def validate(
     video: Annotated[Path | None, typer.Option("--video", help="Render an H.264 .mp4 (MuJoCo "
                                                                "on EGL, encoded by PyAV).")] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite output files.")] = False,
-    controller: Annotated[str, typer.Option(
-        "--controller", help="mcb (6.1), li-mpc (8.2 locked-inertia cQP-MPC), li-mpc-reduced "
-        "(8.2.2, later steps in P(A, b)) or lipm-mpc (8.1, LIPM MPC + momentum observer, legs "
-        "on position servos); docs/controllers.md.")] = "mcb",
+    controller: Annotated[str | None, typer.Option(
+        "--controller", help="mcb (6.1), hmcb (7.2, strict task hierarchy), li-mpc (8.2 "
+        "locked-inertia cQP-MPC), li-mpc-reduced (8.2.2, later steps in P(A, b)) or lipm-mpc "
+        "(8.1, LIPM MPC + momentum observer, legs on position servos); default: the scene's "
+        "controller.kind, else mcb; docs/controllers.md.")] = None,
+    hierarchy: Annotated[str | None, typer.Option(
+        "--hierarchy", help="With hmcb: com-over-int, int-over-com, confined or mcb-equivalent "
+        "(thesis Table 7.2); default: the scene's controller.levels, else confined.")] = None,
     com_step: Annotated[str | None, typer.Option(
         "--com-step", help="Step the CoM set point by DX,DY,DZ [m] at T [s] (the MPCs preview "
         "it), e.g. 0.05,0,0@1")] = None,
@@ -77,7 +81,8 @@ def validate(
     settings = ValidationSettings(duration=duration,
                                   pushes=tuple(Push.parse(p) for p in push or ()),
                                   robot=robot, soft_contacts=tuple(soft or ()),
-                                  controller=controller,
+                                  controller=controller or _scene_kind(loaded),
+                                  hierarchy=hierarchy,
                                   com_step=ComStep.parse(com_step) if com_step else None,
                                   state=state, alpha_imu=alpha_imu,
                                   disturbance_bodies=tuple(disturbance or ()))
@@ -100,6 +105,12 @@ def validate(
     else:
         _print_report(report)
     raise typer.Exit(int(ExitCode.OK if report.passed else ExitCode.NEGATIVE))
+
+
+def _scene_kind(scene) -> str:
+    """The scene's ``controller.kind``, else mcb."""
+    block = scene.controller
+    return block.kind if block is not None and block.kind is not None else "mcb"
 
 
 def _vec(values, digits: int) -> str:
@@ -130,6 +141,10 @@ def _print_report(report) -> None:
     if rank is not None:
         state = "full" if rank.full else "RANK-DEFICIENT: commanded and simulated can differ"
         console.print(f"  support Jacobian: rank {rank.rank} of {rank.rows} rows ({state})")
+    for task, entry in (report.task_residuals or {}).items():
+        state = "SACRIFICED" if entry["sacrificed"] else "held"
+        console.print(f"  task {task} (level {entry['level']}): max |delta| "
+                      f"{entry['max_force']:.2f} N, {entry['max_torque']:.3f} N·m ({state})")
     for blind in report.blind_directions:
         console.print(f"  blind to forces on {blind.body} along "
                       + ", ".join(_vec(d, 2) for d in blind.directions))

@@ -34,8 +34,8 @@ def test_com_step_parses_and_previews() -> None:
 
 def test_unknown_controller_is_refused() -> None:
     """An unknown --controller lists the known ones."""
-    with pytest.raises(InvalidInputError, match="mcb, li-mpc, li-mpc-reduced, lipm-mpc"):
-        ValidationSettings(controller="hmcb")
+    with pytest.raises(InvalidInputError, match="mcb, hmcb, li-mpc, li-mpc-reduced, lipm-mpc"):
+        ValidationSettings(controller="xyz")
 
 
 def test_lipm_mpc_refuses_a_stance_beyond_its_model() -> None:

@@ -55,8 +55,8 @@ def test_settings_are_checked():
 def test_report_validates_with_the_chosen_controller():
     """`report --validate --controller X`: an unknown controller is refused when the settings
     are made; li-mpc-reduced runs the validation of a feet-only scene (its note in the record)."""
-    with pytest.raises(ValueError, match="--controller must be one of mcb, li-mpc"):
-        JobSettings(controller="hmcb")
+    with pytest.raises(ValueError, match="--controller must be one of mcb, hmcb, li-mpc"):
+        JobSettings(controller="xyz")
     settings = JobSettings(robustness=False, posture_image=False, validate=True, duration=0.2,
                            controller="li-mpc-reduced")
     scene = load_library_scene("flat_double_support")

@@ -1,0 +1,161 @@
+"""Strict task hierarchies with the full (6+n) mass matrix (thesis 7.1-7.2, (7.3)-(7.15)).
+
+With M = L L^T (Cholesky) and W_k = L^-1 J_k^T, the dynamically consistent projector of the
+levels above k, N_k = I - J_aug,k-1^T (J_aug,k-1^{M+})^T (7.11), is N_k = L (I - P_k) L^-1 with
+P_k the orthogonal projector onto range(W_1, ..., W_k-1). Hence
+
+    Xi_k = N_k J_k^T = L (I - P_k) W_k                                   (7.14)
+    Z_k = V_k^T L^-1,  V_k an orthonormal basis of range((I - P_k) W_k)  (7.3), (7.6)
+
+(the reconstruction of thesis-ch7-11 section 1.2: Z_k = rowbasis(J_k M^-1 N_k)). A level whose
+rows conflict with the levels above keeps only its free directions (rank(Z_k) < m_k), so a
+rank-deficient J_aug (redundant contacts, Fig. 7.5) needs no damping: singular values below
+`RANK_TOLERANCE` of a level's largest count as zero. Then J_breve = [J_1; Z_2 M; ...] ... (7.7),
+J_breve^-1 = [J_1^{M+}, Z_2^T, ...] (7.8), Lambda_breve = blkdiag((J_1 M^-1 J_1^T)^-1, I, ...)
+(7.12: this Z_k makes each lower block the identity).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import lapack
+
+from feasibility.exceptions import NumericalError
+
+__all__ = ["RANK_TOLERANCE", "HierarchyDecomposition", "consistent_jacobian", "dc_pinv",
+           "decompose", "projector"]
+
+#: singular values of a level's projected W below this fraction of its W's largest are zero
+RANK_TOLERANCE = 1e-9
+
+
+def _cholesky(mass_matrix: np.ndarray) -> np.ndarray:
+    """Return L (lower) with M = L L^T; NumericalError when M is not positive definite."""
+    factor, info = lapack.dpotrf(mass_matrix, lower=True, clean=True)
+    if info != 0:
+        raise NumericalError("the mass matrix is not positive definite (Cholesky failed)")
+    return factor
+
+
+def dc_pinv(jacobian: np.ndarray, mass_matrix: np.ndarray) -> np.ndarray:
+    """Return J^{M+} = M^-1 J^T (J M^-1 J^T)^+ (nv, m) (7.9); rank-revealing pseudo-inverse."""
+    m_inv_jt = np.linalg.solve(mass_matrix, jacobian.T)
+    return m_inv_jt @ np.linalg.pinv(jacobian @ m_inv_jt, rcond=RANK_TOLERANCE, hermitian=True)
+
+
+def projector(j_aug: np.ndarray, mass_matrix: np.ndarray) -> np.ndarray:
+    """Return N = I - J_aug^T (J_aug^{M+})^T (nv, nv) (7.11), the reference form for tests."""
+    return np.eye(mass_matrix.shape[0]) - j_aug.T @ dc_pinv(j_aug, mass_matrix).T
+
+
+@dataclass(frozen=True)
+class HierarchyDecomposition:
+    """One configuration's hierarchy: Xi's blocks and the null-space bases.
+
+    Attributes:
+        factor: L (nv, nv), M = L L^T.
+        xi: per level, N_k J_k^T (nv, m_k) (N_1 = I): the columns of Xi (7.14).
+        bases: per level, V_k (nv, r_k): orthonormal basis of the level's free directions in
+            L^-1 coordinates (r_k = rank of the level after the ones above).
+    """
+
+    factor: np.ndarray
+    xi: tuple[np.ndarray, ...]
+    bases: tuple[np.ndarray, ...]
+
+    @property
+    def ranks(self) -> tuple[int, ...]:
+        """r_k per level: the directions each level can still act in."""
+        return tuple(b.shape[1] for b in self.bases)
+
+    def null_space_base(self, level: int) -> np.ndarray:
+        """Return Z_k = V_k^T L^-1 (r_k, nv) (7.3) of level `level` (0-based; level 0: V^T L^-1)."""
+        basis = self.bases[level]
+        z_t, _ = lapack.dtrtrs(self.factor, basis, lower=True, trans=1)  # L^-T V
+        return np.asarray(z_t).T
+
+
+def _range_basis(matrix: np.ndarray, scale: float) -> tuple[np.ndarray, bool]:
+    """Return (orthonormal basis (rows, r) of range(matrix), whether by SVD).
+
+    Singular values <= `RANK_TOLERANCE` * `scale` count as zero. A well-conditioned matrix
+    (every Cholesky pivot of its Gram matrix above 1e-4 of the largest) is orthonormalised by
+    Cholesky QR (one small factorisation, the controller's case); any other by an SVD.
+    """
+    if matrix.shape[1] == 0:
+        return np.zeros((matrix.shape[0], 0)), False
+    factor, info = lapack.dpotrf(matrix.T @ matrix, lower=False, clean=True)
+    if info == 0:
+        pivots = np.abs(np.diagonal(factor))
+        if pivots.min() > 1e-4 * pivots.max() and pivots.max() > RANK_TOLERANCE * scale:
+            basis, _ = lapack.dtrtrs(factor, matrix.T, lower=False, trans=1)  # R^-T A^T
+            return np.asarray(basis).T, False
+    u, sigma, _ = np.linalg.svd(matrix, full_matrices=False)
+    return u[:, sigma > RANK_TOLERANCE * max(scale, 1e-300)], True
+
+
+def decompose(mass_matrix: np.ndarray, levels: Sequence[np.ndarray], *,
+              last_basis: bool = True) -> HierarchyDecomposition:
+    """Return Xi's blocks and the bases of the levels `levels` (J_k (m_k, nv), first = top).
+
+    `mass_matrix` (nv, nv) in the coordinates of the Jacobians (the controller's: CoM
+    coordinates, (3.20)). With `last_basis` False the lowest level's basis is left empty (the
+    control law does not need it).
+
+    Raises:
+        NumericalError: M is not positive definite.
+    """
+    factor = _cholesky(mass_matrix)
+    nv = mass_matrix.shape[0]
+    stacked = np.vstack(levels) if levels else np.zeros((0, nv))
+    w_all, info = lapack.dtrtrs(factor, np.ascontiguousarray(stacked.T), lower=True)
+    if info != 0:
+        raise NumericalError("the mass matrix's Cholesky factor is singular")
+    w_all = np.asarray(w_all)
+    taken = np.zeros((nv, 0))
+    xi, bases = [], []
+    start = 0
+    for k, jacobian in enumerate(levels):
+        w = w_all[:, start:start + jacobian.shape[0]]
+        start += jacobian.shape[0]
+        free = w - taken @ (taken.T @ w) if taken.shape[1] else w
+        xi.append(factor @ free)
+        if k + 1 < len(levels) or last_basis:
+            scale = float(np.sqrt(np.vdot(w, w)))  # Frobenius: >= the largest singular value
+            basis, by_svd = _range_basis(free, scale)
+            # re-orthogonalise against the levels above (round-off)
+            if by_svd and taken.shape[1] and basis.shape[1]:
+                basis = basis - taken @ (taken.T @ basis)
+                basis, _ = np.linalg.qr(basis)
+            taken = np.hstack([taken, basis])
+        else:
+            basis = np.zeros((nv, 0))
+        bases.append(basis)
+    return HierarchyDecomposition(factor, tuple(xi), tuple(bases))
+
+
+def consistent_jacobian(mass_matrix: np.ndarray, levels: Sequence[np.ndarray]
+                        ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Return (J_breve (nv, nv), J_breve^-1 (nv, nv), Lambda_breve (nv, nv)) (7.5)-(7.8), (7.12).
+
+    J_breve_1 = J_1 (full row rank assumed), J_breve_k = (Z_k M Z_k^T)^-1 Z_k M; J_breve^-1 =
+    [J_1^{M+}, Z_2^T, ...]; Lambda_breve = J_breve^-T M J_breve^-1. Square only when the ranks
+    add up to nv (a full joint-space posture level last).
+
+    Raises:
+        NumericalError: M is not positive definite, or the levels do not span nv directions.
+    """
+    dec = decompose(mass_matrix, levels)
+    if sum(dec.ranks) != mass_matrix.shape[0]:
+        raise NumericalError(f"the levels span {sum(dec.ranks)} of {mass_matrix.shape[0]} "
+                             "directions: J_breve is not square")
+    rows, inverse_cols = [levels[0]], [dc_pinv(levels[0], mass_matrix)]
+    for k in range(1, len(levels)):
+        z = dec.null_space_base(k)
+        rows.append(np.linalg.solve(z @ mass_matrix @ z.T, z @ mass_matrix))
+        inverse_cols.append(z.T)
+    j_breve, j_inv = np.vstack(rows), np.hstack(inverse_cols)
+    return j_breve, j_inv, j_inv.T @ mass_matrix @ j_inv

@@ -1,0 +1,37 @@
+"""`stancelab validate --controller hmcb --hierarchy NAME`: JSON task residuals, one-line errors."""
+
+from __future__ import annotations
+
+import json
+
+
+def test_hmcb_json_reports_each_task_residual(run_cli):
+    """The knees stance under 'confined' (Support; CoM + Int; Posture) for 0.3 s: passes, the
+    note names the hierarchy, and --json gives each task's level and residual delta_k, none
+    sacrificed (|delta| below 2 % of the weight)."""
+    result = run_cli("validate", "knees-confined-space", "--controller", "hmcb", "--hierarchy",
+                     "confined", "--duration", "0.3", "--json")
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.stdout)
+    assert report["passed"]
+    assert any(n.startswith("controller hmcb (thesis 7.2), hierarchy confined") for n in
+               report["notes"])
+    residuals = report["task_residuals"]
+    assert set(residuals) == {"com", "posture"}  # no interaction task in this scene
+    assert residuals["com"]["level"] == 2 and residuals["posture"]["level"] == 3
+    weight = report["mass_simulated"] * 9.81
+    for entry in residuals.values():
+        assert not entry["sacrificed"] and entry["first_sacrificed"] is None
+        assert 0.0 <= entry["max_force"] < 0.02 * weight
+
+
+def test_hierarchy_errors_exit_2_in_one_line(run_cli):
+    """An unknown preset, or --hierarchy without hmcb: exit 2, one line naming the option."""
+    for args, message in ((["--controller", "hmcb", "--hierarchy", "upside-down"],
+                           "--hierarchy must be one of com-over-int, int-over-com, confined, "
+                           "mcb-equivalent"),
+                          (["--hierarchy", "confined"], "--hierarchy needs --controller hmcb")):
+        result = run_cli("validate", "knees-confined-space", "--duration", "0.05", *args)
+        assert result.exit_code == 2, result.output
+        assert message in result.stderr
+        assert len(result.stderr.strip().splitlines()) == 1
