@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import numpy.typing as npt
+import pinocchio as pin
 
 from balance.control.compliance import CartesianCompliance, StackedCompliances
 from balance.control.gains import McbGains
@@ -54,6 +55,11 @@ class HmcbOptions:
             that the posture torque is not bent to hold (7.16) (then ``mcb-equivalent`` gives
             the MCB's torques, whose posture torque is outside its cQP).
         formulation: "reduced" (the default) or "reference" (:class:`HmcbWrenchQp`).
+        coriolis: compensate tau_mu = C_bar(q, nu) nu, all Coriolis and centrifugal forces in
+            CoM coordinates (7.14): its upper part enters (7.16), its lower part the torques
+            (7.22). Off by default: the thesis allows leaving tau_mu out for slow motion, and
+            with every term cancelled (not only the level-coupling ones, which the thesis
+            does not give) the G1 fell after a 10 cm hand step under com-over-int.
     """
 
     gains: McbGains
@@ -61,6 +67,7 @@ class HmcbOptions:
     gravity: float = 9.81
     q_pose: float = 1e5
     formulation: str = "reduced"
+    coriolis: bool = False
 
 
 @dataclass(slots=True)
@@ -128,21 +135,7 @@ class HmcbController:
             self._task_slices[task] = slice(start, start + sizes[task])
             start += sizes[task]
         self._controls = np.zeros(start)
-        com = _compliance((*gains.com_stiffness, *gains.base_rot_stiffness),
-                          (*gains.com_damping, *gains.base_rot_damping))
-        ints = [_compliance(gains.int_stiffness if t.stiffness is None else t.stiffness,
-                            gains.int_damping if t.damping is None else t.damping)
-                for t in self.interactions]
-        self._compliances = StackedCompliances([com, *ints])
-        self._c_positions = np.zeros((1 + n_int, 3))
-        self._c_rotations = np.zeros((1 + n_int, 3, 3))
-        self._c_twists = np.zeros((1 + n_int, 6))
-        self._targets = np.zeros((1 + n_int, 3))
-        self._rotation_targets = np.zeros((1 + n_int, 3, 3))
-        self._targets[0] = com_target
-        self._rotation_targets[0] = base_rotation_target
-        self._feedforward = np.zeros((n_int, 6))
-        self._refresh_interaction_targets()
+        self._set_up_compliances(com_target, base_rotation_target)
         q_sup = (np.tile(gains.q_sup, n_sup) if support_weights is None else
                  np.concatenate([np.asarray(w, float) for w in support_weights]))
         self._support_default = (None if support_default is None else
@@ -161,6 +154,8 @@ class HmcbController:
         self._q = np.zeros(robot.model.nq)
         self._v = np.zeros(nv)
         self._t_bc = np.eye(nv)
+        self._zero_nv = np.zeros(nv)
+        self._accel = np.zeros(nv)
         self._m_bar = np.zeros((nv, nv))
         self._jacobians = np.zeros((6 * (n_sup + n_int), nv))
         self._com_rows = np.eye(6, nv)
@@ -173,6 +168,26 @@ class HmcbController:
         self._last_torques = np.zeros(n)
         self.residual_log: list[np.ndarray] = []
         self.decomposition: HierarchyDecomposition | None = None
+
+    def _set_up_compliances(self, com_target: npt.ArrayLike,
+                            base_rotation_target: npt.ArrayLike) -> None:
+        """The CoM/base compliance (6.1), the interaction compliances (6.3), their set points."""
+        gains, n_int = self.gains, len(self.interactions)
+        com = _compliance((*gains.com_stiffness, *gains.base_rot_stiffness),
+                          (*gains.com_damping, *gains.base_rot_damping))
+        ints = [_compliance(gains.int_stiffness if t.stiffness is None else t.stiffness,
+                            gains.int_damping if t.damping is None else t.damping)
+                for t in self.interactions]
+        self._compliances = StackedCompliances([com, *ints])
+        self._c_positions = np.zeros((1 + n_int, 3))
+        self._c_rotations = np.zeros((1 + n_int, 3, 3))
+        self._c_twists = np.zeros((1 + n_int, 6))
+        self._targets = np.zeros((1 + n_int, 3))
+        self._rotation_targets = np.zeros((1 + n_int, 3, 3))
+        self._targets[0] = com_target
+        self._rotation_targets[0] = base_rotation_target
+        self._feedforward = np.zeros((n_int, 6))
+        self._refresh_interaction_targets()
 
     @property
     def surface_rotations(self) -> np.ndarray:
@@ -262,6 +277,21 @@ class HmcbController:
         self._jacobians[:, :6] = kin.wrench_map.T
         self._jacobians[:, 6:] = kin.joint
 
+    def _coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Return tau_mu = C_bar nu (nv,) in CoM coordinates: T^T (C v + M T_dot nu).
+
+        T_dot nu is the base acceleration (local axes) with x_c_ddot = 0, omega_b_dot = 0 and
+        q_ddot = 0: (-R_b^T Jcom_dot v; 0; 0), so C_bar nu = T^T (RNEA(q, v, a) - g(q)).
+        """
+        robot = self.robot
+        model, data = robot.model, robot.data
+        zero = self._zero_nv
+        pin.centerOfMass(model, data, q, v, zero, compute_subtree_coms=False)
+        accel = self._accel
+        accel[:3] = -(self._kinematics.base_rotation.T @ data.acom[0])
+        forces = pin.rnea(model, data, q, v, accel) - pin.computeGeneralizedGravity(model, data, q)
+        return self._t_bc.T @ forces
+
     def step(self, qpos: npt.ArrayLike, qvel: npt.ArrayLike) -> HmcbStep:
         """Return the torques for MuJoCo state (qpos, qvel) (free joint first)."""
         start = time.perf_counter()
@@ -296,6 +326,7 @@ class HmcbController:
                 q[7:], v[6:], self.joint_targets, stiffness=self.gains.posture_stiffness,
                 damping=self.gains.posture_damping)
         self._update_dynamics()
+        bias = self._coriolis(q, v) if self.options.coriolis else None
         jacobians = self.task_jacobians()
         self.decomposition = dec = decompose(
             self._m_bar, [np.vstack([jacobians[t] for t in level]) for level in self.levels],
@@ -305,7 +336,8 @@ class HmcbController:
         solution = self._qp.solve(
             wrench_map=kin.wrench_map[:, :6 * n_sup], joint_jacobian=kin.joint[:6 * n_sup],
             rotations=self._surface_rotations, upper=upper, lower=lower, controls=controls,
-            gravity_wrench=self.gravity_wrench, support_default=self._support_default)
+            gravity_wrench=self.gravity_wrench, support_default=self._support_default,
+            bias=bias)
         t_qp = time.perf_counter() - t_qp
         residuals = solution.residuals
         if solution.solved:

@@ -123,7 +123,8 @@ class HmcbWrenchQp:
     def solve(self, *, wrench_map: np.ndarray, joint_jacobian: np.ndarray,
               rotations: np.ndarray, upper: np.ndarray, lower: np.ndarray,
               controls: np.ndarray, gravity_wrench: np.ndarray,
-              support_default: np.ndarray | None) -> HmcbSolution:
+              support_default: np.ndarray | None, bias: np.ndarray | None = None
+              ) -> HmcbSolution:
         """Solve one step.
 
         Args:
@@ -135,9 +136,13 @@ class HmcbWrenchQp:
             controls: F^ctrl (sum m_t,).
             gravity_wrench: m g0 (6,).
             support_default: F_sup^def (6 psi_sup,) or None (zero).
+            bias: tau_mu (nv,) (7.14): its upper part joins (7.16), its lower part (7.22).
         """
         w = gravity_wrench + upper @ controls
         tau_ctrl = lower @ controls
+        if bias is not None:
+            w += bias[:6]
+            tau_ctrl += bias[6:]
         s = (upper * self._inv_weights) @ upper.T
         chol = _cholesky(s)
         g_scaled, _ = lapack.dtrtrs(chol, wrench_map, lower=True)
