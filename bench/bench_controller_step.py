@@ -26,7 +26,7 @@ window); ``/ref`` is the step median over the reference formulation's in the sam
 runs, which changes far less with the machine's speed than either does.
 Goal: controller step (dynamics + QP) median < 0.5 ms; simulation faster than real time.
 After the table, the reduced locked-inertia MPC's step next to the MCB's on the V10 wall stance
-(``bench_mpc_step.step_rows``).
+(``bench_mpc_step.step_rows``), then the HMCB's next to the MCB's (``bench_hmcb_step``).
 Run: .venv/bin/python bench/bench_controller_step.py [REPEATS]
 """
 
@@ -116,3 +116,6 @@ if __name__ == "__main__":
     from bench_mpc_step import print_step_rows  # the 8.2 MPCs next to the MCB, same run
 
     print_step_rows()
+    from bench_hmcb_step import print_hmcb_rows  # the HMCB (7.2) next to the MCB, same run
+
+    print_hmcb_rows()

@@ -78,8 +78,9 @@ class HmcbStep:
         torques: tau (n,) [N·m]; wrenches: (psi, 6) [N, N·m] world axes, supports F_sup
             then the interactions' -F_int (the MCB's sign), about each frame.
         com_wrench: m g0 + F_c^cpl (6,); delta_c: the CoM task's residual delta_c (6,) (7.19).
-        residuals: (n_tasks, 2) |delta_t| of every task but the support's: force [N] and
-            torque [N·m] parts (the posture task: its torque norm).
+        residuals: (delta_t of every task but the support's) (sum m_t,), the order of
+            ``HmcbController.tasks`` (NaN when the cQP failed); :meth:`HmcbController.
+            residual_norms` gives their sizes.
         qp_status, qp_solved, energy (V^K of the compliances [J]), time_dynamics, time_qp,
         time_total [s]: as :class:`~balance.control.mcb_controller.McbStep`.
     """
@@ -164,9 +165,15 @@ class HmcbController:
                                             else s.surface_rotation for s in self.supports])
         self._surfaces_pending = [k for k, s in enumerate(self.supports)
                                   if s.surface_rotation is None]
+        self._selector: np.ndarray | None = None
         self._last = np.zeros((n_sup + n_int, 6))
         self._last_torques = np.zeros(n)
-        self.residual_log: list[np.ndarray] = []
+        self.residual_log: list[np.ndarray] = []  # per step: (2 n_tasks,) residual norms
+        # each residual entry's group: 2 k (task k's forces) or 2 k + 1 (its torques)
+        self._groups = np.concatenate([
+            np.full(sizes[t], 2 * k + 1) if t == "posture" else
+            (2 * k + (np.arange(sizes[t]) % 6 >= 3)) for k, t in enumerate(self.tasks)]
+        ).astype(int)
         self.decomposition: HierarchyDecomposition | None = None
 
     def _set_up_compliances(self, com_target: npt.ArrayLike,
@@ -254,12 +261,18 @@ class HmcbController:
         its surface axes; com: [I_6 0]; interaction: [Ad_int J'_int]; posture: [0 I_n].
         """
         n_sup, jac = len(self.supports), self._jacobians
-        rows = []
-        for k, basis in enumerate(self._bases):
-            r_t = self._surface_rotations[k].T
-            block = jac[6 * k:6 * k + 6]
-            rows.append(basis.T @ np.vstack([r_t @ block[:3], r_t @ block[3:]]))
-        return {"support": np.vstack(rows), "com": self._com_rows,
+        if self._selector is None:  # blkdiag(N_i^T blkdiag(R_i^T, R_i^T)): R_S is fixed
+            blocks = []
+            for basis, rotation in zip(self._bases, self._surface_rotations, strict=True):
+                block = np.zeros((6, 6))
+                block[:3, :3] = block[3:, 3:] = rotation.T
+                blocks.append(basis.T @ block)
+            self._selector = np.zeros((sum(b.shape[0] for b in blocks), 6 * n_sup))
+            row = 0
+            for k, block in enumerate(blocks):
+                self._selector[row:row + block.shape[0], 6 * k:6 * k + 6] = block
+                row += block.shape[0]
+        return {"support": self._selector @ jac[:6 * n_sup], "com": self._com_rows,
                 "interaction": jac[6 * n_sup:], "posture": self._pose_rows}
 
     def _update_dynamics(self) -> None:
@@ -305,6 +318,7 @@ class HmcbController:
             for k in self._surfaces_pending:
                 self._surface_rotations[k] = kin.rotations[k]
             self._surfaces_pending = []
+            self._selector = None
         positions, rotations, twists = self._c_positions, self._c_rotations, self._c_twists
         positions[0] = kin.com
         rotations[0] = kin.base_rotation
@@ -347,12 +361,12 @@ class HmcbController:
                                        + residuals[slices["interaction"]]).reshape(-1, 6)
             self._last_torques = solution.torques
         tau = np.clip(self._last_torques, -robot.torque_limits, robot.torque_limits)
-        norms = self._residual_norms(residuals)
-        self.residual_log.append(norms)
+        self.residual_log.append(np.sqrt(np.bincount(self._groups, residuals * residuals,
+                                                     minlength=2 * len(self.tasks))))
         delta_c = residuals[slices["com"]].copy() if solution.solved else np.zeros(6)
         end = time.perf_counter()
         return HmcbStep(tau, self._last.copy(), self.gravity_wrench + compliance[0], delta_c,
-                        norms, QpStatus.from_solver(solution.status), solution.solved, energy,
+                        residuals, QpStatus.from_solver(solution.status), solution.solved, energy,
                         end - start - t_qp, t_qp, end - start)
 
     def _xi_columns(self, dec: HierarchyDecomposition, jacobians: dict[str, np.ndarray]
@@ -369,17 +383,10 @@ class HmcbController:
         xi_tasks = np.hstack(columns)
         return xi_tasks[:6], xi_tasks[6:]
 
-    def _residual_norms(self, residuals: np.ndarray) -> np.ndarray:
-        """(n_tasks, 2): |force part| [N], |torque part| [N·m] of each task's delta_t."""
-        out = np.zeros((len(self.tasks), 2))
-        if not np.all(np.isfinite(residuals)):
-            return np.full_like(out, np.nan)
-        for k, task in enumerate(self.tasks):
-            delta = residuals[self._task_slices[task]]
-            if task == "posture":
-                out[k, 1] = float(np.linalg.norm(delta))
-            else:
-                blocks = delta.reshape(-1, 6)
-                out[k] = (float(np.linalg.norm(blocks[:, :3])),
-                          float(np.linalg.norm(blocks[:, 3:])))
-        return out
+    def residual_norms(self) -> np.ndarray:
+        """Return (T, n_tasks, 2) of every step so far: each task's |delta_t|.
+
+        The force part [N] and the torque part [N·m] per task of :attr:`tasks` (the posture
+        task's norm in the torque column).
+        """
+        return np.array(self.residual_log).reshape(-1, len(self.tasks), 2)

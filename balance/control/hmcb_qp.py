@@ -29,9 +29,11 @@ from typing import Literal
 import numpy as np
 from scipy.linalg import lapack
 
+from balance.control.active_set_reuse import ActiveSetReuse
 from balance.control.clarabel_solver import ClarabelDenseQp, ClarabelOptions
 from balance.control.mcb_controller import FAST_CLARABEL, SupportTask
 from balance.control.reduced_wrench_qp import ReducedWrenchQp
+from balance.control.torque_screening import TorqueScreenedSolver, default_cost_scale
 from balance.exceptions import QpSolverError
 
 __all__ = ["HmcbSolution", "HmcbWrenchQp"]
@@ -106,12 +108,15 @@ class HmcbWrenchQp:
         self.weights = np.asarray(task_weights, float)
         self._inv_weights = 1.0 / self.weights
         self.torque_limits = np.asarray(torque_limits, float)
+        # no torque row binds in the relaxation (its limits are out of reach): the torques
+        # (7.22) are checked after each solve, with the deltas
         self.reduced = ReducedWrenchQp([s.reduction() for s in supports], 0, q_com=np.ones(6),
                                        q_sup=self.q_sup, q_int=np.zeros(0),
-                                       torque_limits=self.torque_limits, lifted=False)
+                                       torque_limits=np.full(self.torque_limits.shape, 1e12),
+                                       lifted=False)
         self.cost_scale = float(1.0 / self.q_sup.min())
         self._tolerance = tolerance
-        self._fast: ClarabelDenseQp | None = None
+        self._fast: TorqueScreenedSolver | None = None
         self._full: ClarabelDenseQp | None = None
         self._empty = np.zeros(0)
         self._held: tuple[int, ...] = ()
@@ -175,20 +180,41 @@ class HmcbWrenchQp:
 
     def _solve_free(self, step: _Step, chol: np.ndarray) -> HmcbSolution | None:
         """The problem without (7.21) on F_sup alone (Q_c = S^-1); None when unsolved."""
-        rq, scale = self.reduced, self.cost_scale
         if self._fast is None:
-            fast = dataclasses.replace(FAST_CLARABEL, tolerance=self._tolerance)
-            self._fast = ClarabelDenseQp(rq.p * scale, rq.q * scale, rq.contact_unit_a,
-                                         rq.contact_unit_b, options=fast)
-        self._fast.update(rq.p * scale, rq.q * scale, None, None)
-        x, status, solved, iterations = self._fast.solve()
-        if x is None:
+            self._fast = self._relaxation_solver()
+        solution = self._fast.solve()
+        if not solution.solved or solution.wrenches is None:
             return None
-        wrenches = rq.wrenches(x)
+        wrenches = solution.wrenches
+        status, solved, iterations = solution.status, True, solution.iterations
         y, _ = lapack.dpotrs(chol, step.g @ wrenches - step.w, lower=True)
         residuals = self._inv_weights * (step.upper.T @ y)
         torques = step.tau_ctrl + step.lower @ residuals - step.j_sup.T @ wrenches
         return HmcbSolution(wrenches, residuals, torques, status, solved, iterations, "reduced")
+
+    def _relaxation_solver(self) -> TorqueScreenedSolver:
+        """The MCB's reduced-cQP solver on the relaxation (no torque row can bind in it).
+
+        Fast Clarabel settings, each step first on the last active set (KKT-certified,
+        :class:`ActiveSetReuse`), a robust full-row fallback, as the MCB's.
+        """
+        fast = dataclasses.replace(FAST_CLARABEL, tolerance=self._tolerance)
+        robust = ClarabelOptions(tolerance=self._tolerance)
+        exact = dataclasses.replace(fast, iterative_refinement=True)
+
+        def screened(p, q, a, b, **pattern):
+            return ClarabelDenseQp(p, q, a, b, options=fast, **pattern)
+
+        def full(p, q, a, b, **pattern):
+            return ClarabelDenseQp(p, q, a, b, options=robust, **pattern)
+
+        def equality(p, q, a, b, **pattern):
+            return ClarabelDenseQp(p, q, a, b, options=exact, **pattern)
+
+        scale = default_cost_scale(self.reduced)
+        reuse = ActiveSetReuse(self.reduced, equality, cost_scale=scale)
+        return TorqueScreenedSolver(self.reduced, screened, full_factory=full,
+                                    cost_scale=scale, reuse=reuse)
 
     def _solve_held(self, step: _Step, held: tuple[int, ...]) -> HmcbSolution | None:
         """The problem with the torque rows of joints `held`, on (z, s), s = L_held delta.

@@ -54,10 +54,10 @@ def task_residual_summary(controller: HmcbController, times: np.ndarray, *, sett
     `until`), first_sacrificed [s] or None, sacrificed_time [s]. Steps are `times` (the
     trajectory's, one per controller step).
     """
-    log = np.array(controller.residual_log[-len(times):]) if controller.residual_log else None
     out: dict[str, dict[str, object]] = {}
-    if log is None or log.shape[0] != len(times):
+    if len(controller.residual_log) < len(times) or not len(times):
         return out
+    log = controller.residual_norms()[-len(times):]
     window = times >= settle
     if until is not None:
         window &= times <= until
