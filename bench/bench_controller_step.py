@@ -30,7 +30,8 @@ Goal: controller step (dynamics + QP) median < 0.5 ms; simulation faster than re
 Then MCB against MCB+ on the thesis's 20 s CoM sinusoid (6.3.3: 6 cm along y at 1/3 Hz, 5/10/5 s
 envelope) on the feet: step median and p99 [ms] and the real-time factor of the whole loop on
 one core (BLAS single-threaded, as every run here). After the table, the reduced locked-inertia
-MPC's step next to the MCB's on the V10 wall stance (``bench_mpc_step.step_rows``).
+MPC's step next to the MCB's on the V10 wall stance (``bench_mpc_step.step_rows``), then
+the HMCB's next to the MCB's (``bench_hmcb_step``).
 Run: .venv/bin/python bench/bench_controller_step.py [REPEATS]
 """
 
@@ -145,3 +146,6 @@ if __name__ == "__main__":
     from bench_mpc_step import print_step_rows  # the 8.2 MPCs next to the MCB, same run
 
     print_step_rows()
+    from bench_hmcb_step import print_hmcb_rows  # the HMCB (7.2) next to the MCB, same run
+
+    print_hmcb_rows()
