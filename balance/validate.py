@@ -29,6 +29,7 @@ from typing import Literal
 
 import numpy as np
 
+from balance.control.dof_split import split_compliances
 from balance.control.gains import McbGains
 from balance.control.mcb_controller import (
     InteractionTask,
@@ -320,6 +321,7 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     if block is not None:
         gains = dataclasses.replace(gains, **block.gain_overrides)
         interactions += block_interactions(block, robot, profile)
+    interactions += split_compliances(supports, profile, robot, gains)  # toe-off (9.1.2)
     controller = McbController(
         robot, supports=supports, interactions=interactions, com_target=robot.com(),
         base_rotation_target=robot.base_rotation(), joint_targets=posture.q[7:],

@@ -17,7 +17,6 @@ contacts:
     model: thesis
     fmin: 0.0
   - name: right_toe
-    link: right_foot
     type: point
     position: [-0.05, -0.1, 0.0]
     friction: 0.0
