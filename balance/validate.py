@@ -463,7 +463,8 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     if rank is not None and not rank.full:
         notes.append(f"the support Jacobian has rank {rank.rank} of {rank.rows} rows (7.31; "
                      f"redundant: {', '.join('-'.join(p) for p in rank.redundant) or 'none'}): "
-                     "the commanded and the simulated contact wrenches can differ at rest")
+                     "the commanded and the simulated contact wrenches can differ at rest"
+                     + rank.not_constrained())
     weight = prepared.robot.mass * float(np.linalg.norm(scene.gravity))
     sacrificed = _assumption_notes(metrics, weight, settings, notes)
     outcome = _outcome(metrics, settings, notes)

@@ -24,6 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from balance.dynamics.constrained_rows import ConstrainedRows, select_constrained_rows
+
 __all__ = ["BlindDirections", "SupportRank", "blind_directions", "constrained_rows",
            "support_rank"]
 
@@ -40,22 +42,42 @@ class SupportRank:
         joint_rank: rank of J'_sup (rows, n).
         rows: the number of constrained rows.
         redundant: pairs of supports whose constrained row spaces intersect.
+        selection: which rows stay constrained, earlier supports first, and the redundant
+            directions left out (Fig. 7.5; :mod:`balance.dynamics.constrained_rows`).
     """
 
     rank: int
     joint_rank: int
     rows: int
     redundant: tuple[tuple[str, str], ...]
+    selection: ConstrainedRows | None = None
 
     @property
     def full(self) -> bool:
         """Whether J_sup has full row rank (7.31)."""
         return self.rank == self.rows
 
+    def not_constrained(self) -> str:
+        """Return "; not constrained: <support>: force along (..) is redundant with <b>" or ""."""
+        if self.selection is None or not self.selection.redundant:
+            return ""
+        return "; not constrained: " + "; ".join(d.describe() for d in self.selection.redundant)
+
     def to_dict(self) -> dict[str, object]:
-        """{rank, joint_rank, rows, full, redundant: [[a, b], ...]} for ``validate --json``."""
-        return {"rank": self.rank, "joint_rank": self.joint_rank, "rows": self.rows,
-                "full": self.full, "redundant": [list(pair) for pair in self.redundant]}
+        """The rank as JSON for ``validate --json``.
+
+        {rank, joint_rank, rows, full, redundant: [[a, b], ...], constrained_rows: {support:
+        k_i'}, dropped: [{support, direction, world, redundant_with}]}.
+        """
+        out: dict[str, object] = {"rank": self.rank, "joint_rank": self.joint_rank,
+                                  "rows": self.rows, "full": self.full,
+                                  "redundant": [list(pair) for pair in self.redundant]}
+        if self.selection is not None:
+            out["constrained_rows"] = {name: int(basis.shape[1]) for name, basis in
+                                       zip(self.selection.names, self.selection.bases,
+                                           strict=True)}
+            out["dropped"] = [d.to_dict() for d in self.selection.redundant]
+        return out
 
 
 @dataclass(frozen=True)
@@ -106,7 +128,10 @@ def support_rank(names: Sequence[str], bases: Sequence[np.ndarray], rotations: n
                       for b in range(a + 1, len(rows))
                       if _rank(np.vstack([rows[a], rows[b]])) < ranks[a] + ranks[b])
     stacked = np.vstack(rows)
-    return SupportRank(_rank(stacked), _rank(np.vstack(joint_rows)), stacked.shape[0], redundant)
+    selection = select_constrained_rows(names, bases, rotations, rows,
+                                        tolerance=RANK_TOLERANCE)
+    return SupportRank(_rank(stacked), _rank(np.vstack(joint_rows)), stacked.shape[0], redundant,
+                       selection)
 
 
 def blind_directions(j_sup: np.ndarray, mass_matrix: np.ndarray,
