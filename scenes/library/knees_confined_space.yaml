@@ -11,6 +11,9 @@ source: thesis 7.3.2 (Fig. 7.6; Henze et al. 2017)
 robot: g1
 com: [0.17, 0.0, 0.6]
 expect: feasible
+controller:   # validated as the thesis ran it: HMCB, confined-space hierarchy (7.3.2)
+  kind: hmcb
+  levels: [[support], [com, interaction], [posture]]
 contacts:
   - name: left_foot
     link: left_foot

@@ -9,6 +9,9 @@ source: thesis 7.3.2 E4 (Fig. 7.9; Henze et al. 2017)
 robot: g1
 com: [0.0, 0.0, 0.42]
 expect: feasible
+controller:   # validated as the thesis ran it: HMCB, confined-space hierarchy (7.3.2)
+  kind: hmcb
+  levels: [[support], [com, interaction], [posture]]
 contacts:
   - name: left_shin
     type: rectangle

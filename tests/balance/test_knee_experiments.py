@@ -1,10 +1,11 @@
-"""The thesis's knee experiments on the G1 with the MCB (7.3.2 E1 = V5, E4 = V8), scaled by mass.
+"""The thesis's knee experiments on the G1 (7.3.2 E1 = V5, E4 = V8), scaled by mass, under the
+HMCB with the confined-space hierarchy (Support; CoM + Int; Posture, Table 7.2) and the MCB.
 
 V5 (knees-confined-space): feet plus frictionless knee points normal to the shins, f_min 20 N
 (TORO's 50 N x 33.3 / 76.4). The posture puts the CoM over the feet (x = 0.08 m, inside the
 foot hull, whose front edge is x = 0.12 m); the CoM set point then moves to x = 0.17 m, beyond
 the foot hull but inside the stance's support polygon, and is held.
-V8 (knees-only): both shins on 6-D plates, feet in the air; a push on the back.
+V8 (knees-only): both shins on 6-D plates (13.6 x 2.3 cm), feet in the air; a push on the back.
 """
 
 from __future__ import annotations
@@ -20,6 +21,8 @@ from scenes.evaluation import AnalysisOptions, analyse
 
 V5_START, V5_GOAL = 0.08, 0.17
 FOOT_FRONT = 0.12
+CONTROLLERS = [("hmcb", "confined"), ("mcb", None)]
+"""(controller, hierarchy) pairs: HMCB as the thesis ran these experiments, and the MCB."""
 
 
 def _ramp_to(goal_x: float, start: float, duration: float):
@@ -37,18 +40,20 @@ def _ramp_to(goal_x: float, start: float, duration: float):
     return schedule
 
 
-@pytest.fixture(scope="module")
-def v5():
+@pytest.fixture(scope="module", params=CONTROLLERS, ids=lambda p: p[0])
+def v5(request):
+    controller, hierarchy = request.param
     scene = load_library_scene("knees_confined_space")
     settings = ValidationSettings(duration=3.0, com_target=(V5_START, 0.0, 0.6),
-                                  schedule=_ramp_to(V5_GOAL, 0.3, 1.2))
+                                  schedule=_ramp_to(V5_GOAL, 0.3, 1.2), controller=controller,
+                                  hierarchy=hierarchy)
     return scene, validate_scene(scene, settings=settings)
 
 
-def test_v5_the_goal_is_beyond_the_foot_hull_and_inside_the_support_polygon(v5) -> None:
+def test_v5_the_goal_is_beyond_the_foot_hull_and_inside_the_support_polygon() -> None:
     """Offline: x = 0.17 m is 5 cm beyond the soles' front edge and at least 1 cm inside the
     feet-plus-knees support polygon; the start x = 0.08 m is over the feet."""
-    scene, _ = v5
+    scene = load_library_scene("knees_confined_space")
     polygon = analyse(scene, AnalysisOptions(robustness=False)).polygon
     assert V5_GOAL - FOOT_FRONT == pytest.approx(0.05)
     assert com_margin(polygon, [V5_GOAL, 0.0]).distance > 0.01
@@ -56,10 +61,10 @@ def test_v5_the_goal_is_beyond_the_foot_hull_and_inside_the_support_polygon(v5) 
 
 
 def test_v5_the_com_reaches_the_goal_and_holds_on_feet_and_knees(v5) -> None:
-    """Sim: the CoM is within 5 mm of x = 0.17 m over the last second (measured 1.8 mm), no fall,
-    every knee's simulated normal force stays above f_min = 20 N (measured > 56 N), and each
-    contact's mean simulated force over the hold is within 10 % or 15 N of the commanded one
-    (measured: feet 8 N, knees 11 N)."""
+    """Sim: the CoM is within 5 mm of x = 0.17 m over the last second (measured 1.8 mm with
+    both), no fall, every knee's simulated normal force stays at or above f_min = 20 N
+    (measured > 54 N), and each contact's mean simulated force over the hold is within 10 % or
+    15 N of the commanded one (measured: HMCB 0.7 N feet, 2.4 N knees; MCB 8 N, 11 N)."""
     scene, report = v5
     assert report.outcome is Outcome.PASSED and not report.metrics.fell
     tr = report.trajectory
@@ -74,20 +79,35 @@ def test_v5_the_com_reaches_the_goal_and_holds_on_feet_and_knees(v5) -> None:
         assert gap < max(0.1 * float(np.linalg.norm(commanded)), 15.0), (name, gap)
 
 
-@pytest.fixture(scope="module")
-def v8():
+def test_v5_under_hmcb_no_task_gives_way(v5, request) -> None:
+    """The HMCB's CoM task (level 2) and posture (level 3) are never sacrificed: the set point
+    is feasible; the CoM residual stays below 0.1 N (measured 0.007 N)."""
+    if request.node.callspec.params["v5"][0] != "hmcb":
+        pytest.skip("the MCB has no task hierarchy")
+    _, report = v5
+    residuals = report.task_residuals
+    assert {task: entry["level"] for task, entry in residuals.items()} == {"com": 2,
+                                                                           "posture": 3}
+    assert not any(entry["sacrificed"] for entry in residuals.values())
+    assert residuals["com"]["max_force"] < 0.1
+
+
+@pytest.fixture(scope="module", params=CONTROLLERS, ids=lambda p: p[0])
+def v8(request):
+    controller, hierarchy = request.param
     scene = load_library_scene("knees_only")
     push = Push("torso_link", start=0.5, duration=0.1, impulse=[5.0, 0.0, 0.0])
-    return scene, validate_scene(scene, settings=ValidationSettings(duration=2.5,
-                                                                    pushes=(push,)))
+    settings = ValidationSettings(duration=3.0, pushes=(push,), controller=controller,
+                                  hierarchy=hierarchy)
+    return scene, validate_scene(scene, settings=settings)
 
 
 def test_v8_kneeling_on_the_shins_recovers_from_a_push_on_the_back(v8) -> None:
     """E4 on the G1: a 5 N·s forward push on the torso's back. No fall; the shin frames slip less
     than 2 mm (measured < 0.1 mm); each shin's CoP stays inside its 13.6 x 2.3 cm plate (1 mm)
     and the front one swings past 60 % of the half-length (the thesis: the motion uses the CoP
-    range); the CoM returns within 5 mm of its set point by the end; the shins alone carry the
-    weight over the last 0.5 s (within 2 %: the feet touch nothing)."""
+    range; measured 95-98 %); the CoM returns within 5 mm of its set point by the end; the shins
+    alone carry the weight over the last 0.5 s (within 2 %: the feet touch nothing)."""
     scene, report = v8
     m = report.metrics
     assert report.outcome is Outcome.PASSED and not m.fell
@@ -101,4 +121,4 @@ def test_v8_kneeling_on_the_shins_recovers_from_a_push_on_the_back(v8) -> None:
     assert cop[:, :, 0].max() > 0.6 * 0.068
     assert np.linalg.norm(tr.com[-1, :2] - tr.com_target[-1, :2]) < 5e-3
     weight = report.model.body_subtreemass[1] * 9.81
-    assert tr.measured[tr.time >= 2.0, :, 2].sum(axis=1).mean() == pytest.approx(weight, rel=0.02)
+    assert tr.measured[tr.time >= 2.5, :, 2].sum(axis=1).mean() == pytest.approx(weight, rel=0.02)
