@@ -315,19 +315,19 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         if load.frame not in {f.name for f in profile.contact_frames}:
             robot.add_frame(load.frame, load.body, load.local_point)
     robot.update(posture.q)
-    interactions = [InteractionTask(load.name, load.frame, robot.frame_transform(load.frame),
-                                    -load.wrench) for load in loads]
     effective = [_effective_contact(c, profile, notes, settings.sole_margin)
                  for c in scene.contacts]
     supports = [SupportTask.from_contact(contact, frame_of[c.name])
                 for contact, c in zip(effective, scene.contacts, strict=True)]
     gains = settings.gains or (profile.gains if mass_scale == 1.0
                                else profile.gains.scaled(mass_ratio=mass_scale))
+    interactions = [InteractionTask(load.name, load.frame, robot.frame_transform(load.frame),
+                                    -load.wrench) for load in loads
+                    ] + split_compliances(supports, profile, robot, gains)  # toe-off (9.1.2)
     block = scene.controller
     if block is not None:
         gains = dataclasses.replace(gains, **block.gain_overrides)
         interactions += block_interactions(block, robot, profile)
-    interactions += split_compliances(supports, profile, robot, gains)  # toe-off (9.1.2)
     controller = McbController(
         robot, supports=supports, interactions=interactions, com_target=robot.com(),
         base_rotation_target=robot.base_rotation(), joint_targets=posture.q[7:],
@@ -468,10 +468,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                               frictionless=[c.friction == 0.0 for c in scene.contacts])
     notes = list(prepared.notes)
     if rank is not None and not rank.full:
-        notes.append(f"the support Jacobian has rank {rank.rank} of {rank.rows} rows (7.31; "
-                     f"redundant: {', '.join('-'.join(p) for p in rank.redundant) or 'none'}): "
-                     "the commanded and the simulated contact wrenches can differ at rest"
-                     + rank.not_constrained())
+        notes.append(rank.note())
     weight = prepared.robot.mass * float(np.linalg.norm(scene.gravity))
     sacrificed = _assumption_notes(metrics, weight, settings, notes)
     outcome = _outcome(metrics, settings, notes)

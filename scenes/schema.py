@@ -46,7 +46,9 @@ class ExtentModel(_Model):
 class ContactModel(_Model):
     """One support contact: a flat rectangle, a polygon or a single point (thesis 3.4)."""
 
-    name: Name = Field(description="Unique contact name, e.g. left_foot.")
+    name: Name = Field(description="Unique contact name, e.g. left_foot. Without a link, "
+                       "validate puts the contact on the robot's contact frame of this name "
+                       "(e.g. left_shin, left_knee, left_thigh, left_forearm, right_toe).")
     link: Name | None = Field(
         default=None, description="Robot body or site the contact belongs to (optional)."
     )

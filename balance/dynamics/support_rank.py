@@ -57,11 +57,20 @@ class SupportRank:
         """Whether J_sup has full row rank (7.31)."""
         return self.rank == self.rows
 
-    def not_constrained(self) -> str:
-        """Return "; not constrained: <support>: force along (..) is redundant with <b>" or ""."""
+    def note(self) -> str:
+        """The one-line note of a rank-deficient stance: rank, redundant pairs, dropped rows.
+
+        "the support Jacobian has rank r of m rows (7.31; redundant: a-b): ...; not
+        constrained: <support>: force along (..) [world] is redundant with <b>".
+        """
+        pairs = ", ".join("-".join(p) for p in self.redundant) or "none"
+        text = (f"the support Jacobian has rank {self.rank} of {self.rows} rows (7.31; "
+                f"redundant: {pairs}): the commanded and the simulated contact wrenches can "
+                "differ at rest")
         if self.selection is None or not self.selection.redundant:
-            return ""
-        return "; not constrained: " + "; ".join(d.describe() for d in self.selection.redundant)
+            return text
+        return text + "; not constrained: " + "; ".join(d.describe()
+                                                        for d in self.selection.redundant)
 
     def to_dict(self) -> dict[str, object]:
         """The rank as JSON for ``validate --json``.

@@ -15,6 +15,11 @@ loads one. The format (docs/robot-profiles.md)::
       - {name: left_foot, body: left_ankle_link, translation: [0.04, 0, -0.07],
          kind: rectangle, extent_x: [-0.08, 0.13], extent_y: [-0.03, 0.03]}
       - {name: left_hand, body: left_elbow_link, translation: [0.3, 0, -0.02]}
+      - {name: left_shin, body: left_knee_link, translation: [0.06, 0, -0.1],
+         quat_wxyz: [0.7071, 0, -0.7071, 0], kind: rectangle, extent_x: [-0.07, 0.07],
+         extent_y: [-0.012, 0.012], pad: true}    # a shin plate: no sole geometry, padded
+      - {name: left_toe, body: left_ankle_link, translation: [0.17, 0, -0.07],
+         quat_wxyz: [0.985, 0, -0.174, 0], compliant_axes: [0, 1, 3, 4, 5]}  # toe-off (9.1.2)
 
 Frames follow the house convention: z is the surface normal pointing into the robot, x the long
 side; ``quat_wxyz`` (w, x, y, z) and ``translation`` [m] give the frame in its body.
@@ -68,6 +73,9 @@ class _FrameModel(_Strict):
     kind: Literal["rectangle", "point", "polygon"] = "point"
     extent_x: _Vec2 | None = None
     extent_y: _Vec2 | None = None
+    pad: bool | None = None
+    compliant_axes: Annotated[list[Annotated[int, Field(ge=0, le=5)]],
+                              Field(max_length=5)] = []
 
 
 class _GainsModel(_Strict):
@@ -172,7 +180,8 @@ def _contact_frame(file: str, index: int, frame: _FrameModel) -> ContactFrame:
         name=frame.name, body=frame.body, translation=tuple(frame.translation),
         quat_wxyz=tuple(frame.quat_wxyz), kind=frame.kind,
         extent_x=None if frame.extent_x is None else tuple(frame.extent_x),
-        extent_y=None if frame.extent_y is None else tuple(frame.extent_y))
+        extent_y=None if frame.extent_y is None else tuple(frame.extent_y), pad=frame.pad,
+        compliant_axes=tuple(sorted(set(frame.compliant_axes))))
 
 
 def _gains(file: str, model: _GainsModel) -> McbGains:

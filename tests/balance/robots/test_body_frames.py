@@ -127,3 +127,26 @@ def test_toe_off_frame_is_the_sole_shifted_and_tilted(robot: str) -> None:
         toe_in_world = pitched.compose(in_sole)
         np.testing.assert_allclose(toe_in_world.rotation[:, 2], [0.0, 0.0, 1.0], atol=1e-12)
         assert toe_in_world.translation[2] == pytest.approx(-s * sole.extent_x[1], abs=1e-12)
+
+
+def test_a_profile_file_gives_pads_and_compliant_axes(tmp_path) -> None:
+    """A YAML profile's frame takes `pad` and `compliant_axes` (sorted); an axis
+    outside 0-5 is a one-line ProfileFileError naming the field."""
+    from balance.robots.profile_file import ProfileFileError, load_profile_file
+
+    text = ("name: t\nmodel: g1\nbase_body: pelvis\nhand_frames: [left_foot, left_foot]\n"
+            "contact_frames:\n"
+            "  - {name: left_foot, body: left_ankle_roll_link, kind: rectangle,\n"
+            "     extent_x: [-0.05, 0.12], extent_y: [-0.025, 0.025]}\n"
+            "  - {name: shin, body: left_knee_link, kind: rectangle, extent_x: [-0.07, 0.07],\n"
+            "     extent_y: [-0.01, 0.01], pad: true}\n"
+            "  - {name: toe, body: left_ankle_roll_link, compliant_axes: [5, 0, 1, 4, 3]}\n")
+    path = tmp_path / "t.profile.yaml"
+    path.write_text(text)
+    profile = load_profile_file(path)
+    assert not profile.frame("left_foot").needs_pad and profile.frame("shin").needs_pad
+    assert profile.frame("toe").compliant_axes == (0, 1, 3, 4, 5)
+    path.write_text(text.replace("[5, 0, 1, 4, 3]", "[6]"))
+    with pytest.raises(ProfileFileError, match=r"contact_frames\.2\.compliant_axes|"
+                                               r"contact_frames\[2\]\.compliant_axes"):
+        load_profile_file(path)
