@@ -14,8 +14,8 @@
 * Friction cones are elliptic with impratio 10: MuJoCo's default soft pyramidal friction lets a
   palm under a steady tangential load creep at ~9 mm/s.
 * A floor plane catches falls, 5 cm below the lowest surface and below every robot collision
-  geom at the posture (bounding spheres), so that it touches nothing at the start (feet in the
-  air behind kneeling shins).
+  geom at the posture (their bounding boxes), so that it touches nothing at the start (feet in
+  the air behind kneeling shins).
 * Loads: :class:`AttachedMass` bodies fixed to robot frames (a box in the hands has mass); a
   scene's loads are wrenches (:mod:`balance.sim.scene_loads`), applied by the harness.
 * ``mass_scale``: every robot body's mass and inertia scaled (a scene's mass that differs from
@@ -154,12 +154,17 @@ def _add_floor(spec: mujoco.MjSpec, height: float) -> None:
 
 def _lower_floor_below_robot(model: mujoco.MjModel, data: mujoco.MjData, base_body: str
                              ) -> None:
-    """Move the floor 5 cm below the robot's lowest collision geom (bounding sphere) if higher."""
+    """Move the floor 5 cm below the robot's lowest collision geom (its bounding box) if higher."""
     robot = model.body_rootid[model.geom_bodyid] == model.body(base_body).id
-    colliding = robot & ((model.geom_contype != 0) | (model.geom_conaffinity != 0))
-    if not colliding.any():
+    colliding = np.flatnonzero(robot & ((model.geom_contype != 0) | (model.geom_conaffinity != 0)))
+    if colliding.size == 0:
         return
-    lowest = float(np.min(data.geom_xpos[colliding, 2] - model.geom_rbound[colliding]))
+    signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+    centre, half = model.geom_aabb[colliding, :3], model.geom_aabb[colliding, 3:]
+    corners = centre[:, None, :] + signs[None] * half[:, None, :]  # (g, 8, 3), geom frames
+    rotations = data.geom_xmat[colliding].reshape(-1, 3, 3)
+    heights = np.einsum("gj,gkj->gk", rotations[:, 2, :], corners) + data.geom_xpos[colliding, 2:3]
+    lowest = float(heights.min())
     floor = model.geom("floor").id
     if model.geom_pos[floor, 2] > lowest - 0.05:
         model.geom_pos[floor, 2] = lowest - 0.05

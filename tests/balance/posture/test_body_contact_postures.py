@@ -115,3 +115,23 @@ def test_the_g1_reaches_forearm_and_thigh_contacts(joints, points) -> None:
     for contact in scene.contacts:
         assert result.residuals[f"contact:{contact.name}"] < 1e-3, contact.name
     assert result.residuals["com"] < 3e-3
+
+
+def test_the_floor_goes_below_hanging_feet_and_stays_under_standing_ones() -> None:
+    """knees-only: the G1's feet hang below the bench, so the floor drops to 5 cm below their
+    lowest collision box (not 5 cm below the bench, where the feet would stand on it) and at
+    the start only shin pads touch (their surfaces; within the posture's 1 mm a pad may
+    hover). flat-double-support: 5 cm below the
+    soles' surfaces, as before."""
+    from scenes import load_library_scene
+
+    kneeling = prepare_validation(load_library_scene("knees_only"), ValidationSettings())
+    model, data = kneeling.world.model, kneeling.world.data
+    assert model.geom("floor").pos[2] < -0.1
+    names = {frozenset((model.geom(data.contact[i].geom1).name,
+                        model.geom(data.contact[i].geom2).name)) for i in range(data.ncon)}
+    assert names and names <= {frozenset(("surface:left_shin", "contact_pad:left_shin")),
+                               frozenset(("surface:right_shin", "contact_pad:right_shin"))}
+    standing = prepare_validation(load_library_scene("flat_double_support"),
+                                  ValidationSettings())
+    assert standing.world.model.geom("floor").pos[2] == pytest.approx(-0.05)
