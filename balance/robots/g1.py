@@ -21,6 +21,8 @@ are where a ray from inside the mesh leaves it, tests/balance/robots):
   outermost point, so the mesh lies at most 2.3 mm behind it; x up the shin.
 * Thighs (``*_thigh``): the front of the hip-yaw (thigh) mesh 7 cm below its origin, whose
   outward normal there leans 17.5 degrees down; z against it, x up the thigh.
+* Elbows (``*_elbow``): the back of the upper-arm (shoulder-yaw) mesh at the height of the elbow
+  axis, 4.5 cm behind it; z into the arm (forward, 15 degrees up), x down the upper arm.
 * Forearms (``*_forearm``): the underside (body -z) of the elbow-link mesh 8 cm along the
   forearm; x along the forearm.
 * Toes (``*_toe``): the toe-off frames (9.1.2) of the soles, d_toe = 0.12 m (the sole's front
@@ -52,6 +54,7 @@ _SHIN_PLATE = frame_on_surface((0.059644, 0.0, -0.080238), (0.997823, 0.0, -0.06
                                (0.0, 0.0, 1.0))
 """Centre and axes of the shin plate in the knee-link frame (plane fitted to the mesh)."""
 _THIGH = frame_on_surface((0.0365, 0.0, -0.07), (0.953, 0.0, -0.301), (0.0, 0.0, 1.0))
+_ELBOW = frame_on_surface((-0.029, 0.0, -0.081), (-0.966, 0.0, -0.259), (0.0, 0.0, -1.0))
 _FOREARM = frame_on_surface((0.08, 0.0, -0.039), (0.0, 0.0, -1.0), (1.0, 0.0, 0.0))
 TOE_BETA = math.radians(20.0)
 """beta_toe [rad] of the G1's toe-off frames (heel lifted 20 degrees)."""
@@ -104,8 +107,7 @@ def _on(name: str, body: str, surface: tuple) -> ContactFrame:
 
 
 def _elbow(side: str) -> ContactFrame:
-    return ContactFrame(name=f"{side}_elbow", body=f"{side}_elbow_link", kind="point",
-                        quat_wxyz=(_S, 0.0, _S, 0.0))
+    return _on(f"{side}_elbow", f"{side}_shoulder_yaw_link", _ELBOW)
 
 
 _STANDING = {

@@ -81,13 +81,14 @@ def test_apollo_holds_flat_double_support_with_a_push() -> None:
     ("left_knee", "left_knee_link"), ("right_knee", "right_knee_link"),
     ("left_thigh", "left_hip_yaw_link"), ("right_thigh", "right_hip_yaw_link"),
     ("left_forearm", "left_elbow_link"), ("right_forearm", "right_elbow_link"),
+    ("left_elbow", "left_shoulder_yaw_link"), ("right_elbow", "right_shoulder_yaw_link"),
 ])
 def test_g1_point_frames_lie_on_the_surface_with_z_into_the_body(frame_name: str,
                                                                   mesh: str) -> None:
     """A ray from 1 cm inside the body (along the frame's +z, into the robot) back along -z
     leaves the G1 mesh at the frame origin (1.5 mm), through a face whose outward normal is
-    the frame's -z within 10 degrees: hands, palms, knees, thighs and forearms touch where the
-    robot's surface is, pushed on along its normal."""
+    the frame's -z within 10 degrees: hands, palms, knees, thighs, forearms and elbows touch
+    where the robot's surface is, pushed on along its normal."""
     profile = builtin_profile("g1")
     frame = profile.frame(frame_name)
     model = mujoco.MjModel.from_xml_path(str(profile.model_path()))
