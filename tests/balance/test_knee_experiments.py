@@ -10,6 +10,8 @@ V8 (knees-only): both shins on 6-D plates (13.6 x 2.3 cm), feet in the air; a pu
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -38,6 +40,36 @@ def _ramp_to(goal_x: float, start: float, duration: float):
         controller.set_com_target(target)
 
     return schedule
+
+
+def _polygon_x(scene, **changes):
+    """(front x, rear x, area) [m, m, m^2] of the support polygon with contacts changed."""
+    contacts = tuple(
+        dataclasses.replace(c, **changes[kind]) if (kind := c.name.split("_")[1]) in changes
+        else c for c in scene.contacts)
+    polygon = analyse(dataclasses.replace(scene, contacts=contacts),
+                      AnalysisOptions(robustness=False)).polygon
+    return (float(polygon.vertices[:, 0].max()), float(polygon.vertices[:, 0].min()),
+            float(polygon.area))
+
+
+def test_v5_offline_the_knees_extend_the_polygon_and_f_min_shrinks_it() -> None:
+    """7.3.2 E1 offline on the G1 scene. Feet only: the polygon ends at the toes (x = 0.12 m);
+    with the knees its front edge is 8 cm further (0.2017 m). The front edge grows with the
+    feet's friction (mu 0.3 / 0.5657 / 0.8: 0.170 / 0.202 / 0.223 m) and passes the knees'
+    x = 0.2199 m at mu = 0.8, as TORO's went beyond its knees through foot friction. The knees'
+    f_min pushes the rear edge forward and shrinks the area (f_min 0 / 20 / 40 N: rear
+    -0.050 / -0.011 / +0.029 m, area 0.064 / 0.049 / 0.033 m^2); all to 1 mm (1e-3 m^2)."""
+    scene = load_library_scene("knees_confined_space")
+    feet_only = dataclasses.replace(scene, contacts=scene.contacts[:2])
+    assert _polygon_x(feet_only)[0] == pytest.approx(FOOT_FRONT, abs=1e-3)
+    fronts = [_polygon_x(scene, foot={"friction": mu})[0] for mu in (0.3, 0.5657, 0.8)]
+    np.testing.assert_allclose(fronts, [0.170, 0.2017, 0.2234], atol=1e-3)
+    assert fronts[2] > scene.contacts[2].position[0] > fronts[1]
+    rears, areas = zip(*[_polygon_x(scene, knee={"fmin": f})[1:] for f in (0.0, 20.0, 40.0)],
+                       strict=True)
+    np.testing.assert_allclose(rears, [-0.050, -0.0106, 0.0289], atol=1e-3)
+    np.testing.assert_allclose(areas, [0.0643, 0.0489, 0.0330], atol=1e-3)
 
 
 @pytest.fixture(scope="module", params=CONTROLLERS, ids=lambda p: p[0])
