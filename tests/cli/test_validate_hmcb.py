@@ -26,12 +26,13 @@ def test_hmcb_json_reports_each_task_residual(run_cli):
 
 
 def test_hierarchy_errors_exit_2_in_one_line(run_cli):
-    """An unknown preset, or --hierarchy without hmcb: exit 2, one line naming the option."""
+    """An unknown preset, or --hierarchy without hmcb (on a scene whose controller is the
+    default mcb; knees-confined-space names kind hmcb): exit 2, one line naming the option."""
     for args, message in ((["--controller", "hmcb", "--hierarchy", "upside-down"],
                            "--hierarchy must be one of com-over-int, int-over-com, confined, "
                            "mcb-equivalent"),
                           (["--hierarchy", "confined"], "--hierarchy needs --controller hmcb")):
-        result = run_cli("validate", "knees-confined-space", "--duration", "0.05", *args)
+        result = run_cli("validate", "flat-double-support", "--duration", "0.05", *args)
         assert result.exit_code == 2, result.output
         assert message in result.stderr
         assert len(result.stderr.strip().splitlines()) == 1
