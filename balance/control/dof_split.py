@@ -57,8 +57,9 @@ def split_compliances(supports: Sequence[SupportTask], profile: RobotProfile,
     """Return one compliance per support on a frame with ``compliant_axes`` (9.1.2).
 
     Each holds its frame at the robot's current pose (the posture), stiffness and damping the
-    gains' ``int_stiffness``/``int_damping`` on the compliant axes, zero on the world axes its
-    support transmits (:func:`supported_world_axes`). Named ``"<contact>:compliance"``.
+    gains' ``int_stiffness``/``int_damping`` on every world axis its support does not transmit,
+    zero on those it does (:func:`supported_world_axes`); none where the support transmits all
+    six (a rectangle on the frame). Named ``"<contact>:compliance"``.
     """
     tasks = []
     for support in supports:
@@ -66,6 +67,8 @@ def split_compliances(supports: Sequence[SupportTask], profile: RobotProfile,
         if not frame.compliant_axes:
             continue
         free = ~supported_world_axes(support)
+        if not free.any():  # a 6-D contact on the frame: nothing left to a compliance
+            continue
         stiffness = np.where(free, np.asarray(gains.int_stiffness, float), 0.0)
         damping = np.where(free, np.asarray(gains.int_damping, float), 0.0)
         tasks.append(InteractionTask(f"{support.name}:compliance", support.frame,

@@ -64,3 +64,30 @@ def test_an_inclined_toe_surface_cannot_be_split_by_world_axes() -> None:
                               pyramid=DEFAULT_PYRAMID, rpy=(0.0, math.radians(10.0), 0.0))
     with pytest.raises(InvalidInputError, match="'toe'.*inclined"):
         supported_world_axes(SupportTask.from_contact(slope.to_contact(), "right_toe"))
+
+
+def test_what_the_support_carries_is_left_out_of_the_compliance() -> None:
+    """On the toe frame: a point with friction carries the 3 forces, so the compliance keeps
+    the rotations only; a rectangle carries all 6, so no compliance is added; a frame without
+    compliant axes (the sole) never gets one."""
+    from balance.control.dof_split import split_compliances
+    from balance.control.gains import McbGains
+    from balance.dynamics.robot_model import RobotModel
+    from balance.robots import builtin_profile
+    from scenes.contacts import RectangleSceneContact
+
+    profile = builtin_profile("g1")
+    robot = RobotModel(profile)
+    robot.update(robot.configuration(base_position=[0, 0, 0.76], base_quat_wxyz=[1, 0, 0, 0],
+                                     joints=profile.standing_vector(robot.joint_names)))
+    rubbing = PointSceneContact(name="toe", position=(0.0, 0.0, 0.0), friction=0.5,
+                                pyramid=DEFAULT_PYRAMID)
+    flat = RectangleSceneContact(name="flat", position=(0.0, 0.0, 0.0), friction=0.5,
+                                 pyramid=DEFAULT_PYRAMID, extent_x=(-0.01, 0.01),
+                                 extent_y=(-0.01, 0.01), model="thesis")
+    supports = [SupportTask.from_contact(rubbing.to_contact(), "right_toe"),
+                SupportTask.from_contact(flat.to_contact(), "left_toe"),
+                SupportTask.from_contact(flat.to_contact(), "left_foot")]
+    (task,) = split_compliances(supports, profile, robot, McbGains())
+    assert task.name == "toe:compliance"
+    np.testing.assert_array_equal(task.stiffness, [0.0, 0.0, 0.0, 20.0, 20.0, 20.0])
