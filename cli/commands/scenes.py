@@ -27,6 +27,12 @@ def scenes(
     robots: Annotated[
         bool, typer.Option("--robots", help="List the built-in robots and their masses.")
     ] = False,
+    frames: Annotated[
+        str | None,
+        typer.Option("--frames", metavar="ROBOT",
+                     help="List ROBOT's contact frames (a built-in robot with a profile, or a "
+                          "profile file): soles, hands, knees, shin plates, toe-off...")
+    ] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
 ) -> None:
     """List the built-in scenes with their descriptions and sources."""
@@ -41,6 +47,11 @@ def scenes(
 
     if name is not None:
         emit_text(library_path(name).read_text(encoding="utf-8"))
+        return
+    if frames is not None:
+        from cli.frames_table import print_frames
+
+        print_frames(frames, as_json=as_json)
         return
     if robots:
         rows = [_robot_row(r) for r in robot_names()]

@@ -1,4 +1,4 @@
-"""`stancelab validate` on the body-contact library scenes: the scene's controller block runs."""
+"""Body contacts on the command line: `validate` on the knee scenes, `scenes --frames ROBOT`."""
 
 from __future__ import annotations
 
@@ -19,3 +19,24 @@ def test_knees_only_runs_the_hmcb_confined_hierarchy_by_default(run_cli):
     assert (rank["rank"], rank["rows"], rank["full"]) == (12, 12, True)
     assert rank["constrained_rows"] == {"left_shin": 6, "right_shin": 6} and rank["dropped"] == []
     assert set(report["task_residuals"]) == {"com", "posture"}
+
+
+def test_scenes_frames_lists_a_robots_contact_frames(run_cli):
+    """`stancelab scenes --frames g1 --json`: every G1 frame with its body and kind; the shin
+    plates 13.6 x 2.3 cm and padded, the toe frames compliant in x, y and the rotations; the
+    table shows the plates' size in cm. A robot without a profile: one line, exit 2."""
+    document = json.loads(run_cli("scenes", "--frames", "g1", "--json").stdout)
+    frames = {f["name"]: f for f in document["frames"]}
+    assert {"left_shin", "right_knee", "left_thigh", "right_forearm", "left_toe"} <= set(frames)
+    shin = frames["left_shin"]
+    assert (shin["body"], shin["kind"], shin["pad"]) == ("left_knee_link", "rectangle", True)
+    assert round(shin["extent_x"][1] - shin["extent_x"][0], 4) == 0.1365
+    assert frames["right_toe"]["compliant_axes"] == [0, 1, 3, 4, 5]
+    assert not frames["left_foot"]["pad"] and frames["left_foot"]["compliant_axes"] == []
+    table = run_cli("scenes", "--frames", "g1")
+    assert table.exit_code == 0 and "13.6 x 2.3" in table.stdout
+    assert "x,y,rx,ry,rz" in table.stdout
+    missing = run_cli("scenes", "--frames", "h1")
+    assert missing.exit_code == 2
+    assert missing.stderr.strip() == ("error: no built-in profile for robot 'h1'; built-in "
+                                      "profiles are apollo, g1, talos")
