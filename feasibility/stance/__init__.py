@@ -1,5 +1,7 @@
 """Stances and their wrench-level analysis: P(A, b), (3.51), wrench distribution, robustness."""
 
+from feasibility.stance.com_potential import ComPotential, PotentialState, ResultantPolytope
+from feasibility.stance.com_transition import TransitionPlan, plan_transition
 from feasibility.stance.com_wrench_check import (
     ComWrenchCheck,
     check_com_wrench,
@@ -22,14 +24,18 @@ from feasibility.stance.wrench_set import StanceWrenchSet, build_stance_wrench_s
 
 __all__ = [
     "BarrierOptimum",
+    "ComPotential",
     "ComWrenchCheck",
     "ContactConstraints",
     "DistributionResiduals",
     "ExternalLoad",
     "ForceRobustness",
+    "PotentialState",
+    "ResultantPolytope",
     "RobustnessStatus",
     "Stance",
     "StanceWrenchSet",
+    "TransitionPlan",
     "WrenchDistribution",
     "WrenchDistributionLp",
     "build_contact_constraints",
@@ -39,6 +45,7 @@ __all__ = [
     "force_robustness",
     "minimise_facet_barrier",
     "optimal_com",
+    "plan_transition",
     "solve_wrench_distribution",
     "solve_wrench_distribution_lp",
     "wrench_at_com_to_origin",
