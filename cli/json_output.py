@@ -17,7 +17,9 @@ margin) are written as null. Keys of `check` (see :func:`evaluation_to_json`):
 - ``loads``: per load ``name``, ``carried``, ``factor`` (largest carried multiple, or null);
 - ``optimal_com`` [x, y] [m] or null: the CoM minimising V_P = sum 1/d_k over the facets of the
   slice of P(A, b) (6.96)-(6.99), the most robust CoM; ``optimal_com_status`` ("optimal",
-  "empty", "unbounded");
+  "empty", "unbounded"); ``optimal_min_distance`` and ``com_min_distance``: min_k d_k (6.96) at
+  the optimal CoM and at the scene's CoM (negative outside P(A, b)) [N, N·m: unit rows in world
+  coordinates], or null (MCB-ACT's margin);
 - ``soles``: "robot" (the rectangles are the robot's soles: they lie within them, or
   ``--soles robot`` clipped them, as ``validate`` does), "scene" (the scene's rectangles, which
   extend beyond the robot's soles) or null (no robot); ``notes``: which, and why;
@@ -95,6 +97,8 @@ def evaluation_to_json(evaluation: SceneEvaluation) -> dict[str, Any]:
                   for ld in evaluation.loads],
         "optimal_com": evaluation.optimal_com,
         "optimal_com_status": evaluation.optimal_com_status,
+        "optimal_min_distance": evaluation.optimal_min_distance,
+        "com_min_distance": evaluation.com_min_distance,
         "soles": evaluation.soles,
         "notes": list(evaluation.notes),
         "timings": dict(evaluation.timings),

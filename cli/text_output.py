@@ -105,7 +105,8 @@ def _result_rows(evaluation: SceneEvaluation) -> list[tuple[str, str | Text]]:
     rows += [("", "  ".join(cells[i:i + 3])) for i in range(0, len(cells), 3)]
     if evaluation.optimal_com is not None:
         rows.append(("optimal CoM", f"({_num(evaluation.optimal_com[0], 4)}, "
-                                    f"{_num(evaluation.optimal_com[1], 4)}) m (min sum 1/d_k)"))
+                                    f"{_num(evaluation.optimal_com[1], 4)}) m (min sum 1/d_k; "
+                                    f"min d_k {_num(evaluation.optimal_min_distance, 1)})"))
     else:
         rows.append(("optimal CoM", f"none ({evaluation.optimal_com_status} slice)"))
     rows += [("note", note) for note in evaluation.notes]
@@ -127,6 +128,9 @@ def _com_rows(evaluation: SceneEvaluation) -> list[tuple[str, str | Text]]:
         rows.append(("CoM", f"{_vec(evaluation.com)} m: {text}"))
     if evaluation.com_check is not None:
         rows.append(("wrench margin", f"{_num(evaluation.com_check.margin, 1)} N (3.51)"))
+    if evaluation.com_min_distance is not None:
+        rows.append(("min d_k", f"{_num(evaluation.com_min_distance, 1)} at the CoM (6.96; "
+                                "MCB-ACT's margin)"))
     status = evaluation.robustness_status
     if evaluation.robustness is not None:
         note = "" if status == "optimal" else f" ({status})"

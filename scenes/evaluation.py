@@ -22,6 +22,7 @@ import numpy as np
 from feasibility.contacts import Contact
 from feasibility.exceptions import EmptySetError, NumericalError, StancelabError
 from feasibility.stance import (
+    BarrierOptimum,
     ComWrenchCheck,
     Stance,
     StanceWrenchSet,
@@ -142,6 +143,9 @@ class SceneEvaluation:
             slice of P(A, b) (6.96)-(6.99), or None when the slice has no interior or V_P no
             minimiser (``optimal_com_status`` says which).
         optimal_com_status: "optimal", "empty", "unbounded" or "skipped" (no P(A, b) built).
+        optimal_min_distance: min_k d_k (6.96) at the optimal CoM [N, N·m mixed; unit rows in
+            world coordinates], or None with ``optimal_com``.
+        com_min_distance: min_k d_k at the scene's CoM (negative outside P(A, b)), or None.
         notes: what the caller changed before evaluating (e.g. soles clipped to the robot's).
         soles: "robot" (the robot's soles), "scene" (the scene's rectangles, which extend
             beyond them) or None (no robot, or not asked): see
@@ -164,6 +168,8 @@ class SceneEvaluation:
     optimal_com: np.ndarray | None = None
     optimal_com_status: str = "optimal"
     notes: tuple[str, ...] = ()
+    optimal_min_distance: float | None = None
+    com_min_distance: float | None = None
     soles: str | None = None
 
 
@@ -252,18 +258,22 @@ def _analyse(scene: Scene, options: AnalysisOptions, wrench_set: StanceWrenchSet
         verdict = Verdict.INFEASIBLE if polygon.empty else Verdict.FEASIBLE
     best, best_status = _timed(timings, "optimal_com", lambda: _optimal_com(stance, wrench_set))
     timings["total"] = time.perf_counter() - start
+    at_com = None if com is None or wrench_set is None else float(
+        -wrench_set.h.normalized().violations(stance.required_contact_wrench(com)).max())
     return SceneEvaluation(scene, polygon.method or method, verdict, summaries, wrench_set,
                            polygon, com, com_check, margin, robust_value, robust_status, loads,
-                           timings, best, best_status)
+                           timings, None if best is None else best.point, best_status,
+                           optimal_min_distance=None if best is None
+                           else float(best.distances.min()), com_min_distance=at_com)
 
 
 def _optimal_com(stance: Stance, wrench_set: StanceWrenchSet | None
-                 ) -> tuple[np.ndarray | None, str]:
+                 ) -> tuple[BarrierOptimum | None, str]:
     """Argmin V_P over the slice (feasibility.stance.optimal_com), or None and why not."""
     if wrench_set is None:
         return None, "skipped"
     try:
-        return optimal_com(stance, wrench_set).point, "optimal"
+        return optimal_com(stance, wrench_set), "optimal"
     except EmptySetError:
         return None, "empty"
     except NumericalError:

@@ -201,14 +201,17 @@ class ComPotential:
             raise EmptySetError("the CoM is outside the slice of P(A, b): V_P is infinite")
         return -k_p * state.gradient
 
-    def minimiser(self, interaction: npt.ArrayLike | None = None) -> BarrierOptimum:
+    def minimiser(self, interaction: npt.ArrayLike | None = None, *,
+                  start: npt.ArrayLike | None = None) -> BarrierOptimum:
         """Return argmin V_P (6.102) over the CoM's x, y [m] for these interaction wrenches.
+
+        `start`: a first guess (e.g. the last minimiser), used when strictly inside the slice.
 
         Raises:
             EmptySetError, NumericalError: see :func:`minimise_facet_barrier`.
         """
         return minimise_facet_barrier(self.polytope.a, self.polytope.b,
-                                      self.offset(interaction), self.gain)
+                                      self.offset(interaction), self.gain, start=start)
 
     def matched_gain(self, stiffness: float, interaction: npt.ArrayLike | None = None) -> float:
         """k_P [N^2·m] making -k_P grad V_P as stiff as `stiffness` [N/m] at the minimiser.

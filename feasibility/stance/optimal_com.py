@@ -47,7 +47,8 @@ class BarrierOptimum:
         potential: V_P there [1/N] (6.99).
         distances: d_k there (r,) of the deduplicated facets (6.96).
         gradient: grad V_P there (k,) (~0 at convergence).
-        start: the slice's Chebyshev centre the search started from (k,).
+        start: the point the search started from (k,): the slice's Chebyshev centre, or the
+            caller's guess when strictly inside.
         iterations: Newton steps taken.
     """
 
@@ -87,7 +88,8 @@ def facet_barrier(a: np.ndarray, b: np.ndarray, offset: np.ndarray, gain: np.nda
 
 def minimise_facet_barrier(a: npt.ArrayLike, b: npt.ArrayLike, offset: npt.ArrayLike,
                            gain: npt.ArrayLike, *, tolerance: float = 1e-15,
-                           max_iterations: int = 100) -> BarrierOptimum:
+                           max_iterations: int = 100,
+                           start: npt.ArrayLike | None = None) -> BarrierOptimum:
     """Return argmin_x sum_k 1/d_k(x), d_k = (b_k - a_k^T (offset + gain x)) / |a_k| (6.96).
 
     Args:
@@ -97,6 +99,8 @@ def minimise_facet_barrier(a: npt.ArrayLike, b: npt.ArrayLike, offset: npt.Array
         gain: W (n, k), the slice's directions (k = 2: the CoM's x, y).
         tolerance: stop when the Newton decrement squared is below `tolerance` times V_P.
         max_iterations: Newton steps at most.
+        start: a first guess (k,) (the last minimiser, for a controller tracking a slowly
+            moving slice); used when strictly inside, else the Chebyshev centre is.
 
     Raises:
         EmptySetError: the slice has no interior (no strictly feasible x).
@@ -106,12 +110,14 @@ def minimise_facet_barrier(a: npt.ArrayLike, b: npt.ArrayLike, offset: npt.Array
     a_unit, b_unit = _unique_rows(np.asarray(a, float), np.asarray(b, float))
     offset = np.asarray(offset, float)
     gain = np.asarray(gain, float)
-    c = a_unit @ gain
-    ball = chebyshev_center(HPolyhedron(c, b_unit - a_unit @ offset))
-    if not ball.radius > 0.0:
-        raise EmptySetError("the slice of P(A, b) has no interior: no CoM is strictly feasible")
-    start = np.asarray(ball.centre, float)
-    x = start.copy()
+    first = None if start is None else np.array(start, dtype=float).reshape(gain.shape[1])
+    if first is None or not np.isfinite(facet_barrier(a_unit, b_unit, offset, gain, first)[0]):
+        ball = chebyshev_center(HPolyhedron(a_unit @ gain, b_unit - a_unit @ offset))
+        if not ball.radius > 0.0:
+            raise EmptySetError("the slice of P(A, b) has no interior: no CoM is strictly "
+                                "feasible")
+        first = np.asarray(ball.centre, float)
+    x = first.copy()
     value, grad, hess, d = facet_barrier(a_unit, b_unit, offset, gain, x)
     for iteration in range(1, max_iterations + 1):
         try:
@@ -120,7 +126,7 @@ def minimise_facet_barrier(a: npt.ArrayLike, b: npt.ArrayLike, offset: npt.Array
             raise NumericalError("V_P has no minimiser: the slice is unbounded") from exc
         decrement = float(-grad @ step)
         if decrement <= tolerance * value:
-            return BarrierOptimum(x, value, d, grad, start, iteration - 1)
+            return BarrierOptimum(x, value, d, grad, first, iteration - 1)
         t = 1.0
         while True:  # backtracking (Armijo) inside the slice
             trial = x + t * step
@@ -130,9 +136,9 @@ def minimise_facet_barrier(a: npt.ArrayLike, b: npt.ArrayLike, offset: npt.Array
                 break
             t *= 0.5
             if t < 1e-12:
-                return BarrierOptimum(x, value, d, grad, start, iteration - 1)
+                return BarrierOptimum(x, value, d, grad, first, iteration - 1)
         x, value, grad, hess, d = trial, trial_value, trial_grad, trial_hess, trial_d
-        if np.linalg.norm(x - start) > _UNBOUNDED:
+        if np.linalg.norm(x - first) > _UNBOUNDED:
             raise NumericalError("V_P has no minimiser: the slice is unbounded")
     raise NumericalError(f"V_P minimisation did not converge in {max_iterations} steps")
 

@@ -143,3 +143,18 @@ def test_wrenches_at_origin_moves_each_wrench() -> None:
     w = wrenches_at_origin([[0.3, 0.1, 1.0], [5.0, 5.0, 5.0]],
                            [[0, 0, -10.0, 0, 0, 0], [0, 0, 0, 0, 0, 2.0]])
     np.testing.assert_allclose(w, [0, 0, -10.0, -1.0, 3.0, 2.0], atol=1e-12)
+
+
+def test_check_reports_the_minimiser_and_min_distance(box) -> None:
+    """`check`'s optimal_min_distance and com_min_distance (scenes.analyse, DD facets) equal
+    V_P's min d_k from the minimal form at argmin V_P and at the scene's CoM (0, 0)."""
+    from scenes import analyse
+
+    _, _, _, potential, f_int = box
+    evaluation = analyse(load_library_scene("lift_box"))
+    optimum = potential.minimiser(f_int)
+    np.testing.assert_allclose(evaluation.optimal_com, optimum.point, atol=1e-9)
+    assert evaluation.optimal_min_distance == pytest.approx(optimum.distances.min(), rel=1e-9)
+    at_com = potential.evaluate([0.0, 0.0], f_int).min_distance
+    assert evaluation.com_min_distance == pytest.approx(at_com, rel=1e-9)
+    assert 0.0 < at_com < evaluation.optimal_min_distance == pytest.approx(65.555, abs=1e-3)
