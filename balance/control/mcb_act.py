@@ -29,12 +29,13 @@ import numpy.typing as npt
 
 from balance.control.mcb_controller import McbController
 from feasibility.contacts import Contact
+from feasibility.exceptions import EmptySetError, NumericalError
 from feasibility.stance import Stance, build_stance_wrench_set
 from feasibility.stance.com_potential import ComPotential, ResultantPolytope, wrenches_at_origin
 from feasibility.stance.com_transition import TransitionPlan, plan_transition, switch_force
 
-__all__ = ["ActComWrench", "ActLog", "ActSwitch", "attach_act", "contact_potential",
-           "resultants_in_union"]
+__all__ = ["ActComWrench", "ActLog", "ActSwitch", "attach_act", "attach_scene_act",
+           "contact_potential", "resultants_in_union"]
 
 #: steps between refreshes of argmin V_P (warm-started Newton) while F_int,W changes
 _REFRESH_STEPS = 10
@@ -99,24 +100,35 @@ class ActComWrench:
             commanded interaction wrenches; written: the CoM set point's x, y, reported as
             argmin V_P, and the supports' states during a switch).
         potential: V_P of the active contact set.
-        k_p: the gradient gain [N^2·m] (default: :meth:`ComPotential.matched_gain` to the CoM
-            stiffness's x).
+        k_p: a constant gradient gain [N^2·m]; default: scheduled, k_P = K_c,x / lambda_min of
+            V_P's Hessian at argmin V_P, refreshed with the minimiser (the potential's softest
+            direction as stiff as the MCB's CoM compliance however F_int,W moves the
+            minimiser; V_P's curvature there falls as 1/d^3 when a load raises the d_k).
         k_sw: the switch path's stiffness [N/m] (default: the CoM stiffness's x).
         timestep: the control period [s] (the hook counts its calls for the time).
         switch: a planned contact switch, or None.
+        max_force: |F_Pc|, |F_sw| are clipped to this [N] (default 5 % of m|g0|): a horizontal
+            force F at the CoM height h needs the CoP h F / (m g) behind the CoM, so an
+            unclipped gradient (a CoM started cm away from argmin V_P) asks for a CoP outside
+            the feet and the cQP takes it from the hands (the thesis starts at the minimiser
+            and gives no bound; docs/conventions.md).
     """
 
     def __init__(self, controller: McbController, potential: ComPotential, *,
                  k_p: float | None = None, k_sw: float | None = None, timestep: float,
-                 switch: ActSwitch | None = None) -> None:
+                 switch: ActSwitch | None = None, max_force: float | None = None) -> None:
         self.controller = controller
         self.potential = potential
         stiffness = float(controller.gains.com_stiffness[0])
         self._n_sup = len(controller.supports)
         f_int = self.interaction_wrench()
-        self.k_p = potential.matched_gain(stiffness, f_int) if k_p is None else float(k_p)
+        self._stiffness = stiffness
+        self._scheduled = k_p is None
+        self.k_p = self._matched(f_int, potential.minimiser(f_int).point) if k_p is None \
+            else float(k_p)
         self.k_sw = stiffness if k_sw is None else float(k_sw)
         self.timestep = float(timestep)
+        self.max_force = 0.05 * potential.weight if max_force is None else float(max_force)
         self.switch = switch
         self.time = 0.0
         self.log = ActLog()
@@ -125,9 +137,20 @@ class ActComWrench:
         self._names = [s.name for s in controller.supports]
         self._faded = False
 
+    def _matched(self, f_int: np.ndarray, point: np.ndarray) -> float:
+        """K_c,x / lambda_min(Hess V_P at `point`) [N^2·m]."""
+        return self.potential.matched_gain(self._stiffness, f_int, at=point)
+
+    @property
+    def minimiser(self) -> np.ndarray:
+        """The last argmin V_P (2,) [m] (world x, y) for the current F_int,W (a copy)."""
+        return self._minimiser.copy()
+
     def interaction_wrench(self) -> np.ndarray:
-        """F_int,W (6,): the commanded interaction wrenches, robot on environment, about the
-        world origin (zero before the controller's first step and without interactions)."""
+        """Return F_int,W (6,): the commanded interaction wrenches moved to the world origin.
+
+        Robot on environment; zero before the controller's first step and without tasks.
+        """
         wrenches = self.controller.interaction_wrenches
         if not wrenches.size:
             return np.zeros(6)
@@ -142,7 +165,13 @@ class ActComWrench:
         f_int = self.interaction_wrench()
         plan = self._plan(t, f_int)
         if self._calls % _REFRESH_STEPS == 0 and plan is None:
-            self._minimiser = self.potential.minimiser(f_int, start=self._minimiser).point
+            try:
+                self._minimiser = self.potential.minimiser(f_int, start=self._minimiser).point
+            except (EmptySetError, NumericalError):
+                pass  # F_int,W leaves no strictly feasible CoM (or none bounded): keep the last
+            else:
+                if self._scheduled:
+                    self.k_p = self._matched(f_int, self._minimiser)
         state = self.potential.evaluate(xy, f_int)
         if plan is not None:
             target = plan.position(t)
@@ -153,6 +182,9 @@ class ActComWrench:
         else:  # outside the slice: V_P is infinite; a spring back to its minimiser
             target = self._minimiser
             horizontal = switch_force(target, xy, k_sw=self.k_sw)
+        size = float(np.linalg.norm(horizontal))
+        if size > self.max_force:
+            horizontal *= self.max_force / size
         self.controller.com_target[:2] = target
         out = stiffness_wrench + damping_wrench
         out[:2] = horizontal + damping_wrench[:2]
@@ -208,8 +240,7 @@ class ActComWrench:
 
 
 def _fmin(controller: McbController, k: int) -> float:
-    """Support k's f_min [N]: the largest normal-force lower bound its rows hold (f_z >= f_min
-    is -f_z <= -f_min in contact axes)."""
+    """Return support k's f_min [N]: its rows' largest bound f_z >= f_min (contact axes)."""
     support = controller.supports[k]
     rows = support.a_local
     normal_rows = (np.abs(rows[:, [0, 1, 3, 4, 5]]).max(axis=1) == 0.0) & (rows[:, 2] < 0.0)
@@ -232,7 +263,8 @@ def attach_act(controller: McbController, contacts: Sequence[Contact], *, gravit
         switch_start: with `after`, the time [s] a planned switch starts.
         after: the support names active after the switch (those not active now enter, the
             active ones not named leave).
-        k_p, k_sw: gains (default: see :class:`ActComWrench`).
+        k_p: the gradient gain (default: see :class:`ActComWrench`).
+        k_sw: the switch path's stiffness (default: see :class:`ActComWrench`).
 
     Returns:
         The hook (its ``log`` records the run).
@@ -259,8 +291,24 @@ def attach_act(controller: McbController, contacts: Sequence[Contact], *, gravit
 
 def resultants_in_union(resultants: npt.ArrayLike, before: ComPotential,
                         after: ComPotential) -> np.ndarray:
-    """Per row of `resultants` (T, 6): max(min_k d_k,before, min_k d_k,after) (> 0: inside
-    P_before ∪ P_after)."""
+    """Return max(min_k d_k,before, min_k d_k,after) per row of `resultants` (T, 6).
+
+    > 0: the wrench (about the world origin) lies inside P_before ∪ P_after.
+    """
     w = np.asarray(resultants, float).reshape(-1, 6)
     return np.maximum((before.polytope.b - w @ before.polytope.a.T).min(axis=1),
                       (after.polytope.b - w @ after.polytope.a.T).min(axis=1))
+
+
+def attach_scene_act(controller: McbController, contacts: Sequence[Contact], scene, *,
+                     gravity: float, timestep: float) -> str:
+    """Make `controller` the MCB-ACT of `scene` (``validate --controller mcb-act``).
+
+    `contacts` are the scene's contacts as the controller constrains them (its supports'
+    order). Returns the report's note (k_P, argmin V_P at the start).
+    """
+    hook = attach_act(controller, contacts, gravity=gravity, timestep=timestep)
+    best = hook.minimiser
+    return (f"controller mcb-act (thesis 6.5): the CoM's x, y follow -k_P grad V_P over "
+            f"P(A, b) ({hook.potential.polytope.n_facets} facets), k_P = {hook.k_p:.4g} N^2·m; "
+            f"argmin V_P at the start ({best[0]:.4f}, {best[1]:.4f}) m")

@@ -170,6 +170,16 @@ class McbController:
         """Whether each support's contact model holds (psi_sup,) (a copy)."""
         return self._active.copy()
 
+    @property
+    def interaction_wrenches(self) -> np.ndarray:
+        """F_int^cpl + feedforward (psi_int, 6) [N, N·m] this step, robot on environment.
+
+        World axes about each interaction frame (a read-only view; MCB-ACT's F_int, 6.97).
+        """
+        view = self._f_int_rows.view()
+        view.flags.writeable = False
+        return view
+
     def with_options(self, options: McbOptions) -> McbController:
         """A new controller for the same robot, tasks, weights and set points, with `options`."""
         supports = [dataclasses.replace(s, active=bool(a))

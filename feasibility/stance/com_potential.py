@@ -213,13 +213,14 @@ class ComPotential:
         return minimise_facet_barrier(self.polytope.a, self.polytope.b,
                                       self.offset(interaction), self.gain, start=start)
 
-    def matched_gain(self, stiffness: float, interaction: npt.ArrayLike | None = None) -> float:
-        """k_P [N^2·m] making -k_P grad V_P as stiff as `stiffness` [N/m] at the minimiser.
+    def matched_gain(self, stiffness: float, interaction: npt.ArrayLike | None = None, *,
+                     at: npt.ArrayLike | None = None, softest: bool = True) -> float:
+        """Return k_P [N^2·m] giving -k_P grad V_P the stiffness `stiffness` [N/m] at a point.
 
-        The thesis gives no k_P (AMB-16); this default sets k_P * the largest eigenvalue of
-        V_P's Hessian at argmin V_P equal to the CoM compliance's horizontal stiffness, so the
-        gradient controller has the plain MCB's stiffness near its rest point.
+        The thesis gives no k_P (AMB-16): k_P times the smallest (`softest`, else the largest)
+        eigenvalue of V_P's Hessian at `at` (default argmin V_P) equals `stiffness`, so the
+        gradient controller is as stiff as a CoM compliance near its rest point.
         """
-        optimum = self.minimiser(interaction)
-        hess = self.evaluate(optimum.point, interaction).hessian
-        return float(stiffness / np.linalg.eigvalsh(hess).max())
+        point = self.minimiser(interaction).point if at is None else at
+        eig = np.linalg.eigvalsh(self.evaluate(point, interaction).hessian)
+        return float(stiffness / (eig.min() if softest else eig.max()))

@@ -93,7 +93,7 @@ def test_flow_along_minus_gradient_increases_min_distance(box) -> None:
     steps of <= 1 mm) raises min_k d_k at every step and ends at argmin V_P; the thesis's
     printed sign (+k_P grad, AMB-15) lowers min_k d_k and leaves the slice."""
     _, _, _, potential, f_int = box
-    k_p = potential.matched_gain(0.5, f_int)  # Euler steps of 1: half the stiffest mode
+    k_p = potential.matched_gain(0.5, f_int, softest=False)  # Euler steps of 1: stable
     optimum = potential.minimiser(f_int)
     start = np.array([0.09, 0.0])
     x, margins = start.copy(), [potential.evaluate(start, f_int).min_distance]
