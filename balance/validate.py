@@ -469,6 +469,8 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                               surface_supports=[c.has_area for c in scene.contacts],
                               frictionless=[c.friction == 0.0 for c in scene.contacts])
     notes = list(prepared.notes)
+    hook = getattr(prepared.controller, "com_wrench_hook", None)
+    notes += [hook.summary()] if hasattr(hook, "summary") else []
     if rank is not None and not rank.full:
         notes.append(f"the support Jacobian has rank {rank.rank} of {rank.rows} rows (7.31; "
                      f"redundant: {', '.join('-'.join(p) for p in rank.redundant) or 'none'}): "

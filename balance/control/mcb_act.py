@@ -137,6 +137,18 @@ class ActComWrench:
         self._names = [s.name for s in controller.supports]
         self._faded = False
 
+    def summary(self) -> str:
+        """One line for the validation report: min_k d_k over the run, the last argmin V_P."""
+        if not self.log.time:
+            return "mcb-act: no step was run"
+        distances = np.array(self.log.min_distance)
+        k = int(np.argmin(distances))
+        best = self.log.minimiser[-1]
+        return (f"mcb-act: min d_k {distances[k]:.1f} at t = {self.log.time[k]:.3f} s "
+                f"({'inside' if distances[k] > 0 else 'outside'} P(A, b)), "
+                f"{distances[-1]:.1f} at the end; argmin V_P at the end ({best[0]:.4f}, "
+                f"{best[1]:.4f}) m")
+
     def _matched(self, f_int: np.ndarray, point: np.ndarray) -> float:
         """K_c,x / lambda_min(Hess V_P at `point`) [N^2·m]."""
         return self.potential.matched_gain(self._stiffness, f_int, at=point)
@@ -311,4 +323,4 @@ def attach_scene_act(controller: McbController, contacts: Sequence[Contact], sce
     best = hook.minimiser
     return (f"controller mcb-act (thesis 6.5): the CoM's x, y follow -k_P grad V_P over "
             f"P(A, b) ({hook.potential.polytope.n_facets} facets), k_P = {hook.k_p:.4g} N^2·m; "
-            f"argmin V_P at the start ({best[0]:.4f}, {best[1]:.4f}) m")
+            f"argmin V_P without interaction wrenches ({best[0]:.4f}, {best[1]:.4f}) m")

@@ -114,7 +114,7 @@ def report(
         "--duration", help="Simulated time of each validation [s].")] = 5.0,
     controller: Annotated[str, typer.Option(
         "--controller", help="Balancing controller of the validations: mcb, li-mpc, "
-        "li-mpc-reduced or lipm-mpc (docs/controllers.md).")] = "mcb",
+        "li-mpc-reduced, lipm-mpc or mcb-act (docs/controllers.md).")] = "mcb",
     workers: Annotated[int | None, typer.Option(
         "--workers", help="Scenes run in parallel (default: the CPU count).")] = None,
     executor: Annotated[Executor, typer.Option(

@@ -38,8 +38,9 @@ def validate(
     force: Annotated[bool, typer.Option("--force", help="Overwrite output files.")] = False,
     controller: Annotated[str, typer.Option(
         "--controller", help="mcb (6.1), li-mpc (8.2 locked-inertia cQP-MPC), li-mpc-reduced "
-        "(8.2.2, later steps in P(A, b)) or lipm-mpc (8.1, LIPM MPC + momentum observer, legs "
-        "on position servos); docs/controllers.md.")] = "mcb",
+        "(8.2.2, later steps in P(A, b)), lipm-mpc (8.1, LIPM MPC + momentum observer, legs "
+        "on position servos) or mcb-act (6.5, the CoM driven by V_P over P(A, b)); "
+        "docs/controllers.md.")] = "mcb",
     com_step: Annotated[str | None, typer.Option(
         "--com-step", help="Step the CoM set point by DX,DY,DZ [m] at T [s] (the MPCs preview "
         "it), e.g. 0.05,0,0@1")] = None,

@@ -25,6 +25,8 @@ def test_status_markdown_numbers() -> None:
                          f"**Polygon:** bounded, {analysis.polygon.vertices.shape[0]} vertices, "
                          "area 0.0540 m²", "**Force robustness:** 23.4 N (optimal)"]
     assert lines[4].endswith("ms (ray_shooting)")
+    assert lines[5] == ("**Optimal CoM (min Σ 1/d_k):** (0.0000, 0.0000) m, min d_k 28.8 "
+                        "(at the CoM 28.8)")  # MCB-ACT's potential (6.96)-(6.99)
 
 
 def test_format_vertices_and_new_names() -> None:

@@ -59,7 +59,23 @@ def status_markdown(analysis: LiveAnalysis, robustness: str) -> str:
                  f"vertices, area {area:.4f} m²")
     lines.append(f"**Force robustness:** {robustness}")
     lines.append(f"**Update:** {1000.0 * analysis.seconds:.1f} ms ({polygon.method})")
+    lines.append(_potential_line(analysis))
     return "  \n".join(lines)
+
+
+def _potential_line(analysis: LiveAnalysis) -> str:
+    """MCB-ACT's potential (6.96)-(6.99): argmin V_P [m] and min_k d_k there and at the CoM."""
+    evaluation = analysis.evaluation
+    if evaluation is None or evaluation.optimal_com is None:
+        status = "pending" if evaluation is None else evaluation.optimal_com_status
+        return f"**Optimal CoM (min Σ 1/d_k):** none ({status})"
+    x, y = evaluation.optimal_com
+    x, y = (0.0 if abs(v) < 5e-5 else float(v) for v in (x, y))  # no '-0.0000'
+    text = (f"**Optimal CoM (min Σ 1/d_k):** ({x:.4f}, {y:.4f}) m, min d_k "
+            f"{evaluation.optimal_min_distance:.1f}")
+    if evaluation.com_min_distance is not None:
+        text += f" (at the CoM {evaluation.com_min_distance:.1f})"
+    return text
 
 
 class StancePanel:
