@@ -30,6 +30,7 @@ from typing import Literal
 import numpy as np
 
 from balance.control.gains import McbGains
+from balance.control.mcb_act import act_for_validation
 from balance.control.mcb_controller import (
     InteractionTask,
     McbController,
@@ -333,7 +334,8 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
             controller, effective, reduced=settings.controller == "li-mpc-reduced",
             com_preview=preview, gravity=gravity, timestep=settings.timestep)
         notes.append(f"controller {settings.controller} (thesis 8.2)")
-    _attach_act(settings, controller, effective, scene, gravity, notes)
+    notes += act_for_validation(settings.controller, controller, effective, gravity=gravity,
+                                timestep=settings.timestep)
     if settings.controller == "lipm-mpc":
         notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos")
     prepared = PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
@@ -347,16 +349,6 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         lipm_world, lipm = lipm_validation_controller(prepared, controller)
         prepared = dataclasses.replace(prepared, world=lipm_world, controller=lipm)
     return prepared
-
-
-def _attach_act(settings: ValidationSettings, controller: McbController, effective, scene: Scene,
-                gravity: float, notes: list[str]) -> None:
-    """With ``--controller mcb-act``: the MCB's CoM hook becomes MCB-ACT's (thesis 6.5)."""
-    if settings.controller == "mcb-act":
-        from balance.control.mcb_act import attach_scene_act
-
-        notes.append(attach_scene_act(controller, effective, scene, gravity=gravity,
-                                      timestep=settings.timestep))
 
 
 def simulated_mass(world: World, profile: RobotProfile) -> float:

@@ -34,7 +34,7 @@ from feasibility.stance import Stance, build_stance_wrench_set
 from feasibility.stance.com_potential import ComPotential, ResultantPolytope, wrenches_at_origin
 from feasibility.stance.com_transition import TransitionPlan, plan_transition, switch_force
 
-__all__ = ["ActComWrench", "ActLog", "ActSwitch", "attach_act", "attach_scene_act",
+__all__ = ["ActComWrench", "ActLog", "ActSwitch", "act_for_validation", "attach_act",
            "contact_potential", "resultants_in_union"]
 
 #: steps between refreshes of argmin V_P (warm-started Newton) while F_int,W changes
@@ -312,15 +312,18 @@ def resultants_in_union(resultants: npt.ArrayLike, before: ComPotential,
                       (after.polytope.b - w @ after.polytope.a.T).min(axis=1))
 
 
-def attach_scene_act(controller: McbController, contacts: Sequence[Contact], scene, *,
-                     gravity: float, timestep: float) -> str:
-    """Make `controller` the MCB-ACT of `scene` (``validate --controller mcb-act``).
+def act_for_validation(controller_name: str, controller: McbController,
+                       contacts: Sequence[Contact], *, gravity: float, timestep: float
+                       ) -> list[str]:
+    """With ``validate --controller mcb-act``, make `controller` an MCB-ACT; return its notes.
 
     `contacts` are the scene's contacts as the controller constrains them (its supports'
-    order). Returns the report's note (k_P, argmin V_P at the start).
+    order). Another controller name: nothing changes, no note.
     """
+    if controller_name != "mcb-act":
+        return []
     hook = attach_act(controller, contacts, gravity=gravity, timestep=timestep)
     best = hook.minimiser
-    return (f"controller mcb-act (thesis 6.5): the CoM's x, y follow -k_P grad V_P over "
+    return [f"controller mcb-act (thesis 6.5): the CoM's x, y follow -k_P grad V_P over "
             f"P(A, b) ({hook.potential.polytope.n_facets} facets), k_P = {hook.k_p:.4g} N^2·m; "
-            f"argmin V_P without interaction wrenches ({best[0]:.4f}, {best[1]:.4f}) m")
+            f"argmin V_P without interaction wrenches ({best[0]:.4f}, {best[1]:.4f}) m"]
