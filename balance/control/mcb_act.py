@@ -21,6 +21,7 @@ k_P, k_sw and the path's speed are not in the thesis (AMB-16): docs/conventions.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -35,7 +36,7 @@ from feasibility.stance.com_potential import ComPotential, ResultantPolytope, wr
 from feasibility.stance.com_transition import TransitionPlan, plan_transition, switch_force
 
 __all__ = ["ActComWrench", "ActLog", "ActSwitch", "act_for_validation", "attach_act",
-           "contact_potential", "resultants_in_union"]
+           "contact_potential", "resultants_in_union", "switching_controller"]
 
 #: steps between refreshes of argmin V_P (warm-started Newton) while F_int,W changes
 _REFRESH_STEPS = 10
@@ -78,6 +79,7 @@ class ActLog:
     resultant: list[np.ndarray] = field(default_factory=list)
     mode: list[int] = field(default_factory=list)
     plan: TransitionPlan | None = None
+    before: ComPotential | None = None
 
 
 def contact_potential(contacts: Sequence[Contact], weight: float) -> ComPotential:
@@ -220,6 +222,7 @@ class ActComWrench:
             plan = plan_transition(self.potential, switch.after, f_int, start=t,
                                    speed=switch.speed)
             self.log.plan = plan
+            self.log.before = self.potential
         if t >= plan.switch_time:
             self._fade(min(1.0, (t - plan.switch_time) / switch.fade), switch)
         if t >= max(plan.end, plan.switch_time + switch.fade):
@@ -310,6 +313,41 @@ def resultants_in_union(resultants: npt.ArrayLike, before: ComPotential,
     w = np.asarray(resultants, float).reshape(-1, 6)
     return np.maximum((before.polytope.b - w @ before.polytope.a.T).min(axis=1),
                       (after.polytope.b - w @ after.polytope.a.T).min(axis=1))
+
+
+def switching_controller(controller: McbController, contacts: Sequence[Contact], *,
+                         inactive: Sequence[str], after: Sequence[str], start: float,
+                         gravity: float, timestep: float, speed: float = 0.05
+                         ) -> tuple[McbController, ActComWrench]:
+    """An MCB-ACT that switches its support set at the planned via point (6.5.2, 6.7.3).
+
+    The controller is rebuilt with the support compliances (6.107) on, which hold every end
+    effector at its pose while its weight and F^def fade (the thesis's superimposed compliance);
+    the supports named in `inactive` start relaxed (interaction weight, F^def = 0).
+
+    Args:
+        controller: the MCB of the scene (its supports in `contacts`' order).
+        contacts: the feasibility contacts of its supports.
+        inactive: supports inactive at the start.
+        after: the support set after the switch.
+        start: time [s] the CoM leaves x_before.
+        gravity: |g0| [m/s^2].
+        timestep: the control period [s].
+        speed: the path's speed [m/s].
+
+    Returns:
+        (the new controller, its hook).
+    """
+    ctl = controller.with_options(dataclasses.replace(controller.options,
+                                                      support_compliance=True))
+    q_int = np.asarray(ctl.gains.q_int, float)
+    for name in inactive:
+        ctl.set_support_state(name, active=False, weight=q_int, default=np.zeros(6))
+    hook = attach_act(ctl, contacts, gravity=gravity, timestep=timestep, switch_start=start,
+                      after=after)
+    if hook.switch is not None:
+        hook.switch = dataclasses.replace(hook.switch, speed=speed)
+    return ctl, hook
 
 
 def act_for_validation(controller_name: str, controller: McbController,
