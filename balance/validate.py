@@ -334,8 +334,8 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
             controller, effective, reduced=settings.controller == "li-mpc-reduced",
             com_preview=preview, gravity=gravity, timestep=settings.timestep)
         notes.append(f"controller {settings.controller} (thesis 8.2)")
-    notes += act_for_validation(settings.controller, controller, effective, gravity=gravity,
-                                timestep=settings.timestep)
+    controller = act_for_validation(settings.controller, controller, effective, scene, notes,
+                                    gravity=gravity, timestep=settings.timestep)
     if settings.controller == "lipm-mpc":
         notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos")
     prepared = PreparedRun(scene=scene, profile=profile, robot=robot, world=world,

@@ -20,8 +20,9 @@ Gain3 = Annotated[list[_Gain], Field(min_length=3, max_length=3)]
 Gain6 = Annotated[list[_Gain], Field(min_length=6, max_length=6)]
 Weight6 = Annotated[list[Annotated[StrictFloat, Field(gt=0.0)]], Field(min_length=6, max_length=6)]
 
-__all__ = ["ControllerModel", "InteractionTaskModel", "SceneController", "SceneInteraction",
-           "controller_data", "controller_from_model", "controller_problems"]
+__all__ = ["ContactSwitchModel", "ControllerModel", "InteractionTaskModel", "SceneController",
+           "SceneInteraction", "SceneSwitch", "controller_data", "controller_from_model",
+           "controller_problems"]
 
 #: the gain keys, named as McbGains's fields and a robot profile's ``gains``
 GAIN_KEYS = ("q_com", "q_int", "com_stiffness", "com_damping", "base_rot_stiffness",
@@ -42,6 +43,18 @@ class InteractionTaskModel(_Model):
                                  "default: int_damping.")
     feedforward: Vec6 | None = Field(default=None, description="Wrench [N, N·m] the robot "
                                      "exerts on the environment, world axes, about the frame.")
+
+
+class ContactSwitchModel(_Model):
+    """A planned switch of the support set (MCB-ACT, thesis 6.5.2; ``--controller mcb-act``)."""
+
+    at: StrictFloat = Field(ge=0.0, description="Time [s] the CoM leaves argmin V_P of the "
+                            "supports before the switch for the via point.")
+    inactive: list[Name] = Field(default_factory=list, description="Contacts that are not "
+                                 "supports until the switch (held at their pose).")
+    after: list[Name] = Field(min_length=1, description="The support set after the switch.")
+    speed: StrictFloat = Field(default=0.05, gt=0.0, le=1.0, description="The CoM path's speed "
+                               "[m/s].")
 
 
 class ControllerModel(_Model):
@@ -70,6 +83,8 @@ class ControllerModel(_Model):
                                                 "[N·m·s/rad] (6.33).")
     interactions: list[InteractionTaskModel] = Field(default_factory=list,
                                                      description="Explicit interaction tasks.")
+    switch: ContactSwitchModel | None = Field(default=None, description="A planned switch of "
+                                              "the support set (MCB-ACT).")
 
 
 @dataclass(frozen=True)
@@ -86,6 +101,16 @@ class SceneInteraction:
 
 
 @dataclass(frozen=True)
+class SceneSwitch:
+    """A planned support switch (see :class:`ContactSwitchModel`)."""
+
+    at: float
+    after: tuple[str, ...]
+    inactive: tuple[str, ...] = ()
+    speed: float = 0.05
+
+
+@dataclass(frozen=True)
 class SceneController:
     """The scene's controller inputs.
 
@@ -94,12 +119,14 @@ class SceneController:
         q_sup: contact name or "default" -> Q_sup diagonal (6,).
         support_default: "zero", "auto", or contact name -> F^def (6,) in contact axes.
         interactions: explicit interaction tasks.
+        switch: a planned support switch, or None.
     """
 
     gains: tuple[tuple[str, object], ...] = ()
     q_sup: tuple[tuple[str, tuple[float, ...]], ...] = ()
     support_default: str | tuple[tuple[str, tuple[float, ...]], ...] = "zero"
     interactions: tuple[SceneInteraction, ...] = field(default=())
+    switch: SceneSwitch | None = None
 
     @property
     def gain_overrides(self) -> Mapping[str, object]:
@@ -133,7 +160,10 @@ def controller_from_model(model: ControllerModel) -> SceneController:
                                    None if t.damping is None else _vector(t.damping),
                                    None if t.feedforward is None else _vector(t.feedforward))
                   for t in model.interactions)
-    return SceneController(gains, q_sup, default, tasks)
+    switch = None if model.switch is None else SceneSwitch(
+        float(model.switch.at), tuple(model.switch.after), tuple(model.switch.inactive),
+        float(model.switch.speed))
+    return SceneController(gains, q_sup, default, tasks, switch)
 
 
 def controller_data(controller: SceneController) -> dict[str, object]:
@@ -151,6 +181,10 @@ def controller_data(controller: SceneController) -> dict[str, object]:
             {k: list(v) if isinstance(v, tuple) else v
              for k, v in vars(task).items() if v is not None}
             for task in controller.interactions]
+    if controller.switch is not None:
+        switch = controller.switch
+        data["switch"] = {"at": switch.at, "inactive": list(switch.inactive),
+                          "after": list(switch.after), "speed": switch.speed}
     return data
 
 
@@ -165,11 +199,27 @@ def controller_problems(controller: SceneController, contacts: set[str]
             if name not in contacts:
                 yield (f"controller.support_default.{name}",
                        f"is not a contact of the scene ({_names(contacts)})")
+    if controller.switch is not None:
+        yield from _switch_problems(controller.switch, contacts)
     seen: set[str] = set()
     for k, task in enumerate(controller.interactions):
         if task.name in seen:
             yield f"controller.interactions[{k}].name", f"repeats {task.name!r}"
         seen.add(task.name)
+
+
+def _switch_problems(switch: SceneSwitch, contacts: set[str]) -> Iterator[tuple[str, str]]:
+    """The switch's contact names must be the scene's; both support sets non-empty, distinct."""
+    for key in ("inactive", "after"):
+        for k, name in enumerate(getattr(switch, key)):
+            if name not in contacts:
+                yield (f"controller.switch.{key}[{k}]",
+                       f"{name!r} is not a contact of the scene ({_names(contacts)})")
+    before = contacts - set(switch.inactive)
+    if not before:
+        yield "controller.switch.inactive", "leaves no support before the switch"
+    elif before == set(switch.after):
+        yield "controller.switch.after", "is the support set before the switch: nothing switches"
 
 
 def _names(contacts: set[str]) -> str:

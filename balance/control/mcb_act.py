@@ -34,6 +34,8 @@ from feasibility.exceptions import EmptySetError, NumericalError
 from feasibility.stance import Stance, build_stance_wrench_set
 from feasibility.stance.com_potential import ComPotential, ResultantPolytope, wrenches_at_origin
 from feasibility.stance.com_transition import TransitionPlan, plan_transition, switch_force
+from scenes.exceptions import SceneError
+from scenes.scene import Scene
 
 __all__ = ["ActComWrench", "ActLog", "ActSwitch", "act_for_validation", "attach_act",
            "contact_potential", "resultants_in_union", "switching_controller"]
@@ -351,17 +353,35 @@ def switching_controller(controller: McbController, contacts: Sequence[Contact],
 
 
 def act_for_validation(controller_name: str, controller: McbController,
-                       contacts: Sequence[Contact], *, gravity: float, timestep: float
-                       ) -> list[str]:
-    """With ``validate --controller mcb-act``, make `controller` an MCB-ACT; return its notes.
+                       contacts: Sequence[Contact], scene: Scene, notes: list[str], *,
+                       gravity: float, timestep: float) -> McbController:
+    """With ``validate --controller mcb-act``, return `controller` made an MCB-ACT.
 
     `contacts` are the scene's contacts as the controller constrains them (its supports'
-    order). Another controller name: nothing changes, no note.
+    order); the scene's ``controller.switch``, if any, becomes a planned switch
+    (:func:`switching_controller`). Notes go to `notes`. Another controller: `controller`
+    unchanged.
+
+    Raises:
+        SceneError: the scene plans a switch and the controller is not mcb-act (one line).
     """
+    switch = None if scene.controller is None else scene.controller.switch
     if controller_name != "mcb-act":
-        return []
-    hook = attach_act(controller, contacts, gravity=gravity, timestep=timestep)
+        if switch is not None:
+            raise SceneError(scene.file, "controller.switch", "a planned support switch needs "
+                             f"--controller mcb-act, not {controller_name!r}")
+        return controller
+    if switch is None:
+        hook = attach_act(controller, contacts, gravity=gravity, timestep=timestep)
+    else:
+        controller, hook = switching_controller(
+            controller, contacts, inactive=switch.inactive, after=switch.after,
+            start=switch.at, gravity=gravity, timestep=timestep, speed=switch.speed)
+        notes.append(f"mcb-act switch at t = {switch.at:g} s to {', '.join(switch.after)} "
+                     "(support compliances on, 6.107)")
     best = hook.minimiser
-    return [f"controller mcb-act (thesis 6.5): the CoM's x, y follow -k_P grad V_P over "
-            f"P(A, b) ({hook.potential.polytope.n_facets} facets), k_P = {hook.k_p:.4g} N^2·m; "
-            f"argmin V_P without interaction wrenches ({best[0]:.4f}, {best[1]:.4f}) m"]
+    notes.append(f"controller mcb-act (thesis 6.5): the CoM's x, y follow -k_P grad V_P over "
+                 f"P(A, b) ({hook.potential.polytope.n_facets} facets), k_P = {hook.k_p:.4g} "
+                 f"N^2·m; argmin V_P without interaction wrenches ({best[0]:.4f}, "
+                 f"{best[1]:.4f}) m")
+    return controller

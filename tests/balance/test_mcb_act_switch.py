@@ -1,8 +1,8 @@
 """MCB-ACT's contact switch on the G1 in MuJoCo: E-ACT3 (V7), the right palm replaces the right
 foot through the planner (6.102)-(6.106) and the support fade of 6.7.3.
 
-Both feet stand on the floor and the right palm rests on a table (the library's
-one-foot-and-hand palm). From t = 0.5 s the CoM follows x_before -> x_via -> x_after at 5 cm/s;
+The library's hand-replaces-foot scene: both feet on the floor, the right palm resting on a
+table, and a `controller.switch` block. From t = 0.5 s the CoM follows x_before -> x_via -> x_after at 5 cm/s;
 at the via point the palm's contact model is switched on and the right foot's off, their
 weights and F^def faded over 0.4 s; the support compliances (6.107) hold both end effectors. The
 G1's joint friction is set to zero, as in test_mcb_act.py.
@@ -10,15 +10,14 @@ G1's joint friction is set to zero, as in test_mcb_act.py.
 
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 import pytest
 
-from balance.control.mcb_act import resultants_in_union, switching_controller
+from balance.control.mcb_act import resultants_in_union
 from balance.sim.harness import run
 from balance.validate import ValidationSettings, prepare_validation
 from scenes import load_library_scene
+from scenes.exceptions import SceneError
 
 START = 0.5  # s
 DURATION = 4.0  # s
@@ -30,15 +29,12 @@ via point (fade 1 ms) jumped by 40 N·m in one step)."""
 
 @pytest.fixture(scope="module")
 def switch_run():
-    """(prepared, controller, hook, trajectory) of the 4 s run."""
-    hand = load_library_scene("one_foot_and_hand")
-    feet = load_library_scene("flat_double_support")
-    scene = dataclasses.replace(hand, name="hand-replaces-foot", com=(0.035, 0.0, 0.66),
-                                contacts=(hand.contacts[0], feet.contacts[1], hand.contacts[1]))
-    prepared = prepare_validation(scene, ValidationSettings())
-    controller, hook = switching_controller(
-        prepared.controller, prepared.contacts, inactive=["right_palm"],
-        after=["left_foot", "right_palm"], start=START, gravity=9.81, timestep=0.001)
+    """(prepared, controller, hook, trajectory) of the 4 s run, as validate prepares it."""
+    scene = load_library_scene("hand_replaces_foot")
+    assert scene.controller.switch.at == START
+    prepared = prepare_validation(scene, ValidationSettings(controller="mcb-act"))
+    controller = prepared.controller
+    hook = controller.com_wrench_hook
     prepared.world.model.dof_frictionloss[:] = 0.0
     trajectory = run(prepared.world, controller, duration=DURATION)
     return prepared, controller, hook, trajectory
@@ -76,3 +72,12 @@ def test_no_torque_jump(switch_run) -> None:
     """Every joint torque changes by less than TORQUE_STEP_LIMIT in any 1 ms step."""
     _, _, _, tr = switch_run
     assert np.abs(np.diff(tr.torques, axis=0)).max() < TORQUE_STEP_LIMIT
+
+
+def test_a_switch_needs_mcb_act() -> None:
+    """Under plain MCB the scene's switch cannot be simulated as written: one line naming the
+    file and the field."""
+    scene = load_library_scene("hand_replaces_foot")
+    with pytest.raises(SceneError, match=r"hand_replaces_foot\.yaml: controller\.switch: a "
+                                         r"planned support switch needs --controller mcb-act"):
+        prepare_validation(scene, ValidationSettings(controller="mcb"))

@@ -56,3 +56,41 @@ def test_bad_values_are_one_line(tmp_path, old: str, new: str, message: str) -> 
     with pytest.raises(SceneError) as error:
         load_scene(path)
     assert message in str(error.value) and "\n" not in str(error.value)
+
+
+SWITCH = SCENE + """\
+  switch: {at: 1.0, inactive: [right_foot], after: [right_foot], speed: 0.05}
+"""
+
+
+def test_the_switch_round_trips(tmp_path) -> None:
+    """MCB-ACT's planned switch is read as written and survives save -> load."""
+    path = tmp_path / "s.yaml"
+    path.write_text(SWITCH)
+    scene = load_scene(path)
+    switch = scene.controller.switch
+    assert (switch.at, switch.inactive, switch.after, switch.speed) == (
+        1.0, ("right_foot",), ("right_foot",), 0.05)
+    assert load_scene(save_scene(scene, tmp_path / "out.yaml")) == scene
+    assert "switch" in scene_json_schema()["$defs"]["ControllerModel"]["properties"]
+
+
+@pytest.mark.parametrize(("old", "new", "message"), [
+    ("after: [right_foot]", "after: [right_fot]",
+     "controller.switch.after[0]: 'right_fot' is not a contact of the scene"),
+    ("at: 1.0", "at: -1.0", "controller.switch.at: must be >= 0, got -1"),
+    ("after: [right_foot]", "after: []", "controller.switch.after"),
+    ("speed: 0.05", "speed: 0.0", "controller.switch.speed: must be > 0, got 0"),
+    ("inactive: [right_foot]", "inactive: [left_foot, right_foot]",
+     "controller.switch.inactive: leaves no support before the switch"),
+    ("inactive: [right_foot], after: [right_foot]", "inactive: [], after: [left_foot, right_foot]",
+     "controller.switch.after: is the support set before the switch: nothing switches"),
+])
+def test_bad_switches_are_one_line(tmp_path, old: str, new: str, message: str) -> None:
+    """An unknown contact, a negative time, no support after, a zero speed, no support before,
+    a switch to the same set: one line naming the file and the field."""
+    path = tmp_path / "s.yaml"
+    path.write_text(SWITCH.replace(old, new))
+    with pytest.raises(SceneError) as error:
+        load_scene(path)
+    assert message in str(error.value) and "\n" not in str(error.value), str(error.value)
