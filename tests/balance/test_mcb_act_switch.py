@@ -3,9 +3,9 @@ foot through the planner (6.102)-(6.106) and the support fade of 6.7.3.
 
 The library's hand-replaces-foot scene: both feet on the floor, the right palm resting on a
 table, and a `controller.switch` block. From t = 0.5 s the CoM follows x_before -> x_via ->
-x_after at 5 cm/s; at the via point the palm's contact model is switched on and the right foot's off, their
-weights and F^def faded over 0.4 s; the support compliances (6.107) hold both end effectors. The
-G1's joint friction is set to zero, as in test_mcb_act.py.
+x_after at 5 cm/s; at the via point the palm's contact model is switched on and the right
+foot's off, their weights and F^def faded over 0.4 s; the support compliances (6.107) hold both
+end effectors. The G1's joint friction is set to zero, as in test_mcb_act.py.
 """
 
 from __future__ import annotations
