@@ -68,7 +68,8 @@ class ValidationPanel:
             self.controller = gui.add_dropdown(
                 "Controller", CONTROLLERS, initial_value=CONTROLLERS[0],
                 hint="Balancing controller of the validation: mcb (thesis 6.1), li-mpc (8.2), "
-                     "li-mpc-reduced (8.2 with P(A, b) after the first step), lipm-mpc (8.1); "
+                     "li-mpc-reduced (8.2 with P(A, b) after the first step), lipm-mpc (8.1), "
+                     "mcb-act (6.5, the CoM driven by V_P over P(A, b)); "
                      "docs/controllers.md says when to pick which")
             self.validate = gui.add_button("Validate",
                                            hint="Simulate the scene in MuJoCo with the "
