@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import numpy.typing as npt
@@ -64,24 +64,61 @@ class ActSwitch:
     fade: float = 0.4
 
 
-@dataclass
 class ActLog:
-    """One row per controller step: what MCB-ACT commanded.
+    """One row per controller step: what MCB-ACT commanded (arrays grown by doubling).
 
-    Attributes:
+    Attributes (arrays over the steps so far, views):
         time: [s]; min_distance: min_k d_k at the measured CoM for the current contact set;
-        minimiser: argmin V_P (x, y) [m] (the x_ipol target during a switch); resultant:
-        F_res,W (6.98) at the measured CoM (6,) about the world origin; mode: 0 gradient
-        (6.101), 1 switch path (6.106); plan: the switch's plan, once made.
+        minimiser: (T, 2) argmin V_P [m] (the x_ipol target during a switch); resultant:
+        (T, 6) F_res,W (6.98) at the measured CoM about the world origin; mode: 0 gradient
+        (6.101), 1 switch path (6.106).
+        plan: the switch's plan, once made; before: V_P of the contact set it left.
     """
 
-    time: list[float] = field(default_factory=list)
-    min_distance: list[float] = field(default_factory=list)
-    minimiser: list[np.ndarray] = field(default_factory=list)
-    resultant: list[np.ndarray] = field(default_factory=list)
-    mode: list[int] = field(default_factory=list)
-    plan: TransitionPlan | None = None
-    before: ComPotential | None = None
+    _COLUMNS = 11  # time, d_min, minimiser (2), resultant (6), mode
+
+    def __init__(self) -> None:
+        self._rows = np.zeros((1024, self._COLUMNS))
+        self._n = 0
+        self.plan: TransitionPlan | None = None
+        self.before: ComPotential | None = None
+
+    def __len__(self) -> int:
+        return self._n
+
+    def record(self, t: float, min_distance: float, target: np.ndarray, resultant: np.ndarray,
+               mode: int) -> None:
+        """Append one step's row."""
+        if self._n == self._rows.shape[0]:
+            self._rows = np.vstack([self._rows, np.zeros_like(self._rows)])
+        row = self._rows[self._n]
+        row[0], row[1], row[2:4], row[4:10], row[10] = t, min_distance, target, resultant, mode
+        self._n += 1
+
+    @property
+    def time(self) -> np.ndarray:
+        """(T,) [s]."""
+        return self._rows[:self._n, 0]
+
+    @property
+    def min_distance(self) -> np.ndarray:
+        """(T,) min_k d_k."""
+        return self._rows[:self._n, 1]
+
+    @property
+    def minimiser(self) -> np.ndarray:
+        """(T, 2) [m]."""
+        return self._rows[:self._n, 2:4]
+
+    @property
+    def resultant(self) -> np.ndarray:
+        """(T, 6) [N, N·m]."""
+        return self._rows[:self._n, 4:10]
+
+    @property
+    def mode(self) -> np.ndarray:
+        """(T,) 0 or 1."""
+        return self._rows[:self._n, 10].astype(int)
 
 
 def contact_potential(contacts: Sequence[Contact], weight: float) -> ComPotential:
@@ -143,9 +180,9 @@ class ActComWrench:
 
     def summary(self) -> str:
         """One line for the validation report: min_k d_k over the run, the last argmin V_P."""
-        if not self.log.time:
+        if not len(self.log):
             return "mcb-act: no step was run"
-        distances = np.array(self.log.min_distance)
+        distances = self.log.min_distance
         k = int(np.argmin(distances))
         best = self.log.minimiser[-1]
         return (f"mcb-act: min d_k {distances[k]:.1f} at t = {self.log.time[k]:.3f} s "
@@ -204,12 +241,8 @@ class ActComWrench:
         self.controller.com_target[:2] = target
         out = stiffness_wrench + damping_wrench
         out[:2] = horizontal + damping_wrench[:2]
-        log = self.log
-        log.time.append(t)
-        log.min_distance.append(state.min_distance)
-        log.minimiser.append(np.array(target))
-        log.resultant.append(self.potential.resultant(xy, f_int))
-        log.mode.append(0 if plan is None else 1)
+        self.log.record(t, state.min_distance, target, self.potential.resultant(xy, f_int),
+                        0 if plan is None else 1)
         self._calls += 1
         self.time = self._calls * self.timestep
         return out

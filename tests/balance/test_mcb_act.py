@@ -77,7 +77,7 @@ def test_act_moves_the_com_back_by_the_moment_balance(box_runs) -> None:
     """With MCB-ACT the CoM moves back 3.9 cm (F l / (m g), within 25 %) while the feet's CoP
     stays within 12 mm of where it started at every step (moving the CoM back first takes the
     CoP forward: about 1 cm while the load ramps, a third of MCB's 3.2 cm) and within 3 mm at
-    the end."""
+    the end, and of the sole's centre."""
     (prepared, tr), _ = box_runs
     weight = prepared.robot.mass * 9.81
     start, end = _window(tr, 0.2, 0.3), _window(tr, 4.0, DURATION)
@@ -89,6 +89,9 @@ def test_act_moves_the_com_back_by_the_moment_balance(box_runs) -> None:
     assert shift == pytest.approx(expected, rel=0.25)
     assert np.abs(cop[tr.time >= 0.2] - cop[start].mean()).max() < 0.012
     assert abs(cop[end].mean() - cop[start].mean()) < 0.003
+    sole = prepared.contacts[0]  # the left foot, at x = 0 (the right one is its mirror)
+    centre = 0.5 * sum(sole.extent_x) + prepared.scene.contacts[0].position[0]
+    assert abs(cop[end].mean() - centre) < 0.003  # "the CoP stays centred in the feet"
 
 
 def test_mcb_holds_the_com_and_the_cop_moves_to_the_toes(box_runs) -> None:
