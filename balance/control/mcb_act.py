@@ -163,10 +163,10 @@ class ActComWrench:
         stiffness = float(controller.gains.com_stiffness[0])
         self._n_sup = len(controller.supports)
         f_int = self.interaction_wrench()
+        self._minimiser = potential.minimiser(f_int).point
         self._stiffness = stiffness
         self._scheduled = k_p is None
-        self.k_p = self._matched(f_int, potential.minimiser(f_int).point) if k_p is None \
-            else float(k_p)
+        self.k_p = self._matched(f_int, self._minimiser) if k_p is None else float(k_p)
         self.k_sw = stiffness if k_sw is None else float(k_sw)
         self.timestep = float(timestep)
         self.max_force = 0.05 * potential.weight if max_force is None else float(max_force)
@@ -174,7 +174,6 @@ class ActComWrench:
         self.time = 0.0
         self.log = ActLog()
         self._calls = 0
-        self._minimiser = potential.minimiser(f_int).point
         self._names = [s.name for s in controller.supports]
         self._faded = False
 
