@@ -43,11 +43,11 @@ def wrenches_at_origin(points: npt.ArrayLike, wrenches: npt.ArrayLike) -> np.nda
     """
     p = np.asarray(points, float).reshape(-1, 3)
     w = np.asarray(wrenches, float).reshape(-1, 6)
-    f = w[:, :3]
-    out = np.zeros(6)
-    out[:3] = f.sum(axis=0)
-    out[3:] = (w[:, 3:] + np.cross(p, f)).sum(axis=0)
-    return out
+    f, tau = w[:, :3].sum(axis=0), w[:, 3:].sum(axis=0)
+    px, py, pz = p.T  # p x f written out: np.cross costs ~20 us per call, once a control step
+    fx, fy, fz = w[:, 0], w[:, 1], w[:, 2]
+    moment = np.array([py @ fz - pz @ fy, pz @ fx - px @ fz, px @ fy - py @ fx])
+    return np.concatenate([f, tau + moment])
 
 
 @dataclass(frozen=True)
