@@ -32,6 +32,7 @@ import numpy as np
 from balance.control.dof_split import split_compliances
 from balance.control.gains import McbGains
 from balance.control.hmcb_setup import hmcb_for_validation, hmcb_residuals
+from balance.control.mcb_act import act_for_validation
 from balance.control.mcb_controller import (
     InteractionTask,
     McbController,
@@ -345,6 +346,8 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
             com_preview=preview, gravity=gravity, timestep=settings.timestep)
         notes.append(f"controller {settings.controller} (thesis 8.2)")
     controller = hmcb_for_validation(controller, scene, settings, frame_of, gravity, notes)
+    controller = act_for_validation(settings.controller, controller, effective, scene, notes,
+                                    gravity=gravity, timestep=settings.timestep)
     if settings.controller == "lipm-mpc":
         notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos")
     prepared = PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
@@ -471,6 +474,8 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                               surface_supports=[c.has_area for c in scene.contacts],
                               frictionless=[c.friction == 0.0 for c in scene.contacts])
     notes = list(prepared.notes)
+    hook = getattr(prepared.controller, "com_wrench_hook", None)
+    notes += [hook.summary()] if hasattr(hook, "summary") else []
     if rank is not None and not rank.full:
         notes.append(rank.note())
     weight = prepared.robot.mass * float(np.linalg.norm(scene.gravity))

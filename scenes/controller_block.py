@@ -22,12 +22,12 @@ Gain3 = Annotated[list[_Gain], Field(min_length=3, max_length=3)]
 Gain6 = Annotated[list[_Gain], Field(min_length=6, max_length=6)]
 Weight6 = Annotated[list[Annotated[StrictFloat, Field(gt=0.0)]], Field(min_length=6, max_length=6)]
 
-__all__ = ["CONTROLLER_KINDS", "HMCB_TASKS", "ControllerModel", "InteractionTaskModel",
-           "SceneController", "SceneInteraction", "controller_data", "controller_from_model",
-           "controller_problems", "levels_problems"]
+__all__ = ["CONTROLLER_KINDS", "HMCB_TASKS", "ContactSwitchModel", "ControllerModel",
+           "InteractionTaskModel", "SceneController", "SceneInteraction", "SceneSwitch",
+           "controller_data", "controller_from_model", "controller_problems", "levels_problems"]
 
 #: the controllers a scene may name (balance.controller_names.CONTROLLERS)
-CONTROLLER_KINDS = ("mcb", "hmcb", "li-mpc", "li-mpc-reduced", "lipm-mpc")
+CONTROLLER_KINDS = ("mcb", "mcb+", "mcb-act", "hmcb", "li-mpc", "li-mpc-reduced", "lipm-mpc")
 #: the HMCB tasks of thesis Table 7.3
 HMCB_TASKS = ("support", "com", "interaction", "posture")
 
@@ -52,10 +52,23 @@ class InteractionTaskModel(_Model):
                                      "exerts on the environment, world axes, about the frame.")
 
 
+class ContactSwitchModel(_Model):
+    """A planned switch of the support set (MCB-ACT, thesis 6.5.2; ``--controller mcb-act``)."""
+
+    at: StrictFloat = Field(ge=0.0, description="Time [s] the CoM leaves argmin V_P of the "
+                            "supports before the switch for the via point.")
+    inactive: list[Name] = Field(default_factory=list, description="Contacts that are not "
+                                 "supports until the switch (held at their pose).")
+    after: list[Name] = Field(min_length=1, description="The support set after the switch.")
+    speed: StrictFloat = Field(default=0.05, gt=0.0, le=1.0, description="The CoM path's speed "
+                               "[m/s].")
+
+
 class ControllerModel(_Model):
     """The ``controller:`` block (every key optional; the robot profile gives the rest)."""
 
-    kind: Literal["mcb", "mcb+", "hmcb", "li-mpc", "li-mpc-reduced", "lipm-mpc"] | None = Field(
+    kind: Literal["mcb", "mcb+", "mcb-act", "hmcb", "li-mpc", "li-mpc-reduced",
+                  "lipm-mpc"] | None = Field(
         default=None, description="The controller `validate` runs when --controller is not "
         "given (default mcb).")
     levels: list[list[Literal["support", "com", "interaction", "posture"]]] | None = Field(
@@ -93,6 +106,8 @@ class ControllerModel(_Model):
                                                 "[N·m·s/rad] (6.33).")
     interactions: list[InteractionTaskModel] = Field(default_factory=list,
                                                      description="Explicit interaction tasks.")
+    switch: ContactSwitchModel | None = Field(default=None, description="A planned switch of "
+                                              "the support set (MCB-ACT).")
 
 
 @dataclass(frozen=True)
@@ -109,6 +124,16 @@ class SceneInteraction:
 
 
 @dataclass(frozen=True)
+class SceneSwitch:
+    """A planned support switch (see :class:`ContactSwitchModel`)."""
+
+    at: float
+    after: tuple[str, ...]
+    inactive: tuple[str, ...] = ()
+    speed: float = 0.05
+
+
+@dataclass(frozen=True)
 class SceneController:
     """The scene's controller inputs.
 
@@ -120,6 +145,7 @@ class SceneController:
         support_compliance: the support compliances (6.107) are on.
         kind: the controller `validate` runs by default (None: mcb).
         levels: the HMCB hierarchy, task names per level (None: the preset).
+        switch: a planned support switch, or None.
     """
 
     gains: tuple[tuple[str, object], ...] = ()
@@ -129,6 +155,7 @@ class SceneController:
     support_compliance: bool = False
     kind: str | None = None
     levels: tuple[tuple[str, ...], ...] | None = None
+    switch: SceneSwitch | None = None
 
     @property
     def gain_overrides(self) -> Mapping[str, object]:
@@ -163,8 +190,11 @@ def controller_from_model(model: ControllerModel) -> SceneController:
                                    None if t.feedforward is None else _vector(t.feedforward))
                   for t in model.interactions)
     levels = None if model.levels is None else tuple(tuple(level) for level in model.levels)
+    switch = None if model.switch is None else SceneSwitch(
+        float(model.switch.at), tuple(model.switch.after), tuple(model.switch.inactive),
+        float(model.switch.speed))
     return SceneController(gains, q_sup, default, tasks, model.support_compliance, model.kind,
-                           levels)
+                           levels, switch)
 
 
 def controller_data(controller: SceneController) -> dict[str, object]:
@@ -188,6 +218,10 @@ def controller_data(controller: SceneController) -> dict[str, object]:
             {k: list(v) if isinstance(v, tuple) else v
              for k, v in vars(task).items() if v is not None}
             for task in controller.interactions]
+    if controller.switch is not None:
+        switch = controller.switch
+        data["switch"] = {"at": switch.at, "inactive": list(switch.inactive),
+                          "after": list(switch.after), "speed": switch.speed}
     return data
 
 
@@ -204,6 +238,8 @@ def controller_problems(controller: SceneController, contacts: set[str]
                        f"is not a contact of the scene ({_names(contacts)})")
     if controller.levels is not None:
         yield from levels_problems(controller.levels, "controller.levels")
+    if controller.switch is not None:
+        yield from _switch_problems(controller.switch, contacts)
     seen: set[str] = set()
     for k, task in enumerate(controller.interactions):
         if task.name in seen:
@@ -233,6 +269,18 @@ def levels_problems(levels: Iterable[Iterable[str]], where: str = "levels"
         yield where, "the support task must be at level 1 (thesis 7.2)"
     if "com" not in seen:
         yield where, "the com task is missing (thesis 7.2 needs a CoM task)"
+def _switch_problems(switch: SceneSwitch, contacts: set[str]) -> Iterator[tuple[str, str]]:
+    """The switch's contact names must be the scene's; both support sets non-empty, distinct."""
+    for key in ("inactive", "after"):
+        for k, name in enumerate(getattr(switch, key)):
+            if name not in contacts:
+                yield (f"controller.switch.{key}[{k}]",
+                       f"{name!r} is not a contact of the scene ({_names(contacts)})")
+    before = contacts - set(switch.inactive)
+    if not before:
+        yield "controller.switch.inactive", "leaves no support before the switch"
+    elif before == set(switch.after):
+        yield "controller.switch.after", "is the support set before the switch: nothing switches"
 
 
 def _names(contacts: set[str]) -> str:

@@ -37,11 +37,11 @@ def validate(
                                                                "on EGL, encoded by PyAV).")] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite output files.")] = False,
     controller: Annotated[str | None, typer.Option(
-        "--controller", help="mcb (6.1), mcb+ (6.3, MCB with tracking feedforward), hmcb "
-        "(7.2, strict task hierarchy), li-mpc (8.2 locked-inertia cQP-MPC), li-mpc-reduced "
-        "(8.2.2, later steps in P(A, b)) or lipm-mpc "
-        "(8.1, LIPM MPC + momentum observer, legs on position servos); default: the scene's "
-        "controller.kind, else mcb; docs/controllers.md.")] = None,
+        "--controller", help="mcb (6.1), mcb+ (6.3, MCB with tracking feedforward), mcb-act "
+        "(6.5, the CoM driven by V_P over P(A, b)), hmcb (7.2, strict task hierarchy), li-mpc "
+        "(8.2 locked-inertia cQP-MPC), li-mpc-reduced (8.2.2, later steps in P(A, b)) or "
+        "lipm-mpc (8.1, LIPM MPC + momentum observer, legs on position servos); default: the "
+        "scene's controller.kind, else mcb; docs/controllers.md.")] = None,
     hierarchy: Annotated[str | None, typer.Option(
         "--hierarchy", help="With hmcb: com-over-int, int-over-com, confined or mcb-equivalent "
         "(thesis Table 7.2); default: the scene's controller.levels, else confined.")] = None,
