@@ -36,6 +36,7 @@ from balance.control.mcb_controller import (
     McbOptions,
     SupportTask,
 )
+from balance.control.mcb_pc_setup import GroundList, PcSettings, mcb_pc, pc_report, scene_ground
 from balance.control.mpc_setup import ComStep, locked_inertia_controller
 from balance.control.scene_inputs import block_interactions, support_default, support_weights
 from balance.controller_names import CONTROLLERS
@@ -128,6 +129,7 @@ class ValidationSettings:
         com_step: a step in the CoM set point (the MPCs preview it over their horizon).
         disturbance_bodies: the robot bodies whose blind force directions (7.32) are reported
             (default: every body in contact with nothing).
+        ground: platforms added to the scene's ``ground:`` (``--ground``); pc: MCB-PC's options.
     """
 
     duration: float = 5.0
@@ -151,6 +153,8 @@ class ValidationSettings:
     controller: str = "mcb"
     com_step: ComStep | None = None
     disturbance_bodies: tuple[str, ...] = ()
+    ground: GroundList = ()
+    pc: PcSettings = PcSettings()
 
     def __post_init__(self) -> None:
         if self.controller not in CONTROLLERS:
@@ -235,6 +239,7 @@ class ValidationReport:
     support_rank: SupportRank | None = None
     blind_directions: tuple[BlindDirections, ...] = field(default=(), compare=False)
     base_orientation_error_max: float | None = None
+    energy: Mapping[str, object] = field(default_factory=dict, compare=False)
 
     @property
     def passed(self) -> bool:
@@ -261,7 +266,7 @@ class ValidationReport:
             "balance_sacrificed": self.balance_sacrificed,
             "support_rank": None if self.support_rank is None else self.support_rank.to_dict(),
             "blind_directions": [b.to_dict() for b in self.blind_directions],
-            "base_orientation_error_max": self.base_orientation_error_max,
+            "base_orientation_error_max": self.base_orientation_error_max, **self.energy,
         }
 
 
@@ -300,7 +305,8 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     if unknown:
         raise InvalidInputError(f"soft contacts {sorted(unknown)} are not contacts of the scene")
     world = build_world(scene, profile, posture.qpos, frame_of=frame_of, soft=soft,
-                        timestep=settings.timestep, mass_scale=mass_scale)
+                        timestep=settings.timestep, mass_scale=mass_scale,
+                        ground=scene_ground(scene, settings.ground, settings.controller))
     loads = place_loads(scene.loads, profile, world.model, world.data,
                         frame_origin=robot.frame_position, scale=load_scale,
                         root_body=profile.base_body, file=scene.file)
@@ -333,6 +339,7 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
             controller, effective, reduced=settings.controller == "li-mpc-reduced",
             com_preview=preview, gravity=gravity, timestep=settings.timestep)
         notes.append(f"controller {settings.controller} (thesis 8.2)")
+    controller = mcb_pc(controller, effective, scene, gains, gravity, settings, notes)
     if settings.controller == "lipm-mpc":
         notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos")
     prepared = PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
@@ -465,6 +472,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     weight = prepared.robot.mass * float(np.linalg.norm(scene.gravity))
     sacrificed = _assumption_notes(metrics, weight, settings, notes)
     outcome = _outcome(metrics, settings, notes)
+    energy = pc_report(prepared.controller, trajectory, notes)
     fmin = {c.name: c.fmin for c in scene.contacts}
     return ValidationReport(scene=scene.name, robot=prepared.profile.name, outcome=outcome,
                             metrics=metrics, fmin=fmin,
@@ -475,7 +483,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                             balance_sacrificed=sacrificed, support_rank=rank,
                             blind_directions=tuple(b for b in blind if b.directions.size),
                             base_orientation_error_max=None if estimator is None
-                            else estimator.orientation_error_max)
+                            else estimator.orientation_error_max, energy=energy)
 
 
 def _step_schedule(step: ComStep, controller: McbController,

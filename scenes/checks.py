@@ -15,6 +15,7 @@ import numpy as np
 
 from scenes.controller_block import controller_problems
 from scenes.exceptions import SceneError
+from scenes.ground_block import ground_problems
 
 if TYPE_CHECKING:
     from scenes.scene import Scene
@@ -77,6 +78,7 @@ def scene_problems(scene: Scene) -> Iterator[tuple[str, str]]:
     yield from _duplicate_names([ld.name for ld in scene.loads], "loads", "load")
     if scene.controller is not None:
         yield from controller_problems(scene.controller, {c.name for c in scene.contacts})
+    yield from ground_problems(scene.ground, {c.name for c in scene.contacts})
 
 
 def vector_problems(path: str, values: Sequence[float], length: int) -> Iterator[tuple[str, str]]:

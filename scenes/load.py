@@ -20,6 +20,7 @@ from feasibility.exceptions import InvalidInputError
 from scenes.contacts import contact_from_entry
 from scenes.controller_block import controller_from_model
 from scenes.exceptions import SceneError
+from scenes.ground_block import ground_from_model
 from scenes.input_limits import (
     MAX_DEPTH,
     MAX_INT_DIGITS,
@@ -266,6 +267,7 @@ def scene_from_data(
         source=model.source,
         expect=model.expect,
         controller=None if model.controller is None else controller_from_model(model.controller),
+        ground=ground_from_model(model.ground, file),
         file=file,
     )
     if build_stance:

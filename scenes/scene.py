@@ -20,6 +20,7 @@ import numpy.typing as npt
 
 from scenes.contacts import SceneContact
 from scenes.controller_block import SceneController
+from scenes.ground_block import SceneGround
 
 if TYPE_CHECKING:
     from feasibility.stance.stance import Stance
@@ -67,6 +68,7 @@ class Scene:
         source: provenance (thesis section, paper), or None.
         expect: the verdict the author expects at `com` ("feasible"/"infeasible"), or None.
         controller: the ``controller:`` block (validation's MCB inputs), or None.
+        ground: the ``ground:`` platforms (moving or compliant) under named contacts.
         file: where the scene was read from (for messages; not part of equality).
 
     Raises:
@@ -85,6 +87,7 @@ class Scene:
     source: str | None = None
     expect: Literal["feasible", "infeasible"] | None = None
     controller: SceneController | None = None
+    ground: tuple[SceneGround, ...] = ()
     file: str = field(default="<scene>", compare=False)
 
     def __post_init__(self) -> None:

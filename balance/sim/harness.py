@@ -1,4 +1,8 @@
-"""The simulation loop: 1 kHz control on the simulator's state, pushes, recording."""
+"""The simulation loop: 1 kHz control on the simulator's state, pushes, recording.
+
+The controller reads the robot's part of qpos/qvel (a world's platform joints come after it);
+the world's ``drives`` (moving platforms' servos) act before each step.
+"""
 
 from __future__ import annotations
 
@@ -83,7 +87,8 @@ def run(world: World, controller: McbController, *, duration: float,
         qp_solved=records.qp_solved, qp_status=tuple(records.qp_status),
         step_time=records.step_time, qpos=np.array(records.qpos), qpos_every=qpos_every,
         wall_time=time.perf_counter() - start_wall, delta_c=records.delta_c,
-        storage=records.storage[:, 0], power=records.storage[:, 1:])
+        storage=records.storage[:, 0], power=records.storage[:, 1:],
+        joint_power=records.joint_power)
 
 
 @dataclass(frozen=True)
@@ -114,6 +119,7 @@ class _Records:
     step_time: np.ndarray = field(init=False)
     delta_c: np.ndarray = field(init=False)
     storage: np.ndarray = field(init=False)
+    joint_power: np.ndarray = field(init=False)
     qp_status: list[QpStatus] = field(init=False, default_factory=list)
     qpos: list[np.ndarray] = field(init=False, default_factory=list)
 
@@ -129,6 +135,7 @@ class _Records:
         self.step_time = np.zeros((steps, 3))
         self.delta_c = np.zeros((steps, 6))
         self.storage = np.zeros((steps, 4))  # V, dissipation, support power, external power
+        self.joint_power = np.zeros(steps)  # qdot^T tau [W]
 
 
 def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, n_sup,  # noqa: PLR0913
@@ -142,19 +149,24 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, n_su
     velocity = np.zeros(6)
     base = int(model.jnt_bodyid[0])  # the free joint's body
     estimator = extras.estimator
+    nv = controller.robot.model.nv  # the robot's qpos, qvel: views of the data's arrays
+    qpos, qvel = data.qpos[:controller.robot.model.nq], data.qvel[:nv]
     for k in range(steps):
         t = data.time
         if schedule is not None:
             schedule(t, controller)
         if estimator is None:
-            out = controller.step(data.qpos, data.qvel)
+            out = controller.step(qpos, qvel)
         else:  # lifted supports (no commanded normal force) get alpha_i = 0
             loaded = ((records.commanded[k - 1, :n_sup, :3] * normals).sum(axis=1) > 1.0
                       if k and normals is not None else None)
-            out = controller.step(*estimator.estimate(data.qpos, data.qvel, t, loaded))
+            out = controller.step(*estimator.estimate(qpos, qvel, t, loaded))
         ctrl = getattr(out, "ctrl", None)  # a position-actuated robot's servo angles
         data.ctrl[:] = out.torques if ctrl is None else ctrl
+        records.joint_power[k] = qvel[6:] @ out.torques
         data.xfrc_applied[:] = 0.0
+        for drive in world.drives:
+            drive(t, data)
         if extras.loads is not None:
             extras.loads(data)
         for push in pushes:

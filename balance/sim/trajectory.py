@@ -38,6 +38,8 @@ class Trajectory:
         power: (T, 3) [W]: the compliances' dissipation v_c^T D_c v_c + v_int^T D_int v_int,
             the commanded supports' power v_sup^T F_sup, and the pushes' and loads' power
             nu^T tau_ext: the terms of (6.27), V' = -dissipation - support + external.
+        joint_power: (T,) qdot^T tau [W], the power the motors put into the robot (the
+            commanded torques at the state each step read); :meth:`joint_energy` integrates it.
     """
 
     time: np.ndarray
@@ -60,6 +62,16 @@ class Trajectory:
     delta_c: np.ndarray | None = None
     storage: np.ndarray | None = None
     power: np.ndarray | None = None
+    joint_power: np.ndarray | None = None
+
+    def joint_energy(self) -> np.ndarray:
+        """Return E(t) = int_0^t qdot^T tau dt (T,) [J], thesis 6.4.5's metric.
+
+        E > 0: the controller put energy into the robot. Zeros when not recorded.
+        """
+        if self.joint_power is None or self.time.size < 2:
+            return np.zeros(self.time.shape)
+        return np.cumsum(self.joint_power) * float(self.time[1] - self.time[0])
 
     @property
     def duration(self) -> float:

@@ -13,6 +13,8 @@
 * Friction cones are elliptic with impratio 10: MuJoCo's default soft pyramidal friction lets a
   palm under a steady tangential load creep at ~9 mm/s.
 * A floor plane 5 cm below the lowest surface catches falls.
+* ``ground``: moving or compliant platforms under named contacts (:mod:`balance.sim.platforms`);
+  their joints follow the robot's in qpos, the servos are the world's ``drives``.
 * Loads: :class:`AttachedMass` bodies fixed to robot frames (a box in the hands has mass); a
   scene's loads are wrenches (:mod:`balance.sim.scene_loads`), applied by the harness.
 * ``mass_scale``: every robot body's mass and inertia scaled (a scene's mass that differs from
@@ -31,7 +33,9 @@ import numpy as np
 from balance.exceptions import SimulationError
 from balance.robots.profile import RobotProfile
 from balance.robots.torque_motors import load_spec_with_torque_motors
+from balance.sim.platforms import add_platform, platform_drives
 from feasibility.spatial import matrix_to_quat_wxyz
+from scenes.ground_block import SceneGround
 from scenes.scene import Scene
 
 __all__ = ["AttachedMass", "SoftGround", "World", "build_world"]
@@ -70,6 +74,7 @@ class World:
         contact_bodies: contact name -> id of the robot body its frame is on (a simulated
             contact force is credited to the contact whose body it touches, so that a foot
             standing partly on a neighbour's surface is still counted as that foot).
+        drives: drive(t, data) before each step (moving platforms' servos).
     """
 
     model: mujoco.MjModel
@@ -77,6 +82,7 @@ class World:
     surface_geoms: dict[str, int] = field(default_factory=dict)
     timestep: float = 0.001
     contact_bodies: dict[str, int] = field(default_factory=dict)
+    drives: tuple[Callable[[float, mujoco.MjData], None], ...] = ()
 
     def support_ids(self, names: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
         """Return the surface geom ids and robot body ids (-1: unknown) of contacts `names`."""
@@ -90,16 +96,19 @@ def _surface_half_size(scene_contact) -> tuple[float, float]:
     return float(half[0]), float(half[1])
 
 
-def _add_surface(spec: mujoco.MjSpec, contact, soft: SoftGround | None, *, padded: bool
-                 ) -> None:
+def _add_surface(spec: mujoco.MjSpec, contact, soft: SoftGround | None, *, padded: bool,
+                 ground: SceneGround | None = None) -> None:
     transform = contact.transform_contact_to_world
     hx, hy = _surface_half_size(contact)
-    geom = spec.worldbody.add_geom()
+    if ground is None:
+        geom = spec.worldbody.add_geom()
+        geom.pos = transform.apply(np.array([[0.0, 0.0, -_SURFACE_HALF_THICKNESS]]))[0]
+        geom.quat = matrix_to_quat_wxyz(transform.rotation)
+    else:  # on its platform, at the body's origin
+        geom = add_platform(spec, contact, ground, _SURFACE_HALF_THICKNESS).add_geom()
     geom.name = f"surface:{contact.name}"
     geom.type = mujoco.mjtGeom.mjGEOM_BOX
     geom.size = [hx, hy, _SURFACE_HALF_THICKNESS]
-    geom.pos = transform.apply(np.array([[0.0, 0.0, -_SURFACE_HALF_THICKNESS]]))[0]
-    geom.quat = matrix_to_quat_wxyz(transform.rotation)
     friction = contact.friction
     geom.friction = [friction, 0.005, 0.0001]
     geom.priority = 2
@@ -171,7 +180,7 @@ def _add_load(spec: mujoco.MjSpec, profile: RobotProfile, k: int, load: Attached
 def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
                 frame_of: Mapping[str, str], soft: Mapping[str, SoftGround] | None = None,
                 attached: Sequence[AttachedMass] = (), timestep: float = 0.001,
-                mass_scale: float = 1.0,
+                mass_scale: float = 1.0, ground: Sequence[SceneGround] = (),
                 load_robot: Callable[[Path], tuple[mujoco.MjSpec, dict[str, float]]]
                 = load_spec_with_torque_motors) -> World:
     """Build the world of `scene` with the robot at `qpos`.
@@ -185,6 +194,7 @@ def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
         attached: bodies fixed to robot frames (carried loads).
         timestep: simulator step [s].
         mass_scale: factor on every robot body's mass and inertia (a scene's own mass).
+        ground: moving or compliant platforms under named contacts.
         load_robot: reads the robot file with its actuators (default: torque motors; the
             position-actuated variant:
             :func:`~balance.robots.position_servos.position_servo_loader`).
@@ -206,10 +216,12 @@ def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
         robot_geom.contype = 1
         robot_geom.conaffinity = 1
     lowest = np.inf
+    platform = {g.contact: g for g in ground}
     for contact in scene.contacts:
         frame = profile.frame(frame_of[contact.name])
         padded = not contact.has_area or frame.kind != "rectangle"
-        _add_surface(spec, contact, soft.get(contact.name), padded=padded)
+        _add_surface(spec, contact, soft.get(contact.name), padded=padded,
+                     ground=platform.get(contact.name))
         lowest = min(lowest, float(np.min(contact.outline_world()[:, 2])))
         if padded:
             _add_robot_pad(spec, profile, contact, frame_of[contact.name])
@@ -229,9 +241,9 @@ def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
     data = mujoco.MjData(model)
     if mass_scale != 1.0:
         mujoco.mj_setConst(model, data)
-    data.qpos[:] = qpos
+    data.qpos[:len(qpos)] = qpos  # platform joints (after the robot's) start at rest
     data.qvel[:] = 0.0
     mujoco.mj_forward(model, data)
     surfaces = {c.name: model.geom(f"surface:{c.name}").id for c in scene.contacts}
     bodies = {c.name: model.body(profile.frame(frame_of[c.name]).body).id for c in scene.contacts}
-    return World(model, data, surfaces, timestep, bodies)
+    return World(model, data, surfaces, timestep, bodies, platform_drives(model, tuple(ground)))
