@@ -472,7 +472,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     weight = prepared.robot.mass * float(np.linalg.norm(scene.gravity))
     sacrificed = _assumption_notes(metrics, weight, settings, notes)
     outcome = _outcome(metrics, settings, notes)
-    energy = pc_report(prepared.controller, trajectory, notes)
+    energy, trajectory = pc_report(prepared.controller, trajectory, notes)
     fmin = {c.name: c.fmin for c in scene.contacts}
     return ValidationReport(scene=scene.name, robot=prepared.profile.name, outcome=outcome,
                             metrics=metrics, fmin=fmin,

@@ -6,6 +6,7 @@ adds moving or compliant platforms (:mod:`scenes.ground_block`) to the scene's `
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -43,6 +44,20 @@ class PcSettings:
 
     tanks: tuple[float, float, float] = THESIS_TANK_CAPACITY
     polygon_margin: float | None = 0.02
+
+    @classmethod
+    def parse(cls, tanks: str, margin: str) -> PcSettings:
+        """From ``--pc-tanks TX,TY,TZ`` and ``--pc-margin M|none`` (one-line errors)."""
+        try:
+            values = tuple(float(v) for v in tanks.split(","))
+            limit = None if margin.strip().lower() == "none" else float(margin)
+        except ValueError:
+            raise InvalidInputError(f"--pc-tanks {tanks!r} / --pc-margin {margin!r}: expected "
+                                    "three numbers TX,TY,TZ [J] and a number [m] or none"
+                                    ) from None
+        if len(values) != 3:
+            raise InvalidInputError(f"--pc-tanks {tanks!r}: expected three numbers TX,TY,TZ [J]")
+        return cls(tanks=(values[0], values[1], values[2]), polygon_margin=limit)
 
     def __post_init__(self) -> None:
         if len(self.tanks) != 3 or not all(np.isfinite(t) and t >= 0.0 for t in self.tanks):
@@ -99,12 +114,17 @@ def mcb_pc(mcb: McbController, contacts: Sequence, scene: Scene, gains: McbGains
                            tanks=GroupMotionTanks(settings.tanks), polygon=vertices, guard=guard)
 
 
-def pc_report(controller, trajectory: Trajectory, notes: list[str]) -> dict[str, object]:
-    """Return the ``--json`` keys of the energy metric (any controller) and MCB-PC's logs."""
+def pc_report(controller, trajectory: Trajectory, notes: list[str]
+              ) -> tuple[dict[str, object], Trajectory]:
+    """Return the ``--json`` keys of the energy metric and MCB-PC's logs, and the trajectory.
+
+    The trajectory gets MCB-PC's tank levels (for ``--plot``); other controllers' is unchanged.
+    """
     energy = trajectory.joint_energy()
     out: dict[str, object] = {"joint_energy": float(energy[-1]) if energy.size else 0.0}
     if isinstance(controller, McbPcController):
         log = controller.log.arrays()
+        trajectory = dataclasses.replace(trajectory, tank_levels=log["levels"])
         out["pc"] = {"tank_capacity": controller.tanks.capacity.tolist(),
                      "tank_levels_final": log["levels"][-1].tolist(),
                      "tank_levels_min": log["levels"].min(axis=0).tolist(),
@@ -115,4 +135,4 @@ def pc_report(controller, trajectory: Trajectory, notes: list[str]) -> dict[str,
         if controller.edge_time is not None:
             notes.append(f"the CoM reached the support polygon's edge at t = "
                          f"{controller.edge_time:.3f} s")
-    return out
+    return out, trajectory

@@ -11,7 +11,10 @@ contact log credits its forces as before.
   feedforward; under a 170 N foot it lags its path by ~10 um), applied as a generalised force
   on its joint each step (the harness calls the world's ``drives``).
 * :class:`~scenes.ground_block.CompliantGround`: a 1 kg platform on the joint's own spring and
-  damper (MuJoCo joint ``stiffness``, ``damping``; rest at the contact plane): a passive floor.
+  damper (MuJoCo joint ``stiffness``, ``damping``; rest at the contact plane), plus a pitch
+  hinge about the contact's y axis with the rotational spring and damper of a uniform spring
+  bed under the sole (k L^2 / 12, d L^2 / 12, L its length along x): a passive floor that lets
+  the foot sink and rock, like the thesis's gym mats.
 
 The platform joints come after the robot's in qpos/qvel (the harness hands the controller the
 robot's part only).
@@ -26,7 +29,7 @@ import mujoco
 import numpy as np
 
 from feasibility.spatial import matrix_to_quat_wxyz
-from scenes.ground_block import MovingGround, SceneGround
+from scenes.ground_block import CompliantGround, MovingGround, SceneGround
 
 __all__ = ["PlatformServo", "add_platform", "platform_drives"]
 
@@ -86,10 +89,30 @@ def add_platform(spec: mujoco.MjSpec, contact, entry: SceneGround, half_thicknes
     if not moving:
         joint.stiffness = [entry.stiffness, 0.0, 0.0]  # linear (MuJoCo 4: polynomial terms)
         joint.damping = [entry.damping, 0.0, 0.0]
+        _add_pitch_spring(body, contact, entry, half_thickness)
     exclude = spec.add_exclude()
     exclude.bodyname1 = "world"
     exclude.bodyname2 = body.name
     return body
+
+
+def _add_pitch_spring(body: mujoco.MjsBody, contact, entry: CompliantGround,
+                      half_thickness: float) -> None:
+    """Add a pitch hinge about the contact's y axis through its outline's centre (its plane).
+
+    The rotational stiffness and damping of a uniform spring bed under a sole of length L
+    (along x): k L^2 / 12 and d L^2 / 12.
+    """
+    outline = contact.outline_in_contact_frame()
+    low, high = outline.min(axis=0), outline.max(axis=0)
+    factor = float(high[0] - low[0]) ** 2 / 12.0
+    hinge = body.add_joint()
+    hinge.name = f"platform_pitch:{contact.name}"
+    hinge.type = mujoco.mjtJoint.mjJNT_HINGE
+    hinge.axis = [0.0, 1.0, 0.0]
+    hinge.pos = [*(0.5 * (low + high)), half_thickness]
+    hinge.stiffness = [entry.stiffness * factor, 0.0, 0.0]
+    hinge.damping = [entry.damping * factor, 0.0, 0.0]
 
 
 def platform_drives(model: mujoco.MjModel, ground: tuple[SceneGround, ...]

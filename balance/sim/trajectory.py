@@ -40,6 +40,7 @@ class Trajectory:
             nu^T tau_ext: the terms of (6.27), V' = -dissipation - support + external.
         joint_power: (T,) qdot^T tau [W], the power the motors put into the robot (the
             commanded torques at the state each step read); :meth:`joint_energy` integrates it.
+        tank_levels: (T, 3) MCB-PC's group-motion tank levels (x, y, z) [J], or None.
     """
 
     time: np.ndarray
@@ -63,6 +64,7 @@ class Trajectory:
     storage: np.ndarray | None = None
     power: np.ndarray | None = None
     joint_power: np.ndarray | None = None
+    tank_levels: np.ndarray | None = None
 
     def joint_energy(self) -> np.ndarray:
         """Return E(t) = int_0^t qdot^T tau dt (T,) [J], thesis 6.4.5's metric.

@@ -38,8 +38,19 @@ def validate(
     force: Annotated[bool, typer.Option("--force", help="Overwrite output files.")] = False,
     controller: Annotated[str, typer.Option(
         "--controller", help="mcb (6.1), li-mpc (8.2 locked-inertia cQP-MPC), li-mpc-reduced "
-        "(8.2.2, later steps in P(A, b)) or lipm-mpc (8.1, LIPM MPC + momentum observer, legs "
-        "on position servos); docs/controllers.md.")] = "mcb",
+        "(8.2.2, later steps in P(A, b)), lipm-mpc (8.1, LIPM MPC + momentum observer, legs "
+        "on position servos) or mcb-pc (6.4, passivity control with energy tanks for moving "
+        "or compliant ground); docs/controllers.md.")] = "mcb",
+    ground: Annotated[list[str] | None, typer.Option(
+        "--ground", help="A platform under a contact: moving:CONTACT:AMPLITUDE:PERIOD[:CYCLES"
+        "[:START]] (position servo, [m], [s]; default 2 cycles from 0.5 s) or compliant:CONTACT:"
+        "STIFFNESS:DAMPING ([N/m], [N·s/m]); repeatable, added to the scene's ground:.")] = None,
+    pc_tanks: Annotated[str, typer.Option(
+        "--pc-tanks", metavar="TX,TY,TZ", help="mcb-pc: T_max [J] of the x, y, z group-motion "
+        "tanks, starting full (thesis 3,0.2,5; 0,0,0: no tanks, rule 6.91).")] = "3,0.2,5",
+    pc_margin: Annotated[str, typer.Option(
+        "--pc-margin", metavar="M|none", help="mcb-pc: keep the CoM set point M [m] inside the "
+        "support polygon (default 0.02); none: no protection (the thesis).")] = "0.02",
     com_step: Annotated[str | None, typer.Option(
         "--com-step", help="Step the CoM set point by DX,DY,DZ [m] at T [s] (the MPCs preview "
         "it), e.g. 0.05,0,0@1")] = None,
@@ -61,6 +72,7 @@ def validate(
     Exit status 3: the scene is valid but the robot cannot meet every contact with the CoM on
     target (the line says which contact is off by how much).
     """
+    from balance.control.mcb_pc_setup import PcSettings
     from balance.control.mpc_setup import ComStep
     from balance.sim.pushes import Push
     from balance.validate import ValidationSettings, validate_scene
@@ -69,6 +81,7 @@ def validate(
     from cli.json_output import emit_json
     from cli.output_files import check_output_path
     from scenes import load_scene_reference
+    from scenes.ground_block import parse_ground
 
     loaded = load_scene_reference(scene)
     for output, suffixes in ((plot, (".png", ".svg", ".pdf")), (video, (".mp4",))):
@@ -80,7 +93,9 @@ def validate(
                                   controller=controller,
                                   com_step=ComStep.parse(com_step) if com_step else None,
                                   state=state, alpha_imu=alpha_imu,
-                                  disturbance_bodies=tuple(disturbance or ()))
+                                  disturbance_bodies=tuple(disturbance or ()),
+                                  ground=tuple(parse_ground(g) for g in ground or ()),
+                                  pc=PcSettings.parse(pc_tanks, pc_margin))
     report = validate_scene(loaded, settings=settings)
     if plot is not None:
         from cli.figures.trajectory_plots import save_trajectory_plots
@@ -140,3 +155,10 @@ def _print_report(report) -> None:
                   f"p99 {m.controller_step_ms['p99']:.3f} ms (dynamics {b['dynamics']:.3f}, "
                   f"QP {b['qp']:.3f}, simulation {b['simulation']:.3f} ms)")
     console.print(f"  real-time factor: {m.real_time_factor:.2f}")
+    console.print(f"  joint energy int qdot^T tau dt: {report.energy['joint_energy']:.2f} J")
+    pc = report.energy.get("pc")
+    if pc is not None:
+        console.print("  mcb-pc tanks [J]: final " + _vec(pc["tank_levels_final"], 3) + " of "
+                      + _vec(pc["tank_capacity"], 3) + "; set point offset max "
+                      + _vec(pc["set_point_offset_max"], 3)
+                      + f" m; guard steps {pc['guard_steps']}")

@@ -1,4 +1,4 @@
-"""Time plots of a validation run: CoM, normal forces, CoPs, delta_c, storage (matplotlib, Agg).
+"""Time plots of a validation run: CoM, forces, CoPs, delta_c, storage, energy (matplotlib, Agg).
 
 No pyplot: a plain ``matplotlib.figure.Figure`` so nothing global changes. Times in [s], CoM in
 [m] (world frame), forces in [N] along each contact normal, CoPs in world x/y [m].
@@ -42,12 +42,13 @@ def trajectory_figure(trajectory: Trajectory, *, title: str = "",
 
     Rows: CoM and its target (dashed); normal forces (simulated solid, commanded dashed); CoPs
     x and y of the supports (simulated, while loaded); |delta_c| (6.10) force and torque; the
-    storage V (6.23) and the work the pushes and loads put in. Each axis is scaled to the
+    storage V (6.23) and the work the pushes and loads put in; the motors' energy
+    int qdot^T tau dt with MCB-PC's tank levels. Each axis is scaled to the
     values before `fall_time` [s] (the stance's scale), which a red line marks.
     """
     tr = trajectory
     end = _fall_index(tr, fall_time)
-    rows = 3 + (tr.delta_c is not None) + (tr.storage is not None)
+    rows = 3 + (tr.delta_c is not None) + (tr.storage is not None) + (tr.joint_power is not None)
     figure = Figure(figsize=(9, 2.7 * rows), constrained_layout=True)
     axes = figure.subplots(rows, 1, sharex=True)
     for k, axis_name in enumerate("xyz"):
@@ -89,6 +90,9 @@ def trajectory_figure(trajectory: Trajectory, *, title: str = "",
         axes[row].plot(tr.time, supplied, "--", label="work of pushes, loads and supports")
         axes[row].set_ylabel("storage [J]")
         _clip(axes[row], np.stack([tr.storage - tr.storage[0], supplied], axis=1), end)
+        row += 1
+    if tr.joint_power is not None:
+        _energy_row(axes[row], tr, end)
     axes[-1].set_xlabel("time [s]")
     for axis in axes:
         if fall_time is not None:
@@ -97,6 +101,19 @@ def trajectory_figure(trajectory: Trajectory, *, title: str = "",
     if title:
         figure.suptitle(title)
     return figure
+
+
+def _energy_row(axis, tr: Trajectory, end: int) -> None:
+    """E = int qdot^T tau dt (thesis 6.4.5) and MCB-PC's tank levels (dotted, same axis)."""
+    energy = tr.joint_energy()
+    axis.plot(tr.time, energy, label="E = int qdot^T tau dt")
+    shown = [energy[:, None]]
+    if tr.tank_levels is not None:
+        for k, name in enumerate("xyz"):
+            axis.plot(tr.time, tr.tank_levels[:, k], ":", label=f"tank {name}")
+        shown.append(tr.tank_levels)
+    axis.set_ylabel("energy [J]")
+    _clip(axis, np.concatenate(shown, axis=1), end)
 
 
 def save_trajectory_plots(trajectory: Trajectory, path: Path, *, title: str = "",

@@ -95,7 +95,7 @@ def test_schema_structure():
     objects = [schema, *schema["$defs"].values()]
     assert all(o.get("additionalProperties") is False for o in objects)
     assert set(schema["$defs"]) == {"ContactModel", "ExtentModel", "LoadModel", "PyramidModel",
-                                    "ControllerModel", "InteractionTaskModel"}
+                                    "ControllerModel", "InteractionTaskModel", "GroundModel"}
     contact = schema["$defs"]["ContactModel"]["properties"]
     assert contact["type"]["enum"] == ["rectangle", "point", "polygon"]
     assert "[N]" in contact["fmin"]["description"]
