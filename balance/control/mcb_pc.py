@@ -22,6 +22,7 @@ set point offset, injected power and guard action are in :attr:`McbPcController.
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -127,7 +128,11 @@ class McbPcController:
         return self.mcb.storage_terms()
 
     def step(self, qpos: npt.ArrayLike, qvel: npt.ArrayLike) -> McbStep:
-        """Move the set points by the last step's power split, then run the MCB's step."""
+        """Move the set points by the last step's power split, then run the MCB's step.
+
+        The returned step's ``time_dynamics`` and ``time_total`` include MCB-PC's own work.
+        """
+        start = time.perf_counter()
         dt = self.timestep
         if self._split is not None:
             tank = self.tanks.step(self._split.mean_twist[:3], self._split.resultant[:3],
@@ -145,7 +150,9 @@ class McbPcController:
             self._record(tank.levels, velocity, tank.injected, self._split.p_gm, clipped=clipped)
         else:
             self._record(self.tanks.levels.copy(), np.zeros(3), np.zeros(3), 0.0, clipped=False)
+        before = time.perf_counter() - start
         out = self.mcb.step(qpos, qvel)
+        after = time.perf_counter()
         kin, n_sup = self.mcb.kinematics, len(self.mcb.supports)
         twists = kin.frame_jacobians[:n_sup] @ self.mcb.robot.v
         self._split = power_split(out.wrenches[:n_sup], twists, kin.adjoint()[:6 * n_sup],
@@ -156,6 +163,9 @@ class McbPcController:
             if margin <= 0.0 and self.edge_time is None:
                 self.edge_time = self._steps * dt
         self._steps += 1
+        extra = before + time.perf_counter() - after
+        out.time_dynamics += extra
+        out.time_total += extra
         return out
 
     def _record(self, levels, velocity, injected, p_gm, *, clipped: bool) -> None:

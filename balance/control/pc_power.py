@@ -94,10 +94,12 @@ def power_split(support_wrenches: npt.ArrayLike, support_twists: npt.ArrayLike,
     f_sup = np.asarray(support_wrenches, dtype=float).reshape(-1)
     v_sup = np.asarray(support_twists, dtype=float).reshape(-1)
     ad = np.asarray(adjoint_sup, dtype=float)
-    mean_map = weighted_mean_twist_map(ad, q_sup)
+    weighted = ad.T / np.asarray(q_sup, dtype=float)  # Ad^T Q^-1 (6, 6 psi)
+    normal = weighted @ ad  # symmetric: (Ad^Q+)^T F_res = weighted^T normal^-1 F_res
     resultant = ad.T @ f_sup
-    internal = f_sup - mean_map.T @ resultant
-    mean_twist = mean_map @ v_sup
+    mean_twist, resultant_part = np.linalg.solve(normal, np.stack([weighted @ v_sup, resultant],
+                                                                  axis=1)).T
+    internal = f_sup - weighted.T @ resultant_part
     p_gm = -float(mean_twist @ resultant)
     p_gravity = -float(mean_twist @ np.asarray(gravity_wrench, dtype=float))
     return PowerSplit(resultant=resultant, internal=internal, mean_twist=mean_twist,
