@@ -1,4 +1,4 @@
-"""The scene's ``ground:`` list and validate's ``--ground``: parsing, round trip, one-line errors."""
+"""The scene's ``ground:`` list and validate's ``--ground``: parsing, round trip, errors."""
 
 from __future__ import annotations
 
