@@ -20,7 +20,7 @@ from balance.control.polygon_guard import PolygonGuard
 from balance.control.scene_inputs import support_weights
 from balance.sim.trajectory import Trajectory
 from feasibility.exceptions import InvalidInputError
-from feasibility.stance.stance import Stance
+from feasibility.stance.stance import ExternalLoad, Stance
 from feasibility.support_polygon import compute_support_polygon
 from scenes.ground_block import SceneGround, ground_problems
 from scenes.scene import Scene
@@ -92,13 +92,15 @@ def mcb_pc(mcb: McbController, contacts: Sequence, scene: Scene, gains: McbGains
 
     `validation` is the :class:`~balance.validate.ValidationSettings` (its ``pc`` and
     ``timestep``); Q_sup is the scene's (:func:`support_weights`). The static support polygon is
-    that of the contacts with the robot's weight (no loads).
+    that of the contacts with the robot's weight and the scene's loads at their points.
     """
     if validation.controller != "mcb-pc":
         return mcb
     settings: PcSettings = validation.pc
     support = support_weights(scene, gains)
-    stance = Stance(list(contacts), mass=mcb.robot.mass, gravity=(0.0, 0.0, -gravity))
+    loads = [ExternalLoad(load.name, load.point, load.wrench) for load in scene.loads]
+    stance = Stance(list(contacts), mass=mcb.robot.mass, gravity=(0.0, 0.0, -gravity),
+                    loads=loads)
     polygon = compute_support_polygon(stance)
     vertices = polygon.vertices if polygon.bounded and len(polygon.vertices) >= 3 else None
     guard = (None if settings.polygon_margin is None or vertices is None

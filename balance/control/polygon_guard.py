@@ -6,9 +6,11 @@ drive the CoM out of static balance, and the thesis adds no protection. Ours: th
 velocity's horizontal component is cut so that the set point stays inside the static support
 polygon shrunk by `margin` (every half-plane n_j . p <= h_j - margin):
 
-* at a half-plane it would cross, the outward normal component n_j . v is removed (the set
-  point slides along the edge);
-* if it would still move out across one (a corner), the horizontal velocity is zero.
+* toward each edge the outward speed n_j . v is at most the set point's distance to the shrunk
+  edge over a time constant (0.3 s): it slows down and stops at the edge, so that the CoM
+  following it arrives without momentum (a hard stop at the edge let the CoM overshoot it and
+  the G1 fell: tests/balance/test_mcb_pc_guard.py); along the edge it slides freely;
+* where the cuts of two edges do not suffice (a corner), the horizontal velocity is zero.
 
 The vertical component is never cut. A cut DoF's injected power is then not passivated: the
 guard trades passivity for balance and reports every step it acted (``clipped``).
@@ -29,9 +31,12 @@ class PolygonGuard:
         vertices: the static support polygon's vertices (k, 2) [m], world x-y, counter-clockwise
             (:class:`~feasibility.support_polygon.SupportPolygon`'s order), k >= 3.
         margin: [m] >= 0, how far inside the edges the set point stays.
+        time_constant: [s] > 0 of the approach to an edge (the set point's outward speed is at
+            most its distance to the shrunk edge over this).
     """
 
-    def __init__(self, vertices: npt.ArrayLike, margin: float) -> None:
+    def __init__(self, vertices: npt.ArrayLike, margin: float, time_constant: float = 0.3
+                 ) -> None:
         v = np.asarray(vertices, dtype=float).reshape(-1, 2)
         if v.shape[0] < 3:
             raise ValueError("the support polygon needs at least 3 vertices")
@@ -45,6 +50,9 @@ class PolygonGuard:
         self.normals = np.stack([edges[:, 1], -edges[:, 0]], axis=1) / lengths[:, None]
         self.offsets = np.einsum("ij,ij->i", self.normals, v) - margin
         self.margin = float(margin)
+        if not time_constant > 0.0:
+            raise ValueError(f"time_constant must be > 0 s, got {time_constant}")
+        self.time_constant = float(time_constant)
 
     def distance(self, point: npt.ArrayLike) -> float:
         """Return min_j (h_j - margin - n_j . p) [m]: > 0 inside the shrunk polygon."""
@@ -53,23 +61,30 @@ class PolygonGuard:
 
     def cut(self, position: npt.ArrayLike, velocity: npt.ArrayLike, dt: float
             ) -> tuple[np.ndarray, bool]:
-        """Return (velocity (3,), clipped) so that position + velocity dt stays inside.
+        """Return (velocity (3,), clipped): the set point slows down toward the shrunk edges.
+
+        Toward each half-plane the outward speed n_j . v is limited to s_j / `time_constant`
+        (s_j = h_j - margin - n_j . p, the slack; 0 outside), so that the set point approaches
+        an edge exponentially and stops at it (a CoM tracking it arrives with no momentum);
+        where two limits bind together (a corner) and the velocity still leaves, the horizontal
+        velocity is zero. The vertical component is never cut.
 
         Args:
             position: the CoM set point (3,) [m], world frame.
             velocity: its proposed velocity (3,) [m/s].
-            dt: the step [s].
+            dt: the step [s] (the limit is at least the slack / dt stop).
         """
         v = np.array(velocity, dtype=float)
         p = np.asarray(position, dtype=float)[:2]
+        slack = np.maximum(self.offsets - self.normals @ p, 0.0)
+        allowed = slack / max(self.time_constant, dt)
         clipped = False
-        for j in np.flatnonzero(self.normals @ (p + v[:2] * dt) > self.offsets):
-            outward = float(self.normals[j] @ v[:2])
-            if outward > 0.0:
-                v[:2] -= outward * self.normals[j]
+        for j in np.flatnonzero(self.normals @ v[:2] > allowed):
+            excess = float(self.normals[j] @ v[:2]) - allowed[j]
+            if excess > 0.0:  # an earlier cut may have fixed this row already
+                v[:2] -= excess * self.normals[j]
                 clipped = True
-        crossing = self.normals @ (p + v[:2] * dt) > self.offsets
-        if np.any(self.normals[crossing] @ v[:2] > 0.0):  # a corner: still moving out
+        if np.any(self.normals @ v[:2] > allowed + 1e-12):  # a corner: still moving out
             v[:2] = 0.0
             clipped = True
         return v, clipped

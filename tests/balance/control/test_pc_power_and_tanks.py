@@ -128,16 +128,26 @@ def test_zero_capacity_is_the_rule_without_tanks():
         assert np.all(step.levels == 0.0)
 
 
-def test_polygon_guard_slides_along_edges_and_stops_at_corners():
+def test_polygon_guard_slows_down_to_the_shrunk_edges():
+    """Square +-0.1 m, margin 0.02 m, time constant 0.3 s: the outward speed toward each edge is
+    at most the slack to x, y = +-0.08 over 0.3 s; at a corner the horizontal velocity stops;
+    the vertical is never cut; driven at 1 m/s the set point creeps up to the edge, not past."""
     guard = PolygonGuard([[-0.1, -0.1], [0.1, -0.1], [0.1, 0.1], [-0.1, 0.1]], margin=0.02)
     assert guard.distance([0.0, 0.0]) == pytest.approx(0.08)
     velocity, clipped = guard.cut([0.0795, 0.0, 0.9], [1.0, 0.5, -0.3], 1e-3)
-    np.testing.assert_allclose(velocity, [0.0, 0.5, -0.3])  # the x part would cross 0.08
+    np.testing.assert_allclose(velocity, [0.0005 / 0.3, 0.08 / 0.3, -0.3])
     assert clipped
-    velocity, clipped = guard.cut([0.0, 0.0, 0.9], [1.0, 0.5, -0.3], 1e-3)
-    np.testing.assert_allclose(velocity, [1.0, 0.5, -0.3])
+    velocity, clipped = guard.cut([0.0, 0.0, 0.9], [0.1, 0.05, -0.3], 1e-3)
+    np.testing.assert_allclose(velocity, [0.1, 0.05, -0.3])
     assert not clipped
-    velocity, _ = guard.cut([0.0795, 0.0795, 0.9], [1.0, 1.0, 0.2], 1e-3)
-    np.testing.assert_allclose(velocity, [0.0, 0.0, 0.2])  # the corner: horizontal stop
-    velocity, _ = guard.cut([0.09, 0.0, 0.9], [-1.0, 0.0, 0.0], 1e-3)
-    np.testing.assert_allclose(velocity, [-1.0, 0.0, 0.0])  # outside, moving in: allowed
+    velocity, _ = guard.cut([0.08, 0.0, 0.9], [1.0, 0.05, 0.0], 1e-3)
+    np.testing.assert_allclose(velocity, [0.0, 0.05, 0.0], atol=1e-15)  # slides along
+    velocity, _ = guard.cut([0.08, 0.08, 0.9], [1.0, 1.0, 0.2], 1e-3)
+    np.testing.assert_allclose(velocity, [0.0, 0.0, 0.2], atol=1e-15)  # the corner
+    position = np.zeros(3)
+    for _ in range(2000):
+        velocity, _ = guard.cut(position, [1.0, 0.0, 0.0], 1e-3)
+        position = position + velocity * 1e-3
+        assert position[0] <= 0.08
+    # the discrete exponential approach: slack_{n+1} = slack_n (1 - dt / tau)
+    assert position[0] == pytest.approx(0.08 * (1 - (1 - 1e-3 / 0.3) ** 2000), rel=1e-9)
