@@ -20,19 +20,11 @@ import pytest
 
 from balance.control.mcb_pc_setup import PcSettings
 from balance.validate import ValidationSettings, validate_scene
+from scenes.g1_samples import flat_feet_scene
 from scenes.load import scene_from_text
+from scenes.save import scene_to_yaml
 
-SCENE = """name: g1-pushed-sideways-on-a-platform
-robot: g1
-com: [0.02, 0.0, 0.66]
-contacts:
-  - {name: left_foot, link: left_foot, type: rectangle, position: [0.0, 0.1, 0.0],
-     extent: {x: [-0.05, 0.12], y: [-0.025, 0.025]}, friction: 0.7,
-     pyramid: {kind: inner, edges: 4}}
-  - {name: right_foot, link: right_foot, type: rectangle, position: [0.0, -0.1, 0.0],
-     extent: {x: [-0.05, 0.12], y: [-0.025, 0.025]}, friction: 0.7,
-     pyramid: {kind: inner, edges: 4}}
-loads:
+SCENE = scene_to_yaml(flat_feet_scene(0.02)) + """loads:
   - {name: push, point: [0.0, 0.0, 0.75], link: pelvis, wrench: [0.0, 20.0, 0.0, 0.0, 0.0, 0.0]}
 controller:
   q_sup: [0.001, 0.001, 0.001, 0.1, 0.1, 0.1]

@@ -9,18 +9,10 @@ import numpy as np
 from typer.testing import CliRunner
 
 from cli.main import app
+from scenes.g1_samples import flat_feet_scene
+from scenes.save import scene_to_yaml
 
-SCENE = """name: one-foot-platform
-robot: g1
-com: [0.02, 0.0, 0.66]
-contacts:
-  - {name: left_foot, link: left_foot, type: rectangle, position: [0.0, 0.1, 0.0],
-     extent: {x: [-0.05, 0.12], y: [-0.025, 0.025]}, friction: 0.7,
-     pyramid: {kind: inner, edges: 4}}
-  - {name: right_foot, link: right_foot, type: rectangle, position: [0.0, -0.1, 0.0],
-     extent: {x: [-0.05, 0.12], y: [-0.025, 0.025]}, friction: 0.7,
-     pyramid: {kind: inner, edges: 4}}
-ground:
+SCENE = scene_to_yaml(flat_feet_scene(0.02)) + """ground:
   - {contact: left_foot, kind: moving, amplitude: 0.02, period: 0.4, cycles: 1, start: 0.0}
 """
 
