@@ -68,7 +68,8 @@ class ValidationPanel:
             self.controller = gui.add_dropdown(
                 "Controller", CONTROLLERS, initial_value=CONTROLLERS[0],
                 hint="Balancing controller of the validation: mcb (thesis 6.1), li-mpc (8.2), "
-                     "li-mpc-reduced (8.2 with P(A, b) after the first step), lipm-mpc (8.1); "
+                     "li-mpc-reduced (8.2 with P(A, b) after the first step), lipm-mpc (8.1), "
+                     "mcb-pc (6.4, for the scene's moving or compliant ground:); "
                      "docs/controllers.md says when to pick which")
             self.validate = gui.add_button("Validate",
                                            hint="Simulate the scene in MuJoCo with the "
