@@ -92,21 +92,27 @@ class GroupMotionTanks:
              offset: npt.ArrayLike, dt: float) -> TankStep:
         """Advance the tanks by `dt` [s] and return the set point velocity of this step.
 
-        Args: as :func:`group_motion_rule`; `dt` the control period [s].
+        Args: as :func:`group_motion_rule`; `dt` the control period [s]. (Three DoFs in Python
+        floats: at 1 kHz numpy's per-call overhead would dominate.)
         """
-        v = np.asarray(mean_velocity, dtype=float)[:3]
-        force = np.asarray(resultant_force, dtype=float)[:3]
-        d = np.asarray(offset, dtype=float)[:3]
-        injected = -v * force
-        empty = self.levels <= 0.0
-        velocity = np.where(empty, group_motion_rule(v, force, d), 0.0)
-        # a return move stops at the initial set point (d_k = 0), not beyond
-        returning = empty & (injected <= 0.0) & (velocity != 0.0)
-        limit = np.abs(d) / dt
-        velocity = np.where(returning, np.clip(velocity, -limit, limit), velocity)
-        moving = velocity != 0.0
-        # still DoFs integrate beta^act = -p_k; moving ones have beta^act + beta^drain = 0
-        filling = np.where(moving, 0.0, -injected * dt)
-        self.levels = np.clip(self.levels + filling, 0.0, self.capacity)
-        return TankStep(velocity=velocity, levels=self.levels.copy(), injected=injected,
-                        moving=moving)
+        v = np.asarray(mean_velocity, dtype=float)[:3].tolist()
+        force = np.asarray(resultant_force, dtype=float)[:3].tolist()
+        d = np.asarray(offset, dtype=float)[:3].tolist()
+        levels = self.levels.tolist()
+        capacity = self.capacity.tolist()
+        velocity, injected, moving = [0.0] * 3, [0.0] * 3, [False] * 3
+        for k in range(3):
+            p = -v[k] * force[k]
+            injected[k] = p
+            if levels[k] <= 0.0:
+                if p > 0.0:  # drain: follow the floor, the injection cancelled
+                    velocity[k] = v[k]
+                elif d[k] * v[k] < 0.0:  # return, stopping at d_k = 0
+                    limit = abs(d[k]) / dt
+                    velocity[k] = min(max(v[k], -limit), limit)
+            moving[k] = velocity[k] != 0.0
+            if not moving[k]:  # still: beta^act = -p_k fills or empties the tank
+                levels[k] = min(max(levels[k] - p * dt, 0.0), capacity[k])
+        self.levels = np.array(levels)
+        return TankStep(velocity=np.array(velocity), levels=np.array(levels),
+                        injected=np.array(injected), moving=np.array(moving))

@@ -53,6 +53,8 @@ class PolygonGuard:
         if not time_constant > 0.0:
             raise ValueError(f"time_constant must be > 0 s, got {time_constant}")
         self.time_constant = float(time_constant)
+        self._rows = [(float(n[0]), float(n[1]), float(h))
+                      for n, h in zip(self.normals, self.offsets, strict=True)]
 
     def distance(self, point: npt.ArrayLike) -> float:
         """Return min_j (h_j - margin - n_j . p) [m]: > 0 inside the shrunk polygon."""
@@ -75,16 +77,20 @@ class PolygonGuard:
             dt: the step [s] (the limit is at least the slack / dt stop).
         """
         v = np.array(velocity, dtype=float)
-        p = np.asarray(position, dtype=float)[:2]
-        slack = np.maximum(self.offsets - self.normals @ p, 0.0)
-        allowed = slack / max(self.time_constant, dt)
+        px, py = np.asarray(position, dtype=float)[:2].tolist()
+        vx, vy = v[:2].tolist()
+        tau = max(self.time_constant, dt)
+        rows = self._rows
+        allowed = [max(h - nx * px - ny * py, 0.0) / tau for nx, ny, h in rows]
         clipped = False
-        for j in np.flatnonzero(self.normals @ v[:2] > allowed):
-            excess = float(self.normals[j] @ v[:2]) - allowed[j]
-            if excess > 0.0:  # an earlier cut may have fixed this row already
-                v[:2] -= excess * self.normals[j]
+        for (nx, ny, _), limit in zip(rows, allowed, strict=True):
+            excess = nx * vx + ny * vy - limit
+            if excess > 0.0:
+                vx, vy = vx - excess * nx, vy - excess * ny
                 clipped = True
-        if np.any(self.normals @ v[:2] > allowed + 1e-12):  # a corner: still moving out
-            v[:2] = 0.0
+        if any(nx * vx + ny * vy > limit + 1e-12
+               for (nx, ny, _), limit in zip(rows, allowed, strict=True)):
+            vx = vy = 0.0  # a corner: still moving out
             clipped = True
+        v[0], v[1] = vx, vy
         return v, clipped
