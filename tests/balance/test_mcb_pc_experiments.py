@@ -9,12 +9,13 @@ The G1 (33.3 kg) stands on both feet 0.2 m apart, the left foot on a platform:
 * E-PC3 (V4): the same with the thesis's energy tanks T_max = (3, 0.2, 5) J.
 
 Measured (validate_scene, 1 kHz): E-PC1 MCB-PC's set point goes down 2.00 cm = A/2 and back
-to 0.0 at the second top; E = -6.6 J (m g A / 2 = 6.5 J: the robot rides the floor down and the
-motors absorb its potential energy), MCB's E +0.1 J over its second cycle (it makes up for the
-joints' friction; the thesis's +11.4 J came from a human-flipped board) and -0.2 J overall (its
-CoM sags 2 mm on the first cycle). E-PC2: MCB's oscillation grows (E +57 J by 2 s) and it falls
-at 2.3 s, as the thesis's grew to 2.6 cm / 10 deg before it was stopped; MCB-PC's CoM x
-oscillation decays and E stays within 0.2 J of zero.
+to 0.0 at the second top; E = -6.5 J (m g A / 2 = 6.5 J: the robot rides the floor down and the
+motors absorb its potential energy), MCB's E +0.10 J over its second cycle (it makes up for the
+joints' friction; the thesis's +11.4 J came from a human-flipped board) and -0.14 J overall (its
+CoM sags 2 mm on the first cycle). E-PC2: MCB's oscillation grows (E +57 J by 2 s, a foot
+topples at 1.0 s), as the thesis's grew to 2.6 cm / 10 deg before it was stopped; MCB-PC's CoM x
+oscillation decays (peaks 8.8, 2.9, 1.4, 1.4 mm) and |E| stays below 0.6 J. E-PC3: the x and y
+tanks empty at 0.64 and 0.68 s, z never; then MCB-PC holds the robot.
 """
 
 from __future__ import annotations
