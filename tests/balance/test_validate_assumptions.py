@@ -80,11 +80,11 @@ def test_a_toppling_robot_fell_and_did_not_slip() -> None:
 
 def test_plot_of_a_failed_run_is_readable(leaning) -> None:
     """The plot's force axis is scaled to the stance (below 3 m g, not the post-fall spikes),
-    the fall is marked on every axis, and the commanded lines are in the legends; delta_c and
-    the storage have rows."""
+    the fall is marked on every axis, and the commanded lines are in the legends; delta_c, the
+    storage and the motors' energy have rows."""
     figure = trajectory_figure(leaning.trajectory, fall_time=leaning.metrics.fall_time)
     axes = figure.axes
-    assert len(axes) == 5
+    assert len(axes) == 6 and axes[5].get_ylabel() == "energy [J]"
     assert axes[1].get_ylim()[1] < 3 * G1_WEIGHT
     for axis in axes:
         assert "fall" in [t.get_text() for t in axis.get_legend().get_texts()]
