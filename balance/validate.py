@@ -306,7 +306,7 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         raise InvalidInputError(f"soft contacts {sorted(unknown)} are not contacts of the scene")
     world = build_world(scene, profile, posture.qpos, frame_of=frame_of, soft=soft,
                         timestep=settings.timestep, mass_scale=mass_scale,
-                        ground=scene_ground(scene, settings.ground, settings.controller))
+                        ground=scene_ground(scene, settings))
     loads = place_loads(scene.loads, profile, world.model, world.data,
                         frame_origin=robot.frame_position, scale=load_scale,
                         root_body=profile.base_body, file=scene.file)

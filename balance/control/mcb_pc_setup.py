@@ -68,19 +68,23 @@ class PcSettings:
                                     f"{self.polygon_margin}")
 
 
-def scene_ground(scene: Scene, extra: GroundList, controller: str) -> GroundList:
-    """Return the scene's ``ground:`` plus `extra` (``--ground``), checked.
+def scene_ground(scene: Scene, validation) -> GroundList:
+    """Return the scene's ``ground:`` plus ``--ground`` (`validation`'s ``ground``), checked.
 
     Raises:
-        InvalidInputError: a contact not in the scene or named twice, or a position-servo
-            robot (lipm-mpc builds its own world).
+        InvalidInputError: a contact not in the scene or named twice, a position-servo robot
+            (lipm-mpc builds its own world), or the estimated base state (it takes every
+            support as fixed, thesis 5.2).
     """
-    entries = (*scene.ground, *extra)
+    entries = (*scene.ground, *validation.ground)
     for path, problem in ground_problems(entries, {c.name for c in scene.contacts}):
         raise InvalidInputError(f"--ground: {problem} (scene {scene.file}, {path})")
-    if entries and controller == "lipm-mpc":
+    if entries and validation.controller == "lipm-mpc":
         raise InvalidInputError("moving or compliant ground needs a torque-controlled robot: "
                                 "not --controller lipm-mpc")
+    if entries and validation.state == "estimated":
+        raise InvalidInputError("--state estimated takes every support as fixed (thesis 5.2): "
+                                "not with moving or compliant ground (use --state true)")
     return entries
 
 
@@ -88,14 +92,19 @@ def mcb_pc(mcb: McbController, contacts: Sequence, scene: Scene, gains: McbGains
            gravity: float, validation, notes: list[str]) -> McbController | McbPcController:
     """Return MCB-PC around `mcb` for ``--controller mcb-pc``, else `mcb` itself.
 
-    The polygon comes from `contacts` (the controller's, clipped).
-
     `validation` is the :class:`~balance.validate.ValidationSettings` (its ``pc`` and
     ``timestep``); Q_sup is the scene's (:func:`support_weights`). The static support polygon is
-    that of the contacts with the robot's weight and the scene's loads at their points.
+    that of `contacts` (the controller's, clipped) with the robot's weight and the scene's loads
+    at their points.
+
+    Raises:
+        InvalidInputError: with ``--com-step`` (MCB-PC moves its own set points).
     """
     if validation.controller != "mcb-pc":
         return mcb
+    if validation.com_step is not None:
+        raise InvalidInputError("--com-step does not apply to mcb-pc: its set points move with "
+                                "the supports (thesis 6.4)")
     settings: PcSettings = validation.pc
     support = support_weights(scene, gains)
     loads = [ExternalLoad(load.name, load.point, load.wrench) for load in scene.loads]

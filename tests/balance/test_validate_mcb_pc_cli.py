@@ -41,7 +41,9 @@ def test_bad_ground_and_pc_options_exit_2_with_one_line():
     runner = CliRunner()
     for args in (["--ground", "moving:left_hand:0.02:1"], ["--ground", "compliant:left_foot:1"],
                  ["--pc-tanks", "1,2"], ["--pc-margin", "wide"], ["--pc-tanks", "1,-2,3"],
-                 ["--ground", "moving:left_foot:0.02:1", "--controller", "lipm-mpc"]):
+                 ["--ground", "moving:left_foot:0.02:1", "--controller", "lipm-mpc"],
+                 ["--ground", "moving:left_foot:0.02:1", "--state", "estimated"],
+                 ["--com-step", "0.02,0,0@0.05"]):
         result = runner.invoke(app, ["validate", "flat_double_support", "--duration", "0.1",
                                      "--controller", "mcb-pc", *args])
         assert result.exit_code == 2, (args, result.output)
