@@ -222,6 +222,7 @@ class ValidationReport:
             the supports unseen by the controller (7.32); bodies with none are left out.
         base_orientation_error_max: with an estimated base state, the largest angle [rad]
             between the estimated and the true base orientation; None otherwise.
+        energy: ``joint_energy`` and MCB-PC's ``pc`` (:func:`pc_report`), merged into to_dict.
     """
 
     scene: str
