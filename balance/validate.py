@@ -39,6 +39,7 @@ from balance.control.mcb_controller import (
     McbOptions,
     SupportTask,
 )
+from balance.control.mcb_pc_setup import GroundList, PcSettings, mcb_pc, pc_report, scene_ground
 from balance.control.mpc_setup import ComStep, locked_inertia_controller
 from balance.control.scene_inputs import block_interactions, support_default, support_weights
 from balance.controller_names import CONTROLLERS
@@ -133,6 +134,7 @@ class ValidationSettings:
         disturbance_bodies: the robot bodies whose blind force directions (7.32) are reported
             (default: every body in contact with nothing).
         hierarchy: with hmcb (7.2), a Table 7.2 preset (default: the scene's levels, confined).
+        ground: platforms added to the scene's ``ground:`` (``--ground``); pc: MCB-PC's options.
     """
 
     duration: float = 5.0
@@ -157,6 +159,8 @@ class ValidationSettings:
     com_step: ComStep | None = None
     disturbance_bodies: tuple[str, ...] = ()
     hierarchy: str | None = None
+    ground: GroundList = ()
+    pc: PcSettings = PcSettings()
 
     def __post_init__(self) -> None:
         if self.controller not in CONTROLLERS:
@@ -225,6 +229,7 @@ class ValidationReport:
         base_orientation_error_max: with an estimated base state, the largest angle [rad]
             between the estimated and the true base orientation; None otherwise.
         task_residuals: hmcb's per-task residuals delta_k over the run (hmcb_setup); else None.
+        energy: ``joint_energy`` and MCB-PC's ``pc`` (:func:`pc_report`), merged into to_dict.
     """
 
     scene: str
@@ -243,6 +248,7 @@ class ValidationReport:
     blind_directions: tuple[BlindDirections, ...] = field(default=(), compare=False)
     base_orientation_error_max: float | None = None
     task_residuals: Mapping[str, Mapping[str, object]] | None = None
+    energy: Mapping[str, object] = field(default_factory=dict, compare=False)
 
     @property
     def passed(self) -> bool:
@@ -271,6 +277,7 @@ class ValidationReport:
             "blind_directions": [b.to_dict() for b in self.blind_directions],
             "base_orientation_error_max": self.base_orientation_error_max,
             "task_residuals": None if self.task_residuals is None else dict(self.task_residuals),
+            **self.energy,
         }
 
 
@@ -309,7 +316,8 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     if unknown:
         raise InvalidInputError(f"soft contacts {sorted(unknown)} are not contacts of the scene")
     world = build_world(scene, profile, posture.qpos, frame_of=frame_of, soft=soft,
-                        timestep=settings.timestep, mass_scale=mass_scale)
+                        timestep=settings.timestep, mass_scale=mass_scale,
+                        ground=scene_ground(scene, settings))
     loads = place_loads(scene.loads, profile, world.model, world.data,
                         frame_origin=robot.frame_position, scale=load_scale,
                         root_body=profile.base_body, file=scene.file)
@@ -348,6 +356,7 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     controller = hmcb_for_validation(controller, scene, settings, frame_of, gravity, notes)
     controller = act_for_validation(settings.controller, controller, effective, scene, notes,
                                     gravity=gravity, timestep=settings.timestep)
+    controller = mcb_pc(controller, effective, scene, gains, gravity, settings, notes)
     if settings.controller == "lipm-mpc":
         notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos")
     prepared = PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
@@ -481,6 +490,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     weight = prepared.robot.mass * float(np.linalg.norm(scene.gravity))
     sacrificed = _assumption_notes(metrics, weight, settings, notes)
     outcome = _outcome(metrics, settings, notes)
+    energy, trajectory = pc_report(prepared.controller, trajectory, notes)
     fmin = {c.name: c.fmin for c in scene.contacts}
     return ValidationReport(scene=scene.name, robot=prepared.profile.name, outcome=outcome,
                             metrics=metrics, fmin=fmin,
@@ -493,7 +503,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                             base_orientation_error_max=None if estimator is None
                             else estimator.orientation_error_max,
                             task_residuals=hmcb_residuals(prepared, trajectory, settings, weight,
-                                                          metrics.fall_time))
+                                                          metrics.fall_time), energy=energy)
 
 
 def _step_schedule(step: ComStep, controller: McbController,

@@ -27,7 +27,8 @@ __all__ = ["CONTROLLER_KINDS", "HMCB_TASKS", "ContactSwitchModel", "ControllerMo
            "controller_data", "controller_from_model", "controller_problems", "levels_problems"]
 
 #: the controllers a scene may name (balance.controller_names.CONTROLLERS)
-CONTROLLER_KINDS = ("mcb", "mcb+", "mcb-act", "hmcb", "li-mpc", "li-mpc-reduced", "lipm-mpc")
+CONTROLLER_KINDS = ("mcb", "mcb+", "mcb-pc", "mcb-act", "hmcb", "li-mpc", "li-mpc-reduced",
+                    "lipm-mpc")
 #: the HMCB tasks of thesis Table 7.3
 HMCB_TASKS = ("support", "com", "interaction", "posture")
 
@@ -67,7 +68,7 @@ class ContactSwitchModel(_Model):
 class ControllerModel(_Model):
     """The ``controller:`` block (every key optional; the robot profile gives the rest)."""
 
-    kind: Literal["mcb", "mcb+", "mcb-act", "hmcb", "li-mpc", "li-mpc-reduced",
+    kind: Literal["mcb", "mcb+", "mcb-pc", "mcb-act", "hmcb", "li-mpc", "li-mpc-reduced",
                   "lipm-mpc"] | None = Field(
         default=None, description="The controller `validate` runs when --controller is not "
         "given (default mcb).")

@@ -71,6 +71,7 @@ class ValidationPanel:
                      "li-mpc-reduced (8.2 with P(A, b) after the first step), lipm-mpc (8.1), "
                      "mcb+ (6.3, tracking feedforward); "
                      "mcb-act (6.5, the CoM driven by V_P over P(A, b)); "
+                     "mcb-pc (6.4, for the scene's moving or compliant ground:); "
                      "docs/controllers.md says when to pick which")
             self.validate = gui.add_button("Validate",
                                            hint="Simulate the scene in MuJoCo with the "
