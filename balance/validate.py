@@ -22,10 +22,8 @@ Decisions (recorded in the report's ``notes``):
 from __future__ import annotations
 
 import dataclasses
-import enum
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
-from typing import Literal
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -39,15 +37,10 @@ from balance.control.mcb_controller import (
     McbOptions,
     SupportTask,
 )
-from balance.control.mcb_pc_setup import GroundList, PcSettings, mcb_pc, pc_report, scene_ground
+from balance.control.mcb_pc_setup import mcb_pc, pc_report, scene_ground
 from balance.control.mpc_setup import ComStep, locked_inertia_controller
 from balance.control.scene_inputs import block_interactions, support_default, support_weights
-from balance.controller_names import CONTROLLERS
 from balance.dynamics.robot_model import RobotModel
-from balance.dynamics.support_rank import (
-    BlindDirections,
-    SupportRank,
-)
 from balance.posture.scene_posture import solve_scene_posture
 from balance.robots import resolve_profile
 from balance.robots.profile import RobotProfile
@@ -59,126 +52,19 @@ from balance.robots.soles import (
     sole_frame,
 )
 from balance.scene_mass import mass_scales, optimal_com_target, standing_com
-from balance.sim.base_estimation import ImuModel, table_5_1_estimator
+from balance.sim.base_estimation import table_5_1_estimator
 from balance.sim.harness import run
 from balance.sim.metrics import RunMetrics, compute_metrics
-from balance.sim.pushes import Push
 from balance.sim.scene_loads import AppliedLoad, load_frame_targets, place_loads
-from balance.sim.trajectory import Trajectory
-from balance.sim.world_builder import SoftGround, World, build_world
+from balance.sim.world_builder import World, build_world
 from balance.stance_analysis import stance_analysis
+from balance.validation_report import ValidationReport
+from balance.validation_settings import Outcome, ValidationSettings
 from feasibility.exceptions import InvalidInputError
 from scenes.scene import Scene
 
 __all__ = ["Outcome", "PreparedRun", "ValidationReport", "ValidationSettings",
            "clip_to_robot_sole", "prepare_validation", "robot_scene", "validate_scene"]
-
-MAX_DURATION = 3600.0
-"""Longest validation [s] of simulated time (an hour; the default is 5 s)."""
-
-
-class Outcome(enum.Enum):
-    """How a validation run ended (an enum with a message table, like the feasibility verdict)."""
-
-    PASSED = "passed"
-    FELL = "fell"
-    SLIPPED = "slipped"
-    QP_INFEASIBLE = "qp_infeasible"
-
-    @property
-    def message(self) -> str:
-        """One-line human explanation of the outcome."""
-        return _OUTCOME_MESSAGES[self]
-
-
-_OUTCOME_MESSAGES = {
-    Outcome.PASSED: "passed: the robot held the stance, no contact slipped",
-    Outcome.FELL: "fell: the CoM left its set point (or did not return to it)",
-    Outcome.SLIPPED: "slipped: a support moved more than the slip tolerance",
-    Outcome.QP_INFEASIBLE: "qp infeasible: the controller found no admissible contact wrenches",
-}
-
-
-@dataclass(frozen=True, kw_only=True)
-class ValidationSettings:
-    """Options of :func:`validate_scene`.
-
-    Attributes:
-        duration: simulated time [s].
-        pushes: pushes to apply.
-        robot: robot name overriding the scene's.
-        gains: MCB gains (default: the robot profile's).
-        com_target: CoM set point [m], world frame (default: the scene's / the robust point).
-        soft_contacts: names of contacts whose surface is soft (``soft_ground``).
-        soft_ground: the soft contact parameters.
-        settle: time [s] excluded from the slip/force/CoM-max metrics.
-        slip_tolerance: max support displacement [m] to pass.
-        com_tolerance: max final CoM error [m] to pass.
-        fall_distance: CoM error [m] that counts as a fall.
-        timestep: simulator and control period [s] (1 kHz).
-        schedule: schedule(t, controller) before each step (moving set points).
-        sole_margin: the controller's rectangle contacts are shrunk by this [m] on each side
-            (CoP kept off the sole's edge; see the module docstring).
-        delta_c_limit: the balancing task counts as sacrificed (Assumption 6.1 violated) when
-            |delta_c| (6.10) exceeds this fraction of the weight m|g| [N] in force, or of
-            m|g| x 0.1 m [N·m] in torque, at any step after settling and before a fall.
-        state: the base state the controller reads: "true" (the simulator's) or "estimated"
-            (thesis 5.2: contact kinematics and an IMU, :mod:`balance.sim.base_estimation`).
-        alpha_imu: with "estimated", the trust in the IMU's tilt and rate (Table 5.1: 1).
-        imu: with "estimated", the simulated IMU's noise and yaw drift.
-        controller: "mcb" (6.1), "mcb+" (6.3: MCB with the tracking feedforward F_ff,
-            tau_ff), "li-mpc" (8.2, the locked-inertia cQP-MPC),
-            "li-mpc-reduced" (8.2.2, later steps' resultant in P(A, b)) or "lipm-mpc" (8.1, the
-            LIPM MPC with a momentum observer on position-actuated legs); docs/controllers.md.
-        com_step: a step in the CoM set point (the MPCs preview it over their horizon).
-        disturbance_bodies: the robot bodies whose blind force directions (7.32) are reported
-            (default: every body in contact with nothing).
-        hierarchy: with hmcb (7.2), a Table 7.2 preset (default: the scene's levels, confined).
-        ground: platforms added to the scene's ``ground:`` (``--ground``); pc: MCB-PC's options.
-    """
-
-    duration: float = 5.0
-    pushes: tuple[Push, ...] = ()
-    robot: str | None = None
-    gains: McbGains | None = None
-    com_target: tuple[float, float, float] | None = None
-    soft_contacts: tuple[str, ...] = ()
-    soft_ground: SoftGround = SoftGround()
-    settle: float = 0.2
-    slip_tolerance: float = 0.01
-    com_tolerance: float = 0.03
-    fall_distance: float = 0.25
-    timestep: float = 0.001
-    sole_margin: float = 0.005
-    delta_c_limit: float = 0.02
-    state: Literal["true", "estimated"] = "true"
-    alpha_imu: float = 1.0
-    imu: ImuModel = ImuModel()
-    schedule: Callable[[float, McbController], None] | None = field(default=None, compare=False)
-    controller: str = "mcb"
-    com_step: ComStep | None = None
-    disturbance_bodies: tuple[str, ...] = ()
-    hierarchy: str | None = None
-    ground: GroundList = ()
-    pc: PcSettings = PcSettings()
-
-    def __post_init__(self) -> None:
-        if self.controller not in CONTROLLERS:
-            raise InvalidInputError(f"--controller must be one of {', '.join(CONTROLLERS)}, got "
-                                    f"{self.controller!r}")
-        if not 0.0 < self.duration <= MAX_DURATION:
-            raise InvalidInputError(f"duration must be > 0 and at most {MAX_DURATION:g} s "
-                                    f"(simulated), got {self.duration}")
-        if not 0.0 < self.timestep <= 0.01:
-            raise InvalidInputError(f"timestep must be in (0, 0.01] s, got {self.timestep}")
-        if not 0.0 <= self.sole_margin < 0.05:
-            raise InvalidInputError(f"sole_margin must be in [0, 0.05) m, got {self.sole_margin}")
-        if self.state not in ("true", "estimated"):
-            raise InvalidInputError(f"state must be 'true' or 'estimated', got {self.state!r}")
-        if not 0.0 <= self.alpha_imu <= 1.0:
-            raise InvalidInputError(f"alpha_imu must be in [0, 1], got {self.alpha_imu}")
-        if not self.delta_c_limit > 0.0:
-            raise InvalidInputError(f"delta_c_limit must be > 0, got {self.delta_c_limit}")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -207,114 +93,29 @@ class PreparedRun:
     contacts: tuple = ()
 
 
-@dataclass(frozen=True, kw_only=True)
-class ValidationReport:
-    """The verdict and the metrics of a validation run.
-
-    Attributes:
-        scene: scene name; robot: robot name.
-        outcome: :class:`Outcome`; passed: outcome is PASSED.
-        metrics: the :class:`RunMetrics`.
-        fmin: contact name -> its scene fmin [N].
-        posture_residuals: task -> residual of the initial posture.
-        notes: decisions taken for this scene (scaling, where each load acts).
-        trajectory: the recorded run.
-        model: the MuJoCo model that ran it (robot, surfaces), for rendering.
-        loads_applied: every scene load as simulated (body, point, wrench).
-        mass_simulated: the robot's mass in the simulation [kg].
-        balance_sacrificed: |delta_c| exceeded ``ValidationSettings.delta_c_limit``.
-        support_rank: rank of J_sup and J'_sup at the posture (7.31).
-        blind_directions: per body in contact with nothing, the force directions routed into
-            the supports unseen by the controller (7.32); bodies with none are left out.
-        base_orientation_error_max: with an estimated base state, the largest angle [rad]
-            between the estimated and the true base orientation; None otherwise.
-        task_residuals: hmcb's per-task residuals delta_k over the run (hmcb_setup); else None.
-        energy: ``joint_energy`` and MCB-PC's ``pc`` (:func:`pc_report`), merged into to_dict.
-    """
-
-    scene: str
-    robot: str
-    outcome: Outcome
-    metrics: RunMetrics
-    fmin: Mapping[str, float]
-    posture_residuals: Mapping[str, float]
-    notes: tuple[str, ...]
-    trajectory: Trajectory = field(repr=False, compare=False)
-    model: object | None = field(default=None, repr=False, compare=False)
-    loads_applied: tuple[AppliedLoad, ...] = field(default=(), compare=False)
-    mass_simulated: float = 0.0
-    balance_sacrificed: bool = False
-    support_rank: SupportRank | None = None
-    blind_directions: tuple[BlindDirections, ...] = field(default=(), compare=False)
-    base_orientation_error_max: float | None = None
-    task_residuals: Mapping[str, Mapping[str, object]] | None = None
-    energy: Mapping[str, object] = field(default_factory=dict, compare=False)
-
-    @property
-    def passed(self) -> bool:
-        """Whether the outcome is PASSED."""
-        return self.outcome is Outcome.PASSED
-
-    def to_dict(self) -> dict[str, object]:
-        """Return the JSON object of ``stancelab validate --json`` (stable keys)."""
-        m = self.metrics
-        return {
-            "scene": self.scene, "robot": self.robot, "outcome": self.outcome.value,
-            "passed": self.passed, "fell": m.fell, "com_error_max": m.com_error_max,
-            "com_error_final": m.com_error_final, "slip_max": m.slip_max, "slip": dict(m.slip),
-            "min_normal_force": dict(m.min_normal_force), "fmin": dict(self.fmin),
-            "min_commanded_normal_force": dict(m.min_commanded_normal_force),
-            "force_error_rms": dict(m.force_error_rms), "torque_ratio_max": m.torque_ratio_max,
-            "qp_failures": m.qp_failures, "real_time_factor": m.real_time_factor,
-            "controller_step_ms": dict(m.controller_step_ms),
-            "breakdown_ms": dict(m.breakdown_ms), "duration": self.trajectory.duration,
-            "posture_residuals": dict(self.posture_residuals), "notes": list(self.notes),
-            "loads_applied": [load.to_dict() for load in self.loads_applied],
-            "mass_simulated": self.mass_simulated, "fall_time": m.fall_time,
-            "delta_c_max": m.delta_c_max, "storage_increase_max": m.storage_increase_max,
-            "balance_sacrificed": self.balance_sacrificed,
-            "support_rank": None if self.support_rank is None else self.support_rank.to_dict(),
-            "blind_directions": [b.to_dict() for b in self.blind_directions],
-            "base_orientation_error_max": self.base_orientation_error_max,
-            "task_residuals": None if self.task_residuals is None else dict(self.task_residuals),
-            **self.energy,
-        }
-
-
 def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRun:
-    """Solve the posture, build the world and the controller of `scene`.
+    """Solve the posture, build the world and the controller of `scene`, in one pass.
 
-    Every load becomes a wrench at its point on a robot body (:mod:`balance.sim.scene_loads`)
-    and an interaction task on a frame there with feedforward -wrench (Exp. 2's form, 6.3).
+    The robot (profile, model, mass scaling) and each contact's frame are resolved once
+    (:func:`_robot_for`); the posture, the world, the loads and the controller are built from
+    them. Every load becomes a wrench at its point on a robot body
+    (:mod:`balance.sim.scene_loads`) and an interaction task on a frame there with feedforward
+    -wrench (Exp. 2's form, 6.3).
 
     Raises:
         RobotModelError, PostureUnreachable, SimulationError, InvalidInputError: one line.
     """
     notes: list[str] = []
-    robot_name = settings.robot or scene.robot or DEFAULT_ROBOT
-    if scene.robot is None and settings.robot is None:
-        notes.append(f"the scene names no robot; using {DEFAULT_ROBOT}")
-    profile = resolve_profile(robot_name)
-    robot = RobotModel(profile)
-    load_scale, mass_scale = mass_scales(scene, robot, notes,
-                                          explicit_robot=scene.robot is not None)
-    if mass_scale != 1.0:
-        robot.scale_mass(mass_scale)
-    com_target = None if settings.com_target is None else np.array(settings.com_target, float)
-    if load_scale != 1.0 and com_target is None and scene.com is not None:
-        com_target = standing_com(scene, robot, scene.com)
-    if com_target is None and scene.com is None:
-        com_target = optimal_com_target(scene, robot, notes)
+    profile, robot, load_scale, mass_scale = _robot_for(scene, settings, notes)
     frame_of = {c.name: contact_frame_name(c) for c in scene.contacts}
-    targets = load_frame_targets(scene.loads, profile, set(frame_of.values()))
-    posture = solve_scene_posture(scene, robot, com_target=com_target,
-                                  hand_targets=targets or None)
-    gravity = float(np.linalg.norm(scene.gravity))
-    robot.update(posture.q)
     soft = {name: settings.soft_ground for name in settings.soft_contacts}
     unknown = set(soft) - set(frame_of)
     if unknown:
         raise InvalidInputError(f"soft contacts {sorted(unknown)} are not contacts of the scene")
+    posture = solve_scene_posture(
+        scene, robot, com_target=_com_target(scene, settings, robot, load_scale, notes),
+        hand_targets=load_frame_targets(scene.loads, profile, set(frame_of.values())) or None)
+    robot.update(posture.q)
     world = build_world(scene, profile, posture.qpos, frame_of=frame_of, soft=soft,
                         timestep=settings.timestep, mass_scale=mass_scale,
                         ground=scene_ground(scene, settings))
@@ -327,38 +128,15 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     robot.update(posture.q)
     effective = [_effective_contact(c, profile, notes, settings.sole_margin)
                  for c in scene.contacts]
-    supports = [SupportTask.from_contact(contact, frame_of[c.name])
-                for contact, c in zip(effective, scene.contacts, strict=True)]
+    gravity = float(np.linalg.norm(scene.gravity))
     gains = settings.gains or (profile.gains if mass_scale == 1.0
                                else profile.gains.scaled(mass_ratio=mass_scale))
-    interactions = [InteractionTask(load.name, load.frame, robot.frame_transform(load.frame),
-                                    -load.wrench) for load in loads
-                    ] + split_compliances(supports, profile, robot, gains)  # toe-off (9.1.2)
-    block = scene.controller
-    if block is not None:
-        gains = dataclasses.replace(gains, **block.gain_overrides)
-        interactions += block_interactions(block, robot, profile)
-    controller = McbController(
-        robot, supports=supports, interactions=interactions, com_target=robot.com(),
-        base_rotation_target=robot.base_rotation(), joint_targets=posture.q[7:],
-        options=McbOptions(gains=gains, gravity=gravity, tracking=settings.controller == "mcb+",
-                           timestep=settings.timestep,
-                           support_compliance=block is not None and block.support_compliance),
-        support_weights=support_weights(scene, gains),
-        support_default=support_default(scene, robot, frame_of, gravity))
-    if settings.controller in ("li-mpc", "li-mpc-reduced"):
-        preview = (settings.com_step.preview(controller.com_target)
-                   if settings.com_step is not None else None)
-        controller = locked_inertia_controller(  # type: ignore[assignment]
-            controller, effective, reduced=settings.controller == "li-mpc-reduced",
-            com_preview=preview, gravity=gravity, timestep=settings.timestep)
-        notes.append(f"controller {settings.controller} (thesis 8.2)")
-    controller = hmcb_for_validation(controller, scene, settings, frame_of, gravity, notes)
-    controller = act_for_validation(settings.controller, controller, effective, scene, notes,
-                                    gravity=gravity, timestep=settings.timestep)
-    controller = mcb_pc(controller, effective, scene, gains, gravity, settings, notes)
-    if settings.controller == "lipm-mpc":
-        notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos")
+    if scene.controller is not None:
+        gains = dataclasses.replace(gains, **scene.controller.gain_overrides)
+    mcb = _mcb_controller(scene, settings, robot, profile, posture.q, loads, effective,
+                          frame_of, gains, gravity)
+    controller = _controller_of_choice(mcb, scene, settings, effective, frame_of, gains,
+                                       gravity, notes)
     prepared = PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
                            controller=controller, posture_residuals=posture.residuals,
                            notes=tuple(notes), loads=tuple(loads),
@@ -370,6 +148,78 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         lipm_world, lipm = lipm_validation_controller(prepared, controller)
         prepared = dataclasses.replace(prepared, world=lipm_world, controller=lipm)
     return prepared
+
+
+def _robot_for(scene: Scene, settings: ValidationSettings, notes: list[str]
+               ) -> tuple[RobotProfile, RobotModel, float, float]:
+    """Resolve the robot once: (profile, model with masses scaled, load scale, mass scale)."""
+    robot_name = settings.robot or scene.robot or DEFAULT_ROBOT
+    if scene.robot is None and settings.robot is None:
+        notes.append(f"the scene names no robot; using {DEFAULT_ROBOT}")
+    profile = resolve_profile(robot_name)
+    robot = RobotModel(profile)
+    load_scale, mass_scale = mass_scales(scene, robot, notes,
+                                          explicit_robot=scene.robot is not None)
+    if mass_scale != 1.0:
+        robot.scale_mass(mass_scale)
+    return profile, robot, load_scale, mass_scale
+
+
+def _com_target(scene: Scene, settings: ValidationSettings, robot: RobotModel,
+                load_scale: float, notes: list[str]) -> np.ndarray | None:
+    """The posture's CoM target [m], world frame: the settings', a rescaled or optimal one."""
+    if settings.com_target is not None:
+        return np.array(settings.com_target, float)
+    if scene.com is not None:
+        return standing_com(scene, robot, scene.com) if load_scale != 1.0 else None
+    return optimal_com_target(scene, robot, notes)
+
+
+def _mcb_controller(scene: Scene, settings: ValidationSettings, robot: RobotModel,  # noqa: PLR0913
+                    profile: RobotProfile, q: np.ndarray, loads, effective, frame_of,
+                    gains: McbGains, gravity: float) -> McbController:
+    """The MCB (6.1; `tracking` for mcb+, 6.3) on the scene's contacts, loads and block."""
+    supports = [SupportTask.from_contact(contact, frame_of[c.name])
+                for contact, c in zip(effective, scene.contacts, strict=True)]
+    interactions = [InteractionTask(load.name, load.frame, robot.frame_transform(load.frame),
+                                    -load.wrench) for load in loads
+                    ] + split_compliances(supports, profile, robot, gains)  # toe-off (9.1.2)
+    block = scene.controller
+    if block is not None:
+        interactions += block_interactions(block, robot, profile)
+    return McbController(
+        robot, supports=supports, interactions=interactions, com_target=robot.com(),
+        base_rotation_target=robot.base_rotation(), joint_targets=q[7:],
+        options=McbOptions(gains=gains, gravity=gravity, tracking=settings.controller == "mcb+",
+                           timestep=settings.timestep,
+                           support_compliance=block is not None and block.support_compliance),
+        support_weights=support_weights(scene, gains),
+        support_default=support_default(scene, robot, frame_of, gravity))
+
+
+def _controller_of_choice(mcb: McbController, scene: Scene, settings: ValidationSettings,  # noqa: PLR0913
+                          effective, frame_of, gains: McbGains, gravity: float,
+                          notes: list[str]):
+    """Return the controller `settings.controller` names, built on `mcb`.
+
+    Each builder shares `mcb`'s contacts, compliances and cQP core, and returns its input
+    unchanged when the name is not its own.
+    """
+    controller = mcb
+    if settings.controller in ("li-mpc", "li-mpc-reduced"):
+        preview = (settings.com_step.preview(mcb.com_target)
+                   if settings.com_step is not None else None)
+        controller = locked_inertia_controller(
+            mcb, effective, reduced=settings.controller == "li-mpc-reduced",
+            com_preview=preview, gravity=gravity, timestep=settings.timestep)
+        notes.append(f"controller {settings.controller} (thesis 8.2)")
+    controller = hmcb_for_validation(controller, scene, settings, frame_of, gravity, notes)
+    controller = act_for_validation(settings.controller, controller, effective, scene, notes,
+                                    gravity=gravity, timestep=settings.timestep)
+    controller = mcb_pc(controller, effective, scene, gains, gravity, settings, notes)
+    if settings.controller == "lipm-mpc":
+        notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos")
+    return controller
 
 
 def simulated_mass(world: World, profile: RobotProfile) -> float:
