@@ -28,9 +28,10 @@ window); ``/ref`` is the step median over the reference formulation's in the sam
 runs, which changes far less with the machine's speed than either does.
 Goal: controller step (dynamics + QP) median < 0.5 ms; simulation faster than real time.
 Then MCB against MCB+ on the thesis's 20 s CoM sinusoid (6.3.3: 6 cm along y at 1/3 Hz, 5/10/5 s
-envelope) on the feet: step median and p99 [ms] and the real-time factor of the whole loop on
-one core (BLAS single-threaded, as every run here). After the table, the reduced locked-inertia
-MPC's step next to the MCB's on the V10 wall stance (``bench_mpc_step.step_rows``).
+envelope) on the feet: step median and p99 [ms] and the real-time factor of the whole loop by
+wall time and by CPU time on one core (BLAS single-threaded, as every run here). After the
+table, the reduced locked-inertia MPC's step next to the MCB's on the V10 wall stance
+(``bench_mpc_step.step_rows``).
 Run: .venv/bin/python bench/bench_controller_step.py [REPEATS]
 """
 
@@ -111,26 +112,34 @@ def main(repeats: int = REPEATS) -> None:
 
 
 def motion_rows(repeats: int = 1) -> None:
-    """Print MCB and MCB+ on the 20 s CoM sinusoid of 6.3.3 (step median, p99, RTF)."""
+    """Print MCB and MCB+ on the 20 s CoM sinusoid of 6.3.3: step median and p99 [ms], the
+    real-time factor by wall time and by the process's CPU time (one core: BLAS runs
+    single-threaded in the loop), and the largest horizontal CoM error."""
+    import time
+
     from tests.balance.com_sinusoid import com_sinusoid
 
-    print(f"{'motion':<22}{'controller':<12}{'step med':>9}{'step p99':>9}{'RTF':>7}"
-          f"{'CoM err max':>13}")
+    print(f"{'motion':<24}{'controller':<12}{'step med':>9}{'step p99':>9}{'RTF wall':>9}"
+          f"{'RTF cpu':>9}{'CoM err max':>13}")
     rows: dict[str, list] = {"mcb": [], "mcb+": []}
+    cpu: dict[str, list[float]] = {"mcb": [], "mcb+": []}
     for _ in range(repeats):
         for name in rows:
             prepared = prepare_validation(flat_feet_scene(0.0),
                                           ValidationSettings(controller=name))
             ctl = prepared.controller
             schedule = com_sinusoid(ctl.com_target.copy(), 0.06, 5.0, 10.0)
+            start = time.process_time()
             rows[name].append(run(prepared.world, ctl, duration=20.0, schedule=schedule))
+            cpu[name].append(20.0 / (time.process_time() - start))
     for name, runs in rows.items():
         step = np.concatenate([(r.step_time[:, 0] + r.step_time[:, 1]) * 1e3 for r in runs])
         rtf = np.median([r.duration / r.wall_time for r in runs])
         error = max(float(np.linalg.norm((r.com - r.com_target)[:, :2], axis=1).max())
                     for r in runs)
-        print(f"{'CoM sinusoid 6 cm 20 s':<22}{name:<12}{np.median(step):9.3f}"
-              f"{np.percentile(step, 99):9.3f}{rtf:7.2f}{100 * error:11.2f} cm", flush=True)
+        print(f"{'CoM sinusoid 6 cm, 20 s':<24}{name:<12}{np.median(step):9.3f}"
+              f"{np.percentile(step, 99):9.3f}{rtf:9.2f}{np.median(cpu[name]):9.2f}"
+              f"{100 * error:10.2f} cm", flush=True)
 
 
 def _percent(shares: list[float]) -> str:

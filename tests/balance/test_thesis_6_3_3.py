@@ -81,3 +81,29 @@ def test_at_8_cm_the_mcb_breaks_and_mcb_plus_holds(eight_cm) -> None:
     assert plus.measured[:, :, 2].min() > FMIN - 2.0
     assert np.abs(plus.delta_c[:, :3]).max() < 2.0
     assert _com_error(plus) < 0.01
+
+
+def test_inside_the_robust_region_mcb_plus_holds_and_outside_it_fails(eight_cm) -> None:
+    """Issue 19's physics check: the robust region for |a_y| <= A w^2 (the sinusoid's peak
+    acceleration, at the CoM height) contains the whole 8 cm path (|y| <= 8 cm, the region
+    reaches 8.8 cm) and MCB+ holds it (above); the 9.5 cm path leaves it (the region shrinks
+    to 8.3 cm) and MCB+ on it loses a foot or falls."""
+    from feasibility.regions.robust_region import AccelerationBox, robust_region
+    from scenes.to_stance import scene_to_stance
+
+    scene = Scene(name="g1-com-sinusoid", contacts=feet(fmin=FMIN, friction=0.5657),
+                  mass=G1_MASS, com=(0.0, 0.0, 0.66), robot="g1")
+    stance, height = scene_to_stance(scene), float(eight_cm["mcb+"].com_target[0, 2])
+    omega = 2.0 * np.pi / 3.0
+
+    def reach(amplitude: float) -> float:
+        peak = amplitude * omega ** 2
+        box = AccelerationBox(np.array([0.0, -peak, 0.0]), np.array([0.0, peak, 0.0]))
+        vertices = np.asarray(robust_region(stance, box, height=height).vertices)
+        return float(min(vertices[:, 1].max(), -vertices[:, 1].min()))
+
+    assert reach(0.08) > 0.08 + 0.005 and reach(0.095) < 0.095 - 0.005
+    outside = _run(0.095, "mcb+", RAMP + HOLD + 0.5)
+    lifted = outside.measured[:, :, 2].min() < 0.5 * FMIN
+    fell = np.linalg.norm(outside.com - outside.com_target, axis=1).max() > 0.1
+    assert lifted or fell
