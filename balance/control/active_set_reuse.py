@@ -159,6 +159,7 @@ class ActiveSetReuse:
         self._upper_mask, self._lower_mask = self._masks[:r + n], self._masks[r + n:]
         self._key: bytes | None = None
         self._problems: dict[bytes, tuple[_EqualityQp, object]] = {}
+        self._p_seen: dict[bytes, int] = {}  # the P version each cached solver holds
         self.attempts = 0
         self.certified = 0
         self.iterations = 0
@@ -219,21 +220,28 @@ class ActiveSetReuse:
         masks[self._upper_mask.shape[0] + np.asarray(lower, dtype=np.intp)] = True
         self._key = masks.tobytes()
 
-    def _problem(self) -> tuple[_EqualityQp, object]:
-        """Return the working set's equality QP and solver (built with this step's data)."""
+    def _problem(self) -> tuple[_EqualityQp, object, bool]:
+        """Return the working set's equality QP, its solver and whether it needs P again.
+
+        A new solver is built with this step's data; a cached one needs P when the weights
+        changed since it last saw it.
+        """
         key = self._key
         entry = self._problems.pop(key, None)
+        stale_p = entry is not None and self._p_seen.get(key) != self._p_version
+        self._p_seen[key] = self._p_version
         if entry is None:
             eq = _EqualityQp(self.qp, *self.working_set)
             solver = self._factory(self._p, self._q, eq.a, eq.b, a_mask=eq.mask,
                                    p_mask=self.qp.p_mask, n_eq=eq.a.shape[0])
             entry = (eq, solver)
             if len(self._problems) >= self.cache_size:
-                self._problems.pop(next(iter(self._problems)))
+                self._p_seen.pop(dropped := next(iter(self._problems)), None)
+                self._problems.pop(dropped)
         else:
             entry[0].fill(self.qp)
         self._problems[key] = entry  # most recently used last
-        return entry
+        return (*entry, stale_p)
 
     def solve(self) -> QpSolution | None:
         """Return the workspace's cQP solution on the working set if certified, else None.
@@ -253,17 +261,15 @@ class ActiveSetReuse:
         if qp.b_version != self._b_version:  # a contact switch: the cached rows are stale
             self._read_bounds()
             self._problems.clear()
-        if qp.p_version != self._p_version:  # new weights: rebuild the solvers with them
+            self._p_seen.clear()
+        if qp.p_version != self._p_version or not qp.p_constant:  # new weights, or P moves
             np.multiply(qp.p, self.cost_scale, out=self._p)
             self._p_version = qp.p_version
-            self._problems.clear()
-        elif not qp.p_constant:
-            np.multiply(qp.p, self.cost_scale, out=self._p)
         np.multiply(qp.q, self.cost_scale, out=self._q)
         releases = self.releases
         while True:
-            eq, solver = self._problem()
-            solver.update(None if qp.p_constant else self._p, self._q,
+            eq, solver, stale_p = self._problem()
+            solver.update(None if qp.p_constant and not stale_p else self._p, self._q,
                           eq.a if eq.a_varies else None, eq.b if eq.b_varies else None)
             x, status, solved, iterations = solver.solve()
             if not solved:

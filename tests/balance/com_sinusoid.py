@@ -15,9 +15,13 @@ import numpy as np
 FREQUENCY = 1.0 / 3.0  # [Hz]
 
 
-def com_sinusoid(center: np.ndarray, amplitude: float, ramp: float, hold: float
-                 ) -> Callable[[float, object], None]:
-    """Return schedule(t, controller) setting x_c,d(t) = center + (0, a(t) sin(w t), 0)."""
+def com_sinusoid(center: np.ndarray, amplitude: float, ramp: float, hold: float, *,
+                 derivatives: bool = True) -> Callable[[float, object], None]:
+    """Return schedule(t, controller) setting x_c,d(t) = center + (0, a(t) sin(w t), 0).
+
+    With `derivatives` False only the position moves (``set_com_target``: regulation to a
+    moving point, v_d = 0, the MCB as it ran before set-point velocities existed).
+    """
     omega = 2.0 * np.pi * FREQUENCY
     total = 2.0 * ramp + hold
     center = np.array(center, dtype=float)
@@ -37,6 +41,9 @@ def com_sinusoid(center: np.ndarray, amplitude: float, ramp: float, hold: float
         y = a * sin
         dy = da * sin + a * omega * cos
         ddy = 2.0 * da * omega * cos - a * omega * omega * sin
+        if not derivatives:
+            controller.set_com_target(center + (0.0, y, 0.0))
+            return
         controller.set_com_reference(center + (0.0, y, 0.0), (0.0, dy, 0.0), (0.0, ddy, 0.0))
 
     return schedule

@@ -10,8 +10,9 @@ f_min, both CoPs their edges and TORO falls, while MCB+ holds with a 0.9 cm erro
 - A = 8 cm: the MCB lifts a foot off (simulated normal force under half of f_min) and gives up
   the CoM wrench (|delta_c| > 5 N), while MCB+ keeps both feet at f_min or above (2 N
   tolerance on the simulated contact) with |delta_c| under 2 N and a CoM error under 1 cm.
-(`mcb` is MCB+ without F_ff and tau_ff: both damp v - v_d; regulating to the moving point alone,
-v_d = 0, gives the 2.5 cm that the issue reports for today's MCB.)
+(`mcb` is MCB+ without F_ff and tau_ff: both damp v - v_d. Regulating to the moving point alone,
+v_d = 0, gives the 2.5 cm that the issue reports for today's MCB: asserted in [2, 3] cm, and
+MCB+'s error under 0.2 times it.)
 """
 
 from __future__ import annotations
@@ -29,19 +30,23 @@ FMIN = 50.0 * SCALE  # TORO's 50 N foot f_min scaled to the G1's mass
 RAMP, HOLD = 5.0, 1.0
 
 
-def _run(amplitude: float, controller: str, duration: float):
+def _run(amplitude: float, controller: str, duration: float, *, derivatives: bool = True):
     scene = Scene(name="g1-com-sinusoid", contacts=feet(fmin=FMIN, friction=0.5657),
                   mass=G1_MASS, com=(0.0, 0.0, 0.66), robot="g1")
     prepared = prepare_validation(scene, ValidationSettings(controller=controller))
     ctl = prepared.controller
-    schedule = com_sinusoid(ctl.com_target.copy(), amplitude, RAMP, HOLD)
+    schedule = com_sinusoid(ctl.com_target.copy(), amplitude, RAMP, HOLD,
+                            derivatives=derivatives)
     return run(prepared.world, ctl, duration=duration, schedule=schedule)
 
 
 @pytest.fixture(scope="module")
 def six_cm():
-    """A = 6 cm, the whole envelope 5/1/5 s: {controller: trajectory}."""
-    return {name: _run(0.06, name, 2 * RAMP + HOLD) for name in ("mcb", "mcb+")}
+    """A = 6 cm, the whole envelope 5/1/5 s: {controller: trajectory}; "regulation": the MCB
+    given the moving position only."""
+    runs = {name: _run(0.06, name, 2 * RAMP + HOLD) for name in ("mcb", "mcb+")}
+    runs["regulation"] = _run(0.06, "mcb", 2 * RAMP + HOLD, derivatives=False)
+    return runs
 
 
 @pytest.fixture(scope="module")
@@ -67,6 +72,9 @@ def test_mcb_plus_tracks_the_6_cm_sinusoid(six_cm) -> None:
     assert e_plus < 0.01
     assert e_plus < 0.4 * e_mcb
     assert 0.005 < e_mcb < 0.03  # the MCB lags, but holds
+    e_regulation = _com_error(six_cm["regulation"])
+    assert 0.02 < e_regulation < 0.03  # the issue's "about 2.5 cm today" (measured 2.55)
+    assert e_plus < 0.2 * e_regulation
     # contact-wrench variation (std of the simulated normal force) and CoP excitation per foot
     fz_mcb, fz_plus = np.std(mcb.measured[:, :, 2], axis=0), np.std(plus.measured[:, :, 2],
                                                                         axis=0)

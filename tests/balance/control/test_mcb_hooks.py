@@ -167,3 +167,18 @@ def test_interaction_reference_and_weight() -> None:
     np.testing.assert_allclose(reference.wrenches, light.wrenches, atol=WRENCH_ATOL)
     assert np.abs(light.wrenches[2] - moving.wrenches[2]).max() > 0.1  # Q_int changed it
     assert np.abs(moving.wrenches[2] - base.wrenches[2]).max() > 0.1  # and so did v_d
+
+
+def test_weights_ramped_step_by_step_reach_every_solver(wall) -> None:
+    """A Q_sup ramp (the transition scheduler's use: a new weight every step) on the
+    reused-active-set path gives, at every step, the reference formulation's wrenches with
+    that weight (WRENCH_ATOL): cached solvers take the new P."""
+    prepared, qpos, qvel = wall
+    ctl = _twin(prepared.controller)
+    ctl.step(qpos, qvel)
+    for weight in np.geomspace(1e-3, 1.0, 6):
+        ctl.set_support_state("left_foot", weight=np.full(6, weight))
+        mine = ctl.step(qpos, qvel)
+        reference = _twin(ctl, formulation="reference").step(qpos, qvel)
+        np.testing.assert_allclose(mine.wrenches, reference.wrenches, atol=WRENCH_ATOL)
+    assert ctl._solver.reuse.certified > 0  # noqa: SLF001 - the reuse path ran
