@@ -286,8 +286,7 @@ class McbController:
         desired_task_velocities(self._c_rotations, self._c_rotation_targets, self._c_twists,
                                 self._c_twist_targets, self._c_accel_targets,
                                 len(self.supports), self._s, self._s_dot)
-        kin = self._kinematics
-        return self._tracking.compute(kin.wrench_map.T, kin.joint, self._s, self._s_dot)
+        return self._tracking.compute(self._kinematics, self._s, self._s_dot)
 
     def _interaction_index(self, name: str) -> int:
         for k, task in enumerate(self.interactions):

@@ -22,6 +22,7 @@ import numpy as np
 import pinocchio as pin
 from scipy.linalg import lapack
 
+from balance.dynamics.com_jacobian_workspace import ComJacobianWorkspace
 from balance.dynamics.robot_model import RobotModel
 
 __all__ = ["TrackingFeedforward", "base_to_com_transform", "damped_pseudo_inverse",
@@ -133,9 +134,10 @@ def _skew(p: np.ndarray) -> np.ndarray:
 class _Frame:
     """One step's T_bc and T_TS^-1 as factors, applied to vectors or (., k) stacks of them."""
 
-    def __init__(self, data, adjoint: np.ndarray, joint: np.ndarray, rho: float) -> None:
-        self.rotation = data.oMi[1].rotation.copy()
-        self.lever = _skew(data.com[0] - data.oMi[1].translation)  # S(x_c - x_b)
+    def __init__(self, data, base_rotation: np.ndarray, com: np.ndarray, adjoint: np.ndarray,
+                 joint: np.ndarray, rho: float) -> None:
+        self.rotation = base_rotation.copy()
+        self.lever = _skew(com - data.oMi[1].translation)  # S(x_c - x_b)
         self.j_bc = data.Jcom[:, 6:].copy()
         self.adjoint = adjoint.copy()
         gram = joint @ joint.T
@@ -187,15 +189,16 @@ class TrackingFeedforward:
         """Forget the last step (the next one takes zero time derivatives)."""
         self._previous = None
 
-    def compute(self, adjoint: np.ndarray, joint: np.ndarray, s: np.ndarray,
-                s_dot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def compute(self, kinematics: ComJacobianWorkspace, s: np.ndarray, s_dot: np.ndarray
+                ) -> tuple[np.ndarray, np.ndarray]:
         """Return (F_ff (6,) [N, N·m] at the CoM, world axes; tau_ff (n,) [N·m]).
 
-        `adjoint` Ad (6 psi, 6), `joint` J' (6 psi, n) at this step; s = Omega xi_d and its
-        derivative (6 + 6 psi,), world axes.
+        `kinematics`: this step's workspace (Ad = its wrench map's transpose (6 psi, 6), J'
+        (6 psi, n), R_b, x_c); s = Omega xi_d and its derivative (6 + 6 psi,), world axes.
         """
-        robot = self.robot
-        now = _Frame(robot.data, adjoint, joint, self.rho)
+        robot, joint = self.robot, kinematics.joint
+        now = _Frame(robot.data, kinematics.base_rotation, kinematics.com,
+                     kinematics.wrench_map.T, joint, self.rho)
         before, self._previous = self._previous, now
         desired = now.t_inv(np.stack([s, s_dot], axis=1))  # (nu_d, T^-1 s_dot)
         nu_d = desired[:, 0]
