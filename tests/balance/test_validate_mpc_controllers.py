@@ -34,8 +34,8 @@ def test_com_step_parses_and_previews() -> None:
 
 def test_unknown_controller_is_refused() -> None:
     """An unknown --controller lists the known ones."""
-    with pytest.raises(InvalidInputError, match=r"mcb, mcb\+, hmcb, li-mpc, li-mpc-reduced, "
-                                                r"lipm-mpc"):
+    with pytest.raises(InvalidInputError, match=r"mcb, mcb\+, mcb-pc, mcb-act, hmcb, li-mpc, "
+                                                r"li-mpc-reduced, lipm-mpc, got 'xyz'"):
         ValidationSettings(controller="xyz")
 
 
