@@ -33,6 +33,7 @@ import numpy.typing as npt
 from feasibility.exceptions import InvalidInputError
 from feasibility.polyhedra.h_polyhedron import HPolyhedron
 from feasibility.polyhedra.projection import affine_slice
+from feasibility.regions.flat_robust import flat_robust_rows
 from feasibility.regions.gravito_inertial import as_acceleration, gravito_inertial_affine
 from feasibility.regions.planar_h import polygon_of_h2
 from feasibility.stance.stance import Stance
@@ -127,9 +128,13 @@ def _region(stance: Stance, accelerations: np.ndarray, height: float,
             wrench_set: StanceWrenchSet | None, tolerances: Tolerances,
             method: str, source: str = "slice") -> SupportPolygon:
     start = time.perf_counter()
-    walked = (walked_slices(stance, accelerations, height, tolerances)
-              if source == "walk" and wrench_set is None else None)
+    walked, path = None, "slice"
+    if source == "walk" and wrench_set is None:
+        walked, path = flat_robust_rows(stance, accelerations, height), "flat_ground"
+        if walked is None:
+            walked, path = walked_slices(stance, accelerations, height, tolerances), "walk"
     if walked is None:
+        path = "slice"
         ws = wrench_set if wrench_set is not None else build_stance_wrench_set(
             stance, tolerances=tolerances)
         built = time.perf_counter()
@@ -138,7 +143,7 @@ def _region(stance: Stance, accelerations: np.ndarray, height: float,
         built = time.perf_counter()
         h2, owner = walked
     extras: dict[str, Any] = {"accelerations": accelerations, "height": float(height),
-                    "source": "walk" if walked is not None else "slice"}
+                              "source": "walk" if walked is not None else "slice", "path": path}
     polygon = polygon_of_h2(h2, centre=clip_box_centre(stance), tol=tolerances.margin_band,
                             method=method, start=start, extras=extras)
     extras["binding_acceleration"] = _binding(polygon, h2, owner, accelerations)
@@ -209,12 +214,14 @@ def robust_region(
     `source` ``"slice"`` slices P(A, b) (built unless given); ``"walk"`` walks each corner's
     region with the span LP instead (no P; faster when P is not at hand), falling back to the
     slices when a corner's region has no area. Both give the same polygon (the tests check).
+    With ``"walk"``, contacts on one horizontal plane with enough friction for every corner
+    take the closed form of :mod:`~feasibility.regions.flat_robust` instead of the walks.
 
     Returns:
         A :class:`SupportPolygon`, method ``"robust"``; ``extras`` holds ``"accelerations"``
         (the box corners, (k, 3)), ``"height"``, ``"binding_acceleration"`` (per edge, vertex i
         to i + 1, the corner whose slice gives that edge, or None), ``"source"`` and the step
-        timings.
+        timings, and ``"path"``: ``"flat_ground"`` (the closed form), ``"walk"`` or ``"slice"``.
     """
     _check_source(source)
     return _region(stance, box.corners(), height, wrench_set, tolerances, "robust", source)

@@ -57,12 +57,17 @@ def test_too_little_friction_for_the_acceleration_is_empty() -> None:
     assert acceleration_region(stance, (0.1 * G * 1.01, 0.0, 0.0), height=0.9).empty
 
 
+@pytest.mark.parametrize("source", ["slice", "walk"])
 @pytest.mark.parametrize(("half", "vertical"), [(0.6, False), (0.6, True), (0.9, True)])
-def test_robust_region_is_the_polygon_eroded_by_the_shifts(half: float, vertical: bool) -> None:
+def test_robust_region_is_the_polygon_eroded_by_the_shifts(half: float, vertical: bool,
+                                                            source: str) -> None:
     """Box |a_x|, |a_y| <= A (and |a_z| <= A): hull rows moved in by (z - z0) A (|n_x| + |n_y|)
-    / (g - A_z), the erosion by the square of shifts (Minkowski difference), 1e-9 m."""
+    / (g - A_z), the erosion by the square of shifts (Minkowski difference), 1e-9 m; by the
+    slices of P, and without P by the closed form of flat_robust (the "walk" source)."""
     stance, height = _flat_feet(), 0.9
-    region = robust_region(stance, AccelerationBox.cube(half, vertical=vertical), height=height)
+    region = robust_region(stance, AccelerationBox.cube(half, vertical=vertical), height=height,
+                           source=source)
+    assert region.extras["path"] == ("flat_ground" if source == "walk" else "slice")
     hull = _hull(stance)
     edges = np.roll(hull, -1, axis=0) - hull
     normals = np.column_stack([edges[:, 1], -edges[:, 0]])
@@ -125,3 +130,42 @@ def test_walked_corners_give_the_sliced_robust_region(name: str) -> None:
     walked = robust_region(stance, box, height=0.9, source="walk")
     assert walked.extras["source"] == "walk"
     assert hausdorff(walked.vertices, sliced.vertices) < 1e-6
+
+
+def test_flat_closed_form_declines_where_friction_shapes_the_region() -> None:
+    """The thesis model (3.42) has no rotational friction with its CoP at a corner: a uniform
+    lateral force fails its face rows there, so the closed form declines and the corners are
+    walked; they agree with the slices of P (1e-6 m) and the region is not the eroded hull."""
+    feet = [RectangleContact(name, Transform.from_rpy(translation=(x, y, Z0), rpy=(0, 0, 0)),
+                             extent_x=(-0.08, 0.13), extent_y=(-0.05, 0.05), friction=1.0,
+                             pyramid=OUTER4, model="thesis")
+            for name, x, y in (("left", 0.03, 0.11), ("right", -0.03, -0.11))]
+    stance, box = Stance(feet, mass=35.0), AccelerationBox.cube(0.6, vertical=False)
+    walked = robust_region(stance, box, height=0.9, source="walk")
+    sliced = robust_region(stance, box, height=0.9)
+    assert walked.extras["path"] == "walk"
+    assert hausdorff(walked.vertices, sliced.vertices) < 1e-6
+    closed = robust_region(_flat_feet(), box, height=0.9, source="walk")
+    assert closed.extras["path"] == "flat_ground"
+    # same hull and box: the thesis model cuts the corners (8 vertices, not 4), by 1.6 mm
+    assert walked.vertices.shape[0] == 8 and closed.vertices.shape[0] == 4
+    assert walked.area < closed.area
+    assert hausdorff(walked.vertices, closed.vertices) > 1e-3
+
+
+def test_flat_closed_form_reports_the_binding_corner_of_each_edge() -> None:
+    """Each edge of the eroded hull binds at the corner that moves it in most: the one whose
+    shift (z - z0) a_xy / (g + a_z) has the smallest component along the edge's outward normal."""
+    stance, height = _flat_feet(), 0.9
+    box = AccelerationBox.cube(0.6, vertical=False)
+    region = robust_region(stance, box, height=height, source="walk")
+    v = region.vertices
+    binding = region.extras["binding_acceleration"]
+    assert len(binding) == v.shape[0]
+    for i, acc in enumerate(binding):
+        edge = v[(i + 1) % v.shape[0]] - v[i]
+        normal = np.array([edge[1], -edge[0]]) / np.linalg.norm(edge)
+        shifts = [(height - Z0) * np.array(a[:2]) / (G + a[2]) for a in box.corners()]
+        assert acc is not None
+        assert normal @ shifts[int(np.argmin([normal @ s for s in shifts]))] == pytest.approx(
+            normal @ ((height - Z0) * np.array(acc[:2]) / (G + acc[2])), abs=1e-12)
