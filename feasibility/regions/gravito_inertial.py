@@ -54,11 +54,11 @@ def gravito_inertial_affine_3d(stance: Stance, acceleration: npt.ArrayLike
     w0[:3] = -f
     if stance.loads:
         w0 -= stance.load_wrench_at_origin()
-    w = np.zeros((6, 3))
-    for k in range(3):  # tau = -(e_k x f)
-        e = np.zeros(3)
-        e[k] = 1.0
-        w[3:, k] = -np.cross(e, f)
+    fx, fy, fz = f.tolist()
+    w = np.zeros((6, 3))  # column k: tau = -(e_k x f), written out
+    w[3:, 0] = (0.0, fz, -fy)
+    w[3:, 1] = (-fz, 0.0, fx)
+    w[3:, 2] = (fy, -fx, 0.0)
     return w0, w
 
 

@@ -45,8 +45,10 @@ class ExternalLoad:
 
     def wrench_at_origin(self) -> np.ndarray:
         """Return the load as (f, tau) about the world origin, world axes, shape (6,) (eq. 3.8)."""
-        f = self.wrench[:3]
-        return np.concatenate([f, self.wrench[3:] + np.cross(self.point, f)])
+        fx, fy, fz, tx, ty, tz = self.wrench.tolist()
+        px, py, pz = self.point.tolist()  # tau + p x f, written out (np.cross costs ~20 us)
+        return np.array((fx, fy, fz, tx + py * fz - pz * fy, ty + pz * fx - px * fz,
+                         tz + px * fy - py * fx))
 
 
 @dataclass(frozen=True, init=False)

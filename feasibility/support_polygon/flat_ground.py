@@ -16,11 +16,34 @@ import numpy as np
 
 from feasibility.stance.stance import Stance
 
-__all__ = ["FLAT_TOLERANCE", "flat_ground_points"]
+__all__ = ["FLAT_TOLERANCE", "flat_ground_points", "plane_areas"]
 
 FLAT_TOLERANCE = 1e-12
 """Largest |n_x|, |n_y| of a contact normal and height spread [m] (relative to the contact
 spread, at least 1 m) for the closed form to apply."""
+
+
+def plane_areas(stance: Stance) -> list[np.ndarray] | None:
+    """Return each contact's force points in world x-y [m] (shape (k_i, 2)), or None.
+
+    None unless every contact lies in one horizontal plane with its normal along +z (within
+    ``FLAT_TOLERANCE``); limits and loads are not looked at.
+    """
+    corners, heights = [], []
+    for contact in stance.contacts:
+        transform = contact.transform_contact_to_world
+        if max(abs(transform.rotation[0, 2]), abs(transform.rotation[1, 2])) > FLAT_TOLERANCE:
+            return None
+        if transform.rotation[2, 2] <= 0.0:
+            return None
+        world = transform.apply(contact.force_points())
+        corners.append(world[:, :2])
+        heights.append(world[:, 2])
+    z = np.concatenate(heights)
+    scale = max(1.0, float(np.ptp(np.concatenate(corners), axis=0).max()))
+    if float(np.ptp(z)) > FLAT_TOLERANCE * scale:
+        return None
+    return corners
 
 
 def flat_ground_points(stance: Stance) -> np.ndarray | None:
@@ -31,21 +54,7 @@ def flat_ground_points(stance: Stance) -> np.ndarray | None:
     """
     if stance.loads:
         return None
-    corners, heights = [], []
-    for contact in stance.contacts:
-        if contact.fmin != 0.0 or contact.fmax is not None:
-            return None
-        transform = contact.transform_contact_to_world
-        if max(abs(transform.rotation[0, 2]), abs(transform.rotation[1, 2])) > FLAT_TOLERANCE:
-            return None
-        if transform.rotation[2, 2] <= 0.0:
-            return None
-        world = transform.apply(contact.force_points())
-        corners.append(world[:, :2])
-        heights.append(world[:, 2])
-    points = np.concatenate(corners)
-    z = np.concatenate(heights)
-    scale = max(1.0, float(np.ptp(points, axis=0).max()))
-    if float(np.ptp(z)) > FLAT_TOLERANCE * scale:
+    if any(c.fmin != 0.0 or c.fmax is not None for c in stance.contacts):
         return None
-    return points
+    areas = plane_areas(stance)
+    return None if areas is None else np.concatenate(areas)

@@ -54,6 +54,7 @@ from feasibility.stance.wrench_distribution import (
     build_contact_constraints,
 )
 from feasibility.support_polygon.flat_ground import flat_ground_points
+from feasibility.support_polygon.flat_ground_limits import flat_ground_limited_points
 from feasibility.support_polygon.span_lp import SpanLp, SupportShot
 from feasibility.support_polygon.support_polygon import (
     CLIP_BOX_HALF_WIDTH,
@@ -100,8 +101,9 @@ def compute(
     """Return the static support polygon by Bretl-Lall ray shooting (thesis Def. 3.5).
 
     Contacts on one horizontal plane without fmin, fmax or loads take the exact closed form of
-    :mod:`feasibility.support_polygon.flat_ground` (the hull of the contact areas) unless
-    `closed_form` is False.
+    :mod:`feasibility.support_polygon.flat_ground` (the hull of the contact areas), and with
+    force limits or vertical loads that of
+    :mod:`feasibility.support_polygon.flat_ground_limits`, unless `closed_form` is False.
 
     Args:
         stance: contacts, mass, gravity and loads (fmax rows make the polygon mass-dependent).
@@ -136,6 +138,13 @@ def compute(
         raise InvalidInputError("stance must have at least one contact, got none")
     centre = clip_box_centre(stance)
     flat = flat_ground_points(stance) if closed_form else None
+    if flat is None and closed_form:
+        flat = flat_ground_limited_points(stance)
+        if flat is not None and flat.shape[0] == 0:
+            return SupportPolygon(PolygonKind.EMPTY, np.zeros((0, 2)), method="ray_shooting",
+                                  seconds=time.perf_counter() - start,
+                                  extras={"lp_backend": lp_backend, "path": "flat_ground",
+                                          "lps": 0})
     if flat is not None:
         return finish_polygon(flat, tol=tolerances.margin_band, centre=centre, box=clip_box,
                               method="ray_shooting", start=start,

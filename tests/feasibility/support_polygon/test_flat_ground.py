@@ -69,17 +69,18 @@ def _two_feet(**changes) -> list[RectangleContact]:
 
 
 @pytest.mark.parametrize("stance", [
-    Stance(_two_feet(fmin=10.0), mass=40.0),
-    Stance(_two_feet(fmax=1000.0), mass=40.0),
     Stance(_two_feet(), mass=40.0, loads=[ExternalLoad("push", np.array([0.3, 0.0, 1.0]),
                                                         np.array([5.0, 0, 0, 0, 0, 0]))]),
+    Stance(_two_feet(), mass=40.0, loads=[ExternalLoad("twist", np.array([0.3, 0.0, 1.0]),
+                                                        np.array([0, 0, -5.0, 0, 0, 1.0]))]),
     Stance(_two_feet(pose=lambda y: Transform.from_rpy(translation=[0, y, 0],
                                                         rpy=[1e-6, 0, 0])), mass=40.0),
     Stance(_two_feet(pose=lambda y: Transform.from_rpy(translation=[0, y, 0.05 * (y > 0)],
                                                         rpy=[0, 0, 0])), mass=40.0),
-], ids=["fmin", "fmax", "load", "tilted-1e-6", "step-5cm"])
+], ids=["push", "tau_z", "tilted-1e-6", "step-5cm"])
 def test_outside_the_flat_case_the_lps_run(stance: Stance) -> None:
-    """fmin, fmax, a load, a 1e-6 rad tilt or a 5 cm height step: the LP path runs."""
+    """A horizontal push, a load with a moment about z, a 1e-6 rad tilt or a 5 cm height step:
+    the LP path runs (friction or height then shape the polygon)."""
     assert ray_shooting.compute(stance).extras["path"] == "lp"
 
 
@@ -117,3 +118,63 @@ def _corner_lp_feasible(com_x: float) -> bool:
     result = linprog(np.zeros(len(columns)), A_eq=np.array(columns).T, b_eq=required,
                      bounds=(0, None), method="highs")
     return result.status == 0
+
+
+def _limited(rng: np.random.Generator) -> Stance:
+    """Random flat contacts with fmin and fmax (a third each) and vertical point loads."""
+    contacts = []
+    for contact in _random_flat_contacts(rng, height=float(rng.uniform(-1, 1))):
+        kind = int(rng.integers(3))
+        fmin = float(rng.uniform(5.0, 60.0)) if kind >= 1 else 0.0
+        fmax = float(rng.uniform(150.0, 400.0)) if kind == 2 else None
+        contacts.append(_relimit(contact, fmin, fmax))
+    loads = [ExternalLoad(f"box{k}", np.array([*rng.uniform(-0.3, 0.3, 2), 1.0]),
+                          np.array([0.0, 0.0, -float(rng.uniform(5.0, 60.0)), 0.0, 0.0, 0.0]))
+             for k in range(int(rng.integers(0, 3)))]
+    return Stance(contacts, mass=40.0, loads=loads)
+
+
+def _relimit(contact, fmin: float, fmax: float | None):
+    """The same contact with other force limits (the constructors take fmin and fmax)."""
+    pose, common = contact.transform_contact_to_world, {"friction": contact.friction,
+                                                        "pyramid": contact.pyramid,
+                                                        "fmin": fmin, "fmax": fmax}
+    if isinstance(contact, RectangleContact):
+        return RectangleContact(contact.name, pose, extent_x=contact.extent_x,
+                                extent_y=contact.extent_y, model=contact.model, **common)
+    if isinstance(contact, PolygonContact):
+        return PolygonContact(contact.name, pose, vertices=contact.vertices, **common)
+    return PointContact(contact.name, pose, **common)
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_limits_and_vertical_loads_closed_form_equals_the_walk(seed: int) -> None:
+    """Flat contacts with fmin, fmax and vertical point loads: the hull of the Minkowski sums
+    at the vertices of the force-limit polytope equals the LP walk (1e-9 m, same kind) and,
+    with area, the LP oracle (3e-6 m)."""
+    stance = _limited(np.random.default_rng(100 + seed))
+    closed = ray_shooting.compute(stance)
+    walk = ray_shooting.compute(stance, closed_form=False)
+    assert closed.extras["path"] == "flat_ground" and walk.extras["path"] == "lp"
+    assert closed.kind is walk.kind
+    if closed.vertices.shape[0]:
+        assert hausdorff(closed.vertices, walk.vertices) < 1e-9
+    if closed.vertices.shape[0] >= 3:
+        oracle = lp_oracle.compute(stance)
+        assert hausdorff(closed.vertices, oracle.vertices) < 3e-6
+
+
+def test_limits_that_cannot_hold_the_weight_give_an_empty_polygon() -> None:
+    """Two feet with fmax = 150 N cannot carry 40 kg (392 N): EMPTY by the closed form and by
+    the walk; with fmax = 250 N the polygon is the band where each foot carries at most 250 N."""
+    stance = Stance(_two_feet(fmax=150.0), mass=40.0)
+    assert ray_shooting.compute(stance).empty
+    assert ray_shooting.compute(stance, closed_form=False).empty
+    held = ray_shooting.compute(Stance(_two_feet(fmax=250.0), mass=40.0))
+    # largest c_y: the left foot (y = 0.1) at 250 N with its CoP at its edge y = 0.14, the
+    # right foot the rest of the weight W at its inner edge y = -0.06
+    weight = 40.0 * 9.81
+    reach = (250.0 * 0.14 + (weight - 250.0) * -0.06) / weight
+    assert held.extras["path"] == "flat_ground"
+    assert held.vertices[:, 1].max() == pytest.approx(reach, abs=1e-9)
+    assert held.vertices[:, 1].min() == pytest.approx(-reach, abs=1e-9)
