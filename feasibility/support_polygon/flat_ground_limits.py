@@ -46,7 +46,10 @@ def _phi_vertices(lower: list[float], upper: list[float | None], total: float
     out: list[list[float]] = []
     for free in range(n):
         others = [i for i in range(n) if i != free]
-        choices = [(lower[i],) if upper[i] is None else (lower[i], upper[i]) for i in others]
+        choices: list[tuple[float, ...]] = []
+        for i in others:
+            high_i = upper[i]
+            choices.append((lower[i],) if high_i is None else (lower[i], high_i))
         for combo in itertools.product(*choices):
             value = total - sum(combo)
             high = upper[free]
