@@ -31,8 +31,13 @@ slices of P leave rows of round-off size (1e-13 against 30) from facets on f_x, 
 
 
 def polygon_of_h2(h2: HPolyhedron, *, centre: np.ndarray, tol: float, method: str, start: float,
-                  extras: dict[str, Any], box: float = CLIP_BOX_HALF_WIDTH) -> SupportPolygon:
+                  extras: dict[str, Any], box: float = CLIP_BOX_HALF_WIDTH,
+                  interior: np.ndarray | None = None) -> SupportPolygon:
     """Return the polygon of a 2-D H-form (world x-y [m]) clipped to the box around `centre`.
+
+    With a point `interior` that every row holds strictly (slack above ``INTERIOR_SLACK``),
+    the rows are intersected by polar duality (:func:`intersect_around`) instead of clipping;
+    the polygon is the same.
 
     Args:
         h2: rows on (x, y) [m].
@@ -42,6 +47,7 @@ def polygon_of_h2(h2: HPolyhedron, *, centre: np.ndarray, tol: float, method: st
         start: ``time.perf_counter()`` at the start of the computation.
         extras: recorded on the result.
         box: clipping box half-width [m].
+        interior: a candidate point [m] strictly inside every row, or None (then clipping).
 
     Returns:
         A :class:`SupportPolygon`: EMPTY, POINT, SEGMENT, BOUNDED or (touching the box)
@@ -59,7 +65,12 @@ def polygon_of_h2(h2: HPolyhedron, *, centre: np.ndarray, tol: float, method: st
         rows.append((a[keep] / norms[keep, None], b[keep] / norms[keep] + slack))
     a = np.vstack([r[0] for r in rows])
     b = np.concatenate([r[1] for r in rows])
-    vertices = clip_square(a, b, box=box, centre=np.asarray(centre, float))
+    vertices = None
+    if interior is not None and not h2.A_eq.shape[0]:
+        vertices = intersect_around(a, b, np.asarray(interior, float), box=box,
+                                    centre=np.asarray(centre, float))
+    if vertices is None:
+        vertices = clip_square(a, b, box=box, centre=np.asarray(centre, float))
     if vertices.shape[0] == 0:
         return _empty(method, start, extras)
     return finish_polygon(vertices, tol=tol, centre=centre, box=box, method=method, start=start,
@@ -111,3 +122,52 @@ def _cut(poly: np.ndarray, normal: np.ndarray, offset: float, tol: float) -> np.
     if pts.shape[0] > 1 and np.linalg.norm(pts[0] - pts[-1]) <= 1e-12:
         pts = pts[:-1]
     return pts
+
+
+INTERIOR_SLACK = 1e-9
+"""Smallest slack [m] of every row at the interior point for :func:`intersect_around`."""
+
+
+def intersect_around(a: np.ndarray, b: np.ndarray, interior: np.ndarray, *, box: float,
+                     centre: np.ndarray) -> np.ndarray | None:
+    """Vertices (ccw) of {p : a p <= b} within the square, by polar duality about `interior`.
+
+    With o strictly inside every row (slacks s_i = b_i - a_i . o > 0), {p : a_i (p - o) <= s_i}
+    is the polar of the points q_i = a_i / s_i: its irredundant rows are the vertices of
+    conv{q_i} (monotone chain, O(rows log rows)), and consecutive hull vertices q_i, q_j meet
+    at the polygon vertex x with q_i . x = q_j . x = 1. The square's four rows join the others.
+    Returns None when a slack is below ``INTERIOR_SLACK`` (the caller clips instead).
+    """
+    square = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])
+    a = np.vstack([a, square])
+    b = np.concatenate([b, square @ centre + box])
+    slack = b - a @ interior
+    if not float(slack.min()) > INTERIOR_SLACK:
+        return None
+    q = a / slack[:, None]
+    order = np.lexsort((q[:, 1], q[:, 0])).tolist()
+    pts = q.tolist()
+
+    def chain(indices: list[int]) -> list[int]:
+        out: list[int] = []
+        for i in indices:
+            px, py = pts[i]
+            while len(out) >= 2:
+                ox, oy = pts[out[-2]]
+                ax, ay = pts[out[-1]]
+                if (ax - ox) * (py - oy) - (ay - oy) * (px - ox) > 0.0:
+                    break
+                out.pop()
+            out.append(i)
+        return out
+
+    ring = chain(order)[:-1] + chain(order[::-1])[:-1]
+    if len(ring) < 3:
+        return None
+    qa = q[ring]
+    qb = np.roll(qa, -1, axis=0)
+    det = qa[:, 0] * qb[:, 1] - qa[:, 1] * qb[:, 0]
+    if not float(np.abs(det).min()) > 0.0:
+        return None
+    x = np.column_stack([qb[:, 1] - qa[:, 1], qa[:, 0] - qb[:, 0]]) / det[:, None]
+    return x + interior

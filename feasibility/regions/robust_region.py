@@ -33,6 +33,7 @@ import numpy.typing as npt
 from feasibility.exceptions import InvalidInputError
 from feasibility.polyhedra.h_polyhedron import HPolyhedron
 from feasibility.polyhedra.projection import affine_slice
+from feasibility.regions.cone_corners import needed_corners
 from feasibility.regions.flat_robust import flat_robust_rows
 from feasibility.regions.gravito_inertial import as_acceleration, gravito_inertial_affine
 from feasibility.regions.planar_h import polygon_of_h2
@@ -101,38 +102,46 @@ def stacked_slices(stance: Stance, wrench_set: StanceWrenchSet, accelerations: n
 
 
 def walked_slices(stance: Stance, accelerations: np.ndarray, height: float,
-                  tolerances: Tolerances) -> tuple[HPolyhedron, np.ndarray] | None:
+                  tolerances: Tolerances) -> tuple[HPolyhedron, np.ndarray, np.ndarray] | None:
     """The same rows from each acceleration's own region by the span-LP walk (no P(A, b)).
 
     Each corner's region is :func:`~feasibility.support_polygon.ray_shooting.compute` on the
     :class:`AcceleratedStance` (``closed_form=False``); its edges' half-planes are stacked.
-    Returns None if a corner's region is not a polygon with area (the caller slices P).
+    A cone stance walks only the corners of extreme force direction
+    (:func:`~feasibility.regions.cone_corners.needed_corners`; the others are implied).
+    Returns None if a corner's region is not a polygon with area (the caller slices P), else
+    the rows, the index into `accelerations` of each row, and the mean of the corners'
+    vertex centroids [m] (a candidate interior point of the intersection).
     """
     from feasibility.regions.gravito_inertial import AcceleratedStance
     from feasibility.support_polygon import ray_shooting
     from feasibility.support_polygon.support_polygon import PolygonKind
 
-    a_rows, b_rows, owner = [], [], []
-    for k, acc in enumerate(accelerations):
-        polygon = ray_shooting.compute(AcceleratedStance(stance, acc, height),
+    a_rows, b_rows, owner, centroids = [], [], [], []
+    for k in needed_corners(stance, accelerations).tolist():
+        polygon = ray_shooting.compute(AcceleratedStance(stance, accelerations[k], height),
                                        tolerances=tolerances, closed_form=False)
         if polygon.kind is not PolygonKind.BOUNDED or polygon.A is None or polygon.b is None:
             return None
         a_rows.append(polygon.A)
         b_rows.append(polygon.b)
         owner.append(np.full(polygon.b.shape[0], k))
-    return HPolyhedron(np.vstack(a_rows), np.concatenate(b_rows)), np.concatenate(owner)
+        centroids.append(polygon.vertices.mean(axis=0))
+    return (HPolyhedron(np.vstack(a_rows), np.concatenate(b_rows)), np.concatenate(owner),
+            np.mean(centroids, axis=0))
 
 
 def _region(stance: Stance, accelerations: np.ndarray, height: float,
             wrench_set: StanceWrenchSet | None, tolerances: Tolerances,
             method: str, source: str = "slice") -> SupportPolygon:
     start = time.perf_counter()
-    walked, path = None, "slice"
+    walked, path, interior = None, "slice", None
     if source == "walk" and wrench_set is None:
         walked, path = flat_robust_rows(stance, accelerations, height), "flat_ground"
         if walked is None:
-            walked, path = walked_slices(stance, accelerations, height, tolerances), "walk"
+            corners = walked_slices(stance, accelerations, height, tolerances)
+            if corners is not None:
+                walked, path, interior = (corners[0], corners[1]), "walk", corners[2]
     if walked is None:
         path = "slice"
         ws = wrench_set if wrench_set is not None else build_stance_wrench_set(
@@ -145,7 +154,7 @@ def _region(stance: Stance, accelerations: np.ndarray, height: float,
     extras: dict[str, Any] = {"accelerations": accelerations, "height": float(height),
                               "source": "walk" if walked is not None else "slice", "path": path}
     polygon = polygon_of_h2(h2, centre=clip_box_centre(stance), tol=tolerances.margin_band,
-                            method=method, start=start, extras=extras)
+                            method=method, start=start, extras=extras, interior=interior)
     extras["binding_acceleration"] = _binding(polygon, h2, owner, accelerations)
     extras["seconds"] = {"wrench_set": built - start, "slices": time.perf_counter() - built}
     return polygon
