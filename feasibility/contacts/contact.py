@@ -146,6 +146,16 @@ class Contact(abc.ABC):
         """Contact z axis (surface normal into the robot) in world axes, unit, shape (3,)."""
         return self._transform.rotation[:, 2].copy()
 
+    @cached_property
+    def _world_force_points(self) -> np.ndarray:
+        points = self._transform.apply(self.force_points())
+        points.setflags(write=False)
+        return points
+
+    def world_force_points(self) -> np.ndarray:
+        """Return :meth:`force_points` in the world frame [m], shape (k, 3), read-only."""
+        return self._world_force_points
+
     # -- the model (subclasses) ---------------------------------------------------------------
 
     @abc.abstractmethod

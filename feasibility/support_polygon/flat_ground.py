@@ -12,6 +12,8 @@ on the mass) or loads fall outside this case and go to the LP methods.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from feasibility.stance.stance import Stance
@@ -29,19 +31,19 @@ def plane_areas(stance: Stance) -> list[np.ndarray] | None:
     None unless every contact lies in one horizontal plane with its normal along +z (within
     ``FLAT_TOLERANCE``); limits and loads are not looked at.
     """
-    corners, heights = [], []
+    corners = []
+    low, high = math.inf, -math.inf
     for contact in stance.contacts:
-        transform = contact.transform_contact_to_world
-        if max(abs(transform.rotation[0, 2]), abs(transform.rotation[1, 2])) > FLAT_TOLERANCE:
+        nx, ny, nz = contact.transform_contact_to_world.rotation[:, 2].tolist()
+        if max(abs(nx), abs(ny)) > FLAT_TOLERANCE or nz <= 0.0:
             return None
-        if transform.rotation[2, 2] <= 0.0:
-            return None
-        world = transform.apply(contact.force_points())
+        world = contact.world_force_points()
+        z = world[:, 2].tolist()
+        low, high = min(low, *z), max(high, *z)
         corners.append(world[:, :2])
-        heights.append(world[:, 2])
-    z = np.concatenate(heights)
-    scale = max(1.0, float(np.ptp(np.concatenate(corners), axis=0).max()))
-    if float(np.ptp(z)) > FLAT_TOLERANCE * scale:
+    xy = np.concatenate(corners)
+    scale = max(1.0, float((xy.max(axis=0) - xy.min(axis=0)).max()))
+    if high - low > FLAT_TOLERANCE * scale:
         return None
     return corners
 

@@ -23,6 +23,7 @@ check it in the tests.
 from __future__ import annotations
 
 import itertools
+import math
 
 import numpy as np
 
@@ -74,30 +75,32 @@ def flat_ground_limited_points(stance: Stance) -> np.ndarray | None:
     if areas is None:
         return None
     w0, b_mat = stance.required_contact_wrench_affine()
-    fz = float(w0[2])
+    f0, f1, fz, t0, t1, t2 = w0.tolist()
+    b = b_mat.tolist()
     if not fz > 0.0:
         return None
     size = _ZERO * fz
-    if (max(abs(float(w0[0])), abs(float(w0[1]))) > size or abs(float(w0[5])) > size
-            or float(np.abs(b_mat[[0, 1, 2, 5]]).max()) > size):
+    if max(abs(f0), abs(f1), abs(t2), *map(abs, b[0] + b[1] + b[2] + b[5])) > size:
         return None
     lower = [c.fmin for c in stance.contacts]
     upper = [c.fmax for c in stance.contacts]
     vertices = _phi_vertices(lower, upper, fz)
     if not vertices:
         return np.zeros((0, 2))
-    count = len(vertices) * int(np.prod([a.shape[0] for a in areas]))
-    if count > MAX_POINTS:
+    if len(vertices) * math.prod(a.shape[0] for a in areas) > MAX_POINTS:
         return None
-    moments = []
-    for f in vertices:
-        total = np.zeros((1, 2))
-        for fi, area in zip(f, areas, strict=True):
-            if fi > 0.0:  # the Minkowski sum of the scaled areas, as all corner combinations
-                total = (total[:, None, :] + fi * area[None, :, :]).reshape(-1, 2)
-        moments.append(total)
-    s = np.concatenate(moments)
-    # S = (-tau_y, tau_x) with tau = w0 + B c: c = M^-1 ((S_y, -S_x) - w0[3:5])
-    torque = np.column_stack([s[:, 1], -s[:, 0]]) - w0[3:5]
-    return np.linalg.solve(b_mat[3:5], torque.T).T
+    forces = np.array(vertices)  # (V, n): every Phi vertex at once
+    total = np.zeros((forces.shape[0], 1, 2))
+    for i, area in enumerate(areas):  # the Minkowski sums, as all corner combinations
+        total = (total[:, :, None, :] + forces[:, i, None, None, None] * area[None, None, :, :]
+                 ).reshape(forces.shape[0], -1, 2)
+    s = total.reshape(-1, 2)
+    # S = (-tau_y, tau_x), tau = w0 + B c: c = M^-1 ((S_y, -S_x) - (t0, t1)), M = B[3:5],
+    # written as c = S K + k0 for the rows S of s
+    (a, bb), (c, d) = b[3], b[4]
+    det = a * d - bb * c
+    m_inv = ((d / det, -bb / det), (-c / det, a / det))
+    k = np.array(((-m_inv[0][1], -m_inv[1][1]), (m_inv[0][0], m_inv[1][0])))
+    k0 = np.array((-(m_inv[0][0] * t0 + m_inv[0][1] * t1), -(m_inv[1][0] * t0 + m_inv[1][1] * t1)))
+    return s @ k + k0
 

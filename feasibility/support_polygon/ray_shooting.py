@@ -348,7 +348,11 @@ def _convex_hull(points: np.ndarray, tol: float) -> np.ndarray:
         def half(seq: list[tuple[float, ...]]) -> list[tuple[float, ...]]:
             chain: list[tuple[float, ...]] = []
             for p in seq:
-                while len(chain) >= 2 and _left(chain[-2], chain[-1], p) <= 0:
+                px, py = p
+                while len(chain) >= 2:
+                    (ox, oy), (ax, ay) = chain[-2], chain[-1]
+                    if (ax - ox) * (py - oy) - (ay - oy) * (px - ox) > 0:
+                        break
                     chain.pop()
                 chain.append(p)
             return chain
@@ -364,7 +368,10 @@ def _simplify(pts: np.ndarray, tol: float, mean: np.ndarray | None = None) -> np
     are 1; a single vertex left is the mean of `mean` (default `pts`).
     """
     source = pts if mean is None else mean
-    while pts.shape[0] >= 3:  # drop near-collinear vertices, a non-adjacent set per pass
+    small = 3 <= pts.shape[0] <= _SMALL_RING
+    if small:
+        pts = np.array(_simplify_small(pts.tolist(), tol)).reshape(-1, 2)
+    while not small and pts.shape[0] >= 3:  # drop near-collinear vertices, a non-adjacent set
         dist = _distances_to_neighbours(pts)
         candidates = np.nonzero(dist <= tol)[0]
         if candidates.size == 0:
@@ -381,14 +388,42 @@ def _simplify(pts: np.ndarray, tol: float, mean: np.ndarray | None = None) -> np
     return pts
 
 
+_SMALL_RING = 16
+"""Rings up to this many vertices are simplified in plain floats (fewer calls than numpy)."""
+
+
+def _simplify_small(pts: list[list[float]], tol: float) -> list[list[float]]:
+    """:func:`_simplify`'s passes on a small ring in plain floats (the same distances)."""
+    while len(pts) >= 3:
+        k = len(pts)
+        dist = []
+        for i in range(k):
+            (qx, qy), (x, y), (nx, ny) = pts[i - 1], pts[i], pts[(i + 1) % k]
+            ex, ey, rx, ry = nx - qx, ny - qy, x - qx, y - qy
+            t = min(max((rx * ex + ry * ey) / max(ex * ex + ey * ey, 1e-300), 0.0), 1.0)
+            dist.append(math.hypot(rx - t * ex, ry - t * ey))
+        candidates = [i for i in range(k) if dist[i] <= tol]
+        if not candidates:
+            break
+        drop = [False] * k
+        for i in sorted(candidates, key=dist.__getitem__):
+            if not (drop[i - 1] or drop[(i + 1) % k]):
+                drop[i] = True
+        pts = [p for p, gone in zip(pts, drop, strict=True) if not gone]
+    return pts
+
+
 def _distances_to_neighbours(pts: np.ndarray) -> np.ndarray:
     """Distance [m] of each vertex of a closed polygon to the segment joining its neighbours."""
-    prev = np.concatenate((pts[-1:], pts[:-1]))
-    edge = np.concatenate((pts[1:], pts[:1])) - prev
-    rel = pts - prev
-    t = np.einsum("ij,ij->i", rel, edge) / np.maximum(np.einsum("ij,ij->i", edge, edge), 1e-300)
-    rel -= np.minimum(np.maximum(t, 0.0), 1.0)[:, None] * edge
-    return np.sqrt(np.einsum("ij,ij->i", rel, rel))
+    k = pts.shape[0]
+    ring = np.empty((k + 2, 2))
+    ring[1:-1], ring[0], ring[-1] = pts, pts[-1], pts[0]
+    prev = ring[:-2]
+    ex, ey = (ring[2:] - prev).T
+    rx, ry = (pts - prev).T
+    t = (rx * ex + ry * ey) / np.maximum(ex * ex + ey * ey, 1e-300)
+    np.clip(t, 0.0, 1.0, out=t)
+    return np.hypot(rx - t * ex, ry - t * ey)
 
 
 def _left(o: Sequence[float], a: Sequence[float], p: Sequence[float]) -> float:
