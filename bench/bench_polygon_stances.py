@@ -66,7 +66,10 @@ def run(*, rounds: int = 7) -> tuple[list[dict], str]:
             continue
         row["path"], row["vertices"] = polygon.extras.get("path"), len(polygon.vertices)
         if polygon.empty or projection is None:
-            row["ours"] = _timed(lambda s=stance: ray_shooting.compute(s), np.inf)
+            ours = np.inf
+            for _ in range(rounds):
+                ours = _timed(lambda s=stance: ray_shooting.compute(s), ours)
+            row["ours"] = ours
             rows.append(row)
             continue
         ours = peer = np.inf

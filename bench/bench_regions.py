@@ -7,8 +7,10 @@
   rows are built once, outside the timing.
 - robust region (every CoM acceleration with |a_k| <= 0.5 m/s^2, CoM at 0.9 m) of the polygon
   benchmark's scenes, from scratch (P(A, b) built inside) and given P, against the static
-  polygon by ``slice`` (which builds P the same way) and by ``ray_shooting``; and by walking
-  each of the box's 8 corners (``source="walk"``) against one static walk.
+  polygon by ``slice`` (which builds P the same way) and by ``ray_shooting``; and without P
+  (``source="walk"``: the flat-ground closed form where it holds, else one walk per needed
+  corner, 4 of the 8 for a cone stance, intersected by polar duality) against one static
+  ``ray_shooting``; the ``corners`` column is how many corners that walked.
 
 Times are the minimum over repeats, methods interleaved per round. Goals (bench/README.md):
 torque region of the 4-contact G1 stance < 50 ms; robust polygon <= 2x the static polygon.
@@ -30,6 +32,7 @@ from bench import peers  # noqa: E402
 from bench.bench_support_polygon import hausdorff  # noqa: E402
 from bench.scenes import polygon_scenes  # noqa: E402
 from feasibility.regions import AccelerationBox, constrained_region, robust_region  # noqa: E402
+from feasibility.regions.cone_corners import needed_corners  # noqa: E402
 from feasibility.stance import build_stance_wrench_set  # noqa: E402
 from feasibility.stance.wrench_distribution import build_contact_constraints  # noqa: E402
 from feasibility.support_polygon import ray_shooting, slicing  # noqa: E402
@@ -108,8 +111,10 @@ def run_robust(*, repeat: int = 7) -> list[dict]:
             "static ray_shooting": lambda s=stance: ray_shooting.compute(s),
         }
         best = _best(methods, repeat)
+        walked = robust_region(stance, BOX, height=HEIGHT, source="walk")
         out.append({"scene": name, "area": robust_region(stance, BOX, height=HEIGHT).area,
-                    **best})
+                    "path": walked.extras["path"],
+                    "corners": len(needed_corners(stance, BOX.corners())), **best})
     return out
 
 
@@ -127,13 +132,14 @@ def report(torque: list[dict], notes: list[str], robust: list[dict]) -> str:
     lines += ["", f"Robust region, |a_k| <= {BOX.upper[0]:g} m/s^2 at z = {HEIGHT} m "
               "(min over repeats, ms)",
               f"{'scene':<20} {'robust':>8} {'robust|P':>8} {'slice':>8} {'r.walk':>8} "
-              f"{'walk':>8} {'robust/slice':>12} {'r.walk/walk':>11}"]
+              f"{'walk':>8} {'robust/slice':>12} {'r.walk/walk':>11} {'path':>11} {'corners':>7}"]
     for r in robust:
         lines.append(f"{r['scene']:<20} {1e3 * r['robust (builds P)']:>8.2f} "
                      f"{1e3 * r['robust (given P)']:>8.2f} {1e3 * r['static slice']:>8.2f} "
                      f"{1e3 * r['robust (walk)']:>8.2f} {1e3 * r['static ray_shooting']:>8.2f} "
                      f"{r['robust (builds P)'] / r['static slice']:>12.2f} "
-                     f"{r['robust (walk)'] / r['static ray_shooting']:>11.2f}")
+                     f"{r['robust (walk)'] / r['static ray_shooting']:>11.2f} "
+                     f"{r['path']:>11} {r['corners']:>7}")
     four = next(r for r in torque if r["contacts"] == 4)
     worst = max(r["robust (builds P)"] / r["static slice"] for r in robust)
     walk = max(r["robust (walk)"] / r["static ray_shooting"] for r in robust)
@@ -141,8 +147,8 @@ def report(torque: list[dict], notes: list[str], robust: list[dict]) -> str:
               f"ms: {'MET' if four['torque region'] < 0.05 else 'MISSED'}",
               f"goal robust polygon <= 2x static (slice, both build P): worst {worst:.2f}x: "
               f"{'MET' if worst <= 2.0 else 'MISSED'}",
-              f"goal robust polygon <= 2x static (walks, {len(BOX.corners())} corners vs one "
-              f"walk): worst {walk:.2f}x: {'MET' if walk <= 2.0 else 'MISSED'}"]
+              f"goal robust polygon <= 2x static (no P: closed form or the needed corners' "
+              f"walks, vs ray_shooting): worst {walk:.2f}x: {'MET' if walk <= 2.0 else 'MISSED'}"]
     return "\n".join(lines)
 
 

@@ -1,10 +1,11 @@
 """Per-call cost on small polyhedra: d-cubes and cross-polytopes, ours against pycddlib.
 
-Goal (issue 18, goal 3): H->V and V->H of d-cubes and cross-polytopes up to 8-D within 2x
-pycddlib's floating-point time (the 1-2 contact cones are in bench_cwc_conversion.py). Both
-directions of both families: H->V of the cube (2d facets, 2^d vertices) and of the
-cross-polytope (2^d facets, 2d vertices); V->H of the cube's vertices. Times: the minimum over
-repeats [ms], ours and cdd interleaved.
+Goal (issue 18, goal 3): H->V and V->H of d-cubes and cross-polytopes up to 8-D and of every
+cddlib-corpus file (tests/data/cdd) within 2x pycddlib's floating-point time (the 1-2 contact
+cones are in bench_cwc_conversion.py). Families: H->V of the cube (2d facets, 2^d vertices) and
+of the cross-polytope (2^d facets, 2d vertices); V->H of the cube's vertices. Corpus: each
+file's own conversion (an .ine H->V, an .ext V->H) from the file's matrix, both sides given the
+same rows. Times: the minimum over repeats [ms], ours and cdd interleaved.
 
 Run: .venv/bin/python bench/bench_small_polyhedra.py
 """
@@ -25,6 +26,7 @@ from bench.goals import goal_line  # noqa: E402
 from feasibility.polyhedra import HPolyhedron, VPolyhedron, h_to_v, v_to_h  # noqa: E402
 
 GOAL = 2.0
+CORPUS = Path(__file__).resolve().parents[1] / "tests" / "data" / "cdd"
 
 
 def _best_pair(ours, theirs, repeats: int = 7) -> tuple[float, float]:
@@ -71,7 +73,58 @@ def run(dims: tuple[int, ...] = (3, 4, 5, 6, 7, 8)) -> tuple[list[dict], str]:
             a, b = _best_pair(ours, theirs)
             rows.append({"family": family, "direction": direction, "dim": d, "ours": a,
                          "cdd": b, "ratio": a / b})
+    rows += _corpus(cdd)
     return rows, ""
+
+
+def _corpus(cdd) -> list[dict]:
+    """One row per cddlib-corpus file that converts (empty and error cases left out)."""
+    from feasibility.exceptions import StancelabError
+    from feasibility.polyhedra.cdd_format import parse_cdd
+
+    rows = []
+    for path in sorted(CORPUS.glob("*.ine")) + sorted(CORPUS.glob("*.ext")):
+        data = parse_cdd(path.read_text())
+        poly = data.polyhedron
+        h_form = path.suffix == ".ine"
+        matrix, lin = _cdd_matrix(path.read_text())
+        rep = cdd.RepType.INEQUALITY if h_form else cdd.RepType.GENERATOR
+
+        def theirs(matrix=matrix, lin=lin, rep=rep, h_form=h_form):
+            p = cdd.polyhedron_from_matrix(cdd.matrix_from_array(matrix, lin_set=lin,
+                                                                 rep_type=rep))
+            return cdd.copy_generators(p) if h_form else cdd.copy_inequalities(p)
+
+        def ours(poly=poly, h_form=h_form):
+            return h_to_v(poly) if h_form else v_to_h(poly)
+
+        try:
+            ours()
+        except StancelabError:
+            continue
+        a, b = _best_pair(ours, theirs, repeats=5)
+        rows.append({"family": path.stem, "direction": "H->V" if h_form else "V->H",
+                     "dim": poly.dim, "ours": a, "cdd": b, "ratio": a / b})
+    return rows
+
+
+def _cdd_matrix(text: str) -> tuple[list[list[float]], frozenset[int]]:
+    """The rows (floats) and 0-based linearity set of a cddlib file, as pycddlib takes them."""
+    lines = [ln.strip() for ln in text.splitlines()]
+    lin: frozenset[int] = frozenset()
+    for ln in lines:
+        if ln.startswith("linearity"):
+            lin = frozenset(int(k) - 1 for k in ln.split()[2:])
+    begin = lines.index("begin")
+    m = int(lines[begin + 1].split()[0])
+    rows = [[float(eval_fraction(t)) for t in ln.split()] for ln in lines[begin + 2:begin + 2 + m]]
+    return rows, lin
+
+
+def eval_fraction(token: str) -> float:
+    """A cddlib number token ("3", "-1/2", "0.5") as a float."""
+    num, _, den = token.partition("/")
+    return float(num) / float(den) if den else float(num)
 
 
 def report(rows: list[dict], note: str) -> str:
@@ -79,8 +132,8 @@ def report(rows: list[dict], note: str) -> str:
     if not rows:
         return note
     lines = ["Small polyhedra (min over repeats, ms; ratio = ours / cdd)",
-             f"{'family':16s} {'dir':5s} {'d':>2s} {'ours':>8s} {'cdd':>8s} {'ratio':>7s}"]
-    lines += [f"{r['family']:16s} {r['direction']:5s} {r['dim']:2d} {r['ours']:8.2f} "
+             f"{'family':28s} {'dir':5s} {'d':>2s} {'ours':>8s} {'cdd':>8s} {'ratio':>7s}"]
+    lines += [f"{r['family']:28s} {r['direction']:5s} {r['dim']:2d} {r['ours']:8.2f} "
               f"{r['cdd']:8.2f} {r['ratio']:7.2f}" for r in rows]
     return "\n".join(lines)
 
@@ -89,11 +142,20 @@ def goal_lines(rows: list[dict]) -> list[str]:
     """Goal 3 on the cubes and cross-polytopes, MET / MISSED."""
     if not rows:
         return ["goal small polyhedra: not measured (pycddlib missing)"]
-    worst = max(rows, key=lambda r: r["ratio"])
-    text = (f"small polyhedra, ours/cdd <= {GOAL} on d-cubes and cross-polytopes "
-            f"3-{max(r['dim'] for r in rows)}-D: worst {worst['ratio']:.1f} ({worst['family']} "
-            f"{worst['direction']} {worst['dim']}-D)")
-    return [goal_line(text, met=worst["ratio"] <= GOAL)]
+    families = [r for r in rows if r["family"] in ("cube", "cross-polytope")]
+    corpus = [r for r in rows if r["family"] not in ("cube", "cross-polytope")]
+    out = []
+    for label, group in (("d-cubes and cross-polytopes 3-8-D", families),
+                         (f"the cddlib corpus ({len(corpus)} files)", corpus)):
+        if not group:
+            continue
+        worst = max(group, key=lambda r: r["ratio"])
+        met = sum(r["ratio"] <= GOAL for r in group)
+        text = (f"small polyhedra, ours/cdd <= {GOAL} on {label}: {met} of {len(group)} met, "
+                f"worst {worst['ratio']:.1f} ({worst['family']} {worst['direction']} "
+                f"{worst['dim']}-D), median {float(np.median([r['ratio'] for r in group])):.1f}")
+        out.append(goal_line(text, met=met == len(group)))
+    return out
 
 
 if __name__ == "__main__":

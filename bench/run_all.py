@@ -18,6 +18,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from bench import (  # noqa: E402
     bench_cwc_conversion,
     bench_pipeline,
+    bench_polygon_stances,
     bench_regions,
     bench_report,
     bench_small_polyhedra,
@@ -61,6 +62,10 @@ def main() -> None:
               f"{_verdict(met=max(ratios) <= 0.1 and accurate)}")
     else:
         print("goal polygon: not measured (pypoman missing)")
+    print()
+    stances, skip = bench_polygon_stances.run()
+    print(bench_polygon_stances.report(stances, skip))
+    print("\n".join(bench_polygon_stances.goal_lines(stances)))
     print()
     print(bench_web_update.report(bench_web_update.run()))
     print()
