@@ -6,29 +6,48 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from feasibility.contacts import PointContact
 from feasibility.regions import AcceleratedStance, AccelerationBox, robust_region
 from feasibility.regions.cone_corners import needed_corners
 from feasibility.regions.planar_h import clip_square, intersect_around
+from feasibility.stance import Stance
 from feasibility.support_polygon import PolygonKind, ray_shooting
 from tests.known_answers import TILTED_SCENES, hausdorff
 
 
-def test_a_cone_stance_needs_the_four_corners_of_lowest_vertical_acceleration() -> None:
-    """|a| <= 0.5 m/s^2: of 8 corners the 4 with a_z = -0.5 have the largest |u|; a stance
-    with fmin (the knee's 50 N) is no cone and needs all 8; without a vertical range, 4."""
-    box = AccelerationBox.cube(0.5)
-    corners = box.corners()
+def test_the_needed_corners_of_a_box() -> None:
+    """|a| <= 0.5 m/s^2: a cone stance keeps the 4 corners with a_z = -0.5 (largest |u|), so
+    does a stance with fmin (the knee's 50 N: upward closed) while the box's (a_x, a_y) range
+    holds 0; a box beside 0 keeps the cone's extreme u (6 of 8 here) and all 8 with fmin;
+    fmax keeps all 8; without a vertical range, 4."""
+    corners = AccelerationBox.cube(0.5).corners()
     cone = TILTED_SCENES["slope_and_wall"]()
+    knee = TILTED_SCENES["knee_foot_hand"]()
     assert all(c.fmin == 0.0 and c.fmax is None for c in cone.contacts) and not cone.loads
-    kept = needed_corners(cone, corners)
-    assert kept.size == 4
-    assert np.all(corners[kept, 2] == -0.5)
-    assert needed_corners(TILTED_SCENES["knee_foot_hand"](), corners).size == 8
+    assert any(c.fmin > 0.0 for c in knee.contacts) and not knee.loads
+    for stance in (cone, knee):
+        kept = needed_corners(stance, corners)
+        assert kept.size == 4
+        assert np.all(corners[kept, 2] == -0.5)
+    beside = AccelerationBox(np.array([0.2, -0.5, -0.5]), np.array([0.8, 0.5, 0.5])).corners()
+    assert needed_corners(knee, beside).size == 8
+    assert needed_corners(cone, beside).size == 6
+    limited = _with_fmax(knee)
+    assert needed_corners(limited, corners).size == 8
     flat_box = AccelerationBox.cube(0.5, vertical=False).corners()
     assert needed_corners(cone, flat_box).size == 4
 
 
-@pytest.mark.parametrize("name", ["slope_and_wall", "two_hands_on_walls"])
+def _with_fmax(stance: Stance) -> Stance:
+    """The same stance with fmax = 2000 N on its point contacts (no longer upward closed)."""
+    contacts = [PointContact(c.name, c.transform_contact_to_world, friction=c.friction,
+                             pyramid=c.pyramid, fmin=c.fmin, fmax=2000.0)
+                if isinstance(c, PointContact) else c for c in stance.contacts]
+    assert any(c.fmax is not None for c in contacts)
+    return Stance(contacts, mass=stance.mass, gravity=stance.gravity, loads=stance.loads)
+
+
+@pytest.mark.parametrize("name", ["slope_and_wall", "two_hands_on_walls", "knee_foot_hand"])
 def test_the_dropped_corners_are_implied(name: str) -> None:
     """Each of the 8 corners' regions, walked and intersected by plain clipping, gives the
     same robust region as the walk of the 4 needed corners (1e-9 m), and every dropped
