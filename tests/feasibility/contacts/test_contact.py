@@ -209,6 +209,19 @@ def test_contact_exposes_its_pose() -> None:
     assert c.transform_contact_to_world is POSE
 
 
+@pytest.mark.parametrize("case", POINT_FORCE_CASES)
+def test_world_force_points_are_the_posed_force_points(case) -> None:
+    """world_force_points() is R p + t of every force point (1e-15 m), read-only, and the same
+    array on each call (computed once per contact)."""
+    make, pyramid, friction, fmin, fmax = case
+    contact = make(pyramid, friction, fmin, fmax)
+    world = contact.world_force_points()
+    expected = contact.force_points() @ POSE.rotation.T + POSE.translation
+    assert np.allclose(world, expected, rtol=0.0, atol=1e-15)
+    assert not world.flags.writeable
+    assert contact.world_force_points() is world
+
+
 def test_base_class_is_abstract() -> None:
     """Contact cannot be instantiated: force_points and the cone hooks are abstract."""
     with pytest.raises(TypeError):
