@@ -271,13 +271,18 @@ def finish_polygon(
         kind = PolygonKind.POINT if hull.shape[0] == 1 else PolygonKind.SEGMENT
         return SupportPolygon(kind, hull, method=method, seconds=time.perf_counter() - start,
                               extras=extras)
-    nxt = np.concatenate((hull[1:], hull[:1]))
-    edges = nxt - hull
-    normals = edges[:, ::-1] * _CW
-    normals /= np.hypot(edges[:, 0], edges[:, 1])[:, None]
-    offsets = np.einsum("ij,ij->i", normals, hull)
-    unbounded = float(np.abs(hull - centre).max()) >= box - tol
+    if hull.shape[0] <= _SMALL_RING:  # the same rows in plain floats (fewer calls)
+        normals, offsets, reach = _edge_rows(hull.tolist(), float(centre[0]), float(centre[1]))
+        unbounded = reach >= box - tol
+    else:
+        nxt = np.concatenate((hull[1:], hull[:1]))
+        edges = nxt - hull
+        normals = edges[:, ::-1] * _CW
+        normals /= np.hypot(edges[:, 0], edges[:, 1])[:, None]
+        offsets = np.einsum("ij,ij->i", normals, hull)
+        unbounded = float(np.abs(hull - centre).max()) >= box - tol
     if unbounded:
+        nxt = np.concatenate((hull[1:], hull[:1]))
         box_side = np.zeros(hull.shape[0], dtype=bool)
         for axis in (0, 1):
             for sign in (-1.0, 1.0):
@@ -293,6 +298,22 @@ def finish_polygon(
 
 
 _CW = np.array([1.0, -1.0])  # (e_x, e_y) -> (e_y, -e_x): the outward normal of a ccw edge
+
+
+def _edge_rows(ring: list[list[float]], cx: float, cy: float
+               ) -> tuple[np.ndarray, np.ndarray, float]:
+    """Unit outward normals (k, 2) and offsets (k,) of a ccw ring's edges, and max |v - c|."""
+    normals, offsets = [], []
+    reach = 0.0
+    for i, (x, y) in enumerate(ring):
+        nx, ny = ring[i + 1] if i + 1 < len(ring) else ring[0]
+        ex, ey = nx - x, ny - y
+        h = math.hypot(ex, ey)
+        ux, uy = ey / h, -ex / h
+        normals.append((ux, uy))
+        offsets.append(ux * x + uy * y)
+        reach = max(reach, abs(x - cx), abs(y - cy))
+    return np.array(normals), np.array(offsets), reach
 
 
 # -- geometry helpers ---------------------------------------------------------------------------
