@@ -40,6 +40,8 @@ __all__ = [
 ]
 
 _SMALL_PRODUCT = 1 << 17  # multiply-adds per matrix product kept below OpenBLAS's threading
+_ORDER_FROM = 8  # rows left after the basis from which _insertion_order sorts them (below, the
+# sorting costs more than the intermediate cones it saves)
 _LP_ROWS_PER_DIM = 20  # "auto": rows per dimension from which the LP-grown method is tried
 # "auto", from this dimension of the pointed part: below it (3-D polytopes and less) a polytope
 # with m facets has about 2 m vertices or more, and the LP method's one LP per vertex loses
@@ -83,7 +85,7 @@ def _insertion_order(work: np.ndarray, start: np.ndarray) -> np.ndarray:
     e . w <= 0 go first. The order never changes the result, only the time.
     """
     rest = np.setdiff1d(np.arange(work.shape[0]), start, assume_unique=True)
-    if rest.size <= 2:
+    if rest.size <= _ORDER_FROM:
         return rest
     e = work.mean(axis=0)
     height = work[rest] @ e
