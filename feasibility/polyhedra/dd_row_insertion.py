@@ -34,7 +34,7 @@ from feasibility.polyhedra.dd_adjacency import (
     unpack_zero_sets,
     word_count,
 )
-from feasibility.polyhedra.null_vectors import certify_rays
+from feasibility.polyhedra.null_vectors import basis_rays, certify_rays
 from feasibility.tolerances import Tolerances
 
 __all__ = ["MAX_ZERO", "RowInsertion", "ambiguity_band", "zero_band"]
@@ -43,6 +43,7 @@ MAX_ZERO = 1e-8
 """A ray whose zero band exceeds this cannot certify any incidence."""
 
 _EPS = float(np.finfo(float).eps)
+_SVD_START_BOUND = 1e-13  # starting rays with a looser SVD bound take the Gram certification
 
 
 def zero_band(errors: np.ndarray, tol: Tolerances) -> np.ndarray:
@@ -125,13 +126,22 @@ class RowInsertion:
         self._work[:dim] = basis
         self._outer[:dim] = np.einsum("ij,ik->ijk", basis, basis).reshape(dim, dim * dim)
         self.n_rows = dim
-        rays = np.linalg.inv(basis).T  # row j satisfies basis @ ray_j = e_j
-        rays /= np.linalg.norm(rays, axis=1, keepdims=True)
         start_zero = ~np.eye(dim, dtype=bool)
-        self.rays, self.errors = certify_rays(rays, start_zero, basis, self._outer[:dim])
+        # the simplicial start: rays and bounds from one SVD (null_vectors.basis_rays), the Gram
+        # certification of each ray where the basis is numerically singular
+        found = basis_rays(basis)
+        if found is None or float(found[1].max()) > _SVD_START_BOUND:
+            rays = np.linalg.inv(basis).T  # row j satisfies basis @ ray_j = e_j
+            rays /= np.linalg.norm(rays, axis=1, keepdims=True)
+            found = certify_rays(rays, start_zero, basis, self._outer[:dim])
+        self.rays, self.errors = found
         self.words = np.zeros((dim, word_count(capacity)), dtype=np.uint64)
-        for j in range(dim):
-            mark_row(self.words, np.flatnonzero(start_zero[:, j]), j)
+        if dim <= 64:  # ray i lies on every starting row but row i
+            self.words[:, 0] = np.uint64((1 << dim) - 1) ^ (
+                np.uint64(1) << np.arange(dim, dtype=np.uint64))
+        else:
+            for j in range(dim):
+                mark_row(self.words, np.flatnonzero(start_zero[:, j]), j)
         # Rays [0, certified) carry a posteriori bounds (certify_rays); the rays after them were
         # derived since and carry a priori bounds until a sign test needs better (see insert).
         self.certified = dim

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["certify_rays", "svd_null_vectors"]
+__all__ = ["basis_rays", "certify_rays", "svd_null_vectors"]
 
 _EPS = float(np.finfo(float).eps)
 _NEWTON_STEPS = 4  # at most; each squares the relative residual of an isolated null vector
@@ -161,3 +161,28 @@ def certify_rays(rays: np.ndarray, zero_sets: np.ndarray, work: np.ndarray, oute
         idx = singular.nonzero()[0]
         rays[idx], errors[idx] = svd_null_vectors(rays[idx], zero_sets[idx], work)
     return rays, errors
+
+
+def basis_rays(basis: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """Unit rays (rows) of {B u >= 0} for nonsingular B, and their forward error bounds, or None.
+
+    Ray j is the null vector of B without row j; with sigma a lower bound on sigma_min(B) (its
+    SVD value less 10 dim eps sigma_max) its error is at most 2 (||B_-j r_j|| + rounding) /
+    sigma, by interlacing (the bound of :func:`certify_rays` with one SVD for every ray; see
+    :mod:`~feasibility.polyhedra.simplex_fast_path`). None when B is numerically singular.
+    """
+    dim = basis.shape[0]
+    sigma = np.linalg.svd(basis, compute_uv=False)
+    lower = float(sigma[-1]) - 10.0 * dim * _EPS * max(1.0, float(sigma[0]))
+    if lower <= 0.0:
+        return None
+    try:
+        inverse = np.linalg.inv(basis)
+    except np.linalg.LinAlgError:
+        return None
+    inverse = inverse + inverse @ (np.eye(dim) - basis @ inverse)  # one refinement step
+    rays = inverse.T / np.linalg.norm(inverse, axis=0)[:, None]
+    products = rays @ basis.T  # products[j, i] = w_i . r_j
+    np.fill_diagonal(products, 0.0)
+    rounding = 1.01 * dim * _EPS * np.sqrt(max(dim - 1, 0))
+    return rays, 2.0 * (np.linalg.norm(products, axis=1) + rounding) / lower

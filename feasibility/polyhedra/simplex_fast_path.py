@@ -37,18 +37,17 @@ from __future__ import annotations
 import numpy as np
 
 from feasibility.polyhedra.dd_row_insertion import MAX_ZERO, ambiguity_band, zero_band
+from feasibility.polyhedra.null_vectors import basis_rays
 from feasibility.tolerances import Tolerances
 
 __all__ = ["simplicial_rays"]
-
-_EPS = float(np.finfo(float).eps)
-
 
 def _redundant_candidate(work: np.ndarray, tol: Tolerances) -> int | None:
     """For dim + 1 rows: the row the dependence lambda marks as redundant, or None (see above).
 
     lambda is the last column of the complete Q of work = Q R (orthogonal to work's columns).
-    A rank below dim leaves every basis singular, which :func:`_basis_rays` detects.
+    A rank below dim leaves every basis singular, which
+    :func:`~feasibility.polyhedra.null_vectors.basis_rays` detects.
     """
     lam = np.linalg.qr(work, mode="complete")[0][:, -1]
     band = tol.rank * float(np.abs(lam).max())
@@ -57,25 +56,6 @@ def _redundant_candidate(work: np.ndarray, tol: Tolerances) -> int | None:
         if strict.size == 1 and np.count_nonzero(sign * lam > band) >= 1:
             return int(strict[0])
     return None
-
-
-def _basis_rays(basis: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
-    """Unit rays (rows) of {B u >= 0} for nonsingular B, and their forward error bounds."""
-    dim = basis.shape[0]
-    sigma = np.linalg.svd(basis, compute_uv=False)
-    lower = float(sigma[-1]) - 10.0 * dim * _EPS * max(1.0, float(sigma[0]))
-    if lower <= 0.0:
-        return None
-    try:
-        inverse = np.linalg.inv(basis)
-    except np.linalg.LinAlgError:
-        return None
-    inverse = inverse + inverse @ (np.eye(dim) - basis @ inverse)  # one refinement step
-    rays = inverse.T / np.linalg.norm(inverse, axis=0)[:, None]
-    products = rays @ basis.T  # products[j, i] = w_i . r_j
-    np.fill_diagonal(products, 0.0)
-    rounding = 1.01 * dim * _EPS * np.sqrt(max(dim - 1, 0))
-    return rays, 2.0 * (np.linalg.norm(products, axis=1) + rounding) / lower
 
 
 def simplicial_rays(work: np.ndarray, tol: Tolerances) -> tuple[np.ndarray, np.ndarray] | None:
@@ -100,7 +80,7 @@ def simplicial_rays(work: np.ndarray, tol: Tolerances) -> tuple[np.ndarray, np.n
     else:
         return None
     rows = np.arange(m) if extra is None else np.delete(np.arange(m), extra)
-    found = _basis_rays(work[rows])
+    found = basis_rays(work[rows])
     if found is None:
         return None
     rays, errors = found
