@@ -70,6 +70,8 @@ def _unit_rows(matrix: np.ndarray, rel_tol: float) -> tuple[np.ndarray, np.ndarr
     norms = np.linalg.norm(matrix, axis=1)
     scale = max(1.0, float(norms.max())) if norms.size else 1.0
     keep = norms > rel_tol * scale
+    if keep.all():
+        return matrix / norms[:, None], keep
     out = np.zeros_like(matrix)
     out[keep] = matrix[keep] / norms[keep, None]
     return out, keep
@@ -84,7 +86,9 @@ def _insertion_order(work: np.ndarray, start: np.ndarray) -> np.ndarray:
     take the rows that maximise fixed pseudo-random directions on that section. Rows with
     e . w <= 0 go first. The order never changes the result, only the time.
     """
-    rest = np.setdiff1d(np.arange(work.shape[0]), start, assume_unique=True)
+    left = np.ones(work.shape[0], dtype=bool)  # np.setdiff1d by a mask (isin costs ~40 us)
+    left[start] = False
+    rest = np.flatnonzero(left)
     if rest.size <= _ORDER_FROM:
         return rest
     e = work.mean(axis=0)
@@ -102,7 +106,9 @@ def _insertion_order(work: np.ndarray, start: np.ndarray) -> np.ndarray:
     _, first = np.unique(winners, return_index=True)
     likely = rest[~low][winners[np.sort(first)]]
     ordered = np.concatenate([rest[low], likely])
-    return np.concatenate([ordered, np.setdiff1d(rest, ordered, assume_unique=True)])
+    left[:] = True
+    left[ordered] = False
+    return np.concatenate([ordered, rest[left[rest]]])
 
 
 def _initial_basis(rows: np.ndarray, dim: int, rel_tol: float) -> np.ndarray:
