@@ -107,8 +107,9 @@ def walked_slices(stance: Stance, accelerations: np.ndarray, height: float,
 
     Each corner's region is :func:`~feasibility.support_polygon.ray_shooting.compute` on the
     :class:`AcceleratedStance` (``closed_form=False``); its edges' half-planes are stacked.
-    A cone stance walks only the corners of extreme force direction
-    (:func:`~feasibility.regions.cone_corners.needed_corners`; the others are implied).
+    Only the corners that the others do not imply are walked
+    (:func:`~feasibility.regions.cone_corners.needed_corners`: 4 of a box's 8 for a stance
+    without fmax and loads).
     Returns None if a corner's region is not a polygon with area (the caller slices P), else
     the rows, the index into `accelerations` of each row, and the mean of the corners'
     vertex centroids [m] (a candidate interior point of the intersection).

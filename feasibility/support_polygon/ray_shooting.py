@@ -42,7 +42,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from typing import Any, Literal
 
 import numpy as np
@@ -445,11 +445,6 @@ def _distances_to_neighbours(pts: np.ndarray) -> np.ndarray:
     t = (rx * ex + ry * ey) / np.maximum(ex * ex + ey * ey, 1e-300)
     np.clip(t, 0.0, 1.0, out=t)
     return np.hypot(rx - t * ex, ry - t * ey)
-
-
-def _left(o: Sequence[float], a: Sequence[float], p: Sequence[float]) -> float:
-    """(a - o) x (p - o) for 2-D points (sequences of 2 floats): > 0 when o -> a -> p turns left."""
-    return (a[0] - o[0]) * (p[1] - o[1]) - (a[1] - o[1]) * (p[0] - o[0])
 
 
 # -- the face-form support LP (lp_backend="linprog") --------------------------------------------
