@@ -40,6 +40,8 @@ __all__ = [
 ]
 
 _SMALL_PRODUCT = 1 << 17  # multiply-adds per matrix product kept below OpenBLAS's threading
+_ORDER_FROM = 8  # rows left after the basis from which _insertion_order sorts them (below, the
+# sorting costs more than the intermediate cones it saves)
 _LP_ROWS_PER_DIM = 20  # "auto": rows per dimension from which the LP-grown method is tried
 # "auto", from this dimension of the pointed part: below it (3-D polytopes and less) a polytope
 # with m facets has about 2 m vertices or more, and the LP method's one LP per vertex loses
@@ -68,6 +70,8 @@ def _unit_rows(matrix: np.ndarray, rel_tol: float) -> tuple[np.ndarray, np.ndarr
     norms = np.linalg.norm(matrix, axis=1)
     scale = max(1.0, float(norms.max())) if norms.size else 1.0
     keep = norms > rel_tol * scale
+    if keep.all():
+        return matrix / norms[:, None], keep
     out = np.zeros_like(matrix)
     out[keep] = matrix[keep] / norms[keep, None]
     return out, keep
@@ -82,8 +86,10 @@ def _insertion_order(work: np.ndarray, start: np.ndarray) -> np.ndarray:
     take the rows that maximise fixed pseudo-random directions on that section. Rows with
     e . w <= 0 go first. The order never changes the result, only the time.
     """
-    rest = np.setdiff1d(np.arange(work.shape[0]), start, assume_unique=True)
-    if rest.size <= 2:
+    left = np.ones(work.shape[0], dtype=bool)  # np.setdiff1d by a mask (isin costs ~40 us)
+    left[start] = False
+    rest = np.flatnonzero(left)
+    if rest.size <= _ORDER_FROM:
         return rest
     e = work.mean(axis=0)
     height = work[rest] @ e
@@ -100,7 +106,9 @@ def _insertion_order(work: np.ndarray, start: np.ndarray) -> np.ndarray:
     _, first = np.unique(winners, return_index=True)
     likely = rest[~low][winners[np.sort(first)]]
     ordered = np.concatenate([rest[low], likely])
-    return np.concatenate([ordered, np.setdiff1d(rest, ordered, assume_unique=True)])
+    left[:] = True
+    left[ordered] = False
+    return np.concatenate([ordered, rest[left[rest]]])
 
 
 def _initial_basis(rows: np.ndarray, dim: int, rel_tol: float) -> np.ndarray:

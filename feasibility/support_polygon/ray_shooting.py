@@ -42,7 +42,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from typing import Any, Literal
 
 import numpy as np
@@ -54,6 +54,7 @@ from feasibility.stance.wrench_distribution import (
     build_contact_constraints,
 )
 from feasibility.support_polygon.flat_ground import flat_ground_points
+from feasibility.support_polygon.flat_ground_limits import flat_ground_limited_points
 from feasibility.support_polygon.span_lp import SpanLp, SupportShot
 from feasibility.support_polygon.support_polygon import (
     CLIP_BOX_HALF_WIDTH,
@@ -100,8 +101,9 @@ def compute(
     """Return the static support polygon by Bretl-Lall ray shooting (thesis Def. 3.5).
 
     Contacts on one horizontal plane without fmin, fmax or loads take the exact closed form of
-    :mod:`feasibility.support_polygon.flat_ground` (the hull of the contact areas) unless
-    `closed_form` is False.
+    :mod:`feasibility.support_polygon.flat_ground` (the hull of the contact areas), and with
+    force limits or vertical loads that of
+    :mod:`feasibility.support_polygon.flat_ground_limits`, unless `closed_form` is False.
 
     Args:
         stance: contacts, mass, gravity and loads (fmax rows make the polygon mass-dependent).
@@ -136,6 +138,13 @@ def compute(
         raise InvalidInputError("stance must have at least one contact, got none")
     centre = clip_box_centre(stance)
     flat = flat_ground_points(stance) if closed_form else None
+    if flat is None and closed_form:
+        flat = flat_ground_limited_points(stance)
+        if flat is not None and flat.shape[0] == 0:
+            return SupportPolygon(PolygonKind.EMPTY, np.zeros((0, 2)), method="ray_shooting",
+                                  seconds=time.perf_counter() - start,
+                                  extras={"lp_backend": lp_backend, "path": "flat_ground",
+                                          "lps": 0})
     if flat is not None:
         return finish_polygon(flat, tol=tolerances.margin_band, centre=centre, box=clip_box,
                               method="ray_shooting", start=start,
@@ -262,13 +271,18 @@ def finish_polygon(
         kind = PolygonKind.POINT if hull.shape[0] == 1 else PolygonKind.SEGMENT
         return SupportPolygon(kind, hull, method=method, seconds=time.perf_counter() - start,
                               extras=extras)
-    nxt = np.concatenate((hull[1:], hull[:1]))
-    edges = nxt - hull
-    normals = edges[:, ::-1] * _CW
-    normals /= np.hypot(edges[:, 0], edges[:, 1])[:, None]
-    offsets = np.einsum("ij,ij->i", normals, hull)
-    unbounded = float(np.abs(hull - centre).max()) >= box - tol
+    if hull.shape[0] <= _SMALL_RING:  # the same rows in plain floats (fewer calls)
+        normals, offsets, reach = _edge_rows(hull.tolist(), float(centre[0]), float(centre[1]))
+        unbounded = reach >= box - tol
+    else:
+        nxt = np.concatenate((hull[1:], hull[:1]))
+        edges = nxt - hull
+        normals = edges[:, ::-1] * _CW
+        normals /= np.hypot(edges[:, 0], edges[:, 1])[:, None]
+        offsets = np.einsum("ij,ij->i", normals, hull)
+        unbounded = float(np.abs(hull - centre).max()) >= box - tol
     if unbounded:
+        nxt = np.concatenate((hull[1:], hull[:1]))
         box_side = np.zeros(hull.shape[0], dtype=bool)
         for axis in (0, 1):
             for sign in (-1.0, 1.0):
@@ -284,6 +298,22 @@ def finish_polygon(
 
 
 _CW = np.array([1.0, -1.0])  # (e_x, e_y) -> (e_y, -e_x): the outward normal of a ccw edge
+
+
+def _edge_rows(ring: list[list[float]], cx: float, cy: float
+               ) -> tuple[np.ndarray, np.ndarray, float]:
+    """Unit outward normals (k, 2) and offsets (k,) of a ccw ring's edges, and max |v - c|."""
+    normals, offsets = [], []
+    reach = 0.0
+    for i, (x, y) in enumerate(ring):
+        nx, ny = ring[i + 1] if i + 1 < len(ring) else ring[0]
+        ex, ey = nx - x, ny - y
+        h = math.hypot(ex, ey)
+        ux, uy = ey / h, -ex / h
+        normals.append((ux, uy))
+        offsets.append(ux * x + uy * y)
+        reach = max(reach, abs(x - cx), abs(y - cy))
+    return np.array(normals), np.array(offsets), reach
 
 
 # -- geometry helpers ---------------------------------------------------------------------------
@@ -339,7 +369,11 @@ def _convex_hull(points: np.ndarray, tol: float) -> np.ndarray:
         def half(seq: list[tuple[float, ...]]) -> list[tuple[float, ...]]:
             chain: list[tuple[float, ...]] = []
             for p in seq:
-                while len(chain) >= 2 and _left(chain[-2], chain[-1], p) <= 0:
+                px, py = p
+                while len(chain) >= 2:
+                    (ox, oy), (ax, ay) = chain[-2], chain[-1]
+                    if (ax - ox) * (py - oy) - (ay - oy) * (px - ox) > 0:
+                        break
                     chain.pop()
                 chain.append(p)
             return chain
@@ -355,7 +389,10 @@ def _simplify(pts: np.ndarray, tol: float, mean: np.ndarray | None = None) -> np
     are 1; a single vertex left is the mean of `mean` (default `pts`).
     """
     source = pts if mean is None else mean
-    while pts.shape[0] >= 3:  # drop near-collinear vertices, a non-adjacent set per pass
+    small = 3 <= pts.shape[0] <= _SMALL_RING
+    if small:
+        pts = np.array(_simplify_small(pts.tolist(), tol)).reshape(-1, 2)
+    while not small and pts.shape[0] >= 3:  # drop near-collinear vertices, a non-adjacent set
         dist = _distances_to_neighbours(pts)
         candidates = np.nonzero(dist <= tol)[0]
         if candidates.size == 0:
@@ -372,19 +409,42 @@ def _simplify(pts: np.ndarray, tol: float, mean: np.ndarray | None = None) -> np
     return pts
 
 
+_SMALL_RING = 16
+"""Rings up to this many vertices are simplified in plain floats (fewer calls than numpy)."""
+
+
+def _simplify_small(pts: list[list[float]], tol: float) -> list[list[float]]:
+    """:func:`_simplify`'s passes on a small ring in plain floats (the same distances)."""
+    while len(pts) >= 3:
+        k = len(pts)
+        dist = []
+        for i in range(k):
+            (qx, qy), (x, y), (nx, ny) = pts[i - 1], pts[i], pts[(i + 1) % k]
+            ex, ey, rx, ry = nx - qx, ny - qy, x - qx, y - qy
+            t = min(max((rx * ex + ry * ey) / max(ex * ex + ey * ey, 1e-300), 0.0), 1.0)
+            dist.append(math.hypot(rx - t * ex, ry - t * ey))
+        candidates = [i for i in range(k) if dist[i] <= tol]
+        if not candidates:
+            break
+        drop = [False] * k
+        for i in sorted(candidates, key=dist.__getitem__):
+            if not (drop[i - 1] or drop[(i + 1) % k]):
+                drop[i] = True
+        pts = [p for p, gone in zip(pts, drop, strict=True) if not gone]
+    return pts
+
+
 def _distances_to_neighbours(pts: np.ndarray) -> np.ndarray:
     """Distance [m] of each vertex of a closed polygon to the segment joining its neighbours."""
-    prev = np.concatenate((pts[-1:], pts[:-1]))
-    edge = np.concatenate((pts[1:], pts[:1])) - prev
-    rel = pts - prev
-    t = np.einsum("ij,ij->i", rel, edge) / np.maximum(np.einsum("ij,ij->i", edge, edge), 1e-300)
-    rel -= np.minimum(np.maximum(t, 0.0), 1.0)[:, None] * edge
-    return np.sqrt(np.einsum("ij,ij->i", rel, rel))
-
-
-def _left(o: Sequence[float], a: Sequence[float], p: Sequence[float]) -> float:
-    """(a - o) x (p - o) for 2-D points (sequences of 2 floats): > 0 when o -> a -> p turns left."""
-    return (a[0] - o[0]) * (p[1] - o[1]) - (a[1] - o[1]) * (p[0] - o[0])
+    k = pts.shape[0]
+    ring = np.empty((k + 2, 2))
+    ring[1:-1], ring[0], ring[-1] = pts, pts[-1], pts[0]
+    prev = ring[:-2]
+    ex, ey = (ring[2:] - prev).T
+    rx, ry = (pts - prev).T
+    t = (rx * ex + ry * ey) / np.maximum(ex * ex + ey * ey, 1e-300)
+    np.clip(t, 0.0, 1.0, out=t)
+    return np.hypot(rx - t * ex, ry - t * ey)
 
 
 # -- the face-form support LP (lp_backend="linprog") --------------------------------------------
