@@ -139,7 +139,7 @@ def report(
     Exit status: 0 all scenes done, 1 some scene failed, 2 bad input, 130 interrupted (rerun
     to resume).
     """
-    from balance.validate import MAX_DURATION  # lazily: the simulator stack is heavy
+    from balance.validation_settings import MAX_DURATION  # lazily: the simulator stack is heavy
     from cli.console import stdout_console
     from cli.exit_codes import ExitCode
     from cli.report.batch import BatchOptions

@@ -98,7 +98,8 @@ def load_scene_reference(reference: str) -> Scene:
     if path.exists() or path.suffix or "/" in reference:
         return load_scene(path)
     try:
-        return load_scene(library_path(reference))
+        file = library_path(reference)
     except SceneError:
         raise SceneError(reference, "", "file not found, and no built-in scene has that name "
                          "(`stancelab scenes` lists them)") from None
+    return load_scene(file)  # a broken built-in scene names its own file and field

@@ -73,3 +73,17 @@ def test_flat_double_support_polygon_is_the_hull_of_the_feet():
                          AnalysisOptions(robustness=False))
     assert evaluation.polygon.area == pytest.approx(0.2 * 0.27, abs=1e-12)
     assert evaluation.com_margin.distance == pytest.approx(0.1, abs=1e-12)
+
+
+def test_a_broken_built_in_scene_names_its_own_problem(tmp_path, monkeypatch):
+    """A library name whose file is invalid reports that file's field, not "file not found"."""
+    import scenes.library as library
+    from scenes import load_scene_reference
+    from scenes.exceptions import SceneError
+
+    (tmp_path / "broken.yaml").write_text("name: broken\ncontacts: 5\n")
+    monkeypatch.setattr(library, "LIBRARY_DIR", tmp_path)
+    with pytest.raises(SceneError, match=r"broken\.yaml: contacts: must be a list, got 5"):
+        load_scene_reference("broken")
+    with pytest.raises(SceneError, match="file not found, and no built-in scene"):
+        load_scene_reference("no_such_scene")
