@@ -111,7 +111,7 @@ def parse_pushes(text: str) -> tuple[Any, ...] | ActionFailed:
 
 def run_validation(scene: Scene, *, duration: float,
                    progress: Callable[[float], None], pushes: tuple[Any, ...] = (),
-                   controller: str = "mcb") -> Any:
+                   controller: str = "mcb", hierarchy: str | None = None) -> Any:
     """Run balance's MuJoCo validation of `scene` for `duration` [s] of simulated time.
 
     Args:
@@ -120,6 +120,7 @@ def run_validation(scene: Scene, *, duration: float,
         progress: called with the fraction done in [0, 1] (from the simulation thread).
         pushes: balance ``Push`` objects to apply (see :func:`parse_pushes`).
         controller: the balancing controller (``balance.controller_names.CONTROLLERS``).
+        hierarchy: with hmcb, a Table 7.2 preset (None: the scene's levels, else confined).
 
     Returns:
         balance's ``ValidationReport`` (outcome, metrics, trajectory), or :class:`ActionFailed`.
@@ -138,7 +139,7 @@ def run_validation(scene: Scene, *, duration: float,
 
     try:
         settings = ValidationSettings(duration=duration, schedule=schedule, pushes=pushes,
-                                      controller=controller)
+                                      controller=controller, hierarchy=hierarchy)
         report = validate_scene(scene, settings=settings)
     except StancelabError as exc:
         return ActionFailed(f"validation failed: {exc}")

@@ -385,6 +385,7 @@ class Session:
             self.notify(pushes.message, error=True)
             return
         controller = str(panel.controller.value)
+        hierarchy = str(panel.hierarchy.value) if controller == "hmcb" else "scene"
         panel.start(f"Validating with {controller} ({duration:g} s simulated, "
                     f"{len(pushes)} push(es))...")
 
@@ -392,7 +393,8 @@ class Session:
             try:
                 report = run_validation(self.scene, duration=duration,
                                         progress=panel.set_progress, pushes=pushes,
-                                        controller=controller)
+                                        controller=controller,
+                                        hierarchy=None if hierarchy == "scene" else hierarchy)
                 if isinstance(report, ActionFailed):
                     panel.result.content = f"**{report.message}**"
                     return

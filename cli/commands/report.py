@@ -113,8 +113,12 @@ def report(
     duration: Annotated[float, typer.Option(
         "--duration", help="Simulated time of each validation [s].")] = 5.0,
     controller: Annotated[str, typer.Option(
-        "--controller", help="Balancing controller of the validations: mcb, li-mpc, "
+        "--controller", help="Balancing controller of the validations: mcb, hmcb, li-mpc, "
         "li-mpc-reduced or lipm-mpc (docs/controllers.md).")] = "mcb",
+    hierarchy: Annotated[str | None, typer.Option(
+        "--hierarchy", help="With hmcb: com-over-int, int-over-com, confined or "
+        "mcb-equivalent (thesis Table 7.2); default: each scene's controller.levels, else "
+        "confined.")] = None,
     workers: Annotated[int | None, typer.Option(
         "--workers", help="Scenes run in parallel (default: the CPU count).")] = None,
     executor: Annotated[Executor, typer.Option(
@@ -150,7 +154,7 @@ def report(
                             f"{duration}")
     settings = JobSettings(method=polygon_method(method), robustness=robustness,
                            validate=validate, duration=duration, posture_image=images,
-                           controller=controller, regions=regions)
+                           controller=controller, regions=regions, hierarchy=hierarchy)
     options = BatchOptions(output=output, settings=settings,
                            workers=_default_workers() if workers is None else workers,
                            executor=executor.value, scheduler=scheduler, use_cache=cache)

@@ -200,7 +200,26 @@ def _validation_html(record: dict[str, Any]) -> str:
                    for k in keys)
     notes = "".join(f"<li>{_e(n)}</li>" for n in validation.get("notes") or ())
     return (f"<h2>Simulation (MuJoCo)</h2>\n<dl>{rows}</dl>\n"
-            + (f"<ul>{notes}</ul>" if notes else ""))
+            + (f"<ul>{notes}</ul>" if notes else "")
+            + _residuals_html(validation.get("task_residuals")))
+
+
+def _residuals_html(residuals: dict[str, Any] | None) -> str:
+    """The HMCB's task residuals delta_k (7.19): level, size, whether and when sacrificed."""
+    if not residuals:
+        return ""
+    head = "".join(f'<th class="text">{c}</th>' for c in (
+        "task", "level", "max |delta| force [N]", "max |delta| torque [N·m]", "at [s]",
+        "sacrificed", "from [s]", "for [s]"))
+    rows = "".join(
+        "<tr>" + "".join(f'<td class="text">{_e(v)}</td>' for v in (
+            task, e["level"], f"{e['max_force']:.3g}", f"{e['max_torque']:.3g}",
+            f"{e['time_of_max']:.3f}", "yes" if e["sacrificed"] else "no",
+            "-" if e["first_sacrificed"] is None else f"{e['first_sacrificed']:.3f}",
+            f"{e['sacrificed_time']:.3f}")) + "</tr>"
+        for task, e in residuals.items())
+    return (f"<h3>Task residuals (HMCB)</h3>\n<table><thead><tr>{head}</tr></thead>"
+            f"<tbody>{rows}</tbody></table>")
 
 
 def scene_page(record: dict[str, Any]) -> str:

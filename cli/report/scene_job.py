@@ -15,7 +15,7 @@ import traceback
 from dataclasses import dataclass, field
 from typing import Any
 
-from balance.controller_names import CONTROLLERS
+from balance.controller_names import CONTROLLERS, HIERARCHY_NAMES
 from cli.report.tables import json_ready
 from feasibility.exceptions import InvalidInputError, StancelabError
 from feasibility.support_polygon.polygon_method import PolygonMethod
@@ -39,6 +39,7 @@ class JobSettings:
         validate: run the MuJoCo validation (balance.validate.validate_scene).
         duration: simulated time of a validation [s].
         controller: the balancing controller of the validation (docs/controllers.md).
+        hierarchy: with hmcb, a Table 7.2 preset (None: each scene's levels, else confined).
         posture_image: render the 3D posture image (MuJoCo, EGL).
         regions: add the robust region (|a_k| <= ``REPORT_ACCEL_BOX``, at the CoM) and the
             torque-limited region to the record and draw them in "regions.svg".
@@ -51,6 +52,7 @@ class JobSettings:
     posture_image: bool = True
     controller: str = "mcb"
     regions: bool = False
+    hierarchy: str | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "method", PolygonMethod.parse(self.method))
@@ -59,6 +61,10 @@ class JobSettings:
         if self.controller not in CONTROLLERS:
             raise InvalidInputError(f"--controller must be one of {', '.join(CONTROLLERS)}, "
                                     f"got {self.controller!r}")
+        if self.hierarchy is not None and (self.controller != "hmcb"
+                                           or self.hierarchy not in HIERARCHY_NAMES):
+            raise InvalidInputError(f"--hierarchy needs --controller hmcb and one of "
+                                    f"{', '.join(HIERARCHY_NAMES)}, got {self.hierarchy!r}")
 
 
 @dataclass(frozen=True)
@@ -221,7 +227,8 @@ def _validation(job: SceneJob, evaluation: Any, record: dict[str, Any],
 
     try:
         report = validate_scene(job.scene, settings=ValidationSettings(
-            duration=job.settings.duration, controller=job.settings.controller))
+            duration=job.settings.duration, controller=job.settings.controller,
+            hierarchy=job.settings.hierarchy))
     except StancelabError as exc:
         record["validation_error"] = " ".join(str(exc).split())
         return

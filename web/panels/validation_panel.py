@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from balance.controller_names import CONTROLLERS
+from balance.controller_names import CONTROLLERS, HIERARCHY_NAMES
 from web.number_fields import NumberField
 from web.playback import Playback
 
@@ -28,6 +28,10 @@ def report_markdown(report: Any) -> str:
                                              for k, v in m.min_normal_force.items()),
         f"**QP failures:** {m.qp_failures}; real-time factor {m.real_time_factor:.2f}",
     ]
+    for task, entry in (getattr(report, "task_residuals", None) or {}).items():
+        state = "SACRIFICED" if entry["sacrificed"] else "held"
+        lines.append(f"**Task {task}** (level {entry['level']}): max residual "
+                     f"{entry['max_force']:.2f} N, {entry['max_torque']:.3f} N·m ({state})")
     lines.extend(f"*{note}*" for note in report.notes)
     return "  \n".join(lines)
 
@@ -67,9 +71,14 @@ class ValidationPanel:
                                    "pelvis@1:0,40,0/0.1")
             self.controller = gui.add_dropdown(
                 "Controller", CONTROLLERS, initial_value=CONTROLLERS[0],
-                hint="Balancing controller of the validation: mcb (thesis 6.1), li-mpc (8.2), "
-                     "li-mpc-reduced (8.2 with P(A, b) after the first step), lipm-mpc (8.1); "
-                     "docs/controllers.md says when to pick which")
+                hint="Balancing controller of the validation: mcb (thesis 6.1), hmcb (7.2, a "
+                     "strict task hierarchy), li-mpc (8.2), li-mpc-reduced (8.2 with P(A, b) "
+                     "after the first step), lipm-mpc (8.1); docs/controllers.md says when to "
+                     "pick which")
+            self.hierarchy = gui.add_dropdown(
+                "HMCB hierarchy", ("scene", *HIERARCHY_NAMES), initial_value="scene",
+                hint="With hmcb: the task hierarchy (thesis Table 7.2); scene: the scene's "
+                     "controller.levels, else confined")
             self.validate = gui.add_button("Validate",
                                            hint="Simulate the scene in MuJoCo with the "
                                                 "balance controller")
