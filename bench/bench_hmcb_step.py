@@ -1,7 +1,8 @@
 """HMCB controller step next to the MCB's on G1 stances (thesis 7.2), alternating runs.
 
-Stances: the library's ladder (2 feet + 2 palms on rungs: 4 supports; the G1's wrist torques
-bind, so the HMCB's cQP holds their rows), feet + 2 hands holding a box (2 supports + 2
+Stances: the library's knees in a confined space (2 feet + 2 knees: 4 supports), its ladder
+(2 feet + 2 palms on rungs: 4 supports; the G1's wrist torques bind, so the HMCB's cQP holds
+their rows), feet + 2 hands holding a box (2 supports + 2
 interaction tasks: 4 task frames), and hand-on-strut (3 supports). Per stance and controller
 (MCB; HMCB 'confined' and 'mcb-equivalent') `REPEATS` runs of `DURATION` s, the controllers
 alternating; prints the pooled step median (dynamics + QP) [ms], p99, the real-time factor of the
@@ -42,7 +43,8 @@ def print_hmcb_rows(repeats: int = REPEATS) -> None:
     """Print one row per (stance, controller), pooled over `repeats` alternating runs."""
     print(f"\n{'stance':<16}{'controller':<16}{'step med':>10}{'step p99':>10}{'dyn med':>9}"
           f"{'qp med':>9}{'RTF':>7}{'/mcb':>7}")
-    for name, scene in (("ladder (4)", load_library_scene("ladder_hands_on_rungs")),
+    for name, scene in (("knees (4)", load_library_scene("knees_confined_space")),
+                        ("ladder (4)", load_library_scene("ladder_hands_on_rungs")),
                         ("feet + 2 hands", lift_box_scene()),
                         ("hand on strut", load_library_scene("hand_on_strut"))):
         times: dict[str, list[np.ndarray]] = {v[0]: [] for v in VARIANTS}
