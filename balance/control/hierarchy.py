@@ -26,7 +26,7 @@ from scipy.linalg import lapack
 from feasibility.exceptions import NumericalError
 
 __all__ = ["RANK_TOLERANCE", "HierarchyDecomposition", "consistent_jacobian", "dc_pinv",
-           "decompose", "projector"]
+           "decompose", "decompose_stacked", "projector"]
 
 #: singular values of a level's projected W below this fraction of its W's largest are zero
 RANK_TOLERANCE = 1e-9
@@ -108,33 +108,46 @@ def decompose(mass_matrix: np.ndarray, levels: Sequence[np.ndarray], *,
     Raises:
         NumericalError: M is not positive definite.
     """
-    factor = _cholesky(mass_matrix)
     nv = mass_matrix.shape[0]
     stacked = np.vstack(levels) if levels else np.zeros((0, nv))
+    return decompose_stacked(mass_matrix, stacked, [j.shape[0] for j in levels],
+                             last_basis=last_basis)
+
+
+def decompose_stacked(mass_matrix: np.ndarray, stacked: np.ndarray, sizes: Sequence[int], *,
+                      last_basis: bool = True) -> HierarchyDecomposition:
+    """:func:`decompose` of the levels stacked in `stacked` (sum m_k, nv), `sizes` rows each."""
+    factor = _cholesky(mass_matrix)
+    nv = mass_matrix.shape[0]
     w_all, info = lapack.dtrtrs(factor, np.ascontiguousarray(stacked.T), lower=True)
     if info != 0:
         raise NumericalError("the mass matrix's Cholesky factor is singular")
     w_all = np.asarray(w_all)
-    taken = np.zeros((nv, 0))
-    xi, bases = [], []
-    start = 0
-    for k, jacobian in enumerate(levels):
-        w = w_all[:, start:start + jacobian.shape[0]]
-        start += jacobian.shape[0]
-        free = w - taken @ (taken.T @ w) if taken.shape[1] else w
-        xi.append(factor @ free)
-        if k + 1 < len(levels) or last_basis:
+    free_all = w_all.copy()
+    taken = np.zeros((nv, nv))  # the bases found so far, columns [0, used)
+    used = 0
+    edges = np.concatenate([[0], np.cumsum(sizes)]).astype(int)
+    bases = []
+    for k in range(len(sizes)):
+        w, free = w_all[:, edges[k]:edges[k + 1]], free_all[:, edges[k]:edges[k + 1]]
+        if used:
+            above = taken[:, :used]
+            free -= above @ (above.T @ w)
+        if k + 1 < len(sizes) or last_basis:
             scale = float(np.sqrt(np.vdot(w, w)))  # Frobenius: >= the largest singular value
             basis, by_svd = _range_basis(free, scale)
             # re-orthogonalise against the levels above (round-off)
-            if by_svd and taken.shape[1] and basis.shape[1]:
-                basis = basis - taken @ (taken.T @ basis)
+            if by_svd and used and basis.shape[1]:
+                basis = basis - taken[:, :used] @ (taken[:, :used].T @ basis)
                 basis, _ = np.linalg.qr(basis)
-            taken = np.hstack([taken, basis])
+            taken[:, used:used + basis.shape[1]] = basis
+            used += basis.shape[1]
         else:
             basis = np.zeros((nv, 0))
         bases.append(basis)
-    return HierarchyDecomposition(factor, tuple(xi), tuple(bases))
+    xi_all = factor @ free_all
+    xi = tuple(xi_all[:, edges[k]:edges[k + 1]] for k in range(len(sizes)))
+    return HierarchyDecomposition(factor, xi, tuple(bases))
 
 
 def consistent_jacobian(mass_matrix: np.ndarray, levels: Sequence[np.ndarray]

@@ -29,7 +29,7 @@ import pinocchio as pin
 
 from balance.control.compliance import CartesianCompliance, StackedCompliances
 from balance.control.gains import McbGains
-from balance.control.hierarchy import HierarchyDecomposition, decompose
+from balance.control.hierarchy import HierarchyDecomposition, decompose_stacked
 from balance.control.hmcb_qp import HmcbWrenchQp
 from balance.control.hmcb_tasks import Levels, check_levels
 from balance.control.mcb_controller import InteractionTask, SupportTask
@@ -166,6 +166,10 @@ class HmcbController:
         self._surfaces_pending = [k for k, s in enumerate(self.supports)
                                   if s.surface_rotation is None]
         self._selector: np.ndarray | None = None
+        self._stacked: np.ndarray | None = None
+        self._level_sizes: list[int] = []
+        self._rows: dict[str, slice] = {}
+        self._task_columns = np.zeros(0, dtype=int)
         self._last = np.zeros((n_sup + n_int, 6))
         self._last_torques = np.zeros(n)
         self.residual_log: list[np.ndarray] = []  # per step: (2 n_tasks,) residual norms
@@ -341,11 +345,11 @@ class HmcbController:
                 damping=self.gains.posture_damping)
         self._update_dynamics()
         bias = self._coriolis(q, v) if self.options.coriolis else None
-        jacobians = self.task_jacobians()
-        self.decomposition = dec = decompose(
-            self._m_bar, [np.vstack([jacobians[t] for t in level]) for level in self.levels],
-            last_basis=False)
-        upper, lower = self._xi_columns(dec, jacobians)
+        stacked = self._stacked_levels()
+        self.decomposition = dec = decompose_stacked(self._m_bar, stacked, self._level_sizes,
+                                                     last_basis=False)
+        xi = np.hstack(dec.xi)[:, self._task_columns]
+        upper, lower = xi[:6], xi[6:]
         t_qp = time.perf_counter()
         solution = self._qp.solve(
             wrench_map=kin.wrench_map[:, :6 * n_sup], joint_jacobian=kin.joint[:6 * n_sup],
@@ -369,19 +373,31 @@ class HmcbController:
                         residuals, QpStatus.from_solver(solution.status), solution.solved, energy,
                         end - start - t_qp, t_qp, end - start)
 
-    def _xi_columns(self, dec: HierarchyDecomposition, jacobians: dict[str, np.ndarray]
-                    ) -> tuple[np.ndarray, np.ndarray]:
-        """Return (U, L): the upper (6) and lower (n) rows of the tasks' Xi columns (7.15)."""
-        columns = []
-        for level, xi in zip(self.levels, dec.xi, strict=True):
-            start = 0
-            for task in level:
-                size = jacobians[task].shape[0]
-                if task != "support":
-                    columns.append(xi[:, start:start + size])
+    def _stacked_levels(self) -> np.ndarray:
+        """The levels' Jacobians stacked (sum m_k, nv), in a buffer laid out at the first call.
+
+        Also sets, on that call, the level sizes and the Xi columns of :attr:`tasks` (in the
+        tasks' order, without the support's).
+        """
+        jacobians = self.task_jacobians()
+        if self._stacked is None:
+            blocks = [(t, jacobians[t].shape[0]) for level in self.levels for t in level]
+            self._stacked = np.zeros((sum(size for _, size in blocks), self.robot.model.nv))
+            self._level_sizes = [sum(jacobians[t].shape[0] for t in level)
+                                 for level in self.levels]
+            self._rows, start, columns = {}, 0, {}
+            for task, size in blocks:
+                self._rows[task] = slice(start, start + size)
+                columns[task] = np.arange(start, start + size)
                 start += size
-        xi_tasks = np.hstack(columns)
-        return xi_tasks[:6], xi_tasks[6:]
+            self._task_columns = np.concatenate([columns[t] for t in self.tasks])
+            for task in ("com", "posture"):  # constant rows
+                if task in self._rows:
+                    self._stacked[self._rows[task]] = jacobians[task]
+        for task in ("support", "interaction"):
+            if task in self._rows:
+                self._stacked[self._rows[task]] = jacobians[task]
+        return self._stacked
 
     def residual_norms(self) -> np.ndarray:
         """Return (T, n_tasks, 2) of every step so far: each task's |delta_t|.
