@@ -114,6 +114,48 @@ def decompose(mass_matrix: np.ndarray, levels: Sequence[np.ndarray], *,
                              last_basis=last_basis)
 
 
+def _block_cholesky_qr(factor: np.ndarray, w_all: np.ndarray, edges: np.ndarray, *,
+                       last_basis: bool) -> HierarchyDecomposition | None:
+    """All levels at once by Cholesky QR of the upper levels' W (block Gram-Schmidt).
+
+    W = Q R (R from the Cholesky of W^T W, twice for orthogonality to round-off): the columns
+    of each level's block Q_k span (I - P_k) W_k and (I - P_k) W_k = Q_k R_kk, so V_k = Q_k and
+    Xi_k = L Q_k R_kk; the lowest level, when its basis is not wanted, is projected on Q.
+    Only when no level loses a direction to the ones above (every pivot of R above 1e-4 of its
+    level's largest column norm): None otherwise (the rank-revealing path).
+    """
+    nv, levels = factor.shape[0], len(edges) - 1
+    top = levels if last_basis else levels - 1
+    cols = int(edges[top])
+    if top == 0 or cols > nv:
+        return None
+    w = w_all[:, :cols]
+    r, info = lapack.dpotrf(w.T @ w, lower=False, clean=True)
+    if info != 0:
+        return None
+    pivots = np.diagonal(r)
+    norms = np.sqrt(np.einsum("ij,ij->j", w, w))
+    for k in range(top):
+        a, b = edges[k], edges[k + 1]
+        if b > a and pivots[a:b].min() <= 1e-4 * norms[a:b].max():
+            return None
+    q = np.asarray(lapack.dtrtrs(r, w.T, lower=False, trans=1)[0]).T  # W R^-1
+    r2, info = lapack.dpotrf(q.T @ q, lower=False, clean=True)  # the second pass
+    if info != 0:
+        return None
+    q = np.asarray(lapack.dtrtrs(r2, q.T, lower=False, trans=1)[0]).T
+    r = r2 @ r
+    lq = factor @ q
+    xi = [lq[:, edges[k]:edges[k + 1]] @ r[edges[k]:edges[k + 1], edges[k]:edges[k + 1]]
+          for k in range(top)]
+    bases = [q[:, edges[k]:edges[k + 1]] for k in range(top)]
+    if top < levels:
+        low = w_all[:, cols:]
+        xi.append(factor @ (low - q @ (q.T @ low)))
+        bases.append(np.zeros((nv, 0)))
+    return HierarchyDecomposition(factor, tuple(xi), tuple(bases))
+
+
 def decompose_stacked(mass_matrix: np.ndarray, stacked: np.ndarray, sizes: Sequence[int], *,
                       last_basis: bool = True) -> HierarchyDecomposition:
     """:func:`decompose` of the levels stacked in `stacked` (sum m_k, nv), `sizes` rows each."""
@@ -123,10 +165,13 @@ def decompose_stacked(mass_matrix: np.ndarray, stacked: np.ndarray, sizes: Seque
     if info != 0:
         raise NumericalError("the mass matrix's Cholesky factor is singular")
     w_all = np.asarray(w_all)
+    edges = np.concatenate([[0], np.cumsum(sizes)]).astype(int)
+    fast = _block_cholesky_qr(factor, w_all, edges, last_basis=last_basis)
+    if fast is not None:
+        return fast
     free_all = w_all.copy()
     taken = np.zeros((nv, nv))  # the bases found so far, columns [0, used)
     used = 0
-    edges = np.concatenate([[0], np.cumsum(sizes)]).astype(int)
     bases = []
     for k in range(len(sizes)):
         w, free = w_all[:, edges[k]:edges[k + 1]], free_all[:, edges[k]:edges[k + 1]]
