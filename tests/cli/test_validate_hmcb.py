@@ -35,3 +35,18 @@ def test_hierarchy_errors_exit_2_in_one_line(run_cli):
         assert result.exit_code == 2, result.output
         assert message in result.stderr
         assert len(result.stderr.strip().splitlines()) == 1
+
+
+def test_hmcb_json_names_the_sacrificed_task(run_cli):
+    """lean-too-far (the CoM set point beyond the feet): the supports cannot produce the CoM
+    compliance's wrench, so the cQP bends the com task (level 2) from the first step after
+    settling (0.2 s) by hundreds of newtons; the posture task is kept; exit 1."""
+    result = run_cli("validate", "lean-too-far", "--controller", "hmcb", "--duration", "0.4",
+                     "--json")
+    assert result.exit_code == 1, result.output
+    report = json.loads(result.stdout)
+    com, posture = report["task_residuals"]["com"], report["task_residuals"]["posture"]
+    assert com["sacrificed"] and abs(com["first_sacrificed"] - 0.2) < 0.01
+    assert com["max_force"] > 0.3 * report["mass_simulated"] * 9.81
+    assert com["sacrificed_time"] > 0.1
+    assert not posture["sacrificed"]
