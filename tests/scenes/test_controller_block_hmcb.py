@@ -1,4 +1,4 @@
-"""The `controller:` block's HMCB keys (kind, levels): read, saved, read back; bad ones are one line."""
+"""The controller block's HMCB keys (kind, levels): read, saved, read back; bad ones: one line."""
 
 from __future__ import annotations
 
