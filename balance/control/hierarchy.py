@@ -17,6 +17,7 @@ J_breve^-1 = [J_1^{M+}, Z_2^T, ...] (7.8), Lambda_breve = blkdiag((J_1 M^-1 J_1^
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -114,44 +115,46 @@ def decompose(mass_matrix: np.ndarray, levels: Sequence[np.ndarray], *,
                              last_basis=last_basis)
 
 
-def _block_cholesky_qr(factor: np.ndarray, w_all: np.ndarray, edges: np.ndarray, *,
-                       last_basis: bool) -> HierarchyDecomposition | None:
+def _block_cholesky_qr(factor: np.ndarray, w_all: np.ndarray, jt_all: np.ndarray,
+                       edges: Sequence[int], *, last_basis: bool
+                       ) -> HierarchyDecomposition | None:
     """All levels at once by Cholesky QR of the upper levels' W (block Gram-Schmidt).
 
-    W = Q R (R from the Cholesky of W^T W, twice for orthogonality to round-off): the columns
-    of each level's block Q_k span (I - P_k) W_k and (I - P_k) W_k = Q_k R_kk, so V_k = Q_k and
-    Xi_k = L Q_k R_kk; the lowest level, when its basis is not wanted, is projected on Q.
+    W = Q R (R from the Cholesky of W^T W; a second pass when R's pivots span more than 1e2,
+    for orthogonality to round-off): the columns of each level's block Q_k span (I - P_k) W_k
+    and (I - P_k) W_k = Q_k R_kk, so V_k = Q_k and Xi_k = L Q_k R_kk; the lowest level, when
+    its basis is not wanted, is Xi_r = J_r^T - (L Q) (Q^T W_r) (L W_r = J_r^T: `jt_all`).
     Only when no level loses a direction to the ones above (every pivot of R above 1e-4 of its
     level's largest column norm): None otherwise (the rank-revealing path).
     """
     nv, levels = factor.shape[0], len(edges) - 1
     top = levels if last_basis else levels - 1
-    cols = int(edges[top])
+    cols = edges[top]
     if top == 0 or cols > nv:
         return None
     w = w_all[:, :cols]
-    r, info = lapack.dpotrf(w.T @ w, lower=False, clean=True)
+    gram = w.T @ w
+    r, info = lapack.dpotrf(gram, lower=False, clean=True)
     if info != 0:
         return None
-    pivots = np.diagonal(r)
-    norms = np.sqrt(np.einsum("ij,ij->j", w, w))
+    pivots, norms = np.diagonal(r), np.diagonal(gram)  # norms: squared column norms
     for k in range(top):
         a, b = edges[k], edges[k + 1]
-        if b > a and pivots[a:b].min() <= 1e-4 * norms[a:b].max():
+        if b > a and pivots[a:b].min() ** 2 <= 1e-8 * norms[a:b].max():
             return None
     q = np.asarray(lapack.dtrtrs(r, w.T, lower=False, trans=1)[0]).T  # W R^-1
-    r2, info = lapack.dpotrf(q.T @ q, lower=False, clean=True)  # the second pass
-    if info != 0:
-        return None
-    q = np.asarray(lapack.dtrtrs(r2, q.T, lower=False, trans=1)[0]).T
-    r = r2 @ r
+    if pivots.min() < 1e-2 * pivots.max():  # the second pass
+        r2, info = lapack.dpotrf(q.T @ q, lower=False, clean=True)
+        if info != 0:
+            return None
+        q = np.asarray(lapack.dtrtrs(r2, q.T, lower=False, trans=1)[0]).T
+        r = r2 @ r
     lq = factor @ q
     xi = [lq[:, edges[k]:edges[k + 1]] @ r[edges[k]:edges[k + 1], edges[k]:edges[k + 1]]
           for k in range(top)]
     bases = [q[:, edges[k]:edges[k + 1]] for k in range(top)]
     if top < levels:
-        low = w_all[:, cols:]
-        xi.append(factor @ (low - q @ (q.T @ low)))
+        xi.append(jt_all[:, cols:] - lq @ (q.T @ w_all[:, cols:]))
         bases.append(np.zeros((nv, 0)))
     return HierarchyDecomposition(factor, tuple(xi), tuple(bases))
 
@@ -161,12 +164,13 @@ def decompose_stacked(mass_matrix: np.ndarray, stacked: np.ndarray, sizes: Seque
     """:func:`decompose` of the levels stacked in `stacked` (sum m_k, nv), `sizes` rows each."""
     factor = _cholesky(mass_matrix)
     nv = mass_matrix.shape[0]
-    w_all, info = lapack.dtrtrs(factor, np.ascontiguousarray(stacked.T), lower=True)
+    jt_all = np.ascontiguousarray(stacked.T)
+    w_all, info = lapack.dtrtrs(factor, jt_all, lower=True)
     if info != 0:
         raise NumericalError("the mass matrix's Cholesky factor is singular")
     w_all = np.asarray(w_all)
-    edges = np.concatenate([[0], np.cumsum(sizes)]).astype(int)
-    fast = _block_cholesky_qr(factor, w_all, edges, last_basis=last_basis)
+    edges = [0, *itertools.accumulate(sizes)]
+    fast = _block_cholesky_qr(factor, w_all, jt_all, edges, last_basis=last_basis)
     if fast is not None:
         return fast
     free_all = w_all.copy()

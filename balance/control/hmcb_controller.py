@@ -155,6 +155,9 @@ class HmcbController:
         self._q = np.zeros(robot.model.nq)
         self._v = np.zeros(nv)
         self._t_bc = np.eye(nv)
+        self._e6 = np.zeros((6, nv))
+        self._eye6 = np.eye(6, nv)
+        self._skew = np.zeros((3, 3))
         self._zero_nv = np.zeros(nv)
         self._accel = np.zeros(nv)
         self._m_bar = np.zeros((nv, nv))
@@ -284,13 +287,21 @@ class HmcbController:
         robot, kin, t = self.robot, self._kinematics, self._t_bc
         r_t = kin.base_rotation.T
         d = kin.com - robot.data.oMi[1].translation
-        skew = np.array([[0.0, -d[2], d[1]], [d[2], 0.0, -d[0]], [-d[1], d[0], 0.0]])
+        skew = self._skew
+        skew[0, 1], skew[0, 2], skew[1, 2] = -d[2], d[1], -d[0]
+        skew[1, 0], skew[2, 0], skew[2, 1] = d[2], -d[1], d[0]
         t[:3, :3] = r_t
-        t[:3, 3:6] = r_t @ skew
-        t[:3, 6:] = -(r_t @ robot.data.Jcom[:, 6:])
+        np.matmul(r_t, skew, out=t[:3, 3:6])
+        np.matmul(r_t, robot.data.Jcom[:, 6:], out=t[:3, 6:])
+        np.negative(t[:3, 6:], out=t[:3, 6:])
         t[3:6, 3:6] = r_t
+        # T = I + E, E nonzero in its first 6 rows only: M T = M + M[:, :6] E_6 and
+        # T^T (M T) = M T + E_6^T (M T)[:6] (two thin products instead of two square ones)
+        e6 = self._e6
+        np.subtract(t[:6], self._eye6, out=e6)
         mass = robot.mass_matrix_view()
-        np.matmul(t.T, mass @ t, out=self._m_bar)
+        mt = mass + mass[:, :6] @ e6
+        np.add(mt, e6.T @ mt[:6], out=self._m_bar)
         self._jacobians[:, :6] = kin.wrench_map.T
         self._jacobians[:, 6:] = kin.joint
 

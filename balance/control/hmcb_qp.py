@@ -167,12 +167,17 @@ class HmcbWrenchQp:
                     break
                 iterations += solution.iterations
                 ratio = np.abs(solution.torques) / self.torque_limits
-                over = [int(j) for j in np.flatnonzero(ratio > 1.0 + 1e-7) if j not in held]
+                worst = float(ratio.max())
+                over = ([int(j) for j in np.flatnonzero(ratio > 1.0 + 1e-7) if j not in held]
+                        if worst > 1.0 + 1e-7 else [])
                 if not over:
                     solution.iterations = iterations
-                    order = np.argsort(-ratio)[:self.slots]
-                    self._held = tuple(sorted(int(j) for j in order
-                                              if ratio[j] >= self.hold_ratio))
+                    if worst < self.hold_ratio:
+                        self._held = ()
+                    else:
+                        order = np.argsort(-ratio)[:self.slots]
+                        self._held = tuple(sorted(int(j) for j in order
+                                                  if ratio[j] >= self.hold_ratio))
                     return solution
                 held = tuple(sorted({*held, *over}))
         return self._solve_reference(wrench_map, joint_jacobian, upper, lower, w, tau_ctrl,
