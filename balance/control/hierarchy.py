@@ -120,8 +120,8 @@ def _block_cholesky_qr(factor: np.ndarray, w_all: np.ndarray, jt_all: np.ndarray
                        ) -> HierarchyDecomposition | None:
     """All levels at once by Cholesky QR of the upper levels' W (block Gram-Schmidt).
 
-    W = Q R (R from the Cholesky of W^T W; a second pass when R's pivots span more than 1e2,
-    for orthogonality to round-off): the columns of each level's block Q_k span (I - P_k) W_k
+    W = Q R (R from the Cholesky of W^T W; a second pass when R's pivots span more than 1e3,
+    which keeps Q orthogonal to ~1e-10): the columns of each level's block Q_k span (I - P_k) W_k
     and (I - P_k) W_k = Q_k R_kk, so V_k = Q_k and Xi_k = L Q_k R_kk; the lowest level, when
     its basis is not wanted, is Xi_r = J_r^T - (L Q) (Q^T W_r) (L W_r = J_r^T: `jt_all`).
     Only when no level loses a direction to the ones above (every pivot of R above 1e-4 of its
@@ -143,7 +143,7 @@ def _block_cholesky_qr(factor: np.ndarray, w_all: np.ndarray, jt_all: np.ndarray
         if b > a and pivots[a:b].min() ** 2 <= 1e-8 * norms[a:b].max():
             return None
     q = np.asarray(lapack.dtrtrs(r, w.T, lower=False, trans=1)[0]).T  # W R^-1
-    if pivots.min() < 1e-2 * pivots.max():  # the second pass
+    if pivots.min() < 1e-3 * pivots.max():  # the second pass (orthogonality ~ eps / ratio^2)
         r2, info = lapack.dpotrf(q.T @ q, lower=False, clean=True)
         if info != 0:
             return None
