@@ -255,8 +255,10 @@ class HmcbWrenchQp:
         solver = self._held_solvers.get(held)
         if solver is None:
             fast = dataclasses.replace(FAST_CLARABEL, tolerance=self._tolerance)
+            mask = a != 0.0  # the contact rows' block pattern (constant); torque rows dense
+            mask[r:] = True
             solver = self._held_solvers[held] = ClarabelDenseQp(p * scale, q * scale, a, b,
-                                                                options=fast)
+                                                                options=fast, a_mask=mask)
         solver.update(p * scale, q * scale, a, b)
         x, status, solved, iterations = solver.solve()
         if x is None:
