@@ -35,7 +35,7 @@ def test_unknown_scene_name_exits_2(run_cli):
     result = run_cli("scenes", "moonwalk")
     assert result.exit_code == 2
     assert result.stderr.startswith("error: moonwalk: no built-in scene of that name; built-in "
-                                    "scenes are flat-double-support, hand-on-wall,")
+                                    "scenes are flat-double-support, hand-on-strut, hand-on-wall,")
 
 
 def test_robots_lists_masses(run_cli):
