@@ -96,3 +96,29 @@ def test_hierarchy_errors_are_one_line():
             resolve_hierarchy(None, levels)
         assert "\n" not in str(info.value)
     assert resolve_hierarchy(None, None) == ("confined", HIERARCHIES["confined"])
+
+
+def test_the_coriolis_term_satisfies_the_power_identity(box):
+    """tau_mu = C_bar nu of `HmcbOptions(coriolis=True)`: nu^T C_bar nu = 1/2 nu^T M_bar_dot nu
+    (M_bar_dot = C + C^T), M_bar_dot by a central difference along the motion."""
+    import pinocchio as pin
+
+    from balance.conventions import pinocchio_to_mujoco_qpos
+
+    mcb, qpos, qvel = box
+    hmcb = _hmcb(mcb, HIERARCHIES["confined"], coriolis=True)
+    rng = np.random.default_rng(3)
+    qvel = rng.normal(scale=0.3, size=qvel.shape)
+    hmcb.step(qpos, qvel)
+    q0, v0 = hmcb._q.copy(), hmcb._v.copy()  # noqa: SLF001 - the state the step read
+    nu = np.linalg.solve(hmcb.com_coordinates(), v0)
+    power = nu @ hmcb._coriolis(q0, v0)  # noqa: SLF001
+    dt = 1e-6
+    masses = []
+    for sign in (1.0, -1.0):
+        q = pin.integrate(hmcb.robot.model, q0, sign * dt * v0)
+        hmcb.step(pinocchio_to_mujoco_qpos(q), qvel)
+        masses.append(hmcb.mass_matrix())
+    m_dot = (masses[0] - masses[1]) / (2 * dt)
+    assert abs(power) > 1e-3
+    assert power == pytest.approx(0.5 * nu @ m_dot @ nu, rel=1e-4)
