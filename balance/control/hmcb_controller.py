@@ -29,7 +29,7 @@ import pinocchio as pin
 
 from balance.control.compliance import CartesianCompliance, StackedCompliances
 from balance.control.gains import McbGains
-from balance.control.hierarchy import HierarchyDecomposition, decompose
+from balance.control.hierarchy import HierarchyDecomposition, decompose_stacked
 from balance.control.hmcb_qp import HmcbWrenchQp
 from balance.control.hmcb_tasks import Levels, check_levels
 from balance.control.mcb_controller import InteractionTask, SupportTask
@@ -155,6 +155,9 @@ class HmcbController:
         self._q = np.zeros(robot.model.nq)
         self._v = np.zeros(nv)
         self._t_bc = np.eye(nv)
+        self._e6 = np.zeros((6, nv))
+        self._eye6 = np.eye(6, nv)
+        self._skew = np.zeros((3, 3))
         self._zero_nv = np.zeros(nv)
         self._accel = np.zeros(nv)
         self._m_bar = np.zeros((nv, nv))
@@ -166,6 +169,10 @@ class HmcbController:
         self._surfaces_pending = [k for k, s in enumerate(self.supports)
                                   if s.surface_rotation is None]
         self._selector: np.ndarray | None = None
+        self._stacked: np.ndarray | None = None
+        self._level_sizes: list[int] = []
+        self._rows: dict[str, slice] = {}
+        self._task_columns = np.zeros(0, dtype=int)
         self._last = np.zeros((n_sup + n_int, 6))
         self._last_torques = np.zeros(n)
         self.residual_log: list[np.ndarray] = []  # per step: (2 n_tasks,) residual norms
@@ -280,13 +287,21 @@ class HmcbController:
         robot, kin, t = self.robot, self._kinematics, self._t_bc
         r_t = kin.base_rotation.T
         d = kin.com - robot.data.oMi[1].translation
-        skew = np.array([[0.0, -d[2], d[1]], [d[2], 0.0, -d[0]], [-d[1], d[0], 0.0]])
+        skew = self._skew
+        skew[0, 1], skew[0, 2], skew[1, 2] = -d[2], d[1], -d[0]
+        skew[1, 0], skew[2, 0], skew[2, 1] = d[2], -d[1], d[0]
         t[:3, :3] = r_t
-        t[:3, 3:6] = r_t @ skew
-        t[:3, 6:] = -(r_t @ robot.data.Jcom[:, 6:])
+        np.matmul(r_t, skew, out=t[:3, 3:6])
+        np.matmul(r_t, robot.data.Jcom[:, 6:], out=t[:3, 6:])
+        np.negative(t[:3, 6:], out=t[:3, 6:])
         t[3:6, 3:6] = r_t
+        # T = I + E, E nonzero in its first 6 rows only: M T = M + M[:, :6] E_6 and
+        # T^T (M T) = M T + E_6^T (M T)[:6] (two thin products instead of two square ones)
+        e6 = self._e6
+        np.subtract(t[:6], self._eye6, out=e6)
         mass = robot.mass_matrix_view()
-        np.matmul(t.T, mass @ t, out=self._m_bar)
+        mt = mass + mass[:, :6] @ e6
+        np.add(mt, e6.T @ mt[:6], out=self._m_bar)
         self._jacobians[:, :6] = kin.wrench_map.T
         self._jacobians[:, 6:] = kin.joint
 
@@ -341,11 +356,11 @@ class HmcbController:
                 damping=self.gains.posture_damping)
         self._update_dynamics()
         bias = self._coriolis(q, v) if self.options.coriolis else None
-        jacobians = self.task_jacobians()
-        self.decomposition = dec = decompose(
-            self._m_bar, [np.vstack([jacobians[t] for t in level]) for level in self.levels],
-            last_basis=False)
-        upper, lower = self._xi_columns(dec, jacobians)
+        stacked = self._stacked_levels()
+        self.decomposition = dec = decompose_stacked(self._m_bar, stacked, self._level_sizes,
+                                                     last_basis=False)
+        xi = np.hstack(dec.xi)[:, self._task_columns]
+        upper, lower = xi[:6], xi[6:]
         t_qp = time.perf_counter()
         solution = self._qp.solve(
             wrench_map=kin.wrench_map[:, :6 * n_sup], joint_jacobian=kin.joint[:6 * n_sup],
@@ -369,19 +384,31 @@ class HmcbController:
                         residuals, QpStatus.from_solver(solution.status), solution.solved, energy,
                         end - start - t_qp, t_qp, end - start)
 
-    def _xi_columns(self, dec: HierarchyDecomposition, jacobians: dict[str, np.ndarray]
-                    ) -> tuple[np.ndarray, np.ndarray]:
-        """Return (U, L): the upper (6) and lower (n) rows of the tasks' Xi columns (7.15)."""
-        columns = []
-        for level, xi in zip(self.levels, dec.xi, strict=True):
-            start = 0
-            for task in level:
-                size = jacobians[task].shape[0]
-                if task != "support":
-                    columns.append(xi[:, start:start + size])
+    def _stacked_levels(self) -> np.ndarray:
+        """The levels' Jacobians stacked (sum m_k, nv), in a buffer laid out at the first call.
+
+        Also sets, on that call, the level sizes and the Xi columns of :attr:`tasks` (in the
+        tasks' order, without the support's).
+        """
+        jacobians = self.task_jacobians()
+        if self._stacked is None:
+            blocks = [(t, jacobians[t].shape[0]) for level in self.levels for t in level]
+            self._stacked = np.zeros((sum(size for _, size in blocks), self.robot.model.nv))
+            self._level_sizes = [sum(jacobians[t].shape[0] for t in level)
+                                 for level in self.levels]
+            self._rows, start, columns = {}, 0, {}
+            for task, size in blocks:
+                self._rows[task] = slice(start, start + size)
+                columns[task] = np.arange(start, start + size)
                 start += size
-        xi_tasks = np.hstack(columns)
-        return xi_tasks[:6], xi_tasks[6:]
+            self._task_columns = np.concatenate([columns[t] for t in self.tasks])
+            for task in ("com", "posture"):  # constant rows
+                if task in self._rows:
+                    self._stacked[self._rows[task]] = jacobians[task]
+        for task in ("support", "interaction"):
+            if task in self._rows:
+                self._stacked[self._rows[task]] = jacobians[task]
+        return self._stacked
 
     def residual_norms(self) -> np.ndarray:
         """Return (T, n_tasks, 2) of every step so far: each task's |delta_t|.
