@@ -161,7 +161,8 @@ class RowInsertion:
             kept rays stay in order and the new rays (on the row) follow them.
 
         Raises:
-            NumericalError: if a sign test is ambiguous.
+            NumericalError: if a sign test is ambiguous; the cone is then unchanged (the row
+                is not inserted).
         """
         tol, dim = self.tol, self.dim
         i = self.n_rows
@@ -187,7 +188,11 @@ class RowInsertion:
             certified = rays.shape[0]
             near = _near(values, errors, tol)
         if near.size:
-            _incident(values, near, errors, tol, int(self._labels[i]))
+            try:
+                _incident(values, near, errors, tol, int(self._labels[i]))
+            except NumericalError:
+                self.n_rows = i  # the row is not inserted: the cone is unchanged
+                raise
             mark_row(words, near, i)
         neg = (values < 0.0).nonzero()[0]
         if neg.size == 0:

@@ -12,9 +12,10 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from feasibility.exceptions import PolyhedronError
+from feasibility.exceptions import InvalidInputError, NumericalError, PolyhedronError
 from feasibility.polyhedra.double_description import v_to_h
 from feasibility.polyhedra.h_polyhedron import HPolyhedron
+from feasibility.polyhedra.minkowski_support import minkowski_by_support
 from feasibility.polyhedra.subspaces import matrix_rank, null_space, orthonormal_range
 from feasibility.polyhedra.v_polyhedron import VPolyhedron
 from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
@@ -22,6 +23,7 @@ from feasibility.tolerances import DEFAULT_TOLERANCES, Tolerances
 __all__ = ["extreme_generators", "minkowski_sum", "minkowski_sum_with_facets"]
 
 _SLACK = 10.0  # incidence band for pruning, in units of Tolerances.incidence
+_METHODS = ("auto", "support", "pairwise")
 
 
 def extreme_generators(
@@ -115,20 +117,44 @@ def minkowski_sum_with_facets(
     polyhedra: Sequence[VPolyhedron],
     *,
     tolerances: Tolerances = DEFAULT_TOLERANCES,
+    method: str = "auto",
 ) -> tuple[VPolyhedron, HPolyhedron]:
     """Minkowski sum with pruning, returning the minimal V- and H-forms (Fig. 3.11 steps 3-4).
 
-    All rays and lines are put in from the start (the recession cone of the sum is the sum of
-    the recession cones), so each pairwise vertex sum is pruned against the full cone and the
-    vertex count stays small. The facets of the last pruning step are the H-form.
+    Methods (docs/minkowski.md): ``"pairwise"`` puts all rays and lines in from the start (the
+    recession cone of the sum is the sum of the recession cones), forms each pairwise vertex
+    sum and prunes it against the full cone by the double description; the facets of the last
+    pruning step are the H-form. ``"support"`` grows the facets from support queries
+    (:mod:`~feasibility.polyhedra.minkowski_support`) and never forms vertex products; it
+    applies to pointed, full-dimensional sums without lines. ``"auto"`` takes ``"support"``
+    where it applies and the pairwise sum elsewhere, or where the support method meets an
+    ambiguous sign test. The results are the same set.
 
     Returns:
         (V-form, H-form) of the sum, in the coordinates and frame of the inputs.
+
+    Raises:
+        NumericalError: if a sign test of the double description is ambiguous.
     """
+    if method not in _METHODS:
+        raise InvalidInputError(f"minkowski_sum_with_facets: method must be one of {_METHODS}, "
+                                f"got {method!r}")
     _check(polyhedra)
     d = polyhedra[0].dim
     if any(p.is_empty for p in polyhedra):
         return VPolyhedron.empty(d), HPolyhedron.empty(d)
+    if method != "pairwise":
+        try:
+            grown = minkowski_by_support(polyhedra, tolerances)
+        except NumericalError:
+            if method == "support":
+                raise
+            grown = None  # "auto": the pairwise sum decides (or raises) on its own sign tests
+        if grown is not None:
+            return grown
+        if method == "support":
+            raise InvalidInputError("minkowski_sum_with_facets: method 'support' needs a "
+                                    "pointed, full-dimensional sum of summands without lines")
     rays = np.vstack([p.rays for p in polyhedra])
     lines = np.vstack([p.lines for p in polyhedra])
     total = VPolyhedron(polyhedra[0].vertices, rays, lines, dim=d)

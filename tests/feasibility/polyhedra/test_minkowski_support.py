@@ -1,0 +1,144 @@
+"""The Minkowski sum grown from support queries against the pairwise sum it replaces.
+
+Differential: the same facets and extreme generators as ``method="pairwise"`` on every library
+stance, on seeded random stances with fmin and fmax and on random polytopes. Independent: the
+support function of the H-form (by LP) equals the sum of the summands' support functions, also
+on a stance where the pairwise sum raises.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from feasibility.contacts import PointContact, PolygonContact, PyramidSpec, RectangleContact
+from feasibility.exceptions import InvalidInputError
+from feasibility.lp import LpStatus, solve_lp
+from feasibility.polyhedra import HPolyhedron, VPolyhedron, minkowski_sum_with_facets, verify_pair
+from feasibility.spatial import ReferenceFrame, Transform
+from feasibility.stance.stance import Stance
+from feasibility.stance.wrench_set import wrench_coordinates
+from scenes import list_library, load_library_scene, scene_to_stance
+
+INNER4 = PyramidSpec("inner", 4)
+
+
+def _summands(stance: Stance) -> list[VPolyhedron]:
+    m = wrench_coordinates(stance).matrix
+    return [c.wrench_cone(ReferenceFrame.WORLD).v.linear_map(m) for c in stance.contacts]
+
+
+def _random_stance(seed: int, n: int) -> Stance:
+    """n contacts around a 0.6 m box: rectangles with fmin and fmax, points, polygons with fmin."""
+    rng = np.random.default_rng(seed)
+    contacts = []
+    for i in range(n):
+        pose = Transform.from_rpy(translation=rng.uniform([-0.3, -0.3, 0.0], [0.3, 0.3, 0.4]),
+                                  rpy=rng.uniform([-0.3, -0.3, -np.pi], [0.3, 0.3, np.pi]))
+        mu = float(rng.uniform(0.4, 0.9))
+        fmin, fmax = float(rng.uniform(5, 30)), float(rng.uniform(300, 800))
+        if i % 3 == 0:
+            contacts.append(RectangleContact.centred(f"rect{i}", pose, size=(0.2, 0.1), fmin=fmin,
+                                                     fmax=fmax, friction=mu, pyramid=INNER4))
+        elif i % 3 == 1:
+            contacts.append(PointContact(f"point{i}", pose, friction=mu, pyramid=INNER4))
+        else:
+            angles = np.sort(rng.uniform(0, 2 * np.pi, 5))
+            contacts.append(PolygonContact(f"poly{i}", pose, friction=mu, pyramid=INNER4,
+                                           vertices=0.06 * np.c_[np.cos(angles), np.sin(angles)],
+                                           fmin=fmin))
+    return Stance(contacts, mass=60.0)
+
+
+def _same_facets(a: HPolyhedron, b: HPolyhedron, tol: float) -> None:
+    assert a.A.shape == b.A.shape
+    rows_a, rows_b = np.hstack([a.A, a.b[:, None]]), np.hstack([b.A, b.b[:, None]])
+    dist = np.abs(rows_a[:, None, :] - rows_b[None, :, :]).max(axis=2)
+    assert dist.min(axis=1).max() <= tol  # every facet of a is one of b
+    assert dist.min(axis=0).max() <= tol  # and conversely
+
+
+def _same_points(a: np.ndarray, b: np.ndarray, tol: float) -> None:
+    assert a.shape == b.shape
+    if a.shape[0]:
+        dist = np.abs(a[:, None, :] - b[None, :, :]).max(axis=2)
+        assert dist.min(axis=1).max() <= tol
+        assert dist.min(axis=0).max() <= tol
+
+
+def _check_support_function(summands: list[VPolyhedron], h: HPolyhedron, seed: int) -> None:
+    """max c . x over {A x <= b} (LP) = sum_k max_j c . v_kj for directions c in P's polar."""
+    rng = np.random.default_rng(seed)
+    rays = np.vstack([s.rays for s in summands])
+    checked = 0
+    for _ in range(60):
+        c = -h.A[rng.choice(h.A.shape[0], 3)].T @ rng.uniform(0.1, 1.0, 3)  # bounded below
+        if rays.shape[0] and np.min(rays @ c) < 0:
+            continue
+        res = solve_lp(c, A_ub=h.A, b_ub=h.b)
+        assert res.status is LpStatus.OPTIMAL
+        expected = sum(float(np.min(s.vertices @ c)) for s in summands)
+        assert res.optimum() == pytest.approx(expected, rel=1e-7, abs=1e-7)
+        checked += 1
+    assert checked >= 30
+
+
+@pytest.mark.parametrize("name", [e.name for e in list_library()])
+def test_library_stance_same_as_pairwise(name: str) -> None:
+    summands = _summands(scene_to_stance(load_library_scene(name)))
+    v, h = minkowski_sum_with_facets(summands, method="support")
+    v_ref, h_ref = minkowski_sum_with_facets(summands, method="pairwise")
+    _same_facets(h, h_ref, 1e-9)
+    _same_points(v.vertices, v_ref.vertices, 1e-9)
+    _same_points(v.rays, v_ref.rays, 1e-9)
+    assert verify_pair(h, v).ok
+
+
+@pytest.mark.parametrize("n", [1, 2])
+def test_random_stance_with_force_limits_same_as_pairwise(n: int) -> None:
+    summands = _summands(_random_stance(n, n))
+    v, h = minkowski_sum_with_facets(summands, method="support")
+    v_ref, h_ref = minkowski_sum_with_facets(summands, method="pairwise")
+    _same_facets(h, h_ref, 1e-9)
+    _same_points(v.vertices, v_ref.vertices, 1e-9)
+    _same_points(v.rays, v_ref.rays, 1e-9)
+
+
+def test_three_contacts_with_fmax_where_the_pairwise_sum_raises() -> None:
+    """The pairwise sum meets an ambiguous sign test here (issue 18); the grown sum does not."""
+    summands = _summands(_random_stance(3, 3))
+    v, h = minkowski_sum_with_facets(summands)
+    assert verify_pair(h, v).ok
+    assert (v.vertices.shape[0], v.rays.shape[0], h.A.shape[0]) == (399, 23, 1993)
+    _check_support_function(summands, h, seed=3)
+    # every vertex is a sum of one vertex per summand and minimises some facet-free direction
+    assert np.all(h.A @ v.vertices.T <= h.b[:, None] + 1e-9)
+
+
+@pytest.mark.parametrize("dim,seed", [(3, 0), (3, 1), (4, 2), (5, 3)])
+def test_random_polytopes_same_as_pairwise(dim: int, seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    summands = [VPolyhedron(rng.normal(size=(8, dim)) * rng.uniform(0.2, 2.0, dim))
+                for _ in range(3)]
+    v, h = minkowski_sum_with_facets(summands, method="support")
+    v_ref, h_ref = minkowski_sum_with_facets(summands, method="pairwise")
+    _same_facets(h, h_ref, 1e-9)
+    _same_points(v.vertices, v_ref.vertices, 1e-9)
+    _check_support_function(summands, h, seed)
+
+
+def test_squares_sum_to_a_square() -> None:
+    square = VPolyhedron([[0, 0], [1, 0], [0, 1], [1, 1]])
+    v, h = minkowski_sum_with_facets([square, square.linear_map(np.diag([2.0, 3.0]))],
+                                     method="support")
+    _same_points(v.vertices, np.array([[0, 0], [3, 0], [0, 4], [3, 4]], dtype=float), 1e-12)
+    assert sorted(np.round(h.b / np.abs(h.A).sum(axis=1), 12).tolist()) == [0, 0, 3, 4]
+
+
+def test_support_method_needs_a_pointed_sum() -> None:
+    with_line = VPolyhedron([[0.0, 0.0]], lines=[[1.0, 0.0]])
+    segment = VPolyhedron([[0.0, 0.0], [0.0, 1.0]])
+    with pytest.raises(InvalidInputError, match="pointed, full-dimensional"):
+        minkowski_sum_with_facets([with_line, segment], method="support")
+    v, h = minkowski_sum_with_facets([with_line, segment])  # "auto": the pairwise sum
+    assert v.lines.shape[0] == 1 and h.A.shape[0] == 2
