@@ -16,6 +16,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from bench import (  # noqa: E402
+    bench_cone_qhull,
     bench_cwc_conversion,
     bench_pipeline,
     bench_regions,
@@ -74,6 +75,8 @@ def main() -> None:
     pipeline = bench_pipeline.run()
     print(bench_pipeline.report(pipeline))
     print("\n".join(bench_pipeline.goal_lines(pipeline)))
+    print()
+    print(bench_cone_qhull.report(bench_cone_qhull.run()))
     print()
     startup = bench_startup.run()
     print(bench_startup.report(startup))
