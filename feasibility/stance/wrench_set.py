@@ -1,9 +1,10 @@
 """The overall support wrench set P(A, b) of a stance (thesis 3.6, Fig. 3.11).
 
 Pipeline: each contact's polyhedron in the world frame (step 1), in V-form (step 2, the span form
-every contact provides), Minkowski sum with pruning (step 3), facets by the double description
-(step 4). The result is the set of total wrenches (f, tau) about the world origin, world axes,
-that the contacts can apply to the robot.
+every contact provides), Minkowski sum and its facets (steps 3-4: grown from support queries by
+the double description, or pairwise with pruning; docs/minkowski.md). The result is the set of
+total wrenches (f, tau) about the world origin, world axes, that the contacts can apply to the
+robot.
 
 Scaling: the whole computation runs in wrench coordinates about the centroid of the contacts,
 with torques divided by a lever length L (the contacts' spread, at least
