@@ -193,6 +193,8 @@ def _grow(state: RowInsertion, oracle: _SupportOracle, tol: Tolerances,
                 if key not in seen and key not in pending:
                     candidates.append((key, hom[q] / norms[q]))
         if not candidates:
+            if pending:
+                continue  # every facet was valid: the next round retries the deferred ones
             return inserted
         failure: NumericalError | None = None
         progress = False

@@ -8,6 +8,8 @@ on a stance where the pairwise sum raises.
 
 from __future__ import annotations
 
+import importlib
+
 import numpy as np
 import pytest
 
@@ -142,3 +144,78 @@ def test_support_method_needs_a_pointed_sum() -> None:
         minkowski_sum_with_facets([with_line, segment], method="support")
     v, h = minkowski_sum_with_facets([with_line, segment])  # "auto": the pairwise sum
     assert v.lines.shape[0] == 1 and h.A.shape[0] == 2
+
+
+def test_row_insertion_unchanged_after_an_ambiguous_row() -> None:
+    """A row inside a ray's ambiguity band raises and leaves the cone as it was."""
+    from feasibility.exceptions import NumericalError
+    from feasibility.polyhedra.dd_row_insertion import RowInsertion
+    from feasibility.tolerances import DEFAULT_TOLERANCES
+
+    state = RowInsertion(np.eye(3), DEFAULT_TOLERANCES)  # the positive orthant: rays e1, e2, e3
+    near = np.array([1e-11, 1.0, -1.0]) / np.sqrt(2.0)  # through e1 within (1e-12, 5e-11)
+    with pytest.raises(NumericalError, match="ambiguity band"):
+        state.insert(near)
+    assert state.n_rows == 3 and state.rays.shape[0] == 3
+    keep = state.insert(np.array([0.0, 1.0, -1.0]) / np.sqrt(2.0))  # y >= z: cuts e3
+    assert keep is not None and keep.tolist() == [True, True, False]
+    assert state.n_rows == 4
+    zero = state.zero_sets()
+    new = state.rays[-1]
+    assert np.allclose(new, np.array([0.0, 1.0, 1.0]) / np.sqrt(2.0))
+    assert zero.shape == (3, 4) and zero[-1].tolist() == [True, False, False, True]
+
+
+def test_a_vertex_that_raises_is_retried(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A vertex whose insertion meets an ambiguous sign test is deferred, then inserted."""
+    from feasibility.exceptions import NumericalError
+    from feasibility.polyhedra import minkowski_support
+    from feasibility.polyhedra.dd_row_insertion import RowInsertion
+
+    summands = _summands(scene_to_stance(load_library_scene("hand-on-wall")))
+    v_ref, h_ref = minkowski_sum_with_facets(summands, method="pairwise")
+    insert = RowInsertion.insert
+    refused: list[int] = []
+
+    def flaky(self: RowInsertion, row: np.ndarray) -> np.ndarray | None:
+        if self.n_rows > 40 and len(refused) < 3 and self.n_rows not in refused:
+            refused.append(self.n_rows)
+            raise NumericalError("double description: test-only ambiguous sign")
+        return insert(self, row)
+
+    monkeypatch.setattr(minkowski_support.RowInsertion, "insert", flaky)
+    v, h = minkowski_sum_with_facets(summands, method="support")
+    assert len(refused) == 3
+    _same_facets(h, h_ref, 1e-9)
+    _same_points(v.vertices, v_ref.vertices, 1e-9)
+
+
+def test_a_vertex_that_always_raises_ends_in_the_pairwise_sum(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """Deferred vertices that never insert raise ("support"); "auto" takes the pairwise sum."""
+    from feasibility.exceptions import NumericalError
+    from feasibility.polyhedra import minkowski_support
+    from feasibility.polyhedra.dd_row_insertion import RowInsertion
+
+    summands = _summands(scene_to_stance(load_library_scene("hand-on-wall")))
+    v_ref, h_ref = minkowski_sum_with_facets(summands, method="pairwise")
+    insert = RowInsertion.insert
+
+    def stuck(self: RowInsertion, row: np.ndarray) -> np.ndarray | None:
+        if self.n_rows > 40:
+            raise NumericalError("double description: test-only ambiguous sign")
+        return insert(self, row)
+
+    monkeypatch.setattr(minkowski_support.RowInsertion, "insert", stuck)
+    with pytest.raises(NumericalError, match="test-only"):
+        minkowski_sum_with_facets(summands, method="support")
+    monkeypatch.undo()
+
+    def raises(*_: object) -> None:
+        raise NumericalError("double description: test-only ambiguous sign")
+
+    sum_module = importlib.import_module("feasibility.polyhedra.minkowski_sum")
+    monkeypatch.setattr(sum_module, "minkowski_by_support", raises)
+    v, h = minkowski_sum_with_facets(summands)  # "auto"
+    _same_facets(h, h_ref, 0.0)
+    _same_points(v.vertices, v_ref.vertices, 0.0)
