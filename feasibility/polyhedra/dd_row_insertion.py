@@ -35,6 +35,7 @@ from feasibility.polyhedra.dd_adjacency import (
     word_count,
 )
 from feasibility.polyhedra.null_vectors import certify_rays
+from feasibility.polyhedra.null_vectors_extended import certify_rays_extended
 from feasibility.tolerances import Tolerances
 
 __all__ = ["MAX_ZERO", "RowInsertion", "ambiguity_band", "zero_band"]
@@ -95,6 +96,28 @@ def _undecided(values: np.ndarray, near: np.ndarray, errors: np.ndarray, tol: To
     derived = near[near >= certified]
     return bool(np.any((np.abs(values[derived]) > tol.zero)
                        | (4.0 * errors[derived] > tol.zero)))
+
+
+def _refine_undecided(values: np.ndarray, near: np.ndarray, row: np.ndarray,
+                      state: RowInsertion, i: int) -> None:
+    """Re-certify in extended precision the `near` rays whose sign test is undecided.
+
+    Rays, errors and values are updated in place where the extended bound is tighter; a ray
+    that is still undecided then raises in :func:`_incident`.
+    """
+    tol = state.tol
+    magnitude = np.abs(values[near])
+    zero = zero_band(state.errors[near], tol)
+    undecided = near[(magnitude > zero) | (zero > MAX_ZERO)]
+    if undecided.size == 0:
+        return
+    rays, errors = certify_rays_extended(
+        state.rays.take(undecided, axis=0),
+        unpack_zero_sets(state.words.take(undecided, axis=0), i), state.rows[:i])
+    better = errors < state.errors[undecided]
+    idx = undecided[better]
+    state.rays[idx], state.errors[idx] = rays[better], errors[better]
+    values[idx] = state.rays[idx] @ row
 
 
 class RowInsertion:
@@ -186,6 +209,9 @@ class RowInsertion:
                 work[:i], outer[:i])
             values[todo] = rays.take(todo, axis=0) @ row
             certified = rays.shape[0]
+            near = _near(values, errors, tol)
+        if near.size:
+            _refine_undecided(values, near, row, self, i)
             near = _near(values, errors, tol)
         if near.size:
             try:

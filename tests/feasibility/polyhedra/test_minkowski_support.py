@@ -2,8 +2,7 @@
 
 Differential: the same facets and extreme generators as ``method="pairwise"`` on every library
 stance, on seeded random stances with fmin and fmax and on random polytopes. Independent: the
-support function of the H-form (by LP) equals the sum of the summands' support functions, also
-on a stance where the pairwise sum raises.
+support function of the H-form (by LP) equals the sum of the summands' support functions.
 """
 
 from __future__ import annotations
@@ -106,15 +105,17 @@ def test_random_stance_with_force_limits_same_as_pairwise(n: int) -> None:
     _same_points(v.rays, v_ref.rays, 1e-9)
 
 
-def test_three_contacts_with_fmax_where_the_pairwise_sum_raises() -> None:
-    """The pairwise sum meets an ambiguous sign test here (issue 18); the grown sum does not."""
+def test_three_contacts_with_fmax() -> None:
+    """Both sums met an ambiguous sign test here before the extended-precision certificate
+    (issue 18); now they agree, and the support function of the facets is the summands'."""
     summands = _summands(_random_stance(3, 3))
     v, h = minkowski_sum_with_facets(summands)
     assert verify_pair(h, v).ok
     assert (v.vertices.shape[0], v.rays.shape[0], h.A.shape[0]) == (399, 23, 1993)
     _check_support_function(summands, h, seed=3)
-    # every vertex is a sum of one vertex per summand and minimises some facet-free direction
-    assert np.all(h.A @ v.vertices.T <= h.b[:, None] + 1e-9)
+    v_ref, h_ref = minkowski_sum_with_facets(summands, method="pairwise")
+    _same_facets(h, h_ref, 1e-9)
+    _same_points(v.vertices, v_ref.vertices, 1e-9)
 
 
 @pytest.mark.parametrize("dim,seed", [(3, 0), (3, 1), (4, 2), (5, 3)])
@@ -219,3 +220,36 @@ def test_a_vertex_that_always_raises_ends_in_the_pairwise_sum(
     v, h = minkowski_sum_with_facets(summands)  # "auto"
     _same_facets(h, h_ref, 0.0)
     _same_points(v.vertices, v_ref.vertices, 0.0)
+
+
+def test_an_ill_conditioned_ray_is_decided_in_extended_precision(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """Rows 0 and 1 differ by 5e-7: the ray e3 on both is known to ~5e-9 in float64, too
+    coarse to certify an incidence (4 e > 1e-8); in extended precision to ~3e-12, so a
+    row through it is incident and inserts."""
+    from feasibility.polyhedra.dd_row_insertion import MAX_ZERO, RowInsertion
+    from feasibility.polyhedra.null_vectors import certify_rays
+    from feasibility.polyhedra.null_vectors_extended import certify_rays_extended
+    from feasibility.tolerances import DEFAULT_TOLERANCES
+
+    t = 5e-7
+    w = np.array([[1.0, 0.0, 0.0], [-1.0, t, 0.0], [0.0, 1.0, 1.0]])
+    w /= np.linalg.norm(w, axis=1, keepdims=True)
+    ray = np.array([[0.0, 0.0, 1.0]])
+    zero = np.array([[True, True, False]])
+    _, e64 = certify_rays(ray, zero, w, np.einsum("ij,ik->ijk", w, w).reshape(3, 9))
+    rays_x, e_x = certify_rays_extended(ray, zero, w)
+    assert 4 * e64[0] > MAX_ZERO  # float64 cannot certify an incidence on this ray
+    assert 4 * e_x[0] < 1e-10
+    assert np.abs(rays_x[0] - ray[0]).max() <= 1e-15
+    state = RowInsertion(w, DEFAULT_TOLERANCES)
+    assert state.insert(np.array([0.0, 1.0, 0.0])) is None  # y >= 0: through e3, cuts nothing
+    on_e3 = [i for i, r in enumerate(state.rays) if np.allclose(r, [0.0, 0.0, 1.0])]
+    assert len(on_e3) == 1 and state.zero_sets()[on_e3[0]].tolist() == [True, True, False, True]
+    from feasibility.exceptions import NumericalError  # without the extended certificate:
+
+    insertion = importlib.import_module("feasibility.polyhedra.dd_row_insertion")
+    monkeypatch.setattr(insertion, "certify_rays_extended",
+                        lambda r, z, w: (r, np.full(r.shape[0], np.inf)))
+    with pytest.raises(NumericalError, match="known only to"):
+        RowInsertion(w, DEFAULT_TOLERANCES).insert(np.array([0.0, 1.0, 0.0]))
