@@ -77,6 +77,10 @@ def scene_problems(scene: Scene) -> Iterator[tuple[str, str]]:
     yield from _duplicate_names([ld.name for ld in scene.loads], "loads", "load")
     if scene.controller is not None:
         yield from controller_problems(scene.controller, {c.name for c in scene.contacts})
+    if scene.motion is not None:
+        from scenes.motion_phases import phase_problems  # imports this module
+
+        yield from phase_problems(scene)
 
 
 def vector_problems(path: str, values: Sequence[float], length: int) -> Iterator[tuple[str, str]]:

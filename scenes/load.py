@@ -27,6 +27,7 @@ from scenes.input_limits import (
     check_document,
     read_text_file,
 )
+from scenes.motion_block import motion_from_model
 from scenes.pymanoid_json import is_pymanoid_stance, pymanoid_to_scene_data
 from scenes.robot_registry import read_robot_model, resolve_robot
 from scenes.scene import DEFAULT_GRAVITY, Scene, SceneLoad
@@ -266,6 +267,7 @@ def scene_from_data(
         source=model.source,
         expect=model.expect,
         controller=None if model.controller is None else controller_from_model(model.controller),
+        motion=None if model.motion is None else motion_from_model(model.motion),
         file=file,
     )
     if build_stance:

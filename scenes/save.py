@@ -19,6 +19,7 @@ import yaml
 from scenes.contacts import SceneContact
 from scenes.controller_block import controller_data
 from scenes.exceptions import SceneError
+from scenes.motion_block import motion_data
 from scenes.scene import DEFAULT_GRAVITY, Scene
 
 __all__ = ["save_scene", "scene_to_data", "scene_to_yaml"]
@@ -69,6 +70,8 @@ def scene_to_data(scene: Scene) -> dict[str, Any]:
     data["contacts"] = [_contact_data(c) for c in scene.contacts]
     if scene.controller is not None:
         data["controller"] = controller_data(scene.controller)
+    if scene.motion is not None:
+        data["motion"] = motion_data(scene.motion)
     if scene.loads:
         data["loads"] = [
             {"name": ld.name, "point": list(ld.point), "wrench": list(ld.wrench),

@@ -20,6 +20,7 @@ import numpy.typing as npt
 
 from scenes.contacts import SceneContact
 from scenes.controller_block import SceneController
+from scenes.motion_block import SceneMotion
 
 if TYPE_CHECKING:
     from feasibility.stance.stance import Stance
@@ -67,6 +68,7 @@ class Scene:
         source: provenance (thesis section, paper), or None.
         expect: the verdict the author expects at `com` ("feasible"/"infeasible"), or None.
         controller: the ``controller:`` block (validation's MCB inputs), or None.
+        motion: the ``motion:`` block (a timeline of set points and events), or None.
         file: where the scene was read from (for messages; not part of equality).
 
     Raises:
@@ -85,6 +87,7 @@ class Scene:
     source: str | None = None
     expect: Literal["feasible", "infeasible"] | None = None
     controller: SceneController | None = None
+    motion: SceneMotion | None = None
     file: str = field(default="<scene>", compare=False)
 
     def __post_init__(self) -> None:

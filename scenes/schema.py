@@ -13,6 +13,7 @@ from typing import Annotated, Literal
 from pydantic import Field, StrictFloat, StrictInt, StrictStr
 
 from scenes.controller_block import ControllerModel
+from scenes.motion_block import MotionModel
 from scenes.schema_types import Name, Vec2, Vec3, Vec4, Vec6, _Model
 
 __all__ = [
@@ -150,4 +151,8 @@ class SceneModel(_Model):
     controller: ControllerModel | None = Field(
         default=None, description="The stance's inputs to the balancing controller in "
         "validation (weights, default wrenches, gains, interaction tasks; thesis Table 6.2).",
+    )
+    motion: MotionModel | None = Field(
+        default=None, description="A timeline: CoM, base and end-effector set points over time, "
+        "contact make/break events (thesis 6.7.3), load events and pushes.",
     )

@@ -105,9 +105,28 @@ def check(
         raise CliInputError("--soles", f"must be scene or robot, got {soles!r}")
     evaluation = analyse_on_robot(loaded, options, soles=Soles(soles))
     regions = compute_regions(evaluation, request)
+    verdict, motion = evaluation.verdict, _motion_check(loaded)
     if as_json:
-        emit_json({**evaluation_to_json(evaluation), **regions_to_json(regions)})
+        emit_json({**evaluation_to_json(evaluation), **regions_to_json(regions),
+                   **({"motion": motion.to_dict()} if motion is not None else {})})
     else:
         print_evaluation(stdout_console(), evaluation)
         print_regions(stdout_console(), regions)
-    raise typer.Exit(int(exit_code_for(evaluation.verdict)))
+    if motion is not None:
+        from cli.motion_output import motion_exit_verdict, print_motion_check
+
+        if not as_json:
+            print_motion_check(stdout_console(), motion)
+        verdict = motion_exit_verdict(motion)
+    raise typer.Exit(int(exit_code_for(verdict)))
+
+
+def _motion_check(scene):
+    """The per-phase check of the scene's motion (thesis 6.7.3), or None without one."""
+    if scene.motion is None:
+        return None
+    if scene.com is None:
+        raise CliInputError("--com", "a scene with a motion needs a CoM to start it from")
+    from scenes.motion_check import check_motion
+
+    return check_motion(scene)

@@ -87,6 +87,11 @@ def test_the_validator_rejects_what_the_schema_forbids():
     assert validate({"name": "s"}) == ["$.contacts: required"]
 
 
+MOTION_MODELS = {"MotionModel", "ComMotionModel", "SinusoidModel", "WaypointModel", "TrackModel",
+                 "InteractionTrackModel", "ContactEventModel", "DurationsModel",
+                 "LoadEventModel", "PushModel"}
+
+
 def test_schema_structure():
     """Draft 2020-12, closed objects everywhere, units in descriptions, JSON-serialisable."""
     schema = scene_json_schema()
@@ -95,7 +100,8 @@ def test_schema_structure():
     objects = [schema, *schema["$defs"].values()]
     assert all(o.get("additionalProperties") is False for o in objects)
     assert set(schema["$defs"]) == {"ContactModel", "ExtentModel", "LoadModel", "PyramidModel",
-                                    "ControllerModel", "InteractionTaskModel"}
+                                    "ControllerModel", "InteractionTaskModel",
+                                    *MOTION_MODELS}
     contact = schema["$defs"]["ContactModel"]["properties"]
     assert contact["type"]["enum"] == ["rectangle", "point", "polygon"]
     assert "[N]" in contact["fmin"]["description"]
