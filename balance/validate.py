@@ -44,6 +44,15 @@ from balance.dynamics.support_rank import (
     BlindDirections,
     SupportRank,
 )
+from balance.motion_metrics import PhaseMetrics, phase_metrics, with_phase_metrics
+from balance.motion_run import (
+    MotionSchedule,
+    chain_schedules,
+    first_phase_scene,
+    initial_supports,
+    motion_pushes,
+    motion_schedule,
+)
 from balance.posture.scene_posture import solve_scene_posture
 from balance.robots import resolve_profile
 from balance.robots.profile import RobotProfile
@@ -195,6 +204,7 @@ class PreparedRun:
     loads: tuple[AppliedLoad, ...] = ()
     mass_simulated: float = 0.0
     contacts: tuple = ()
+    schedule: MotionSchedule | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -218,6 +228,7 @@ class ValidationReport:
             the supports unseen by the controller (7.32); bodies with none are left out.
         base_orientation_error_max: with an estimated base state, the largest angle [rad]
             between the estimated and the true base orientation; None otherwise.
+        phases: with a motion, one :class:`PhaseMetrics` per phase (else empty).
     """
 
     scene: str
@@ -235,6 +246,7 @@ class ValidationReport:
     support_rank: SupportRank | None = None
     blind_directions: tuple[BlindDirections, ...] = field(default=(), compare=False)
     base_orientation_error_max: float | None = None
+    phases: tuple[PhaseMetrics, ...] = field(default=(), compare=False)
 
     @property
     def passed(self) -> bool:
@@ -262,6 +274,7 @@ class ValidationReport:
             "support_rank": None if self.support_rank is None else self.support_rank.to_dict(),
             "blind_directions": [b.to_dict() for b in self.blind_directions],
             "base_orientation_error_max": self.base_orientation_error_max,
+            **({"phases": [p.to_dict() for p in self.phases]} if self.phases else {}),
         }
 
 
@@ -291,7 +304,7 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         com_target = optimal_com_target(scene, robot, notes)
     frame_of = {c.name: contact_frame_name(c) for c in scene.contacts}
     targets = load_frame_targets(scene.loads, profile, set(frame_of.values()))
-    posture = solve_scene_posture(scene, robot, com_target=com_target,
+    posture = solve_scene_posture(first_phase_scene(scene), robot, com_target=com_target,
                                   hand_targets=targets or None)
     gravity = float(np.linalg.norm(scene.gravity))
     robot.update(posture.q)
@@ -320,12 +333,16 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     if block is not None:
         gains = dataclasses.replace(gains, **block.gain_overrides)
         interactions += block_interactions(block, robot, profile)
+    supports, weights, defaults = initial_supports(
+        scene, supports, support_weights(scene, gains),
+        support_default(scene, robot, frame_of, gravity), gains)
     controller = McbController(
         robot, supports=supports, interactions=interactions, com_target=robot.com(),
         base_rotation_target=robot.base_rotation(), joint_targets=posture.q[7:],
-        options=McbOptions(gains=gains, gravity=gravity),
-        support_weights=support_weights(scene, gains),
-        support_default=support_default(scene, robot, frame_of, gravity))
+        options=McbOptions(gains=gains, gravity=gravity,
+                           support_compliance=scene.motion is not None
+                           and bool(scene.motion.contacts)),
+        support_weights=weights, support_default=defaults)
     if settings.controller in ("li-mpc", "li-mpc-reduced"):
         preview = (settings.com_step.preview(controller.com_target)
                    if settings.com_step is not None else None)
@@ -339,7 +356,11 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
                            controller=controller, posture_residuals=posture.residuals,
                            notes=tuple(notes), loads=tuple(loads),
                            mass_simulated=simulated_mass(world, profile),
-                           contacts=tuple(effective))
+                           contacts=tuple(effective),
+                           schedule=None if scene.motion is None else motion_schedule(
+                               scene, controller, robot, frame_of,
+                               support_default=support_default(scene, robot, frame_of, gravity),
+                               weights=support_weights(scene, gains), gains=gains))
     if settings.controller == "lipm-mpc":
         from balance.control.lipm_validation import lipm_validation_controller
 
@@ -447,17 +468,24 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
         if push.body not in {prepared.world.model.body(i).name
                              for i in range(prepared.world.model.nbody)}:
             raise InvalidInputError(f"push body {push.body!r} is not a body of the robot")
-    schedule = settings.schedule
+    schedule = chain_schedules(prepared.schedule, settings.schedule)
     if settings.com_step is not None and settings.controller in ("mcb", "lipm-mpc"):
         schedule = _step_schedule(settings.com_step, prepared.controller, schedule)
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
-                     pushes=pushes, schedule=schedule, loads=prepared.loads,
-                     estimator=estimator)
+                     pushes=(*pushes, *motion_pushes(scene)), schedule=schedule,
+                     loads=prepared.loads, estimator=estimator)
+    frictionless = [c.friction == 0.0 for c in scene.contacts]
     metrics = compute_metrics(trajectory, settle=settings.settle,
                               fall_distance=settings.fall_distance,
                               surface_supports=[c.has_area for c in scene.contacts],
-                              frictionless=[c.friction == 0.0 for c in scene.contacts])
+                              frictionless=frictionless)
     notes = list(prepared.notes)
+    phases: tuple[PhaseMetrics, ...] = ()
+    if scene.motion is not None:
+        phases = phase_metrics(scene, trajectory, fall_distance=settings.fall_distance,
+                               slip_tolerance=settings.slip_tolerance, settle=settings.settle,
+                               sliding=np.array(frictionless, dtype=bool))
+        metrics = with_phase_metrics(metrics, phases, notes)
     if rank is not None and not rank.full:
         notes.append(f"the support Jacobian has rank {rank.rank} of {rank.rows} rows (7.31; "
                      f"redundant: {', '.join('-'.join(p) for p in rank.redundant) or 'none'}): "
@@ -475,7 +503,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                             balance_sacrificed=sacrificed, support_rank=rank,
                             blind_directions=tuple(b for b in blind if b.directions.size),
                             base_orientation_error_max=None if estimator is None
-                            else estimator.orientation_error_max)
+                            else estimator.orientation_error_max, phases=phases)
 
 
 def _step_schedule(step: ComStep, controller: McbController,

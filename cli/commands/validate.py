@@ -19,7 +19,9 @@ __all__ = ["validate"]
 def validate(
     scene: Annotated[str, typer.Argument(help="Scene file (.yaml, .json) or built-in scene name.")],
     *,
-    duration: Annotated[float, typer.Option("--duration", help="Simulated time [s].")] = 5.0,
+    duration: Annotated[float | None, typer.Option(
+        "--duration", help="Simulated time [s]; default: the scene's motion.duration, else 5.")
+    ] = None,
     push: Annotated[
         list[str] | None,
         typer.Option("--push", help="BODY@START:FX,FY,FZ[/DUR] force [N], or ...J for an "
@@ -74,6 +76,8 @@ def validate(
     for output, suffixes in ((plot, (".png", ".svg", ".pdf")), (video, (".mp4",))):
         if output is not None:
             check_output_path(output, force=force, suffixes=suffixes)
+    if duration is None:
+        duration = loaded.motion.duration if loaded.motion is not None else 5.0
     settings = ValidationSettings(duration=duration,
                                   pushes=tuple(Push.parse(p) for p in push or ()),
                                   robot=robot, soft_contacts=tuple(soft or ()),
