@@ -1,6 +1,7 @@
 """Per-phase metrics of a motion's run: one row per phase of :func:`scenes.motion_phases.phases`.
 
-For each phase [start, end): whether it passed (no fall, no failed QP, no slip beyond the
+For each phase [start, end): whether it passed (no fall: the CoM error beyond the fall distance
+or a surface support tipped while it is one; no failed QP, no slip beyond the
 tolerance in it), the largest CoM error |x_c - x_c,d| [m], each active support's smallest
 simulated normal force [N] (read from the end of its make transition, as a support), its slip
 and the largest per-step torque change max_j |tau_j(k) - tau_j(k-1)| [N·m] (after settling).
@@ -18,13 +19,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from balance.sim.metrics import RunMetrics
+from balance.sim.metrics import TIP_ANGLE, RunMetrics
 from balance.sim.trajectory import Trajectory
 from scenes.motion_phases import Phase, phases
 from scenes.scene import Scene
 
-__all__ = ["PhaseMetrics", "SupportWindows", "phase_metrics", "support_windows",
-           "with_phase_metrics"]
+__all__ = ["TORQUE_STEP_LIMIT", "PhaseMetrics", "SupportWindows", "phase_metrics",
+           "support_windows", "with_phase_metrics"]
+
+
+TORQUE_STEP_LIMIT = 5.0
+"""Largest per-step change of any joint torque [N·m] per 1 ms step that counts as smooth
+through a contact transition (V7: "no torque jumps"). The G1's transitions of the library
+scenes stay under 4 N·m (docs/scene-format.md); a jump of a contact switch without the
+procedure of 6.7.3 is of the order of the support's load times its lever (tens of N·m)."""
 
 
 @dataclass(frozen=True)
@@ -110,7 +118,10 @@ def phase_metrics(scene: Scene, tr: Trajectory, *, fall_distance: float, slip_to
     slip[:, sliding] = 0.0
     torque_step = np.zeros(tr.time.size)
     torque_step[1:] = np.abs(np.diff(tr.torques, axis=0)).max(axis=1)
-    fallen = np.flatnonzero(error > fall_distance)
+    cosine = np.einsum("tkj,kj->tk", tr.frame_rotations[:, :, :, 2], tr.normals)
+    areas = np.array([scene.contact(n).has_area for n in tr.support_names], dtype=bool)
+    tipped = ((cosine < np.cos(TIP_ANGLE)) & windows.supporting & areas[None]).any(axis=1)
+    fallen = np.flatnonzero((error > fall_distance) | tipped)
     fall_time = float(tr.time[fallen[0]]) if fallen.size else np.inf
     names = list(tr.support_names)
     out = []

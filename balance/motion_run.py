@@ -30,13 +30,13 @@ from balance.control.mcb_controller import McbController, SupportTask
 from balance.control.transition_scheduler import TransitionEvent, TransitionScheduler
 from balance.dynamics.robot_model import RobotModel
 from balance.sim.pushes import Push
-from feasibility.spatial import Transform
+from feasibility.spatial import Transform, rpy_to_matrix
 from scenes.motion_phases import com_path, free_windows
 from scenes.motion_tracks import SetPointPath, knots_from_waypoints
 from scenes.scene import Scene
 
 __all__ = ["MotionSchedule", "chain_schedules", "first_phase_scene", "initial_supports",
-           "motion_pushes", "motion_schedule"]
+           "motion_pushes", "motion_schedule", "surface_supports"]
 
 
 def first_phase_scene(scene: Scene) -> Scene:
@@ -55,14 +55,14 @@ def initial_supports(scene: Scene, supports: Sequence[SupportTask],
                      weights: Sequence[Sequence[float]], defaults: np.ndarray | None,
                      gains: McbGains
                      ) -> tuple[list[SupportTask], list[tuple[float, ...]], np.ndarray | None]:
-    """The supports at t = 0: those that start free are inactive, Q_int, F^def = 0.
+    """The supports at t = 0: those that start free are inactive, :func:`free_weight`, F^def 0.
 
     Args:
         scene: the scene (its motion says which contacts start free).
         supports: the support tasks, scene order.
         weights: their Q_sup diagonals (6,) as the scene gives them.
         defaults: F_sup^def (psi_sup, 6) world axes as the scene gives it, or None (zero).
-        gains: the controller's gains (Q_int).
+        gains: the controller's gains (Q_c, whose multiple a free contact gets).
 
     Returns:
         (supports, their Q diagonals (6,), their F^def (psi_sup, 6) or None), scene order.
@@ -75,7 +75,7 @@ def initial_supports(scene: Scene, supports: Sequence[SupportTask],
     for k, (support, weight) in enumerate(zip(supports, weights, strict=True)):
         active = motion.initially_active(support.name)
         out.append(support if active else dataclasses.replace(support, active=False))
-        q.append(tuple(weight) if active else tuple(gains.q_int))
+        q.append(tuple(weight) if active else free_weight(gains))
         if start is not None and not active:
             start[k] = 0.0
     return out, q, start
@@ -87,6 +87,17 @@ def motion_pushes(scene: Scene) -> tuple[Push, ...]:
         return ()
     return tuple(Push(p.body, start=p.start, duration=p.duration, force=p.force)
                  for p in scene.motion.pushes)
+
+
+def surface_supports(scene: Scene) -> list[bool]:
+    """Per contact, whether the run's tipping test applies to it all along.
+
+    True for a surface contact without events; a lifted foot turns by design
+    (:mod:`balance.motion_metrics` tests it while it is a support).
+    """
+    motion = scene.motion
+    return [c.has_area and (motion is None or all(e.contact != c.name for e in motion.contacts))
+            for c in scene.contacts]
 
 
 Schedule = Callable[[float, McbController], None]
@@ -105,11 +116,77 @@ def chain_schedules(first: Schedule | None, then: Schedule | None) -> Schedule |
 
 
 @dataclass
+class _FreeWindow:
+    """Where a free contact's set point goes during [start, end) (the module docstring).
+
+    The first knot is taken when the window is first used: the frame's pose at `capture`
+    (a contact that starts free follows its frame until then), or the set point the contact
+    had when its break began (`capture` None). After the last knot, when no make follows, the
+    set point follows the frame.
+    """
+
+    start: float
+    end: float
+    capture: float | None
+    knots: tuple[list[float], list[np.ndarray], list[np.ndarray | None]]
+    made_after: bool
+    interpolation: str
+    path: SetPointPath | None = None
+
+    def target(self, t: float, pose: Transform, anchor: Transform) -> Transform:
+        """The set point at `t` [s] (world).
+
+        `pose` is the frame's pose now, `anchor` the last set point.
+        """
+        times = self.knots[0]
+        if self.path is None:
+            if self.capture is not None and t < self.capture:
+                return pose
+            first, t0 = (pose, self.capture) if self.capture is not None else \
+                (anchor, self.start)
+            rotations = [first.rotation]
+            for rotation in self.knots[2]:  # None: the orientation before
+                rotations.append(rotations[-1] if rotation is None else rotation)
+            self.path = SetPointPath([t0, *times], [first.translation, *self.knots[1]],
+                                     rotations, self.interpolation)
+        if not self.made_after and (not times or t > times[-1]):
+            return pose
+        point = self.path.at(t)
+        return Transform(point.rotation, point.position)
+
+
+@dataclass
 class _ScheduledContact:
+    """A contact with events: its scheduler, its free windows and its last set point."""
+
     name: str
+    index: int
     scheduler: TransitionScheduler
-    path: SetPointPath
+    contact_pose: Transform
+    windows: list[_FreeWindow]
+    point: bool
+    anchor: Transform
     last_stage: str = ""
+
+    def target(self, t: float, stage: str, pose: Transform) -> Transform | None:
+        """The compliance set point at `t`, or None to leave it.
+
+        A settled support keeps the one it has. Point contacts keep the frame's orientation
+        (their model holds no torque, so no rotational compliance acts).
+        """
+        if stage == "support":
+            return None
+        if stage.startswith("break"):
+            target = self.anchor
+        elif stage.startswith("make"):
+            target = self.contact_pose
+        else:
+            window = next((w for w in self.windows if w.start <= t < w.end), None)
+            target = pose if window is None else window.target(t, pose, self.anchor)
+        if self.point:
+            target = Transform(pose.rotation, target.translation)
+        self.anchor = target
+        return target
 
 
 @dataclass
@@ -125,12 +202,15 @@ class MotionSchedule:
     Attributes:
         com: the CoM set-point path; base: the base orientation's, or None.
         contacts: the contacts with events; tasks: the interaction tasks with waypoints.
+        initial_poses: support index -> the frame's pose in the initial posture (the frame's
+            pose before the first step).
     """
 
     com: object
     base: SetPointPath | None
     contacts: list[_ScheduledContact] = field(default_factory=list)
     tasks: list[_ScheduledTask] = field(default_factory=list)
+    initial_poses: dict[int, Transform] = field(default_factory=dict)
 
     def __call__(self, t: float, controller: McbController) -> None:
         """Set the controller's set points and supports for time `t` [s]."""
@@ -140,16 +220,19 @@ class MotionSchedule:
             rot = self.base.at(t)
             controller.set_base_reference(rot.rotation, rot.angular_velocity,
                                           rot.angular_acceleration)
+        kin = controller.kinematics
         for contact in self.contacts:
             state = contact.scheduler.state(t)
             steady = state.stage in ("support", "interaction")
             if not steady or state.stage != contact.last_stage:
                 controller.set_support_state(contact.name, active=state.active,
                                              weight=state.weight, default=state.default)
-            if state.stage != "support":
-                target = contact.path.at(t)
-                controller.set_support_target(contact.name,
-                                              Transform(target.rotation, target.position))
+            k = contact.index
+            pose = (Transform(kin.rotations[k].copy(), kin.positions[k].copy()) if t > 0.0
+                    else self.initial_poses[k])
+            target = contact.target(t, state.stage, pose)
+            if target is not None:
+                controller.set_support_target(contact.name, target)
             contact.last_stage = state.stage
         for task in self.tasks:
             target = task.path.at(t)
@@ -159,33 +242,54 @@ class MotionSchedule:
                 np.concatenate([target.acceleration, target.angular_acceleration]))
 
 
-def _contact_path(scene: Scene, name: str, start_pose: Transform, *, point: bool
-                  ) -> SetPointPath:
-    """The compliance set point of contact `name` over the whole motion (module docstring)."""
-    contact = scene.contact(name)
-    pose = contact.transform_contact_to_world
-    rotation = start_pose.rotation if point else pose.rotation
-    track = next((t for t in scene.motion.interactions if t.name == name), None) \
-        if scene.motion is not None else None
-    times, positions, rotations = [0.0], [np.asarray(pose.translation, float)], [rotation]
+FREE_WEIGHT_FACTOR = 10.0
+"""A free end-effector's Q block is this times Q_c's diagonal (the CoM task's), so that the cQP
+keeps its wrench at F^def + F^cpl (6.12) instead of using it for the CoM task: a free limb has
+nothing to push on (with the profile's Q_int = 1 < Q_c = 10, a free knee got 10 N and dragged
+the standing foot on its leg). docs/conventions.md records this choice."""
+
+
+def free_weight(gains: McbGains) -> tuple[float, ...]:
+    """The Q diagonal (6,) of a free end-effector (:data:`FREE_WEIGHT_FACTOR` Q_c)."""
+    return tuple(FREE_WEIGHT_FACTOR * float(q) for q in gains.q_com)
+
+
+APPROACH = 1.0
+"""Seconds [s] in which a contact that starts free moves from where it is to its contact pose
+before its make (when the scene gives no waypoints for it)."""
+
+
+def _free_windows(scene: Scene, name: str, *, point: bool) -> list[_FreeWindow]:
+    """The free windows of contact `name` with their knots after the first (module docstring)."""
+    pose = scene.contact(name).transform_contact_to_world
+    motion = scene.motion
+    track = next((t for t in motion.interactions if t.name == name), None) \
+        if motion is not None else None
+    interpolation = track.interpolation if track is not None else "smooth"
+    out = []
     for start, end, made_after in free_windows(scene, name):
-        first = start_pose.translation if start == 0.0 else pose.translation
         inside = [w for w in (track.waypoints if track else ()) if start <= w.t < end]
-        knots = knots_from_waypoints(inside, start_time=start, start_position=first,
-                                     start_rotation=start_pose.rotation if start == 0.0
-                                     else rotation,
-                                     offset_origin=pose.translation)
-        if start == 0.0:
-            times, positions, rotations = [], [], []
-        times += knots[0]
-        positions += knots[1]
-        rotations += knots[2]
+        capture = None
+        if start == 0.0 and motion is not None and not motion.initially_active(name):
+            if not (made_after or inside):
+                continue  # free all along: it follows its frame
+            capture = max(0.0, (inside[0].t if inside else end) - APPROACH)
+        times: list[float] = []
+        positions: list[np.ndarray] = []
+        rotations: list[np.ndarray | None] = []
+        for w in inside:
+            times.append(w.t)
+            positions.append(np.asarray(w.position, float) if w.position is not None else
+                             np.asarray(pose.translation, float) + np.asarray(
+                                 w.offset if w.offset is not None else (0.0, 0.0, 0.0)))
+            rotations.append(None if w.rpy is None else rpy_to_matrix(w.rpy))
         if made_after:
             times.append(end)
             positions.append(np.asarray(pose.translation, float))
-            rotations.append(rotation)
-    interpolation = track.interpolation if track is not None else "smooth"
-    return SetPointPath(times, positions, rotations, interpolation)
+            rotations.append(None if point else pose.rotation)
+        out.append(_FreeWindow(start, end, capture, (times, positions, rotations), made_after,
+                               interpolation))
+    return out
 
 
 def motion_schedule(scene: Scene, controller: McbController, robot: RobotModel,
@@ -200,7 +304,7 @@ def motion_schedule(scene: Scene, controller: McbController, robot: RobotModel,
         frame_of: contact name -> robot frame.
         support_default: F_sup^def (psi_sup, 6) world axes, or None (zero).
         weights: each contact's support Q diagonal (6,) (as the scene's block gives it).
-        gains: the controller's gains (Q_int for free contacts).
+        gains: the controller's gains (:func:`free_weight` for free contacts).
     """
     motion = scene.motion
     if motion is None:
@@ -225,11 +329,14 @@ def motion_schedule(scene: Scene, controller: McbController, robot: RobotModel,
         scheduler = TransitionScheduler(
             initially_active=motion.initially_active(contact.name), events=events,
             fmin=contact.fmin, surface_rotation=contact.transform_contact_to_world.rotation,
-            support_weight=weights[k], interaction_weight=gains.q_int,
+            support_weight=weights[k], interaction_weight=free_weight(gains),
             support_default=defaults[k])
-        start_pose = robot.frame_transform(frame_of[contact.name])
-        path = _contact_path(scene, contact.name, start_pose, point=not contact.has_area)
-        schedule.contacts.append(_ScheduledContact(contact.name, scheduler, path))
+        pose = robot.frame_transform(frame_of[contact.name])
+        schedule.initial_poses[k] = pose
+        schedule.contacts.append(_ScheduledContact(
+            contact.name, k, scheduler, contact.transform_contact_to_world,
+            _free_windows(scene, contact.name, point=not contact.has_area),
+            point=not contact.has_area, anchor=pose))
     tasks = {t.name: t for t in controller.interactions}
     for track in motion.interactions:
         if track.name not in tasks:

@@ -52,6 +52,7 @@ from balance.motion_run import (
     initial_supports,
     motion_pushes,
     motion_schedule,
+    surface_supports,
 )
 from balance.posture.scene_posture import solve_scene_posture
 from balance.robots import resolve_profile
@@ -448,7 +449,8 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     Raises:
         RobotModelError, PostureUnreachable, SimulationError, InvalidInputError.
     """
-    settings = settings or ValidationSettings()
+    settings = settings or ValidationSettings(
+        duration=scene.motion.duration if scene.motion is not None else 5.0)
     for push in settings.pushes:
         if push.start >= settings.duration:
             raise InvalidInputError(f"push on {push.body!r} starts at {push.start:g} s, after the "
@@ -477,7 +479,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     frictionless = [c.friction == 0.0 for c in scene.contacts]
     metrics = compute_metrics(trajectory, settle=settings.settle,
                               fall_distance=settings.fall_distance,
-                              surface_supports=[c.has_area for c in scene.contacts],
+                              surface_supports=surface_supports(scene),
                               frictionless=frictionless)
     notes = list(prepared.notes)
     phases: tuple[PhaseMetrics, ...] = ()
@@ -486,6 +488,9 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                                slip_tolerance=settings.slip_tolerance, settle=settings.settle,
                                sliding=np.array(frictionless, dtype=bool))
         metrics = with_phase_metrics(metrics, phases, notes)
+        if settings.duration < scene.motion.duration:
+            notes.append(f"the run stops at {settings.duration:g} s, before the motion ends "
+                         f"({scene.motion.duration:g} s)")
     if rank is not None and not rank.full:
         notes.append(f"the support Jacobian has rank {rank.rank} of {rank.rows} rows (7.31; "
                      f"redundant: {', '.join('-'.join(p) for p in rank.redundant) or 'none'}): "

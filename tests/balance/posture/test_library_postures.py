@@ -14,6 +14,7 @@ import pytest
 
 from balance.conventions import mujoco_to_pinocchio_q
 from balance.exceptions import PostureUnreachable
+from balance.motion_run import first_phase_scene
 from balance.posture.scene_posture import contact_frame_name
 from balance.validate import ValidationSettings, prepare_validation
 from feasibility.verdict import Verdict
@@ -62,7 +63,7 @@ def test_library_scene_has_a_g1_posture(entry) -> None:
     assert robot.profile.name == "g1"
     q = mujoco_to_pinocchio_q(prepared.world.data.qpos)
     robot.update(q)
-    for contact in scene.contacts:
+    for contact in first_phase_scene(scene).contacts:  # a motion's later contacts: not yet
         pose = robot.frame_transform(contact_frame_name(contact))
         target = contact.transform_contact_to_world
         assert np.linalg.norm(pose.translation - target.translation) < POSITION_TOLERANCE, \
