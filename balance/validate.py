@@ -45,6 +45,7 @@ from balance.dynamics.support_rank import (
     SupportRank,
 )
 from balance.motion_metrics import PhaseMetrics, phase_metrics, with_phase_metrics
+from balance.motion_reach import check_reach
 from balance.motion_run import (
     MotionSchedule,
     chain_schedules,
@@ -451,6 +452,16 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     """
     settings = settings or ValidationSettings(
         duration=scene.motion.duration if scene.motion is not None else 5.0)
+    if scene.motion is not None and scene.motion.loads:
+        raise InvalidInputError(f"{scene.file}: motion.loads: load events are evaluated by "
+                                "`stancelab check` but not simulated yet; validate refuses "
+                                "rather than run a different scene")
+    if scene.motion is not None and not settings.controller.startswith("mcb"):
+        raise InvalidInputError(f"{scene.file}: motion: a timeline runs on the MCB controllers "
+                                f"(6.1-6.3), not {settings.controller!r}")
+    if scene.motion is not None:
+        check_reach(scene, RobotModel(resolve_profile(settings.robot or scene.robot
+                                                      or DEFAULT_ROBOT)))
     for push in settings.pushes:
         if push.start >= settings.duration:
             raise InvalidInputError(f"push on {push.body!r} starts at {push.start:g} s, after the "

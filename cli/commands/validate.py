@@ -88,9 +88,11 @@ def validate(
     report = validate_scene(loaded, settings=settings)
     if plot is not None:
         from cli.figures.trajectory_plots import save_trajectory_plots
+        from cli.motion_output import motion_spans
 
         save_trajectory_plots(report.trajectory, plot, title=f"{report.scene} ({report.robot})",
-                              fall_time=report.metrics.fall_time)
+                              fall_time=report.metrics.fall_time,
+                              **motion_spans(loaded, report.phases))
     if video is not None:
         from balance.sim.render import RenderUnavailable, render_video
 
@@ -144,3 +146,7 @@ def _print_report(report) -> None:
                   f"p99 {m.controller_step_ms['p99']:.3f} ms (dynamics {b['dynamics']:.3f}, "
                   f"QP {b['qp']:.3f}, simulation {b['simulation']:.3f} ms)")
     console.print(f"  real-time factor: {m.real_time_factor:.2f}")
+    if report.phases:
+        from cli.motion_output import print_phase_rows
+
+        print_phase_rows(console, report.phases)

@@ -7,6 +7,7 @@ No pyplot: a plain ``matplotlib.figure.Figure`` so nothing global changes. Times
 from __future__ import annotations
 
 import io
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -36,14 +37,33 @@ def _clip(axis, values: np.ndarray, end: int, *, floor: float | None = None) -> 
     axis.set_ylim(low - pad, high + pad)
 
 
+Span = tuple[float, float, str]
+"""(start [s], end [s], label): a motion's phase or contact transition."""
+
+
+def _mark_motion(axes, phases: Sequence[Span], transitions: Sequence[Span]) -> None:
+    """Shade each contact transition and draw each phase boundary, named on the top axis."""
+    for k, (start, end, _) in enumerate(transitions):
+        for axis in axes:
+            axis.axvspan(start, end, color="0.85", alpha=0.6, linewidth=0,
+                         label="contact transition (6.7.3)" if k == 0 else None)
+    for start, _, name in phases:
+        for axis in axes:
+            axis.axvline(start, color="0.4", linestyle=":", linewidth=0.8)
+        axes[0].annotate(name, (start, 1.0), xycoords=("data", "axes fraction"),
+                         xytext=(2, -2), textcoords="offset points", fontsize=7, va="top")
+
+
 def trajectory_figure(trajectory: Trajectory, *, title: str = "",
-                      fall_time: float | None = None) -> Figure:
+                      fall_time: float | None = None, phases: Sequence[Span] = (),
+                      transitions: Sequence[Span] = ()) -> Figure:
     """Return a figure of CoM, normal forces, CoPs and the controller's assumptions over time.
 
     Rows: CoM and its target (dashed); normal forces (simulated solid, commanded dashed); CoPs
     x and y of the supports (simulated, while loaded); |delta_c| (6.10) force and torque; the
     storage V (6.23) and the work the pushes and loads put in. Each axis is scaled to the
-    values before `fall_time` [s] (the stance's scale), which a red line marks.
+    values before `fall_time` [s] (the stance's scale), which a red line marks. A motion's
+    `phases` start at dotted lines named on the top row; its contact `transitions` are shaded.
     """
     tr = trajectory
     end = _fall_index(tr, fall_time)
@@ -90,6 +110,7 @@ def trajectory_figure(trajectory: Trajectory, *, title: str = "",
         axes[row].set_ylabel("storage [J]")
         _clip(axes[row], np.stack([tr.storage - tr.storage[0], supplied], axis=1), end)
     axes[-1].set_xlabel("time [s]")
+    _mark_motion(axes, phases, transitions)
     for axis in axes:
         if fall_time is not None:
             axis.axvline(fall_time, color="red", linewidth=1.0, label="fall")
@@ -100,13 +121,15 @@ def trajectory_figure(trajectory: Trajectory, *, title: str = "",
 
 
 def save_trajectory_plots(trajectory: Trajectory, path: Path, *, title: str = "",
-                          fall_time: float | None = None) -> None:
+                          fall_time: float | None = None, phases: Sequence[Span] = (),
+                          transitions: Sequence[Span] = ()) -> None:
     """Write :func:`trajectory_figure` to `path` atomically (format: .png, .svg or .pdf).
 
     Raises:
         CliInputError: the file cannot be written (a full disk): nothing is left behind.
     """
-    figure = trajectory_figure(trajectory, title=title, fall_time=fall_time)
+    figure = trajectory_figure(trajectory, title=title, fall_time=fall_time, phases=phases,
+                               transitions=transitions)
     FigureCanvasAgg(figure)
     buffer = io.BytesIO()
     figure.savefig(buffer, format=path.suffix.lower().lstrip(".") or "png")
