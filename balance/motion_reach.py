@@ -3,7 +3,8 @@
 A frame is no farther from the CoM than its chain's length from the base plus the CoM's
 offset from the base (:func:`frame_reach`, plus :data:`REACH_MARGIN`): reach_i. A CoM set
 point farther than reach_i from a contact that supports at that time, or an end-effector set
-point farther than reach_i from the CoM set point of its time, cannot be reached: `validate` refuses the scene in one line (exit 2) before it builds anything.
+point farther than reach_i from the CoM set point of its time, cannot be reached: `validate`
+refuses the scene in one line (exit 2) before it builds anything.
 """
 
 from __future__ import annotations
