@@ -43,7 +43,7 @@ def print_motion_check(console: Console, report: MotionCheck) -> None:
                       Text(check.verdict.value, style=_STYLE[check.verdict]), margin)
     console.print(table)
     for warning in report.warnings:
-        console.print(Text.assemble(("warning: ", "yellow"), warning))
+        console.print(Text.assemble(("warning: ", "yellow"), warning), soft_wrap=True)
 
 
 def motion_exit_verdict(report: MotionCheck) -> Verdict:

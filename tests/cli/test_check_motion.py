@@ -1,0 +1,73 @@
+"""`stancelab check` on a scene with a motion: a row per phase, switch warnings, exit status."""
+
+from __future__ import annotations
+
+import json
+
+from scenes.library import library_path
+
+LIFT = """\
+name: lift
+robot: g1
+com: [0.0, 0.1, 0.66]
+contacts:
+  - {name: left_foot, link: left_foot, type: rectangle, position: [0, 0.1, 0],
+     extent: {x: [-0.05, 0.12], y: [-0.025, 0.025]}, friction: 0.5657, fmin: 22.0}
+  - {name: right_foot, link: right_foot, type: rectangle, position: [0, -0.1, 0],
+     extent: {x: [-0.05, 0.12], y: [-0.025, 0.025]}, friction: 0.5657, fmin: 22.0}
+motion:
+  duration: 4.0
+  com:
+    waypoints: [{t: 1.0, offset: [0, -0.1, 0]}]
+  contacts:
+    - {t: 2.0, contact: right_foot, action: break}
+    - {t: 3.0, contact: right_foot, action: make}
+"""
+
+
+def test_the_library_lift_has_three_feasible_phases(run_cli) -> None:
+    """motion-lift-foot-hand-on-wall: three phases, every one and every switch feasible, exit 0;
+    the text has the phase table, the JSON the same phases."""
+    text = run_cli("check", "motion-lift-foot-hand-on-wall", "--no-robustness")
+    assert text.exit_code == 0, text.stdout
+    assert "motion phases" in text.stdout and "warning" not in text.stdout
+    assert "break right_foot" in text.stdout
+    document = json.loads(run_cli("check", "motion-lift-foot-hand-on-wall", "--json",
+                                  "--no-robustness").stdout)
+    phases = document["motion"]["phases"]
+    assert [(p["start"], p["end"], p["verdict"]) for p in phases] == [
+        (0.0, 2.5, "feasible"), (2.5, 3.65, "feasible"), (3.65, 6.0, "feasible")]
+    assert phases[1]["contacts"] == ["left_foot", "right_hand"]
+    assert document["motion"]["feasible"] is True
+    assert library_path("motion-kneel").exists()
+
+
+def test_a_switch_outside_the_support_region_warns_and_exits_1(run_cli, tmp_path) -> None:
+    """The CoM goes to the middle (y = 0) and the right foot breaks there: the left foot alone
+    cannot hold it. One warning for the phase, one for each switch, exit 1."""
+    path = tmp_path / "lift.yaml"
+    path.write_text(LIFT)
+    result = run_cli("check", path, "--no-robustness")
+    assert result.exit_code == 1
+    warnings = [line for line in result.stdout.splitlines() if line.startswith("warning:")]
+    assert len(warnings) == 3, result.stdout
+    assert warnings[0].startswith("warning: phase 2 (break right_foot, 2.5-3.25 s): the CoM set "
+                                  "point does not balance from t = 2.50 s on")
+    assert warnings[1].startswith("warning: transition at t = 2.5 s (break right_foot): the CoM")
+    document = json.loads(run_cli("check", path, "--json", "--no-robustness").stdout)
+    switch = document["motion"]["transitions"][0]
+    assert (switch["before"], switch["after"], switch["feasible"]) == ("feasible", "infeasible",
+                                                                       False)
+    assert switch["com"][1] == 0.0
+
+
+def test_a_malformed_event_is_one_line_and_exit_2(run_cli, tmp_path) -> None:
+    """An event naming no contact of the scene: one line on stderr, exit 2."""
+    path = tmp_path / "bad.yaml"
+    path.write_text(LIFT.replace("contact: right_foot, action: make",
+                                 "contact: right_hand, action: make"))
+    result = run_cli("check", path)
+    assert result.exit_code == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1
+    assert "motion.contacts[1].contact: 'right_hand' is not a contact of the scene" in lines[0]
