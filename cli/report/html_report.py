@@ -203,6 +203,31 @@ def _validation_html(record: dict[str, Any]) -> str:
             + (f"<ul>{notes}</ul>" if notes else ""))
 
 
+def _phases_html(record: dict[str, Any]) -> str:
+    """A motion's table: a row per phase, the check's verdict and, validated, the run's."""
+    checked = ((record.get("check") or {}).get("motion") or {}).get("phases") or []
+    simulated = {p["index"]: p for p in (record.get("validation") or {}).get("phases") or []}
+    if not checked:
+        return ""
+    head = "".join(f'<th class="text">{c}</th>' for c in (
+        "#", "phase", "start [s]", "end [s]", "contacts", "check", "CoM margin [mm]",
+        "simulated", "CoM error max [cm]", "min normal force [N]"))
+    rows = []
+    for phase in checked:
+        run = simulated.get(phase["index"], {})
+        margin = "-" if phase.get("margin") is None else f"{phase['margin'] * 1e3:.1f}"
+        passed = "-" if not run else ("passed" if run["passed"] else "FAILED")
+        error = "-" if not run else f"{run['com_error_max'] * 100:.2f}"
+        forces = "-" if not run else ", ".join(f"{k} {v:.0f}" for k, v in
+                                                run["min_normal_force"].items())
+        cells = (phase["index"] + 1, phase["name"], f"{phase['start']:g}", f"{phase['end']:g}",
+                 ", ".join(phase["contacts"]), phase["verdict"], margin, passed, error, forces)
+        rows.append("<tr>" + "".join(f'<td class="text">{_e(v)}</td>' for v in cells) + "</tr>")
+    warnings = "".join(f"<li>{_e(w)}</li>" for w in record["check"]["motion"]["warnings"])
+    return (f"<h2>Motion phases</h2>\n<table><thead><tr>{head}</tr></thead><tbody>"
+            f"{''.join(rows)}</tbody></table>" + (f"<ul>{warnings}</ul>" if warnings else ""))
+
+
 def scene_page(record: dict[str, Any]) -> str:
     """Return the HTML of one scene's page (figures referenced as ``../figures/...``)."""
     title = record.get("scene") or record["file"]
@@ -217,6 +242,7 @@ def scene_page(record: dict[str, Any]) -> str:
     if figures:
         parts.append(f"<h2>Figures</h2>\n<div>{figures}</div>")
     parts.append(_validation_html(record))
+    parts.append(_phases_html(record))
     notes = "".join(f"<li>{_e(n)}</li>" for n in record.get("notes") or ())
     if notes:
         parts.append(f"<h2>Notes</h2><ul>{notes}</ul>")

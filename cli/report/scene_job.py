@@ -163,6 +163,10 @@ def _run(job: SceneJob) -> SceneOutcome:
         method=settings.method, robustness=settings.robustness))
     record = _base_record(job.id, job.file, job.scene.name, job.parameters)
     record["check"] = evaluation_to_json(evaluation)
+    if job.scene.motion is not None and job.scene.com is not None:
+        from scenes.motion_check import check_motion
+
+        record["check"]["motion"] = check_motion(job.scene).to_dict()
     figures = {"polygon.svg": _svg_bytes(polygon_figure(evaluation))}
     if settings.regions:
         _regions(evaluation, record, figures)
@@ -217,11 +221,14 @@ def _validation(job: SceneJob, evaluation: Any, record: dict[str, Any],
 
     from balance.validate import ValidationSettings, validate_scene
     from cli.figures.trajectory_plots import trajectory_figure
+    from cli.motion_output import motion_spans
     from cli.report.margin_plot import margin_plot_png
 
     try:
+        motion = job.scene.motion  # a motion runs its own length
         report = validate_scene(job.scene, settings=ValidationSettings(
-            duration=job.settings.duration, controller=job.settings.controller))
+            duration=job.settings.duration if motion is None else motion.duration,
+            controller=job.settings.controller))
     except StancelabError as exc:
         record["validation_error"] = " ".join(str(exc).split())
         return
@@ -231,7 +238,8 @@ def _validation(job: SceneJob, evaluation: Any, record: dict[str, Any],
     record["validation"] = report.to_dict()
     record["agreement"] = agreement(record["check"]["verdict"], passed=report.passed)
     title = f"{job.scene.name} ({report.robot}): {report.outcome.value}"
-    figure = trajectory_figure(report.trajectory, title=title, fall_time=report.metrics.fall_time)
+    figure = trajectory_figure(report.trajectory, title=title, fall_time=report.metrics.fall_time,
+                               **motion_spans(job.scene, report.phases))
     FigureCanvasAgg(figure)
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=90)

@@ -33,3 +33,27 @@ def test_scene_page_shows_figures_error_and_notes():
     assert '<img src="../figures/x1-polygon.svg" alt="polygon">' in page
     assert '<p class="error">posture unreachable</p>' in page
     assert "<li>n1</li>" in page and "a&lt;b&gt;.yaml" in page
+
+
+def test_a_motion_gets_a_row_per_phase():
+    """A scene with a motion: the page has the phase table, the check's verdict and the run's
+    result in each row, and the switch warnings."""
+    from cli.report.scene_job import JobSettings, SceneJob, run_scene_job
+    from scenes import load_library_scene
+
+    scene = load_library_scene("motion-lift-foot-hand-on-wall")
+    record = run_scene_job(SceneJob("m", "m.yaml", {}, scene, JobSettings(
+        robustness=False, posture_image=False))).record
+    phases = record["check"]["motion"]["phases"]
+    assert [p["contacts"] for p in phases] == [["left_foot", "right_foot", "right_hand"],
+                                               ["left_foot", "right_hand"],
+                                               ["left_foot", "right_foot", "right_hand"]]
+    record["validation"] = {"outcome": "fell", "passed": False, "phases": [{"index": 1, "passed": False, "com_error_max": 0.012,
+                                        "min_normal_force": {"left_foot": 290.0}}]}
+    record["check"]["motion"]["warnings"] = ["transition at t = 2.5 s <x>"]
+    page = scene_page(record)
+    assert "<h2>Motion phases</h2>" in page
+    assert page.count("<tr>") >= 4  # the header and three phases
+    assert '<td class="text">break right_foot</td>' in page
+    assert '<td class="text">FAILED</td><td class="text">1.20</td>' in page
+    assert "<li>transition at t = 2.5 s &lt;x&gt;</li>" in page
