@@ -48,8 +48,9 @@ def test_a_motion_gets_a_row_per_phase():
     assert [p["contacts"] for p in phases] == [["left_foot", "right_foot", "right_hand"],
                                                ["left_foot", "right_hand"],
                                                ["left_foot", "right_foot", "right_hand"]]
-    record["validation"] = {"outcome": "fell", "passed": False, "phases": [{"index": 1, "passed": False, "com_error_max": 0.012,
-                                        "min_normal_force": {"left_foot": 290.0}}]}
+    row = {"index": 1, "passed": False, "com_error_max": 0.012,
+           "min_normal_force": {"left_foot": 290.0}}
+    record["validation"] = {"outcome": "fell", "passed": False, "phases": [row]}
     record["check"]["motion"]["warnings"] = ["transition at t = 2.5 s <x>"]
     page = scene_page(record)
     assert "<h2>Motion phases</h2>" in page
