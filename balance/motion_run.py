@@ -115,6 +115,18 @@ def chain_schedules(first: Schedule | None, then: Schedule | None) -> Schedule |
     return both
 
 
+@dataclass(frozen=True, slots=True)
+class _Pose:
+    """A set point: rotation (3, 3) to world, translation (3,) [m].
+
+    Without the validation of :class:`~feasibility.spatial.Transform` (built at 1 kHz from
+    poses already orthonormal); the controller reads these two attributes only.
+    """
+
+    rotation: np.ndarray
+    translation: np.ndarray
+
+
 @dataclass
 class _FreeWindow:
     """Where a free contact's set point goes during [start, end) (the module docstring).
@@ -133,7 +145,7 @@ class _FreeWindow:
     interpolation: str
     path: SetPointPath | None = None
 
-    def target(self, t: float, pose: Transform, anchor: Transform) -> Transform:
+    def target(self, t: float, pose: _Pose, anchor: Transform | _Pose) -> Transform | _Pose:
         """The set point at `t` [s] (world).
 
         `pose` is the frame's pose now, `anchor` the last set point.
@@ -152,7 +164,7 @@ class _FreeWindow:
         if not self.made_after and (not times or t > times[-1]):
             return pose
         point = self.path.at(t)
-        return Transform(point.rotation, point.position)
+        return _Pose(point.rotation, point.position)
 
 
 @dataclass
@@ -165,10 +177,11 @@ class _ScheduledContact:
     contact_pose: Transform
     windows: list[_FreeWindow]
     point: bool
-    anchor: Transform
+    anchor: Transform | _Pose
     last_stage: str = ""
+    last: tuple[bool, np.ndarray, np.ndarray] | None = None
 
-    def target(self, t: float, stage: str, pose: Transform) -> Transform | None:
+    def target(self, t: float, stage: str, pose: _Pose) -> Transform | _Pose | None:
         """The compliance set point at `t`, or None to leave it.
 
         A settled support keeps the one it has. Point contacts keep the frame's orientation
@@ -184,7 +197,7 @@ class _ScheduledContact:
             window = next((w for w in self.windows if w.start <= t < w.end), None)
             target = pose if window is None else window.target(t, pose, self.anchor)
         if self.point:
-            target = Transform(pose.rotation, target.translation)
+            target = _Pose(pose.rotation, target.translation)
         self.anchor = target
         return target
 
@@ -210,7 +223,7 @@ class MotionSchedule:
     base: SetPointPath | None
     contacts: list[_ScheduledContact] = field(default_factory=list)
     tasks: list[_ScheduledTask] = field(default_factory=list)
-    initial_poses: dict[int, Transform] = field(default_factory=dict)
+    initial_poses: dict[int, _Pose] = field(default_factory=dict)
 
     def __call__(self, t: float, controller: McbController) -> None:
         """Set the controller's set points and supports for time `t` [s]."""
@@ -225,10 +238,9 @@ class MotionSchedule:
             state = contact.scheduler.state(t)
             steady = state.stage in ("support", "interaction")
             if not steady or state.stage != contact.last_stage:
-                controller.set_support_state(contact.name, active=state.active,
-                                             weight=state.weight, default=state.default)
+                _set_state(controller, contact, state)
             k = contact.index
-            pose = (Transform(kin.rotations[k].copy(), kin.positions[k].copy()) if t > 0.0
+            pose = (_Pose(kin.rotations[k].copy(), kin.positions[k].copy()) if t > 0.0
                     else self.initial_poses[k])
             target = contact.target(t, state.stage, pose)
             if target is not None:
@@ -240,6 +252,18 @@ class MotionSchedule:
                 task.name, Transform(target.rotation, target.position),
                 np.concatenate([target.velocity, target.angular_velocity]),
                 np.concatenate([target.acceleration, target.angular_acceleration]))
+
+
+def _set_state(controller: McbController, contact: _ScheduledContact, state) -> None:
+    """Pass the cQP only what changed since the last step (a new Q costs a Gram update)."""
+    last = contact.last
+    active = None if last is not None and last[0] == state.active else state.active
+    weight = None if last is not None and np.array_equal(last[1], state.weight) \
+        else state.weight
+    default = None if last is not None and np.array_equal(last[2], state.default) \
+        else state.default
+    controller.set_support_state(contact.name, active=active, weight=weight, default=default)
+    contact.last = (state.active, state.weight, state.default)
 
 
 FREE_WEIGHT_FACTOR = 10.0
@@ -331,7 +355,8 @@ def motion_schedule(scene: Scene, controller: McbController, robot: RobotModel,
             fmin=contact.fmin, surface_rotation=contact.transform_contact_to_world.rotation,
             support_weight=weights[k], interaction_weight=free_weight(gains),
             support_default=defaults[k])
-        pose = robot.frame_transform(frame_of[contact.name])
+        frame = robot.frame_transform(frame_of[contact.name])
+        pose = _Pose(frame.rotation, frame.translation)
         schedule.initial_poses[k] = pose
         schedule.contacts.append(_ScheduledContact(
             contact.name, k, scheduler, contact.transform_contact_to_world,
