@@ -16,6 +16,7 @@ import dataclasses
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -24,8 +25,8 @@ from balance.sim.trajectory import Trajectory
 from scenes.motion_phases import Phase, phases
 from scenes.scene import Scene
 
-__all__ = ["TORQUE_STEP_LIMIT", "PhaseMetrics", "SupportWindows", "phase_metrics",
-           "support_windows", "with_phase_metrics"]
+__all__ = ["TORQUE_STEP_LIMIT", "PhaseMetrics", "SupportWindows", "by_phase",
+           "phase_metrics", "support_windows", "with_phase_metrics"]
 
 
 TORQUE_STEP_LIMIT = 5.0
@@ -174,3 +175,22 @@ def with_phase_metrics(metrics: RunMetrics, rows: tuple[PhaseMetrics, ...], note
         metrics, slip_max=max((r.slip_max for r in rows), default=0.0),
         slip={**metrics.slip, **slip},
         min_normal_force={**metrics.min_normal_force, **forces})
+
+
+def by_phase(scene: Scene, tr: Trajectory, metrics: RunMetrics, settings: Any,
+             notes: list[str]) -> tuple[RunMetrics, tuple[PhaseMetrics, ...]]:
+    """The run's metrics as the phases read them, and the phase rows.
+
+    Unchanged and () without a motion; `settings` is the
+    :class:`~balance.validate.ValidationSettings`. Adds notes.
+    """
+    if scene.motion is None:
+        return metrics, ()
+    sliding = np.array([c.friction == 0.0 for c in scene.contacts], dtype=bool)
+    rows = phase_metrics(scene, tr, fall_distance=settings.fall_distance,
+                         slip_tolerance=settings.slip_tolerance, settle=settings.settle,
+                         sliding=sliding)
+    if settings.duration < scene.motion.duration:
+        notes.append(f"the run stops at {settings.duration:g} s, before the motion ends "
+                     f"({scene.motion.duration:g} s)")
+    return with_phase_metrics(metrics, rows, notes), rows

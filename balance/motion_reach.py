@@ -10,6 +10,7 @@ refuses the scene in one line (exit 2) before it builds anything.
 from __future__ import annotations
 
 from collections.abc import Iterator
+from typing import Any
 
 import numpy as np
 
@@ -19,7 +20,7 @@ from feasibility.exceptions import InvalidInputError
 from scenes.motion_phases import com_path, phases
 from scenes.scene import Scene
 
-__all__ = ["REACH_MARGIN", "check_reach", "frame_reach"]
+__all__ = ["REACH_MARGIN", "check_motion_run", "check_reach", "frame_reach"]
 
 REACH_MARGIN = 0.05
 """Added to each bound [m] (the CoM moves relative to the base as the limbs move)."""
@@ -100,3 +101,29 @@ def check_reach(scene: Scene, robot: RobotModel) -> None:
     problem = next(_problems(scene, reach, frame_of), None)
     if problem is not None:
         raise InvalidInputError(f"{scene.file}: {problem}")
+
+
+def check_motion_run(scene: Scene, settings: Any) -> None:
+    """Refuse in one line what `validate` cannot run of `scene`'s motion as written.
+
+    Load events (not simulated yet), a controller other than the MCB's, a set point beyond
+    the robot's reach (:func:`check_reach`). Nothing without a motion. `settings` is the
+    :class:`~balance.validate.ValidationSettings` (its controller and robot).
+
+    Raises:
+        InvalidInputError: naming the file and the field.
+    """
+    if scene.motion is None:
+        return
+    if scene.motion.loads:
+        raise InvalidInputError(f"{scene.file}: motion.loads: load events are evaluated by "
+                                "`stancelab check` but not simulated yet; validate refuses "
+                                "rather than run a different scene")
+    if not settings.controller.startswith("mcb"):
+        raise InvalidInputError(f"{scene.file}: motion: a timeline runs on the MCB controllers "
+                                f"(6.1-6.3), not {settings.controller!r}")
+    from balance.robots import resolve_profile
+    from balance.robots.soles import DEFAULT_ROBOT
+
+    robot = settings.robot or scene.robot or DEFAULT_ROBOT
+    check_reach(scene, RobotModel(resolve_profile(robot)))

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from balance.control.gains import McbGains
-from balance.control.mcb_controller import McbController, SupportTask
+from balance.control.mcb_controller import McbController, McbOptions, SupportTask
 from balance.control.transition_scheduler import TransitionEvent, TransitionScheduler
 from balance.dynamics.robot_model import RobotModel
 from balance.sim.pushes import Push
@@ -36,7 +36,7 @@ from scenes.motion_tracks import SetPointPath, knots_from_waypoints
 from scenes.scene import Scene
 
 __all__ = ["MotionSchedule", "chain_schedules", "first_phase_scene", "initial_supports",
-           "motion_pushes", "motion_schedule", "surface_supports"]
+           "mcb_options", "run_length", "motion_pushes", "motion_schedule", "surface_supports"]
 
 
 def first_phase_scene(scene: Scene) -> Scene:
@@ -316,23 +316,41 @@ def _free_windows(scene: Scene, name: str, *, point: bool) -> list[_FreeWindow]:
     return out
 
 
+def run_length(scene: Scene) -> float:
+    """The simulated time [s] `validate` runs by default: the motion's, else 5 s."""
+    return scene.motion.duration if scene.motion is not None else 5.0
+
+
+def mcb_options(scene: Scene, gains: McbGains, gravity: float) -> McbOptions:
+    """The MCB's options for `scene`.
+
+    With the support compliances (6.107) when its motion makes or breaks a contact: they hold
+    every end-effector, free or supporting.
+    """
+    events = scene.motion is not None and bool(scene.motion.contacts)
+    return McbOptions(gains=gains, gravity=gravity, support_compliance=events)
+
+
 def motion_schedule(scene: Scene, controller: McbController, robot: RobotModel,
-                    frame_of: dict[str, str], *, support_default: np.ndarray | None,
-                    weights: Sequence[Sequence[float]], gains: McbGains) -> MotionSchedule:
+                    frame_of: dict[str, str], gravity: float, gains: McbGains
+                    ) -> MotionSchedule | None:
     """Build the :class:`MotionSchedule` of `scene` for `controller` at the initial posture.
 
     Args:
-        scene: the scene with its motion.
+        scene: the scene (None is returned without a motion).
         controller: the MCB (its supports in scene order).
         robot: the model at the initial posture (``robot.update(q)`` done).
         frame_of: contact name -> robot frame.
-        support_default: F_sup^def (psi_sup, 6) world axes, or None (zero).
-        weights: each contact's support Q diagonal (6,) (as the scene's block gives it).
+        gravity: |g| [m/s^2] (for the scene's ``support_default: auto``).
         gains: the controller's gains (:func:`free_weight` for free contacts).
     """
     motion = scene.motion
     if motion is None:
-        raise ValueError(f"scene {scene.name!r} has no motion")
+        return None
+    from balance.control.scene_inputs import support_default, support_weights
+
+    weights = support_weights(scene, gains)
+    given = support_default(scene, robot, frame_of, gravity)
     com = com_path(scene, np.asarray(controller.com_target, float).copy())
     base = None
     if motion.base is not None:
@@ -342,8 +360,8 @@ def motion_schedule(scene: Scene, controller: McbController, robot: RobotModel,
             start_rotation=rotation0)
         base = SetPointPath(times, positions, rotations, motion.base.interpolation)
     schedule = MotionSchedule(com, base)
-    defaults = (np.zeros((len(scene.contacts), 6)) if support_default is None
-                else np.asarray(support_default, float).reshape(-1, 6))
+    defaults = (np.zeros((len(scene.contacts), 6)) if given is None
+                else np.asarray(given, float).reshape(-1, 6))
     for k, contact in enumerate(scene.contacts):
         events = [TransitionEvent(e.t, e.action, e.durations.press, e.durations.weight,
                                   e.durations.load)

@@ -29,11 +29,11 @@ from typing import Literal
 
 import numpy as np
 
+from balance import motion_metrics, motion_reach, motion_run
 from balance.control.gains import McbGains
 from balance.control.mcb_controller import (
     InteractionTask,
     McbController,
-    McbOptions,
     SupportTask,
 )
 from balance.control.mpc_setup import ComStep, locked_inertia_controller
@@ -43,17 +43,6 @@ from balance.dynamics.robot_model import RobotModel
 from balance.dynamics.support_rank import (
     BlindDirections,
     SupportRank,
-)
-from balance.motion_metrics import PhaseMetrics, phase_metrics, with_phase_metrics
-from balance.motion_reach import check_reach
-from balance.motion_run import (
-    MotionSchedule,
-    chain_schedules,
-    first_phase_scene,
-    initial_supports,
-    motion_pushes,
-    motion_schedule,
-    surface_supports,
 )
 from balance.posture.scene_posture import solve_scene_posture
 from balance.robots import resolve_profile
@@ -206,7 +195,7 @@ class PreparedRun:
     loads: tuple[AppliedLoad, ...] = ()
     mass_simulated: float = 0.0
     contacts: tuple = ()
-    schedule: MotionSchedule | None = None
+    schedule: motion_run.MotionSchedule | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -248,7 +237,7 @@ class ValidationReport:
     support_rank: SupportRank | None = None
     blind_directions: tuple[BlindDirections, ...] = field(default=(), compare=False)
     base_orientation_error_max: float | None = None
-    phases: tuple[PhaseMetrics, ...] = field(default=(), compare=False)
+    phases: tuple[motion_metrics.PhaseMetrics, ...] = field(default=(), compare=False)
 
     @property
     def passed(self) -> bool:
@@ -306,8 +295,8 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         com_target = optimal_com_target(scene, robot, notes)
     frame_of = {c.name: contact_frame_name(c) for c in scene.contacts}
     targets = load_frame_targets(scene.loads, profile, set(frame_of.values()))
-    posture = solve_scene_posture(first_phase_scene(scene), robot, com_target=com_target,
-                                  hand_targets=targets or None)
+    posture = solve_scene_posture(motion_run.first_phase_scene(scene), robot,
+                                  com_target=com_target, hand_targets=targets or None)
     gravity = float(np.linalg.norm(scene.gravity))
     robot.update(posture.q)
     soft = {name: settings.soft_ground for name in settings.soft_contacts}
@@ -335,15 +324,12 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     if block is not None:
         gains = dataclasses.replace(gains, **block.gain_overrides)
         interactions += block_interactions(block, robot, profile)
-    supports, weights, defaults = initial_supports(
-        scene, supports, support_weights(scene, gains),
-        support_default(scene, robot, frame_of, gravity), gains)
+    supports, weights, defaults = motion_run.initial_supports(scene, supports, support_weights(
+        scene, gains), support_default(scene, robot, frame_of, gravity), gains)
     controller = McbController(
         robot, supports=supports, interactions=interactions, com_target=robot.com(),
         base_rotation_target=robot.base_rotation(), joint_targets=posture.q[7:],
-        options=McbOptions(gains=gains, gravity=gravity,
-                           support_compliance=scene.motion is not None
-                           and bool(scene.motion.contacts)),
+        options=motion_run.mcb_options(scene, gains, gravity),
         support_weights=weights, support_default=defaults)
     if settings.controller in ("li-mpc", "li-mpc-reduced"):
         preview = (settings.com_step.preview(controller.com_target)
@@ -358,11 +344,8 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
                            controller=controller, posture_residuals=posture.residuals,
                            notes=tuple(notes), loads=tuple(loads),
                            mass_simulated=simulated_mass(world, profile),
-                           contacts=tuple(effective),
-                           schedule=None if scene.motion is None else motion_schedule(
-                               scene, controller, robot, frame_of,
-                               support_default=support_default(scene, robot, frame_of, gravity),
-                               weights=support_weights(scene, gains), gains=gains))
+                           contacts=tuple(effective), schedule=motion_run.motion_schedule(
+                               scene, controller, robot, frame_of, gravity, gains))
     if settings.controller == "lipm-mpc":
         from balance.control.lipm_validation import lipm_validation_controller
 
@@ -450,18 +433,8 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     Raises:
         RobotModelError, PostureUnreachable, SimulationError, InvalidInputError.
     """
-    settings = settings or ValidationSettings(
-        duration=scene.motion.duration if scene.motion is not None else 5.0)
-    if scene.motion is not None and scene.motion.loads:
-        raise InvalidInputError(f"{scene.file}: motion.loads: load events are evaluated by "
-                                "`stancelab check` but not simulated yet; validate refuses "
-                                "rather than run a different scene")
-    if scene.motion is not None and not settings.controller.startswith("mcb"):
-        raise InvalidInputError(f"{scene.file}: motion: a timeline runs on the MCB controllers "
-                                f"(6.1-6.3), not {settings.controller!r}")
-    if scene.motion is not None:
-        check_reach(scene, RobotModel(resolve_profile(settings.robot or scene.robot
-                                                      or DEFAULT_ROBOT)))
+    settings = settings or ValidationSettings(duration=motion_run.run_length(scene))
+    motion_reach.check_motion_run(scene, settings)
     for push in settings.pushes:
         if push.start >= settings.duration:
             raise InvalidInputError(f"push on {push.body!r} starts at {push.start:g} s, after the "
@@ -481,27 +454,18 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
         if push.body not in {prepared.world.model.body(i).name
                              for i in range(prepared.world.model.nbody)}:
             raise InvalidInputError(f"push body {push.body!r} is not a body of the robot")
-    schedule = chain_schedules(prepared.schedule, settings.schedule)
+    schedule = motion_run.chain_schedules(prepared.schedule, settings.schedule)
     if settings.com_step is not None and settings.controller in ("mcb", "lipm-mpc"):
         schedule = _step_schedule(settings.com_step, prepared.controller, schedule)
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
-                     pushes=(*pushes, *motion_pushes(scene)), schedule=schedule,
+                     pushes=(*pushes, *motion_run.motion_pushes(scene)), schedule=schedule,
                      loads=prepared.loads, estimator=estimator)
-    frictionless = [c.friction == 0.0 for c in scene.contacts]
     metrics = compute_metrics(trajectory, settle=settings.settle,
                               fall_distance=settings.fall_distance,
-                              surface_supports=surface_supports(scene),
-                              frictionless=frictionless)
+                              surface_supports=motion_run.surface_supports(scene),
+                              frictionless=[c.friction == 0.0 for c in scene.contacts])
     notes = list(prepared.notes)
-    phases: tuple[PhaseMetrics, ...] = ()
-    if scene.motion is not None:
-        phases = phase_metrics(scene, trajectory, fall_distance=settings.fall_distance,
-                               slip_tolerance=settings.slip_tolerance, settle=settings.settle,
-                               sliding=np.array(frictionless, dtype=bool))
-        metrics = with_phase_metrics(metrics, phases, notes)
-        if settings.duration < scene.motion.duration:
-            notes.append(f"the run stops at {settings.duration:g} s, before the motion ends "
-                         f"({scene.motion.duration:g} s)")
+    metrics, phases = motion_metrics.by_phase(scene, trajectory, metrics, settings, notes)
     if rank is not None and not rank.full:
         notes.append(f"the support Jacobian has rank {rank.rank} of {rank.rows} rows (7.31; "
                      f"redundant: {', '.join('-'.join(p) for p in rank.redundant) or 'none'}): "
