@@ -11,16 +11,9 @@ from balance.robots import resolve_profile
 from balance.validate import validate_scene
 from feasibility.exceptions import InvalidInputError
 from scenes import load_library_scene, scene_from_text
+from tests.g1_feet import g1_feet
 
-FEET = """\
-name: reach
-robot: g1
-com: [0.03, 0.0, 0.66]
-contacts:
-  - {name: left_foot, link: left_foot, type: rectangle, position: [0, 0.1, 0],
-     extent: {x: [-0.05, 0.12], y: [-0.025, 0.025]}, friction: 0.5657, fmin: 22.0}
-  - {name: right_foot, link: right_foot, type: rectangle, position: [0, -0.1, 0],
-     extent: {x: [-0.05, 0.12], y: [-0.025, 0.025]}, friction: 0.5657, fmin: 22.0}
+FEET = g1_feet("[0.03, 0.0, 0.66]", "reach") + """\
 motion:
   duration: 3.0
 """

@@ -5,16 +5,9 @@ from __future__ import annotations
 import json
 
 from scenes.library import library_path
+from tests.g1_feet import g1_feet
 
-LIFT = """\
-name: lift
-robot: g1
-com: [0.0, 0.1, 0.66]
-contacts:
-  - {name: left_foot, link: left_foot, type: rectangle, position: [0, 0.1, 0],
-     extent: {x: [-0.05, 0.12], y: [-0.025, 0.025]}, friction: 0.5657, fmin: 22.0}
-  - {name: right_foot, link: right_foot, type: rectangle, position: [0, -0.1, 0],
-     extent: {x: [-0.05, 0.12], y: [-0.025, 0.025]}, friction: 0.5657, fmin: 22.0}
+LIFT = g1_feet() + """\
 motion:
   duration: 4.0
   com:

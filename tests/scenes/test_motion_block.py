@@ -10,16 +10,9 @@ import pytest
 from scenes import SceneError, load_scene, save_scene, scene_json_schema
 from scenes.motion_check import check_motion
 from scenes.motion_phases import free_windows, load_factor, phases
+from tests.g1_feet import g1_feet
 
-FEET = """\
-name: lift
-robot: g1
-com: [0.0, 0.1, 0.66]
-contacts:
-  - {name: left_foot, link: left_foot, type: rectangle, position: [0, 0.1, 0],
-     extent: {x: [-0.05, 0.12], y: [-0.025, 0.025]}, friction: 0.5657, fmin: 22.0}
-  - {name: right_foot, link: right_foot, type: rectangle, position: [0, -0.1, 0],
-     extent: {x: [-0.05, 0.12], y: [-0.025, 0.025]}, friction: 0.5657, fmin: 22.0}
+FEET = g1_feet() + """\
 loads:
   - {name: box, point: [0.3, 0.0, 0.8], wrench: [0, 0, -20, 0, 0, 0]}
 """
