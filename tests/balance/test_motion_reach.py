@@ -72,3 +72,51 @@ def test_a_foot_waypoint_out_of_reach_is_one_line(g1) -> None:
         check_reach(scene, g1)
     for name in ("motion-kneel", "motion-lift-foot-hand-on-wall", "motion-com-sinusoid"):
         check_reach(load_library_scene(name), g1)
+
+
+def test_what_validate_cannot_run_is_refused_in_one_line() -> None:
+    """Load events (not simulated yet) and an MPC controller on a motion: one line each, before
+    anything is built (validate simulates the scene as written or says why not)."""
+    from balance.validate import ValidationSettings
+
+    loads = FEET.replace("motion:\n", "loads:\n  - {name: box, point: [0.3, 0, 0.8], wrench: "
+                         "[0, 0, -20, 0, 0, 0]}\nmotion:\n") + \
+        "  loads:\n    - {t: 1.0, load: box, action: attach}\n"
+    with pytest.raises(InvalidInputError, match=r"^loads.yaml: motion.loads: load events are "
+                       r"evaluated by `stancelab check` but not simulated yet"):
+        validate_scene(scene_from_text(loads, file="loads.yaml"))
+    with pytest.raises(InvalidInputError, match=r"^m.yaml: motion: a timeline runs on the MCB "
+                       r"controllers \(6.1-6.3\), not 'li-mpc'$"):
+        validate_scene(scene_from_text(FEET, file="m.yaml"),
+                       settings=ValidationSettings(controller="li-mpc"))
+
+
+def test_the_schedule_moves_a_task_and_the_base_along_their_waypoints() -> None:
+    """A controller interaction task and the base orientation follow their waypoints: at the
+    waypoints' times the controller holds exactly those set points, halfway (smooth blend,
+    h(1/2) = 1/2) the mean, with the path's velocity."""
+    from balance.validate import ValidationSettings, prepare_validation
+
+    text = FEET + """\
+  base:
+    waypoints: [{t: 2.0, rpy: [0.0, 0.1, 0.0]}]
+  interactions:
+    - name: reach
+      waypoints: [{t: 1.0, position: [0.3, -0.2, 0.9]}]
+controller:
+  interactions:
+    - {name: reach, frame: right_hand, position: [0.2, -0.2, 0.8]}
+"""
+    prepared = prepare_validation(scene_from_text(text, file="t.yaml"), ValidationSettings())
+    controller, schedule = prepared.controller, prepared.schedule
+    base0 = controller.base_rotation_target.copy()
+    schedule(0.5, controller)
+    task = next(t for t in controller.interactions if t.name == "reach")
+    np.testing.assert_allclose(task.transform_target_to_world.translation, [0.25, -0.2, 0.85])
+    schedule(1.0, controller)
+    task = next(t for t in controller.interactions if t.name == "reach")
+    np.testing.assert_allclose(task.transform_target_to_world.translation, [0.3, -0.2, 0.9])
+    schedule(2.0, controller)
+    pitch = np.array([[np.cos(0.1), 0, np.sin(0.1)], [0, 1, 0], [-np.sin(0.1), 0, np.cos(0.1)]])
+    np.testing.assert_allclose(controller.base_rotation_target, pitch, atol=1e-12)
+    assert not np.allclose(base0, pitch)
