@@ -106,8 +106,8 @@ def check_reach(scene: Scene, robot: RobotModel) -> None:
 def check_motion_run(scene: Scene, settings: Any) -> None:
     """Refuse in one line what `validate` cannot run of `scene`'s motion as written.
 
-    Load events (not simulated yet), a controller other than the MCB's, a set point beyond
-    the robot's reach (:func:`check_reach`). Nothing without a motion. `settings` is the
+    A controller other than the MCB's, a set point beyond the robot's reach
+    (:func:`check_reach`). Nothing without a motion. `settings` is the
     :class:`~balance.validate.ValidationSettings` (its controller and robot).
 
     Raises:
@@ -115,10 +115,6 @@ def check_motion_run(scene: Scene, settings: Any) -> None:
     """
     if scene.motion is None:
         return
-    if scene.motion.loads:
-        raise InvalidInputError(f"{scene.file}: motion.loads: load events are evaluated by "
-                                "`stancelab check` but not simulated yet; validate refuses "
-                                "rather than run a different scene")
     if not settings.controller.startswith("mcb"):
         raise InvalidInputError(f"{scene.file}: motion: a timeline runs on the MCB controllers "
                                 f"(6.1-6.3), not {settings.controller!r}")

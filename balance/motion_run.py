@@ -31,12 +31,13 @@ from balance.control.transition_scheduler import TransitionEvent, TransitionSche
 from balance.dynamics.robot_model import RobotModel
 from balance.sim.pushes import Push
 from feasibility.spatial import Transform, rpy_to_matrix
-from scenes.motion_phases import com_path, free_windows
+from scenes.motion_phases import com_path, free_windows, load_factor
 from scenes.motion_tracks import SetPointPath, knots_from_waypoints
 from scenes.scene import Scene
 
 __all__ = ["MotionSchedule", "chain_schedules", "first_phase_scene", "initial_supports",
-           "mcb_options", "run_length", "motion_pushes", "motion_schedule", "surface_supports"]
+           "load_scale", "mcb_options", "motion_pushes", "motion_schedule", "run_length",
+           "surface_supports"]
 
 
 def first_phase_scene(scene: Scene) -> Scene:
@@ -224,6 +225,33 @@ class MotionSchedule:
     contacts: list[_ScheduledContact] = field(default_factory=list)
     tasks: list[_ScheduledTask] = field(default_factory=list)
     initial_poses: dict[int, _Pose] = field(default_factory=dict)
+    scene: Scene | None = None
+    load_feedforwards: dict[str, np.ndarray] = field(default_factory=dict)
+    _load_last: dict[str, float] = field(default_factory=dict)
+
+    def load_factors(self, names: Sequence[str]) -> Callable[[float], np.ndarray]:
+        """Return f(t) -> (len(names),): the fraction of each named load acting at `t`.
+
+        The harness's ``load_scale`` (:func:`scenes.motion_phases.load_factor`).
+        """
+        scene = self.scene
+
+        def factors(t: float) -> np.ndarray:
+            return np.array([1.0 if scene is None else load_factor(scene, n, t) for n in names])
+
+        return factors
+
+    def _ramp_loads(self, t: float, controller: McbController) -> None:
+        """Scale each ramped load's interaction feedforward (-wrench, Exp. 2's form)."""
+        for name, base in self.load_feedforwards.items():
+            factor = load_factor(self.scene, name, t) if self.scene is not None else 1.0
+            if self._load_last.get(name) == factor:
+                continue
+            self._load_last[name] = factor
+            k = next(i for i, task in enumerate(controller.interactions) if task.name == name)
+            task = controller.interactions[k]
+            controller.interactions[k] = dataclasses.replace(task, feedforward=factor * base)
+            controller.set_interaction_target(name, task.transform_target_to_world)  # refresh
 
     def __call__(self, t: float, controller: McbController) -> None:
         """Set the controller's set points and supports for time `t` [s]."""
@@ -246,6 +274,8 @@ class MotionSchedule:
             if target is not None:
                 controller.set_support_target(contact.name, target)
             contact.last_stage = state.stage
+        if self.load_feedforwards:
+            self._ramp_loads(t, controller)
         for task in self.tasks:
             target = task.path.at(t)
             controller.set_interaction_reference(
@@ -316,6 +346,14 @@ def _free_windows(scene: Scene, name: str, *, point: bool) -> list[_FreeWindow]:
     return out
 
 
+def load_scale(prepared) -> Callable[[float], np.ndarray] | None:
+    """The harness's ``load_scale`` of a prepared run: its motion's load events, or None."""
+    schedule = prepared.schedule
+    if schedule is None or not schedule.load_feedforwards:
+        return None
+    return schedule.load_factors([load.name for load in prepared.loads])
+
+
 def run_length(scene: Scene) -> float:
     """The simulated time [s] `validate` runs by default: the motion's, else 5 s."""
     return scene.motion.duration if scene.motion is not None else 5.0
@@ -381,6 +419,10 @@ def motion_schedule(scene: Scene, controller: McbController, robot: RobotModel,
             _free_windows(scene, contact.name, point=not contact.has_area),
             point=not contact.has_area, anchor=pose))
     tasks = {t.name: t for t in controller.interactions}
+    schedule.scene = scene
+    for name in {e.load for e in motion.loads}:
+        if name in tasks:  # the load's interaction task (its feedforward: -wrench)
+            schedule.load_feedforwards[name] = np.array(tasks[name].feedforward, dtype=float)
     for track in motion.interactions:
         if track.name not in tasks:
             continue

@@ -459,7 +459,8 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
         schedule = _step_schedule(settings.com_step, prepared.controller, schedule)
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
                      pushes=(*pushes, *motion_run.motion_pushes(scene)), schedule=schedule,
-                     loads=prepared.loads, estimator=estimator)
+                     loads=prepared.loads, estimator=estimator,
+                     load_scale=motion_run.load_scale(prepared))
     metrics = compute_metrics(trajectory, settle=settings.settle,
                               fall_distance=settings.fall_distance,
                               surface_supports=motion_run.surface_supports(scene),

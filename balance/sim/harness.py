@@ -45,7 +45,8 @@ def run(world: World, controller: McbController, *, duration: float,
         pushes: Sequence[Push] = (),
         schedule: Callable[[float, McbController], None] | None = None,
         qpos_every: int = 20, loads: Sequence[AppliedLoad] = (),
-        estimator: BaseStateEstimator | None = None) -> Trajectory:
+        estimator: BaseStateEstimator | None = None,
+        load_scale: Callable[[float], np.ndarray] | None = None) -> Trajectory:
     """Simulate `duration` [s] with `controller` at every simulator step (1 kHz by default).
 
     Args:
@@ -58,6 +59,8 @@ def run(world: World, controller: McbController, *, duration: float,
         loads: the scene's loads, each a constant wrench at a point fixed on its body.
         estimator: when given, the controller reads its base estimate (thesis 5.2) instead of
             the simulator's true base state (the recorded CoM stays the true one).
+        load_scale: load_scale(t) -> (len(loads),) the fraction of each load acting at t (a
+            motion's load events); default: all of each, always.
 
     Raises:
         SimulationError: the state becomes non-finite.
@@ -66,7 +69,7 @@ def run(world: World, controller: McbController, *, duration: float,
     steps = int(round(duration / world.timestep))
     names = tuple(s.name for s in controller.supports)
     body_ids = {p.body: model.body(p.body).id for p in pushes}
-    extras = _Extras(apply_loads(model, loads) if loads else None, estimator)
+    extras = _Extras(apply_loads(model, loads) if loads else None, estimator, load_scale)
     records = _Records(steps=steps, n_supports=len(names), n_tasks=len(controller.frames),
                        n_joints=controller.robot.n_joints, log=ContactLog(model))
     start_wall = time.perf_counter()
@@ -92,6 +95,7 @@ class _Extras:
 
     loads: LoadApplier | None
     estimator: BaseStateEstimator | None
+    load_scale: Callable[[float], np.ndarray] | None = None
 
 
 @dataclass
@@ -156,6 +160,8 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, n_su
         data.ctrl[:] = out.torques if ctrl is None else ctrl
         data.xfrc_applied[:] = 0.0
         if extras.loads is not None:
+            if extras.load_scale is not None:
+                extras.loads.scale[:] = extras.load_scale(t)
             extras.loads(data)
         for push in pushes:
             if push.active(t):

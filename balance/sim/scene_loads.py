@@ -139,14 +139,15 @@ class LoadApplier:
         self.ids = np.array([model.body(load.body).id for load in loads], dtype=int)
         self.local = np.array([load.local_point for load in loads]).reshape(-1, 3)
         self.wrench = np.array([load.wrench for load in loads]).reshape(-1, 6)
+        self.scale = np.ones(len(loads))  # per load, the fraction acting (a motion's events)
 
     def __call__(self, data: mujoco.MjData) -> None:
-        """Add every load's wrench, moved to its body's CoM, to ``data.xfrc_applied``."""
+        """Add each load's scaled wrench, moved to its body's CoM, to ``data.xfrc_applied``."""
         for k, body in enumerate(self.ids):
             point = data.xpos[body] + data.xmat[body].reshape(3, 3) @ self.local[k]
-            force = self.wrench[k, :3]
+            force = self.scale[k] * self.wrench[k, :3]
             data.xfrc_applied[body, :3] += force
-            data.xfrc_applied[body, 3:] += self.wrench[k, 3:] + np.cross(
+            data.xfrc_applied[body, 3:] += self.scale[k] * self.wrench[k, 3:] + np.cross(
                 point - data.xipos[body], force)
 
 

@@ -74,21 +74,37 @@ def test_a_foot_waypoint_out_of_reach_is_one_line(g1) -> None:
         check_reach(load_library_scene(name), g1)
 
 
-def test_what_validate_cannot_run_is_refused_in_one_line() -> None:
-    """Load events (not simulated yet) and an MPC controller on a motion: one line each, before
-    anything is built (validate simulates the scene as written or says why not)."""
+def test_an_mpc_on_a_motion_is_refused_in_one_line() -> None:
+    """The MPCs take no timeline: one line, before anything is built (validate simulates the
+    scene as written or says why not)."""
     from balance.validate import ValidationSettings
 
-    loads = FEET.replace("motion:\n", "loads:\n  - {name: box, point: [0.3, 0, 0.8], wrench: "
-                         "[0, 0, -20, 0, 0, 0]}\nmotion:\n") + \
-        "  loads:\n    - {t: 1.0, load: box, action: attach}\n"
-    with pytest.raises(InvalidInputError, match=r"^loads.yaml: motion.loads: load events are "
-                       r"evaluated by `stancelab check` but not simulated yet"):
-        validate_scene(scene_from_text(loads, file="loads.yaml"))
     with pytest.raises(InvalidInputError, match=r"^m.yaml: motion: a timeline runs on the MCB "
                        r"controllers \(6.1-6.3\), not 'li-mpc'$"):
         validate_scene(scene_from_text(FEET, file="m.yaml"),
                        settings=ValidationSettings(controller="li-mpc"))
+
+
+def test_a_load_is_attached_with_its_ramp() -> None:
+    """A 20 N push along +x on the torso, attached at 0.5 s over 1 s: the feet's simulated
+    tangential force along x (the reaction) is ~0 before, half at 1.0 s and -20 N after
+    (within 2 N), and the robot passes; the controller's feedforward follows the ramp."""
+    text = FEET.replace("motion:\n  duration: 3.0\n", """\
+loads:
+  - {name: push, point: [0.03, 0.0, 0.9], wrench: [20, 0, 0, 0, 0, 0]}
+motion:
+  duration: 2.5
+  loads:
+    - {t: 0.5, load: push, action: attach, ramp: 1.0}
+""")
+    report = validate_scene(scene_from_text(text, file="push.yaml"))
+    assert report.passed, report.notes
+    tr = report.trajectory
+    fx = tr.measured[:, :, 0].sum(axis=1)
+    at = {t: fx[np.searchsorted(tr.time, t)] for t in (0.4, 1.0)}
+    assert abs(at[0.4]) < 2.0
+    assert abs(at[1.0] + 10.0) < 3.0  # half the ramp (linear)
+    assert abs(fx[tr.time >= 2.0].mean() + 20.0) < 2.0
 
 
 def test_the_schedule_moves_a_task_and_the_base_along_their_waypoints() -> None:
