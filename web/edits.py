@@ -25,6 +25,7 @@ from scenes.contacts import (
 from scenes.contacts.rectangle_scene_contact import extent_of_size, size_problem
 from scenes.exceptions import SceneError
 from scenes.scene import Scene, SceneLoad
+from web.motion_edits import AddContactEvent, with_contact_event
 from web.robot_switch import switch_robot
 
 __all__ = [
@@ -163,8 +164,8 @@ class SetRobot:
     robot: str | None
 
 
-Edit = (MoveContact | SetContactField | AddContact | RemoveContact | SetMass | SetCom | SetLoad
-        | AddLoad | RemoveLoad | SetRobot)
+Edit = (AddContactEvent | MoveContact | SetContactField | AddContact | RemoveContact | SetMass
+        | SetCom | SetLoad | AddLoad | RemoveLoad | SetRobot)
 
 
 def parse_vertices(text: str) -> tuple[tuple[float, float], ...] | EditRejected:
@@ -245,6 +246,8 @@ def _index(scene: Scene, name: str) -> int:
 
 
 def _apply(scene: Scene, edit: Edit) -> Scene:  # noqa: PLR0911 - one branch per edit type
+    if isinstance(edit, AddContactEvent):
+        return with_contact_event(scene, edit)
     if isinstance(edit, MoveContact):
         scene.contact(edit.name)
         norm = sum(v * v for v in edit.quat_wxyz) ** 0.5

@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from feasibility.exceptions import StancelabError
+from scenes.motion_phases import phases
 from scenes.scene import Scene
 from web.camera import frame_scene
 from web.edits import Edit, EditRejected, MoveContact, SetCom, apply_edit
@@ -104,7 +105,7 @@ class Session:
             client.gui, on_solve=self.solve_posture, on_validate=self.validate,
             pose=self.view.set_robot_pose, duration=app.settings.validation_duration,
             notify=self.notify, robot_opacity=self.view.set_robot_opacity,
-            reasons=app.availability.result())
+            reasons=app.availability.result(), on_event=self.submit)
         self.legend = add_legend(client.gui)
         self.files_panel = FilesPanel(client.gui, self.scene, app.folder,
                                       on_load=self.load_scene,
@@ -380,6 +381,8 @@ class Session:
 
         panel = self.validation_panel
         duration = panel.duration.values[0]
+        if self.scene.motion is not None:  # a motion runs its own length
+            duration = self.scene.motion.duration
         pushes = parse_pushes(panel.pushes.value)
         if isinstance(pushes, ActionFailed):
             self.notify(pushes.message, error=True)
@@ -404,6 +407,8 @@ class Session:
                 trajectory = report.trajectory
                 times = trajectory.time[::trajectory.qpos_every][:trajectory.qpos.shape[0]]
                 panel.playback.load(times, trajectory.qpos[:, :meshes.model.nq])
+                panel.playback.timeline(phases(self.scene) if self.scene.motion else (),
+                                        tuple(c.name for c in self.scene.contacts))
             except StancelabError as exc:
                 panel.result.content = f"**validation failed:** {exc}"
             except Exception as exc:  # noqa: BLE001 - report, never lose a job's failure

@@ -45,11 +45,12 @@ class ValidationPanel:
         robot_opacity: called with the robot's opacity in [0, 1] (the slider).
         reasons: why posture / validation are not available (None where they are), as
             :func:`web.robot_actions.availability` returns.
+        on_event: called with a :class:`~web.motion_edits.AddContactEvent` from the playback.
     """
 
     def __init__(self, gui: Any, *, on_solve: Any, on_validate: Any, pose: Any,
                  duration: float, notify: Any, robot_opacity: Any,
-                 reasons: dict[str, str | None]) -> None:
+                 reasons: dict[str, str | None], on_event: Any = None) -> None:
         with gui.add_folder("Robot"):
             self.opacity = gui.add_slider("Robot opacity", min=0.0, max=1.0, step=0.05,
                                           initial_value=0.5,
@@ -75,7 +76,7 @@ class ValidationPanel:
                                                 "balance controller")
             self.progress = gui.add_progress_bar(0.0, visible=False, animated=True)
             self.result = gui.add_markdown(" ".join(r for r in reasons.values() if r))
-            self.playback = Playback(gui, pose)
+            self.playback = Playback(gui, pose, on_event)
         self._notify = notify
         self.solve.on_click(lambda _: on_solve())
         self.validate.on_click(lambda _: on_validate())
