@@ -80,3 +80,19 @@ def test_validate_runs_and_loads_playback(browser, app, console_errors) -> None:
     _wait_for(lambda: session.validation_panel.playback.frames > 0)
     assert not session.validation_panel.playback.slider.disabled
     page.close()
+
+
+def test_a_contact_event_is_added_at_the_slider_time(browser, app, console_errors) -> None:
+    """After a run, "Add contact event at this time" puts a break of the chosen contact at the
+    slider's time into the scene's motion (an edit, as undoable as any)."""
+    page, session = _open(browser, app, console_errors)
+    page.get_by_role("button", name="Validate").click()
+    _wait_for(lambda: session.validation_panel.playback.frames > 0, timeout=30.0)
+    playback = session.validation_panel.playback
+    _wait_for(lambda: not playback.add_event.disabled)
+    playback.event_contact.value = "right_foot"
+    page.get_by_role("button", name="Add contact event at this time").click()
+    _wait_for(lambda: session.scene.motion is not None)
+    (event,) = session.scene.motion.contacts
+    assert (event.t, event.contact, event.action) == (0.0, "right_foot", "break")
+    page.close()
