@@ -22,6 +22,7 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -359,14 +360,19 @@ def run_length(scene: Scene) -> float:
     return scene.motion.duration if scene.motion is not None else 5.0
 
 
-def mcb_options(scene: Scene, gains: McbGains, gravity: float) -> McbOptions:
-    """The MCB's options for `scene`.
+def mcb_options(scene: Scene, gains: McbGains, gravity: float, settings: Any) -> McbOptions:
+    """The MCB's options for `scene` under `settings` (ValidationSettings).
 
-    With the support compliances (6.107) when its motion makes or breaks a contact: they hold
-    every end-effector, free or supporting.
+    ``mcb+`` is the MCB with tracking (6.3); the timestep is the settings'.
+
+    With the support compliances (6.107) when the scene's controller block asks for them, or
+    when its motion makes or breaks a contact: they hold every end-effector, free or
+    supporting.
     """
     events = scene.motion is not None and bool(scene.motion.contacts)
-    return McbOptions(gains=gains, gravity=gravity, support_compliance=events)
+    asked = scene.controller is not None and scene.controller.support_compliance
+    return McbOptions(gains=gains, gravity=gravity, tracking=settings.controller == "mcb+",
+                      timestep=settings.timestep, support_compliance=bool(asked or events))
 
 
 def motion_schedule(scene: Scene, controller: McbController, robot: RobotModel,

@@ -122,7 +122,8 @@ class ValidationSettings:
             (thesis 5.2: contact kinematics and an IMU, :mod:`balance.sim.base_estimation`).
         alpha_imu: with "estimated", the trust in the IMU's tilt and rate (Table 5.1: 1).
         imu: with "estimated", the simulated IMU's noise and yaw drift.
-        controller: "mcb" (6.1), "li-mpc" (8.2, the locked-inertia cQP-MPC),
+        controller: "mcb" (6.1), "mcb+" (6.3: MCB with the tracking feedforward F_ff,
+            tau_ff), "li-mpc" (8.2, the locked-inertia cQP-MPC),
             "li-mpc-reduced" (8.2.2, later steps' resultant in P(A, b)) or "lipm-mpc" (8.1, the
             LIPM MPC with a momentum observer on position-actuated legs); docs/controllers.md.
         com_step: a step in the CoM set point (the MPCs preview it over their horizon).
@@ -329,7 +330,7 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     controller = McbController(
         robot, supports=supports, interactions=interactions, com_target=robot.com(),
         base_rotation_target=robot.base_rotation(), joint_targets=posture.q[7:],
-        options=motion_run.mcb_options(scene, gains, gravity),
+        options=motion_run.mcb_options(scene, gains, gravity, settings),
         support_weights=weights, support_default=defaults)
     if settings.controller in ("li-mpc", "li-mpc-reduced"):
         preview = (settings.com_step.preview(controller.com_target)
@@ -449,18 +450,17 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     estimator = None if settings.state == "true" else table_5_1_estimator(
         prepared.robot, prepared.scene, prepared.controller.supports, prepared.world.data.qpos,
         alpha_imu=settings.alpha_imu, imu=settings.imu)
-    pushes = settings.pushes
+    pushes = (*settings.pushes, *motion_run.motion_pushes(scene))
     for push in pushes:
         if push.body not in {prepared.world.model.body(i).name
                              for i in range(prepared.world.model.nbody)}:
             raise InvalidInputError(f"push body {push.body!r} is not a body of the robot")
     schedule = motion_run.chain_schedules(prepared.schedule, settings.schedule)
-    if settings.com_step is not None and settings.controller in ("mcb", "lipm-mpc"):
+    if settings.com_step is not None and settings.controller in ("mcb", "mcb+", "lipm-mpc"):
         schedule = _step_schedule(settings.com_step, prepared.controller, schedule)
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
-                     pushes=(*pushes, *motion_run.motion_pushes(scene)), schedule=schedule,
-                     loads=prepared.loads, estimator=estimator,
-                     load_scale=motion_run.load_scale(prepared))
+                     pushes=pushes, schedule=schedule, loads=prepared.loads,
+                     estimator=estimator, load_scale=motion_run.load_scale(prepared))
     metrics = compute_metrics(trajectory, settle=settings.settle,
                               fall_distance=settings.fall_distance,
                               surface_supports=motion_run.surface_supports(scene),
