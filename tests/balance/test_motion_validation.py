@@ -102,3 +102,25 @@ def test_validate_json_has_a_row_per_phase(kneel) -> None:
         assert row["passed"] is True
         assert set(row["min_normal_force"]) == set(row["contacts"])
         assert 0.0 <= row["com_error_max"] < 0.03
+
+
+def test_the_plot_marks_phases_and_transitions(lift) -> None:
+    """validate --plot on a motion: the phases' names on the top row at their starts, a dotted
+    line at each start on every row, the transitions shaded and in each legend."""
+    from cli.figures.trajectory_plots import trajectory_figure
+    from cli.motion_output import motion_spans
+
+    scene = load_library_scene("motion-lift-foot-hand-on-wall")
+    spans = motion_spans(scene, lift.phases)
+    assert spans["transitions"] == [(2.0, 2.75, "break right_foot"),
+                                    (3.4, 4.15, "make right_foot")]
+    figure = trajectory_figure(lift.trajectory, **spans)
+    top = figure.axes[0]
+    assert [(t.get_text(), t.xy[0]) for t in top.texts] == [
+        ("initial", 0.0), ("break right_foot", 2.5), ("make right_foot", 3.65)]
+    for axis in figure.axes:
+        starts = sorted(line.get_xdata()[0] for line in axis.get_lines()
+                        if line.get_linestyle() == ":")
+        assert starts == pytest.approx([0.0, 2.5, 3.65])
+        assert "contact transition (6.7.3)" in [t.get_text()
+                                                for t in axis.get_legend().get_texts()]
