@@ -55,7 +55,7 @@ def test_settings_are_checked():
 def test_report_validates_with_the_chosen_controller():
     """`report --validate --controller X`: an unknown controller is refused when the settings
     are made; li-mpc-reduced runs the validation of a feet-only scene (its note in the record)."""
-    with pytest.raises(ValueError, match="--controller must be one of mcb, li-mpc"):
+    with pytest.raises(ValueError, match=r"--controller must be one of mcb, mcb\+, li-mpc"):
         JobSettings(controller="hmcb")
     settings = JobSettings(robustness=False, posture_image=False, validate=True, duration=0.2,
                            controller="li-mpc-reduced")
