@@ -4,7 +4,9 @@
 # the CoM moved), f_min = 9 N for the hand (TORO's 20 N scaled by the mass) and 22 N per foot.
 # The CoM moves 4.5 cm towards the left foot, the right foot is unloaded and lifted 5 cm
 # (6.7.3 transition, 0.25 s per ramp), put back and loaded again; the hand counters the roll
-# torque (thesis: 25-50 N on TORO).
+# torque (thesis: 25-50 N on TORO). In MuJoCo the hand's simulated force dips to 0 N for a few
+# steps around 1.6 s while the CoM shifts (commanded: 9 N) and it slides 7 mm up the wall (the
+# slip tolerance is 1 cm); with f_min = 15 N it slid 8 mm.
 name: motion-lift-foot-hand-on-wall
 description: Hand on a wall, the CoM shifted left, the right foot lifted 5 cm and put back.
 source: thesis 7.3.2 E3 phases I-III (Fig. 7.8; Henze et al. 2017) and 6.7.3 (Fig. 6.19)
