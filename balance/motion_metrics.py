@@ -32,8 +32,9 @@ __all__ = ["TORQUE_STEP_LIMIT", "PhaseMetrics", "SupportWindows", "by_phase",
 TORQUE_STEP_LIMIT = 5.0
 """Largest per-step change of any joint torque [N·m] per 1 ms step that counts as smooth
 through a contact transition (V7: "no torque jumps"). The G1's transitions of the library
-scenes stay under 4 N·m (docs/scene-format.md); a jump of a contact switch without the
-procedure of 6.7.3 is of the order of the support's load times its lever (tens of N·m)."""
+scenes stay under 4.2 N·m (docs/scene-format.md); the same foot break and make switched at
+once (durations 0) jumps by 8.7-9.6 N·m, with the 6.7.3 ramps by 0.2 N·m
+(tests/balance/test_motion_validation.py)."""
 
 
 @dataclass(frozen=True)

@@ -124,3 +124,28 @@ def test_the_plot_marks_phases_and_transitions(lift) -> None:
         assert starts == pytest.approx([0.0, 2.5, 3.65])
         assert "contact transition (6.7.3)" in [t.get_text()
                                                 for t in axis.get_legend().get_texts()]
+
+
+def test_the_procedure_is_what_removes_the_torque_jump() -> None:
+    """The same break and make of the right foot (CoM over the left foot), once with the 6.7.3
+    ramps (0.25 s each) and once switched at once (all durations 0): switched at once, the
+    torques jump by more than TORQUE_STEP_LIMIT in one 1 ms step; with the ramps the largest
+    step is under a twentieth of that jump."""
+    from scenes import scene_from_text
+    from tests.g1_feet import g1_feet
+
+    steps = {}
+    for ramp in (0.0, 0.25):
+        durations = f"{{press: {ramp}, weight: {ramp}, load: {ramp}}}"
+        text = g1_feet("[0.035, 0.1, 0.66]") + f"""\
+motion:
+  duration: 2.5
+  contacts:
+    - {{t: 0.5, contact: right_foot, action: break, durations: {durations}}}
+    - {{t: 1.5, contact: right_foot, action: make, durations: {durations}}}
+"""
+        report = validate_scene(scene_from_text(text, file="switch.yaml"))
+        assert report.passed, report.notes
+        steps[ramp] = max(p.torque_step_max for p in report.phases)
+    assert steps[0.0] > TORQUE_STEP_LIMIT
+    assert steps[0.25] < steps[0.0] / 20.0
