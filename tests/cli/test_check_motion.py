@@ -64,3 +64,19 @@ def test_a_malformed_event_is_one_line_and_exit_2(run_cli, tmp_path) -> None:
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1
     assert "motion.contacts[1].contact: 'right_hand' is not a contact of the scene" in lines[0]
+
+
+def test_the_sinusoid_is_checked_at_its_crests() -> None:
+    """motion-com-sinusoid (6.3.3): one phase, 400 set points over 20 s; the smallest margin is
+    at a crest (|y| = 6 cm) to the polygon's side, which with f_min on the far foot lies at
+    y = 0.125 - 0.2 f_min / (m g) (closed form: the near foot's outer edge carries m g - f_min,
+    the far foot's inner edge f_min)."""
+    from scenes import load_library_scene
+    from scenes.motion_check import check_motion
+
+    scene = load_library_scene("motion-com-sinusoid")
+    (phase,) = check_motion(scene).phases
+    assert phase.verdict.value == "feasible" and phase.samples == 400
+    side = 0.125 - 0.2 * 22.0 / (scene.mass * 9.81)
+    assert abs(phase.margin - (side - 0.06)) < 5e-4
+    assert 5.0 < phase.worst_time < 15.0  # within the envelope's hold
