@@ -105,7 +105,7 @@ def check(
         raise CliInputError("--soles", f"must be scene or robot, got {soles!r}")
     evaluation = analyse_on_robot(loaded, options, soles=Soles(soles))
     regions = compute_regions(evaluation, request)
-    verdict, motion = evaluation.verdict, _motion_check(loaded)
+    verdict, motion = evaluation.verdict, _motion_check(evaluation.scene)  # soles as evaluated
     if as_json:
         emit_json({**evaluation_to_json(evaluation), **regions_to_json(regions),
                    **({"motion": motion.to_dict()} if motion is not None else {})})

@@ -80,3 +80,12 @@ def test_the_sinusoid_is_checked_at_its_crests() -> None:
     side = 0.125 - 0.2 * 22.0 / (scene.mass * 9.81)
     assert abs(phase.margin - (side - 0.06)) < 5e-4
     assert 5.0 < phase.worst_time < 15.0  # within the envelope's hold
+
+
+def test_the_phases_use_the_soles_check_evaluates(run_cli) -> None:
+    """--soles robot clips the sinusoid's rectangles to the G1's soles (the same here) and the
+    phases are checked on them: the same single feasible phase."""
+    document = json.loads(run_cli("check", "motion-com-sinusoid", "--soles", "robot", "--json",
+                                  "--no-robustness").stdout)
+    assert document["motion"]["feasible"] is True
+    assert [p["verdict"] for p in document["motion"]["phases"]] == ["feasible"]
