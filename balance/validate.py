@@ -27,6 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from balance import motion_metrics, motion_reach, motion_run
 from balance.control.dof_split import split_compliances
 from balance.control.gains import McbGains
 from balance.control.hmcb_setup import hmcb_for_validation, hmcb_residuals
@@ -34,7 +35,6 @@ from balance.control.mcb_act import act_for_validation
 from balance.control.mcb_controller import (
     InteractionTask,
     McbController,
-    McbOptions,
     SupportTask,
 )
 from balance.control.mcb_pc_setup import mcb_pc, pc_report, scene_ground
@@ -91,6 +91,7 @@ class PreparedRun:
     loads: tuple[AppliedLoad, ...] = ()
     mass_simulated: float = 0.0
     contacts: tuple = ()
+    schedule: motion_run.MotionSchedule | None = None
 
 
 def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRun:
@@ -112,8 +113,9 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     unknown = set(soft) - set(frame_of)
     if unknown:
         raise InvalidInputError(f"soft contacts {sorted(unknown)} are not contacts of the scene")
-    posture = solve_scene_posture(
-        scene, robot, com_target=_com_target(scene, settings, robot, load_scale, notes),
+    posture = solve_scene_posture(  # the first phase of a motion; its surfaces are all built
+        motion_run.first_phase_scene(scene), robot,
+        com_target=_com_target(scene, settings, robot, load_scale, notes),
         hand_targets=load_frame_targets(scene.loads, profile, set(frame_of.values())) or None)
     robot.update(posture.q)
     world = build_world(scene, profile, posture.qpos, frame_of=frame_of, soft=soft,
@@ -135,13 +137,18 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         gains = dataclasses.replace(gains, **scene.controller.gain_overrides)
     mcb = _mcb_controller(scene, settings, robot, profile, posture.q, loads, effective,
                           frame_of, gains, gravity)
+    if scene.motion is not None and settings.controller not in ("mcb", "mcb+"):
+        raise InvalidInputError(f"{scene.file}: motion: runs under --controller mcb or mcb+ "
+                                f"(its set points and contact events drive the MCB), not "
+                                f"{settings.controller}")
+    schedule = motion_run.motion_schedule(scene, mcb, robot, frame_of, gravity, gains)
     controller = _controller_of_choice(mcb, scene, settings, effective, frame_of, gains,
                                        gravity, notes)
     prepared = PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
                            controller=controller, posture_residuals=posture.residuals,
                            notes=tuple(notes), loads=tuple(loads),
                            mass_simulated=simulated_mass(world, profile),
-                           contacts=tuple(effective))
+                           contacts=tuple(effective), schedule=schedule)
     if settings.controller == "lipm-mpc":
         from balance.control.lipm_validation import lipm_validation_controller
 
@@ -184,17 +191,16 @@ def _mcb_controller(scene: Scene, settings: ValidationSettings, robot: RobotMode
     interactions = [InteractionTask(load.name, load.frame, robot.frame_transform(load.frame),
                                     -load.wrench) for load in loads
                     ] + split_compliances(supports, profile, robot, gains)  # toe-off (9.1.2)
-    block = scene.controller
-    if block is not None:
-        interactions += block_interactions(block, robot, profile)
+    if scene.controller is not None:
+        interactions += block_interactions(scene.controller, robot, profile)
+    # a motion's contacts that start free are inactive supports (the fixed-size cQP, 6.7.2)
+    supports, weights, defaults = motion_run.initial_supports(scene, supports, support_weights(
+        scene, gains), support_default(scene, robot, frame_of, gravity), gains)
     return McbController(
         robot, supports=supports, interactions=interactions, com_target=robot.com(),
         base_rotation_target=robot.base_rotation(), joint_targets=q[7:],
-        options=McbOptions(gains=gains, gravity=gravity, tracking=settings.controller == "mcb+",
-                           timestep=settings.timestep,
-                           support_compliance=block is not None and block.support_compliance),
-        support_weights=support_weights(scene, gains),
-        support_default=support_default(scene, robot, frame_of, gravity))
+        options=motion_run.mcb_options(scene, gains, gravity, settings),
+        support_weights=weights, support_default=defaults)
 
 
 def _controller_of_choice(mcb: McbController, scene: Scene, settings: ValidationSettings,  # noqa: PLR0913
@@ -301,7 +307,8 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     Raises:
         RobotModelError, PostureUnreachable, SimulationError, InvalidInputError.
     """
-    settings = settings or ValidationSettings()
+    settings = settings or ValidationSettings(duration=motion_run.run_length(scene))
+    motion_reach.check_motion_run(scene, settings)
     for push in settings.pushes:
         if push.start >= settings.duration:
             raise InvalidInputError(f"push on {push.body!r} starts at {push.start:g} s, after the "
@@ -316,23 +323,24 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     estimator = None if settings.state == "true" else table_5_1_estimator(
         prepared.robot, prepared.scene, prepared.controller.supports, prepared.world.data.qpos,
         alpha_imu=settings.alpha_imu, imu=settings.imu)
-    pushes = settings.pushes
+    pushes = (*settings.pushes, *motion_run.motion_pushes(scene))
     for push in pushes:
         if push.body not in {prepared.world.model.body(i).name
                              for i in range(prepared.world.model.nbody)}:
             raise InvalidInputError(f"push body {push.body!r} is not a body of the robot")
-    schedule = settings.schedule
+    schedule = motion_run.chain_schedules(prepared.schedule, settings.schedule)
     if settings.com_step is not None and settings.controller in ("mcb", "mcb+", "hmcb",
                                                                  "lipm-mpc"):
         schedule = _step_schedule(settings.com_step, prepared.controller, schedule)
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
                      pushes=pushes, schedule=schedule, loads=prepared.loads,
-                     estimator=estimator)
+                     estimator=estimator, load_scale=motion_run.load_scale(prepared))
     metrics = compute_metrics(trajectory, settle=settings.settle,
                               fall_distance=settings.fall_distance,
-                              surface_supports=[c.has_area for c in scene.contacts],
+                              surface_supports=motion_run.surface_supports(scene),
                               frictionless=[c.friction == 0.0 for c in scene.contacts])
     notes = list(prepared.notes)
+    metrics, phases = motion_metrics.by_phase(scene, trajectory, metrics, settings, notes)
     hook = getattr(prepared.controller, "com_wrench_hook", None)
     notes += [hook.summary()] if hasattr(hook, "summary") else []
     if rank is not None and not rank.full:
@@ -353,7 +361,8 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                             base_orientation_error_max=None if estimator is None
                             else estimator.orientation_error_max,
                             task_residuals=hmcb_residuals(prepared, trajectory, settings, weight,
-                                                          metrics.fall_time), energy=energy)
+                                                          metrics.fall_time), energy=energy,
+                            phases=phases)
 
 
 def _step_schedule(step: ComStep, controller: McbController,

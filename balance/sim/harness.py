@@ -49,7 +49,8 @@ def run(world: World, controller: McbController, *, duration: float,
         pushes: Sequence[Push] = (),
         schedule: Callable[[float, McbController], None] | None = None,
         qpos_every: int = 20, loads: Sequence[AppliedLoad] = (),
-        estimator: BaseStateEstimator | None = None) -> Trajectory:
+        estimator: BaseStateEstimator | None = None,
+        load_scale: Callable[[float], np.ndarray] | None = None) -> Trajectory:
     """Simulate `duration` [s] with `controller` at every simulator step (1 kHz by default).
 
     Args:
@@ -62,6 +63,8 @@ def run(world: World, controller: McbController, *, duration: float,
         loads: the scene's loads, each a constant wrench at a point fixed on its body.
         estimator: when given, the controller reads its base estimate (thesis 5.2) instead of
             the simulator's true base state (the recorded CoM stays the true one).
+        load_scale: load_scale(t) -> (len(loads),) the fraction of each load acting at t (a
+            motion's load events); default: all of each, always.
 
     Raises:
         SimulationError: the state becomes non-finite.
@@ -70,7 +73,7 @@ def run(world: World, controller: McbController, *, duration: float,
     steps = int(round(duration / world.timestep))
     names = tuple(s.name for s in controller.supports)
     body_ids = {p.body: model.body(p.body).id for p in pushes}
-    extras = _Extras(apply_loads(model, loads) if loads else None, estimator)
+    extras = _Extras(apply_loads(model, loads) if loads else None, estimator, load_scale)
     records = _Records(steps=steps, n_supports=len(names), n_tasks=len(controller.frames),
                        n_joints=controller.robot.n_joints, log=ContactLog(model))
     start_wall = time.perf_counter()
@@ -97,6 +100,7 @@ class _Extras:
 
     loads: LoadApplier | None
     estimator: BaseStateEstimator | None
+    load_scale: Callable[[float], np.ndarray] | None = None
 
 
 @dataclass
@@ -164,14 +168,7 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, n_su
         ctrl = getattr(out, "ctrl", None)  # a position-actuated robot's servo angles
         data.ctrl[:] = out.torques if ctrl is None else ctrl
         records.joint_power[k] = qvel[6:] @ out.torques
-        data.xfrc_applied[:] = 0.0
-        for drive in world.drives:
-            drive(t, data)
-        if extras.loads is not None:
-            extras.loads(data)
-        for push in pushes:
-            if push.active(t):
-                data.xfrc_applied[body_ids[push.body], :3] += push.force
+        _apply_external(world, extras, pushes, body_ids, t)
         _record_assumptions(records, k, out, storage_terms, model, data, driven, velocity)
         t0 = time.perf_counter()
         mujoco.mj_step(model, data)
@@ -197,6 +194,22 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, n_su
         if k % qpos_every == 0:
             records.qpos.append(data.qpos.copy())
     return normals
+
+
+def _apply_external(world: World, extras: _Extras, pushes: Sequence[Push],
+                    body_ids: dict[str, int], t: float) -> None:
+    """Drive the ground platforms, apply the scene's loads (scaled at t) and the active pushes."""
+    data = world.data
+    data.xfrc_applied[:] = 0.0
+    for drive in world.drives:
+        drive(t, data)
+    if extras.loads is not None:
+        if extras.load_scale is not None:
+            extras.loads.scale[:] = extras.load_scale(t)
+        extras.loads(data)
+    for push in pushes:
+        if push.active(t):
+            data.xfrc_applied[body_ids[push.body], :3] += push.force
 
 
 def _record_assumptions(records: _Records, k: int, out, storage_terms, model, data, driven,
