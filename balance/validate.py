@@ -59,7 +59,7 @@ from balance.sim.scene_loads import AppliedLoad, load_frame_targets, place_loads
 from balance.sim.world_builder import World, build_world
 from balance.stance_analysis import stance_analysis
 from balance.validation_report import ValidationReport
-from balance.validation_settings import Outcome, ValidationSettings
+from balance.validation_settings import Outcome, ValidationSettings, for_scene
 from feasibility.exceptions import InvalidInputError
 from scenes.scene import Scene
 
@@ -106,6 +106,7 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     Raises:
         RobotModelError, PostureUnreachable, SimulationError, InvalidInputError: one line.
     """
+    settings = for_scene(settings, scene)
     notes: list[str] = []
     profile, robot, load_scale, mass_scale = _robot_for(scene, settings, notes)
     frame_of = {c.name: contact_frame_name(c) for c in scene.contacts}
@@ -307,7 +308,8 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     Raises:
         RobotModelError, PostureUnreachable, SimulationError, InvalidInputError.
     """
-    settings = settings or ValidationSettings(duration=motion_run.run_length(scene))
+    settings = for_scene(settings or ValidationSettings(duration=motion_run.run_length(scene)),
+                         scene)
     motion_reach.check_motion_run(scene, settings)
     for push in settings.pushes:
         if push.start >= settings.duration:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import enum
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -16,8 +17,9 @@ from balance.sim.base_estimation import ImuModel
 from balance.sim.pushes import Push
 from balance.sim.world_builder import SoftGround
 from feasibility.exceptions import InvalidInputError
+from scenes.scene import Scene
 
-__all__ = ["MAX_DURATION", "Outcome", "ValidationSettings"]
+__all__ = ["MAX_DURATION", "Outcome", "ValidationSettings", "for_scene"]
 
 MAX_DURATION = 3600.0
 """Longest validation [s] of simulated time (an hour; the default is 5 s)."""
@@ -72,10 +74,8 @@ class ValidationSettings:
             (thesis 5.2: contact kinematics and an IMU, :mod:`balance.sim.base_estimation`).
         alpha_imu: with "estimated", the trust in the IMU's tilt and rate (Table 5.1: 1).
         imu: with "estimated", the simulated IMU's noise and yaw drift.
-        controller: "mcb" (6.1), "mcb+" (6.3: MCB with the tracking feedforward F_ff,
-            tau_ff), "li-mpc" (8.2, the locked-inertia cQP-MPC),
-            "li-mpc-reduced" (8.2.2, later steps' resultant in P(A, b)) or "lipm-mpc" (8.1, the
-            LIPM MPC with a momentum observer on position-actuated legs); docs/controllers.md.
+        controller: one of :data:`~balance.controller_names.CONTROLLERS` (docs/controllers.md),
+            or None: the scene's ``controller.kind``, else "mcb" (:func:`for_scene`).
         com_step: a step in the CoM set point (the MPCs preview it over their horizon).
         disturbance_bodies: the robot bodies whose blind force directions (7.32) are reported
             (default: every body in contact with nothing).
@@ -101,7 +101,7 @@ class ValidationSettings:
     alpha_imu: float = 1.0
     imu: ImuModel = ImuModel()
     schedule: Callable[[float, McbController], None] | None = field(default=None, compare=False)
-    controller: str = "mcb"
+    controller: str | None = None
     com_step: ComStep | None = None
     disturbance_bodies: tuple[str, ...] = ()
     hierarchy: str | None = None
@@ -109,7 +109,7 @@ class ValidationSettings:
     pc: PcSettings = PcSettings()
 
     def __post_init__(self) -> None:
-        if self.controller not in CONTROLLERS:
+        if self.controller is not None and self.controller not in CONTROLLERS:
             raise InvalidInputError(f"--controller must be one of {', '.join(CONTROLLERS)}, got "
                                     f"{self.controller!r}")
         if not 0.0 < self.duration <= MAX_DURATION:
@@ -125,3 +125,15 @@ class ValidationSettings:
             raise InvalidInputError(f"alpha_imu must be in [0, 1], got {self.alpha_imu}")
         if not self.delta_c_limit > 0.0:
             raise InvalidInputError(f"delta_c_limit must be > 0, got {self.delta_c_limit}")
+
+
+def for_scene(settings: ValidationSettings, scene: Scene) -> ValidationSettings:
+    """Return `settings` with its controller resolved (the scene is simulated as written).
+
+    As given, else the scene's ``controller.kind``, else "mcb".
+    """
+    if settings.controller is not None:
+        return settings
+    block = scene.controller
+    kind = block.kind if block is not None and block.kind is not None else "mcb"
+    return dataclasses.replace(settings, controller=kind)

@@ -112,10 +112,10 @@ def report(
         "prediction versus physics).")] = False,
     duration: Annotated[float, typer.Option(
         "--duration", help="Simulated time of each validation [s].")] = 5.0,
-    controller: Annotated[str, typer.Option(
+    controller: Annotated[str | None, typer.Option(
         "--controller", help="Balancing controller of the validations: mcb, mcb+, mcb-pc, "
-        "mcb-act, hmcb, li-mpc, "
-        "li-mpc-reduced or lipm-mpc (docs/controllers.md).")] = "mcb",
+        "mcb-act, hmcb, li-mpc, li-mpc-reduced or lipm-mpc (docs/controllers.md); default: "
+        "each scene's controller.kind, else mcb.")] = None,
     hierarchy: Annotated[str | None, typer.Option(
         "--hierarchy", help="With hmcb: com-over-int, int-over-com, confined or "
         "mcb-equivalent (thesis Table 7.2); default: each scene's controller.levels, else "

@@ -38,7 +38,8 @@ class JobSettings:
         robustness: solve the force-robustness SOCP.
         validate: run the MuJoCo validation (balance.validate.validate_scene).
         duration: simulated time of a validation [s].
-        controller: the balancing controller of the validation (docs/controllers.md).
+        controller: the balancing controller of the validation (docs/controllers.md); None:
+            each scene's ``controller.kind``, else mcb.
         hierarchy: with hmcb, a Table 7.2 preset (None: each scene's levels, else confined).
         posture_image: render the 3D posture image (MuJoCo, EGL).
         regions: add the robust region (|a_k| <= ``REPORT_ACCEL_BOX``, at the CoM) and the
@@ -50,7 +51,7 @@ class JobSettings:
     validate: bool = False
     duration: float = 5.0
     posture_image: bool = True
-    controller: str = "mcb"
+    controller: str | None = None
     regions: bool = False
     hierarchy: str | None = None
 
@@ -58,7 +59,7 @@ class JobSettings:
         object.__setattr__(self, "method", PolygonMethod.parse(self.method))
         if not self.duration > 0.0:
             raise InvalidInputError(f"duration must be > 0 s, got {self.duration}")
-        if self.controller not in CONTROLLERS:
+        if self.controller is not None and self.controller not in CONTROLLERS:
             raise InvalidInputError(f"--controller must be one of {', '.join(CONTROLLERS)}, "
                                     f"got {self.controller!r}")
         if self.hierarchy is not None and (self.controller != "hmcb"

@@ -35,6 +35,7 @@ contacts:
     friction: 0.5
     pyramid: {kind: inner, edges: 4}
 controller:
+  kind: mcb-act                   # the planned switch is MCB-ACT's (thesis 6.5.2)
   switch:
     at: 0.5                      # s: the CoM leaves for the via point
     inactive: [right_palm]       # not a support until the switch

@@ -111,11 +111,11 @@ def test_v5_the_com_reaches_the_goal_and_holds_on_feet_and_knees(v5) -> None:
         assert gap < max(0.1 * float(np.linalg.norm(commanded)), 15.0), (name, gap)
 
 
-def test_v5_under_hmcb_no_task_gives_way(v5, request) -> None:
+@pytest.mark.parametrize("v5", [c for c in CONTROLLERS if c[0] == "hmcb"], indirect=True,
+                         ids=lambda p: p[0])
+def test_v5_under_hmcb_no_task_gives_way(v5) -> None:
     """The HMCB's CoM task (level 2) and posture (level 3) are never sacrificed: the set point
     is feasible; the CoM residual stays below 0.1 N (measured 0.007 N)."""
-    if request.node.callspec.params["v5"][0] != "hmcb":
-        pytest.skip("the MCB has no task hierarchy")
     _, report = v5
     residuals = report.task_residuals
     assert {task: entry["level"] for task, entry in residuals.items()} == {"com": 2,
