@@ -6,7 +6,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from balance.control.mcb_controller import McbController
+from balance.control.controller_protocol import BalanceController, fixed_surface_rotations
 from balance.dynamics.com_jacobian_workspace import ComJacobianWorkspace
 from balance.dynamics.robot_model import RobotModel
 from balance.dynamics.support_rank import (
@@ -22,13 +22,14 @@ from balance.robots.profile import RobotProfile
 __all__ = ["stance_analysis"]
 
 
-def stance_analysis(robot: RobotModel, controller: McbController, profile: RobotProfile,
+def stance_analysis(robot: RobotModel, controller: BalanceController, profile: RobotProfile,
                     disturbance_bodies: Sequence[str] | None = None
                     ) -> tuple[SupportRank, list[BlindDirections]]:
     """Return rank(J_sup), rank(J'_sup) and the blind force directions at the posture.
 
-    (7.31)-(7.32), :mod:`balance.dynamics.support_rank`. `disturbance_bodies` default: every
-    robot body that carries no support.
+    (7.31)-(7.32), :mod:`balance.dynamics.support_rank`, for any controller: its supports at
+    its posture q_d, each surface's axes its frame's there. `disturbance_bodies` default:
+    every robot body that carries no support.
 
     Raises:
         RobotModelError: a named disturbance body is not a body of the robot, or carries a
@@ -41,7 +42,7 @@ def stance_analysis(robot: RobotModel, controller: McbController, profile: Robot
     kin = ComJacobianWorkspace(robot, names)
     kin.update()
     bases = [s.reduction().basis for s in controller.supports]
-    rotations = controller.surface_rotations
+    rotations = fixed_surface_rotations(controller.supports, robot)  # R_S at the posture
     joint = kin.joint.reshape(len(names), 6, -1)
     rank = support_rank([s.name for s in controller.supports], bases, rotations,
                         kin.frame_jacobians, joint)

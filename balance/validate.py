@@ -27,6 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from balance.control.controller_protocol import BalanceController, refuse
 from balance.control.dof_split import split_compliances
 from balance.control.gains import McbGains
 from balance.control.hmcb_setup import hmcb_for_validation, hmcb_residuals
@@ -85,7 +86,7 @@ class PreparedRun:
     profile: RobotProfile
     robot: RobotModel
     world: World
-    controller: McbController
+    controller: BalanceController
     posture_residuals: Mapping[str, float]
     notes: tuple[str, ...]
     loads: tuple[AppliedLoad, ...] = ()
@@ -293,7 +294,11 @@ def _outcome(metrics: RunMetrics, settings: ValidationSettings, notes: list[str]
 
 def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                    ) -> ValidationReport:
-    """Run `scene` in MuJoCo under the MCB controller and judge it.
+    """Run `scene` in MuJoCo under ``settings.controller`` and judge it.
+
+    Every controller gets the stance analysis (7.31)-(7.32), pushes, loads, ``--state
+    estimated`` and ``--com-step``, or a one-line refusal naming it and the reason
+    (:func:`balance.control.controller_protocol.refusal`).
 
     Returns:
         The :class:`ValidationReport` (metrics in SI units, world frame).
@@ -306,13 +311,11 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
         if push.start >= settings.duration:
             raise InvalidInputError(f"push on {push.body!r} starts at {push.start:g} s, after the "
                                     f"end of the {settings.duration:g} s run")
+    if settings.com_step is not None:
+        refuse(settings.controller, "com_step")
     prepared = prepare_validation(scene, settings)
-    mcb = isinstance(prepared.controller, McbController) or settings.controller == "hmcb"
     rank, blind = stance_analysis(prepared.robot, prepared.controller, prepared.profile,
-                                  settings.disturbance_bodies or None) if mcb else (None, [])
-    if settings.state == "estimated" and not mcb:
-        raise InvalidInputError(f"--state estimated needs the mcb controller, not "
-                                f"{settings.controller!r}")
+                                  settings.disturbance_bodies or None)
     estimator = None if settings.state == "true" else table_5_1_estimator(
         prepared.robot, prepared.scene, prepared.controller.supports, prepared.world.data.qpos,
         alpha_imu=settings.alpha_imu, imu=settings.imu)
@@ -322,8 +325,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                              for i in range(prepared.world.model.nbody)}:
             raise InvalidInputError(f"push body {push.body!r} is not a body of the robot")
     schedule = settings.schedule
-    if settings.com_step is not None and settings.controller in ("mcb", "mcb+", "hmcb",
-                                                                 "lipm-mpc"):
+    if settings.com_step is not None:  # li-mpc previews it too (its MPC's horizon)
         schedule = _step_schedule(settings.com_step, prepared.controller, schedule)
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
                      pushes=pushes, schedule=schedule, loads=prepared.loads,
@@ -333,9 +335,10 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                               surface_supports=[c.has_area for c in scene.contacts],
                               frictionless=[c.friction == 0.0 for c in scene.contacts])
     notes = list(prepared.notes)
-    hook = getattr(prepared.controller, "com_wrench_hook", None)
-    notes += [hook.summary()] if hasattr(hook, "summary") else []
-    if rank is not None and not rank.full:
+    mcb = prepared.controller.mcb
+    hook = None if mcb is None else mcb.com_wrench_hook  # MCB-ACT's V_P gradient (6.101)
+    notes += [hook.summary()] if hook is not None else []
+    if not rank.full:
         notes.append(rank.note())
     weight = prepared.robot.mass * float(np.linalg.norm(scene.gravity))
     sacrificed = _assumption_notes(metrics, weight, settings, notes)
@@ -356,12 +359,12 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                                                           metrics.fall_time), energy=energy)
 
 
-def _step_schedule(step: ComStep, controller: McbController,
-                   inner: Callable[[float, McbController], None] | None):
-    """Return schedule(t, controller) applying `step` to the MCB's set point (then `inner`)."""
+def _step_schedule(step: ComStep, controller: BalanceController,
+                   inner: Callable[[float, BalanceController], None] | None):
+    """Return schedule(t, controller): `step` on the controller's set point, then `inner`."""
     target = step.preview(controller.com_target)
 
-    def schedule(t: float, ctl: McbController) -> None:
+    def schedule(t: float, ctl: BalanceController) -> None:
         ctl.set_com_target(target(t))
         if inner is not None:
             inner(t, ctl)

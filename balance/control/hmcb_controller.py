@@ -82,7 +82,7 @@ class HmcbStep:
             ``HmcbController.tasks`` (NaN when the cQP failed); :meth:`HmcbController.
             residual_norms` gives their sizes.
         qp_status, qp_solved, energy (V^K of the compliances [J]), time_dynamics, time_qp,
-        time_total [s]: as :class:`~balance.control.mcb_controller.McbStep`.
+        time_total [s], ctrl (None): as :class:`~balance.control.mcb_controller.McbStep`.
     """
 
     torques: np.ndarray
@@ -96,6 +96,7 @@ class HmcbStep:
     time_dynamics: float
     time_qp: float
     time_total: float
+    ctrl: np.ndarray | None = None
 
 
 def _compliance(stiffness, damping) -> CartesianCompliance:
@@ -200,6 +201,13 @@ class HmcbController:
     def surface_rotations(self) -> np.ndarray:
         """R_S (psi_sup, 3, 3): each support's fixed contact axes to world (a copy)."""
         return self._surface_rotations.copy()
+
+    mcb = None
+    """No MCB: the HMCB solves its own hierarchy (7.2)."""
+
+    def storage_terms(self) -> None:
+        """None: the HMCB's storage (6.23) is not computed."""
+        return None
 
     @property
     def kinematics(self) -> ComJacobianWorkspace:

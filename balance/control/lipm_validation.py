@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
+from balance.control.controller_protocol import fixed_surface_rotations
 from balance.control.lipm_mpc_controller import LipmMpcController
 from balance.control.lipm_setup import LipmSettings, lipm_setup
 from balance.control.mcb_controller import McbController
@@ -43,6 +44,8 @@ class LipmHarnessStep:
     qp_solved: bool
     time_dynamics: float
     time_qp: float
+    energy: float = 0.0
+    delta_c: np.ndarray | None = None
 
 
 class LipmValidationController:
@@ -53,16 +56,20 @@ class LipmValidationController:
         world: the position-actuated world it runs in (its sensors are read).
         supports: the scene's support tasks (feet first; recorded like the MCB's).
         feet: how many of `supports` are feet.
+        joint_targets: the posture q_d (n,) [rad] it starts from (the stance analysis's).
     """
 
     def __init__(self, controller: LipmMpcController, world: World,
-                 supports: Sequence, feet: int) -> None:
+                 supports: Sequence, feet: int, joint_targets: npt.ArrayLike) -> None:
         self.controller = controller
         self.world = world
         self.robot = controller.robot
         self.supports = tuple(supports)
         self.frames = [s.frame for s in self.supports]
         self.interactions: list = []
+        self.joint_targets = np.asarray(joint_targets, float)
+        self.mcb = None  # the 8.1 controller runs no MCB
+        self._surface_rotations: np.ndarray | None = None  # at the first read
         self._feet = feet
         self._foot_ids = world.support_ids([s.name for s in self.supports[:feet]])
         self._kinematics = ComJacobianWorkspace(self.robot, self.frames)
@@ -74,6 +81,17 @@ class LipmValidationController:
     def kinematics(self) -> ComJacobianWorkspace:
         """The frames' poses and the CoM at the last step's state."""
         return self._kinematics
+
+    @property
+    def surface_rotations(self) -> np.ndarray:
+        """R_S (psi_sup, 3, 3): the supports' frames when first read (the posture), fixed."""
+        if self._surface_rotations is None:
+            self._surface_rotations = fixed_surface_rotations(self.supports, self.robot)
+        return self._surface_rotations.copy()
+
+    def storage_terms(self) -> None:
+        """None: a position-controlled robot has no compliance storage (6.23)."""
+        return None
 
     @property
     def com_target(self) -> np.ndarray:
@@ -135,4 +153,5 @@ def lipm_validation_controller(prepared, template: McbController,
     world, controller = lipm_setup(prepared, feet=tuple(f.frame for f in feet),
                                    hands=tuple(h.frame for h in hands),
                                    settings=settings or LipmSettings())
-    return world, LipmValidationController(controller, world, template.supports, len(feet))
+    return world, LipmValidationController(controller, world, template.supports, len(feet),
+                                                 template.joint_targets)

@@ -175,6 +175,11 @@ class McbController:
         return self._surface_rotations.copy()
 
     @property
+    def mcb(self) -> McbController:
+        """This controller (the MCB that ``BalanceController.mcb`` names)."""
+        return self
+
+    @property
     def support_active(self) -> np.ndarray:
         """Whether each support's contact model holds (psi_sup,) (a copy)."""
         return self._active.copy()

@@ -93,6 +93,7 @@ class McbStep:
             update and solve [s]; time_total: [s].
         f_ff: F_ff (6,) [N, N·m] at the CoM, world axes (6.43); zero for plain MCB.
         tau_ff: tau_ff (n,) [N·m] (6.51); zero for plain MCB.
+        ctrl: None (the motors take ``torques``; the harness's step protocol).
     """
 
     torques: np.ndarray
@@ -107,3 +108,4 @@ class McbStep:
     time_total: float
     f_ff: np.ndarray | None = None
     tau_ff: np.ndarray | None = None
+    ctrl: np.ndarray | None = None

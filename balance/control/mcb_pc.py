@@ -123,6 +123,18 @@ class McbPcController:
         """R_S (psi_sup, 3, 3) of the MCB's supports."""
         return self.mcb.surface_rotations
 
+    @property
+    def joint_targets(self) -> np.ndarray:
+        """The MCB's posture q_d (n,) [rad]."""
+        return self.mcb.joint_targets
+
+    def set_com_target(self, com_target: npt.ArrayLike) -> None:
+        """Move the nominal set point x_c,d(0) [m]; the tanks' offset from it is kept."""
+        shift = np.asarray(com_target, float) - self._initial
+        self._initial = self._initial + shift
+        self._target = self._target + shift
+        self.mcb.set_com_target(self._target)
+
     def storage_terms(self) -> tuple[float, float, float]:
         """The MCB's passivity terms (6.23), (6.27) at the last step's state."""
         return self.mcb.storage_terms()

@@ -97,14 +97,11 @@ def mcb_pc(mcb: McbController, contacts: Sequence, scene: Scene, gains: McbGains
     that of `contacts` (the controller's, clipped) with the robot's weight and the scene's loads
     at their points.
 
-    Raises:
-        InvalidInputError: with ``--com-step`` (MCB-PC moves its own set points).
+    ``--com-step`` is refused before (MCB-PC moves its own set points;
+    :func:`balance.control.controller_protocol.refusal`).
     """
     if validation.controller != "mcb-pc":
         return mcb
-    if validation.com_step is not None:
-        raise InvalidInputError("--com-step does not apply to mcb-pc: its set points move with "
-                                "the supports (thesis 6.4)")
     settings: PcSettings = validation.pc
     support = support_weights(scene, gains)
     loads = [ExternalLoad(load.name, load.point, load.wrench) for load in scene.loads]

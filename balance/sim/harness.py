@@ -13,7 +13,7 @@ from dataclasses import InitVar, dataclass, field
 import mujoco
 import numpy as np
 
-from balance.control.mcb_controller import McbController
+from balance.control.controller_protocol import BalanceController
 from balance.control.qp_status import QpStatus
 from balance.exceptions import SimulationError
 from balance.sim.base_estimation import BaseStateEstimator
@@ -45,16 +45,16 @@ def measured_contact_wrenches(world: World, support_ids: tuple[np.ndarray, np.nd
     return support_wrenches(model, support_ids, rows, np.asarray(points, float)[None])[0]
 
 
-def run(world: World, controller: McbController, *, duration: float,
+def run(world: World, controller: BalanceController, *, duration: float,
         pushes: Sequence[Push] = (),
-        schedule: Callable[[float, McbController], None] | None = None,
+        schedule: Callable[[float, BalanceController], None] | None = None,
         qpos_every: int = 20, loads: Sequence[AppliedLoad] = (),
         estimator: BaseStateEstimator | None = None) -> Trajectory:
     """Simulate `duration` [s] with `controller` at every simulator step (1 kHz by default).
 
     Args:
         world: the compiled world (its data is advanced).
-        controller: the MCB controller, called at every simulator step.
+        controller: any :class:`BalanceController`, called at every simulator step.
         duration: simulated time [s].
         pushes: pushes to apply.
         schedule: called as schedule(t, controller) before each step (moving set points).
@@ -142,8 +142,6 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, n_su
           records: _Records, extras: _Extras):
     model, data = world.model, world.data
     normals = None
-    surfaces = getattr(controller, "surface_rotations", None)  # the MCB's fixed surface axes
-    storage_terms = getattr(controller, "storage_terms", None)
     driven = np.unique(np.array([*body_ids.values(),
                                  *(extras.loads.ids if extras.loads else ())], dtype=int))
     velocity = np.zeros(6)
@@ -161,8 +159,7 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, n_su
             loaded = ((records.commanded[k - 1, :n_sup, :3] * normals).sum(axis=1) > 1.0
                       if k and normals is not None else None)
             out = controller.step(*estimator.estimate(qpos, qvel, t, loaded))
-        ctrl = getattr(out, "ctrl", None)  # a position-actuated robot's servo angles
-        data.ctrl[:] = out.torques if ctrl is None else ctrl
+        data.ctrl[:] = out.torques if out.ctrl is None else out.ctrl  # servo angles, or tau
         records.joint_power[k] = qvel[6:] @ out.torques
         data.xfrc_applied[:] = 0.0
         for drive in world.drives:
@@ -172,7 +169,8 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, n_su
         for push in pushes:
             if push.active(t):
                 data.xfrc_applied[body_ids[push.body], :3] += push.force
-        _record_assumptions(records, k, out, storage_terms, model, data, driven, velocity)
+        _record_assumptions(records, k, out, controller.storage_terms(), model, data, driven,
+                            velocity)
         t0 = time.perf_counter()
         mujoco.mj_step(model, data)
         t_sim = time.perf_counter() - t0
@@ -181,8 +179,7 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, n_su
         kinematics = controller.kinematics  # the robot state this step's control used
         records.rotations[k] = kinematics.rotations[:n_sup]
         if normals is None:  # the surfaces' normals, fixed (Assumption 3.2)
-            normals = (surfaces[:, :, 2] if surfaces is not None
-                       else kinematics.rotations[:n_sup, :, 2]).copy()
+            normals = controller.surface_rotations[:, :, 2].copy()
         records.time[k] = t
         # the true CoM (MuJoCo's, at the state this step read) when the controller estimates
         records.com[k] = kinematics.com if estimator is None else data.subtree_com[base]
@@ -199,7 +196,7 @@ def _loop(world, controller, steps, pushes, schedule, qpos_every, body_ids, n_su
     return normals
 
 
-def _record_assumptions(records: _Records, k: int, out, storage_terms, model, data, driven,
+def _record_assumptions(records: _Records, k: int, out, storage, model, data, driven,
                         velocity) -> None:
     """Record delta_c (6.10) and the storage V with the power terms of (6.27) at step k."""
     external = 0.0  # nu^T tau_ext of the pushes and loads: f . v_com + tau . omega
@@ -207,9 +204,8 @@ def _record_assumptions(records: _Records, k: int, out, storage_terms, model, da
         mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, body, velocity, 0)
         applied = data.xfrc_applied[body]
         external += applied[:3] @ velocity[3:] + applied[3:] @ velocity[:3]
-    if storage_terms is not None:
-        kinetic, dissipation, support_power = storage_terms()
+    if storage is not None:  # the controller's (kinetic, dissipation, support power)
+        kinetic, dissipation, support_power = storage
         records.storage[k] = (kinetic + out.energy, dissipation, support_power, external)
-    delta = getattr(out, "delta_c", None)
-    if delta is not None:
-        records.delta_c[k] = delta
+    if out.delta_c is not None:
+        records.delta_c[k] = out.delta_c
