@@ -24,8 +24,8 @@ if TYPE_CHECKING:
     from balance.dynamics.com_jacobian_workspace import ComJacobianWorkspace
     from balance.dynamics.robot_model import RobotModel
 
-__all__ = ["BalanceController", "ControllerStep", "fixed_surface_rotations", "refusal",
-           "refuse"]
+__all__ = ["BalanceController", "ControllerStep", "StandaloneController",
+           "fixed_surface_rotations", "refusal", "refuse"]
 
 
 @runtime_checkable
@@ -107,6 +107,30 @@ def fixed_surface_rotations(supports: Sequence[SupportTask], robot: RobotModel) 
     """
     return np.stack([robot.frame_transform(s.frame).rotation if s.surface_rotation is None
                      else np.asarray(s.surface_rotation, float) for s in supports])
+
+
+class StandaloneController:
+    """Mixin of the protocol's defaults for a controller that runs no MCB (HMCB, the MPCs).
+
+    ``mcb`` is None, there is no storage function (6.23) (``storage_terms()`` is None), and
+    R_S are the supports' frames when first read (the harness reads them after the first step,
+    the stance analysis at the posture), then fixed (Assumption 3.2). Needs ``supports`` and
+    ``robot``; a class with its own R_S overrides ``surface_rotations``.
+    """
+
+    mcb = None
+    _surface_rotations: np.ndarray | None = None
+
+    @property
+    def surface_rotations(self) -> np.ndarray:
+        """R_S (psi_sup, 3, 3): the supports' frames when first read, fixed (a copy)."""
+        if self._surface_rotations is None:
+            self._surface_rotations = fixed_surface_rotations(self.supports, self.robot)
+        return self._surface_rotations.copy()
+
+    def storage_terms(self) -> None:
+        """None: no compliance storage (6.23) is computed."""
+        return None
 
 
 _REFUSALS = {

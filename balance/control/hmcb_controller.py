@@ -28,6 +28,7 @@ import numpy.typing as npt
 import pinocchio as pin
 
 from balance.control.compliance import CartesianCompliance, StackedCompliances
+from balance.control.controller_protocol import StandaloneController
 from balance.control.gains import McbGains
 from balance.control.hierarchy import HierarchyDecomposition, decompose
 from balance.control.hmcb_qp import HmcbWrenchQp
@@ -104,7 +105,7 @@ def _compliance(stiffness, damping) -> CartesianCompliance:
     return CartesianCompliance(np.diag(stiffness[:3]), np.diag(stiffness[3:]), np.diag(damping))
 
 
-class HmcbController:
+class HmcbController(StandaloneController):
     """HMCB for fixed supports and interaction tasks (regulation: v_d = 0).
 
     Args: as :class:`~balance.control.mcb_controller.McbController`'s, with
@@ -201,13 +202,6 @@ class HmcbController:
     def surface_rotations(self) -> np.ndarray:
         """R_S (psi_sup, 3, 3): each support's fixed contact axes to world (a copy)."""
         return self._surface_rotations.copy()
-
-    mcb = None
-    """No MCB: the HMCB solves its own hierarchy (7.2)."""
-
-    def storage_terms(self) -> None:
-        """None: the HMCB's storage (6.23) is not computed."""
-        return None
 
     @property
     def kinematics(self) -> ComJacobianWorkspace:

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from balance.control.controller_protocol import fixed_surface_rotations
+from balance.control.controller_protocol import StandaloneController
 from balance.control.lipm_mpc_controller import LipmMpcController
 from balance.control.lipm_setup import LipmSettings, lipm_setup
 from balance.control.mcb_controller import McbController
@@ -48,7 +48,7 @@ class LipmHarnessStep:
     delta_c: np.ndarray | None = None
 
 
-class LipmValidationController:
+class LipmValidationController(StandaloneController):
     """The harness-facing 8.1 controller on `world` (see the module docstring).
 
     Args:
@@ -68,8 +68,6 @@ class LipmValidationController:
         self.frames = [s.frame for s in self.supports]
         self.interactions: list = []
         self.joint_targets = np.asarray(joint_targets, float)
-        self.mcb = None  # the 8.1 controller runs no MCB
-        self._surface_rotations: np.ndarray | None = None  # at the first read
         self._feet = feet
         self._foot_ids = world.support_ids([s.name for s in self.supports[:feet]])
         self._kinematics = ComJacobianWorkspace(self.robot, self.frames)
@@ -81,17 +79,6 @@ class LipmValidationController:
     def kinematics(self) -> ComJacobianWorkspace:
         """The frames' poses and the CoM at the last step's state."""
         return self._kinematics
-
-    @property
-    def surface_rotations(self) -> np.ndarray:
-        """R_S (psi_sup, 3, 3): the supports' frames when first read (the posture), fixed."""
-        if self._surface_rotations is None:
-            self._surface_rotations = fixed_surface_rotations(self.supports, self.robot)
-        return self._surface_rotations.copy()
-
-    def storage_terms(self) -> None:
-        """None: a position-controlled robot has no compliance storage (6.23)."""
-        return None
 
     @property
     def com_target(self) -> np.ndarray:

@@ -26,7 +26,7 @@ import numpy as np
 import numpy.typing as npt
 
 from balance.control.clarabel_solver import ClarabelOptions
-from balance.control.controller_protocol import fixed_surface_rotations
+from balance.control.controller_protocol import StandaloneController
 from balance.control.cqp_mpc import (
     CqpMpcProblem,
     CqpMpcSolver,
@@ -146,7 +146,7 @@ def static_default(positions: np.ndarray, rotations: np.ndarray, points: np.ndar
     return f_def
 
 
-class LockedInertiaMpc:
+class LockedInertiaMpc(StandaloneController):
     """The locked-inertia cQP-MPC (8.2), full or with F_res in P(A, b) after the first step.
 
     Args:
@@ -191,7 +191,6 @@ class LockedInertiaMpc:
         self._q_u = np.tile(np.asarray(settings.q_wrench, float), psi)
         self._tau_max = gains.torque_limit_fraction * robot.torque_limits
         self._kinematics = ComJacobianWorkspace(robot, self.frames)
-        self._surface_rotations: np.ndarray | None = None  # at the first read
         self._null_space = NullSpaceTorque(6 * psi, robot.n_joints)
         self._solvers: dict[str, CqpMpcSolver | FirstStepSolver] = {}
         self._first_step = FirstStepQp(self._reductions, q_u=self._q_u, q_zeta=settings.q_zeta(),
@@ -204,20 +203,6 @@ class LockedInertiaMpc:
         self._v = np.zeros(robot.model.nv)
         self.last_problem: CqpMpcProblem | None = None
         self.last_solution: MpcSolution | None = None
-
-    mcb = None
-    """No MCB runs (8.2 distributes the wrenches itself)."""
-
-    @property
-    def surface_rotations(self) -> np.ndarray:
-        """R_S (psi_sup, 3, 3): the supports' frames when first read (the posture), fixed."""
-        if self._surface_rotations is None:
-            self._surface_rotations = fixed_surface_rotations(self.supports, self.robot)
-        return self._surface_rotations.copy()
-
-    def storage_terms(self) -> None:
-        """None: the MPC has no compliance storage (6.23)."""
-        return None
 
     @property
     def kinematics(self) -> ComJacobianWorkspace:
