@@ -86,8 +86,10 @@ def run(world: World, controller: BalanceController, *, duration: float,
         torques=records.torques, torque_limits=controller.robot.torque_limits.copy(),
         qp_solved=records.qp_solved, qp_status=tuple(records.qp_status),
         step_time=records.step_time, qpos=np.array(records.qpos), qpos_every=qpos_every,
-        wall_time=time.perf_counter() - start_wall, delta_c=records.delta_c,
-        storage=records.storage[:, 0], power=records.storage[:, 1:],
+        wall_time=time.perf_counter() - start_wall,
+        delta_c=records.delta_c if records.has_delta_c else None,  # None: it has no CoM wrench
+        storage=records.storage[:, 0] if records.has_storage else None,  # None: no V (6.23)
+        power=records.storage[:, 1:] if records.has_storage else None,
         joint_power=records.joint_power)
 
 
@@ -120,6 +122,8 @@ class _Records:
     delta_c: np.ndarray = field(init=False)
     storage: np.ndarray = field(init=False)
     joint_power: np.ndarray = field(init=False)
+    has_storage: bool = field(init=False, default=True)  # every step gave storage_terms()
+    has_delta_c: bool = field(init=False, default=True)  # every step gave delta_c
     qp_status: list[QpStatus] = field(init=False, default_factory=list)
     qpos: list[np.ndarray] = field(init=False, default_factory=list)
 
@@ -204,8 +208,12 @@ def _record_assumptions(records: _Records, k: int, out, storage, model, data, dr
         mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, body, velocity, 0)
         applied = data.xfrc_applied[body]
         external += applied[:3] @ velocity[3:] + applied[3:] @ velocity[:3]
-    if storage is not None:  # the controller's (kinetic, dissipation, support power)
+    if storage is None:  # the controller's (kinetic, dissipation, support power), or none
+        records.has_storage = False
+    else:
         kinetic, dissipation, support_power = storage
         records.storage[k] = (kinetic + out.energy, dissipation, support_power, external)
-    if out.delta_c is not None:
+    if out.delta_c is None:
+        records.has_delta_c = False
+    else:
         records.delta_c[k] = out.delta_c

@@ -20,6 +20,9 @@ COMMON_KEYS = {
     "task_residuals", "joint_energy"}
 """The keys every controller's report has (controller-specific ones come on top)."""
 
+WITH_STORAGE = {"mcb", "mcb+", "mcb-pc", "mcb-act"}
+"""The controllers with the MCB's storage function V (6.23)."""
+
 PUSH = "pelvis@0.05:40,0,0/0.1"
 """4 N·s forward on the pelvis (the 32.7 kg G1: about 0.12 m/s)."""
 
@@ -46,7 +49,8 @@ def reports() -> dict[str, dict]:
 def test_every_controller_reports_the_common_keys(reports, name: str) -> None:
     """Each controller's JSON holds every common key, a known outcome (passed), the stance's
     support rank (12 rows, full) and the push: the CoM moved by more than 2 mm (0.5 mm unpushed;
-    4.4 mm under lipm-mpc, 10-11 mm under the others)."""
+    4.4 mm under lipm-mpc, 10-11 mm under the others). storage_increase_max is null where the
+    controller has no storage function, delta_c_max where it has no CoM wrench (lipm-mpc)."""
     report = reports[name]
     assert COMMON_KEYS <= set(report), COMMON_KEYS - set(report)
     assert report["outcome"] in {o.value for o in Outcome}
@@ -55,6 +59,9 @@ def test_every_controller_reports_the_common_keys(reports, name: str) -> None:
     assert report["duration"] == pytest.approx(0.3, abs=1e-3)
     assert report["support_rank"]["rows"] == 12 and report["support_rank"]["full"]
     assert report["com_error_max"] > 0.002
+    # no storage function (6.23) or CoM wrench: null, not a zero the run never computed
+    assert (report["storage_increase_max"] is None) == (name not in WITH_STORAGE)
+    assert (report["delta_c_max"] is None) == (name == "lipm-mpc")
 
 
 def test_com_step_refusal_is_one_line_and_exit_2(run_cli) -> None:
