@@ -219,7 +219,9 @@ def _controller_of_choice(mcb: McbController, scene: Scene, settings: Validation
                                     gravity=gravity, timestep=settings.timestep)
     controller = mcb_pc(controller, effective, scene, gains, gravity, settings, notes)
     if settings.controller == "lipm-mpc":
-        notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos")
+        notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos"
+                     + ("; the scene's loads are not fed forward: the momentum observer (8.6)-"
+                        "(8.9) estimates them" if scene.loads else ""))
     return controller
 
 

@@ -107,3 +107,17 @@ def test_com_step_is_refused_in_one_line_by_the_controllers_that_move_their_own_
 def test_other_controllers_accept_a_com_step() -> None:
     """Only mcb-pc and mcb-act refuse --com-step; the others move their set point with it."""
     assert [n for n in CONTROLLERS if refusal(n, "com_step")] == ["mcb-pc", "mcb-act"]
+
+
+def test_lipm_mpc_says_how_it_meets_a_scenes_loads() -> None:
+    """lipm-mpc is told nothing of the scene's loads (8.1 has no feedforward): the note says
+    its momentum observer estimates them, and lift-box (two 59.84 N box loads at the wrists,
+    x 33.34 / 76.4 kg on the G1: 26.1 N) still passes 0.3 s with both loads applied."""
+    report = validate_scene(load_library_scene("lift_box"), settings=ValidationSettings(
+        controller="lipm-mpc", duration=0.3))
+    assert report.passed, report.outcome
+    assert [load.name for load in report.loads_applied] == ["box_left", "box_right"]
+    for load in report.loads_applied:
+        assert load.wrench[2] == pytest.approx(-59.841 * report.mass_simulated / 76.4, rel=1e-3)
+    assert any(n.startswith("controller lipm-mpc (thesis 8.1)") and "momentum observer" in n
+               for n in report.notes)
