@@ -7,8 +7,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Literal
 
+from balance.control.controller_protocol import BalanceController
 from balance.control.gains import McbGains
-from balance.control.mcb_controller import McbController
 from balance.control.mcb_pc_setup import GroundList, PcSettings
 from balance.control.mpc_setup import ComStep
 from balance.controller_names import CONTROLLERS
@@ -100,7 +100,7 @@ class ValidationSettings:
     state: Literal["true", "estimated"] = "true"
     alpha_imu: float = 1.0
     imu: ImuModel = ImuModel()
-    schedule: Callable[[float, McbController], None] | None = field(default=None, compare=False)
+    schedule: Callable[[float, BalanceController], None] | None = field(default=None, compare=False)
     controller: str = "mcb"
     com_step: ComStep | None = None
     disturbance_bodies: tuple[str, ...] = ()
