@@ -118,6 +118,8 @@ class StandaloneController:
     ``robot``; a class with its own R_S overrides ``surface_rotations``.
     """
 
+    robot: RobotModel
+    supports: Sequence[SupportTask]
     mcb = None
     _surface_rotations: np.ndarray | None = None
 
