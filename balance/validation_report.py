@@ -6,6 +6,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from balance.dynamics.support_rank import BlindDirections, SupportRank
+from balance.motion_metrics import PhaseMetrics
 from balance.sim.metrics import RunMetrics
 from balance.sim.scene_loads import AppliedLoad
 from balance.sim.trajectory import Trajectory
@@ -35,6 +36,7 @@ class ValidationReport:
             the supports unseen by the controller (7.32); bodies with none are left out.
         base_orientation_error_max: with an estimated base state, the largest angle [rad]
             between the estimated and the true base orientation; None otherwise.
+        phases: with a motion, one :class:`PhaseMetrics` per phase (else empty).
         task_residuals: hmcb's per-task residuals delta_k over the run (hmcb_setup); else None.
         energy: ``joint_energy`` and MCB-PC's ``pc`` (:func:`pc_report`), merged into to_dict.
     """
@@ -54,6 +56,7 @@ class ValidationReport:
     support_rank: SupportRank | None = None
     blind_directions: tuple[BlindDirections, ...] = field(default=(), compare=False)
     base_orientation_error_max: float | None = None
+    phases: tuple[PhaseMetrics, ...] = field(default=(), compare=False)
     task_residuals: Mapping[str, Mapping[str, object]] | None = None
     energy: Mapping[str, object] = field(default_factory=dict, compare=False)
 
@@ -84,5 +87,6 @@ class ValidationReport:
             "blind_directions": [b.to_dict() for b in self.blind_directions],
             "base_orientation_error_max": self.base_orientation_error_max,
             "task_residuals": None if self.task_residuals is None else dict(self.task_residuals),
+            **({"phases": [p.to_dict() for p in self.phases]} if self.phases else {}),
             **self.energy,
         }

@@ -20,6 +20,7 @@ from scenes.contacts import SceneContact
 from scenes.controller_block import controller_data
 from scenes.exceptions import SceneError
 from scenes.ground_block import ground_data
+from scenes.motion_block import motion_data
 from scenes.scene import DEFAULT_GRAVITY, Scene
 
 __all__ = ["save_scene", "scene_to_data", "scene_to_yaml"]
@@ -72,6 +73,8 @@ def scene_to_data(scene: Scene) -> dict[str, Any]:
         data["controller"] = controller_data(scene.controller)
     if scene.ground:
         data["ground"] = ground_data(scene.ground)
+    if scene.motion is not None:
+        data["motion"] = motion_data(scene.motion)
     if scene.loads:
         data["loads"] = [
             {"name": ld.name, "point": list(ld.point), "wrench": list(ld.wrench),

@@ -14,6 +14,7 @@ from pydantic import Field, StrictFloat, StrictInt, StrictStr
 
 from scenes.controller_block import ControllerModel
 from scenes.ground_block import GroundModel
+from scenes.motion_block import MotionModel
 from scenes.schema_types import Name, Vec2, Vec3, Vec4, Vec6, _Model
 
 __all__ = [
@@ -157,4 +158,8 @@ class SceneModel(_Model):
     ground: list[GroundModel] = Field(
         default_factory=list, description="Moving or compliant platforms under named contacts "
         "in validation (MCB-PC, thesis 6.4).",
+    )
+    motion: MotionModel | None = Field(
+        default=None, description="A timeline: CoM, base and end-effector set points over time, "
+        "contact make/break events (thesis 6.7.3), load events and pushes.",
     )

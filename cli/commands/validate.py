@@ -19,7 +19,9 @@ __all__ = ["validate"]
 def validate(
     scene: Annotated[str, typer.Argument(help="Scene file (.yaml, .json) or built-in scene name.")],
     *,
-    duration: Annotated[float, typer.Option("--duration", help="Simulated time [s].")] = 5.0,
+    duration: Annotated[float | None, typer.Option(
+        "--duration", help="Simulated time [s]; default: the scene's motion.duration, else 5.")
+    ] = None,
     push: Annotated[
         list[str] | None,
         typer.Option("--push", help="BODY@START:FX,FY,FZ[/DUR] force [N], or ...J for an "
@@ -92,6 +94,8 @@ def validate(
     for output, suffixes in ((plot, (".png", ".svg", ".pdf")), (video, (".mp4",))):
         if output is not None:
             check_output_path(output, force=force, suffixes=suffixes)
+    if duration is None:
+        duration = loaded.motion.duration if loaded.motion is not None else 5.0
     settings = ValidationSettings(duration=duration,
                                   pushes=tuple(Push.parse(p) for p in push or ()),
                                   robot=robot, soft_contacts=tuple(soft or ()),
@@ -105,9 +109,11 @@ def validate(
     report = validate_scene(loaded, settings=settings)
     if plot is not None:
         from cli.figures.trajectory_plots import save_trajectory_plots
+        from cli.motion_output import motion_spans
 
         save_trajectory_plots(report.trajectory, plot, title=f"{report.scene} ({report.robot})",
-                              fall_time=report.metrics.fall_time)
+                              fall_time=report.metrics.fall_time,
+                              **motion_spans(loaded, report.phases))
     if video is not None:
         from balance.sim.render import RenderUnavailable, render_video
 
@@ -178,3 +184,7 @@ def _print_report(report) -> None:
                       + _vec(pc["tank_capacity"], 3) + "; set point offset max "
                       + _vec(pc["set_point_offset_max"], 3)
                       + f" m; guard steps {pc['guard_steps']}")
+    if report.phases:
+        from cli.motion_output import print_phase_rows
+
+        print_phase_rows(console, report.phases)
