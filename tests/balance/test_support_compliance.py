@@ -16,6 +16,7 @@ rows do not allow (the unconstrained optimum of the same cQP moves it, beyond th
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import mujoco
 import numpy as np
@@ -77,3 +78,50 @@ def test_support_compliance_is_off_by_default_and_a_scene_turns_it_on() -> None:
     assert prepared.controller.options.support_compliance is False
     on = dataclasses.replace(scene, controller=SceneController(support_compliance=True))
     assert prepare_validation(on, ValidationSettings()).controller.options.support_compliance
+
+
+SLOPE = math.radians(12.0)
+
+
+def _slope_run(support_compliance: bool):  # noqa: FBT001
+    """Left foot on a plane rolled 12 deg about x, mu 0.15 in the simulation (0.7 modelled)."""
+    left, right = feet(fmin=FMIN, friction=0.7)
+    scene = Scene(name="g1-slope-foot", robot="g1", mass=G1_MASS, com=(0.0, 0.0, 0.66),
+                  contacts=(dataclasses.replace(left, rpy=(SLOPE, 0.0, 0.0)), right))
+    prepared = prepare_validation(scene, ValidationSettings())
+    ctl = prepared.controller
+    ctl = ctl.with_options(dataclasses.replace(ctl.options,
+                                               support_compliance=support_compliance))
+    model = prepared.world.model
+    surface = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "surface:left_foot")
+    model.geom_friction[surface, 0] = 0.15
+    return run(prepared.world, ctl, duration=1.0)
+
+
+@pytest.fixture(scope="module")
+def slope_runs():
+    """{support compliance on: trajectory} for the foot on the slippery slope."""
+    return {on: _slope_run(on) for on in (False, True)}
+
+
+def test_the_support_compliance_holds_a_foot_slipping_down_a_slope(slope_runs) -> None:
+    """Fig. 6.18's case: the commanded wrench overloads an uncertain contact and the foot slips.
+
+    The cQP's model says mu = 0.7; the simulated slope (12 deg, mu = 0.15 < tan 12 deg = 0.21)
+    cannot carry the foot's share of the weight. Without support compliances the foot slides
+    4.5 cm; with them it stops within 8 mm, held by an internal force between the feet.
+
+    The load shift of Fig. 6.18 does not follow on the G1 (measured, docs/controllers.md): the
+    compliance's wrench is along the slope, its vertical part K e sin 12 deg is a few newtons,
+    and with the feet side by side any normal-load shift Delta N needs 0.2 m x Delta N of foot
+    roll torque. The commanded normal loads move by under 5 N from their first step (measured
+    +1.1 N on the slipping foot, +3.0 N on the other: the slipping foot's does not drop);
+    asserted so that a change of that mechanism shows.
+    """
+    off, on = slope_runs[False], slope_runs[True]
+    slip_off, slip_on = _slip(off)[0], _slip(on)[0]
+    assert slip_off > 0.03 and slip_on < 0.01 and slip_on < 0.25 * slip_off
+    normal = np.einsum("tkj,kj->tk", on.commanded[:, :2, :3], on.normals)
+    late = normal[500:].mean(axis=0)
+    assert np.all(np.abs(late - normal[0]) < 5.0)
+    assert np.einsum("tkj,kj->tk", on.measured[500:, :, :3], on.normals).min() > FMIN
