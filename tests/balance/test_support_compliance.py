@@ -1,4 +1,4 @@
-"""Support compliances (thesis 6.7.1, (6.107)); validation case V9: a pushed, slipping foot.
+"""Support compliances (thesis 6.7.1, (6.107)); validation case V9: pushed and slipping feet.
 
 The G1 stands on two feet; the surface under its left foot has mu = 0.15 in the simulation
 (the controller's model says 0.7: the uncertain contact model of 6.7.1), and the left ankle is
@@ -8,9 +8,10 @@ commanding its share of the weight on it and its simulated normal load collapses
 other foot takes the robot. With them (6.107, GRF convention, set point the contact pose) the
 cQP pulls the foot back: it slips under 1 cm (over 5 cm without) and both feet keep their loads.
 
-Not reproduced: the thesis's load shift off the slipping foot (Fig. 6.18). With the G1's feet
-side by side the cQP can move normal load between them only with a roll moment that their CoP
-rows do not allow (the unconstrained optimum of the same cQP moves it, beyond those rows).
+The load shift off the slipping foot (Fig. 6.18) needs a stance whose moment balance moves load
+with the foot (feet at two heights, foot torques weighted up in Q_sup):
+test_the_support_compliance_shifts_load_off_a_slipping_foot. At the default Q_sup (torques 3x
+forces) the feet's CoPs carry that moment instead and the loads stay within 5 N (the slope test).
 """
 
 from __future__ import annotations
@@ -125,3 +126,57 @@ def test_the_support_compliance_holds_a_foot_slipping_down_a_slope(slope_runs) -
     late = normal[500:].mean(axis=0)
     assert np.all(np.abs(late - normal[0]) < 5.0)
     assert np.einsum("tkj,kj->tk", on.measured[500:, :, :3], on.normals).min() > FMIN
+
+
+#: Q_sup with foot torques weighted 1000x above foot forces (Exp. 3: torques above forces)
+TORQUE_WEIGHTED = (1e-3, 1e-3, 1e-3, 1.0, 1.0, 1.0)
+STEP_PUSH = Push("right_ankle_roll_link", start=0.3, duration=1.0, force=(0.0, -30.0, 0.0))
+
+
+def _step_run(support_compliance: bool):  # noqa: FBT001
+    """Left foot on an 8 cm step, the right one pushed outward on a floor of mu 0.10."""
+    from scenes.controller_block import SceneController
+
+    left, right = feet(fmin=FMIN, friction=0.7)
+    scene = Scene(name="g1-step-pushed-foot", robot="g1", mass=G1_MASS, com=(0.0, 0.0, 0.66),
+                  contacts=(dataclasses.replace(left, position=(0.0, 0.1, 0.08)), right),
+                  controller=SceneController(q_sup=(("default", TORQUE_WEIGHTED),),
+                                             support_compliance=support_compliance))
+    prepared = prepare_validation(scene, ValidationSettings())
+    model = prepared.world.model
+    surface = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "surface:right_foot")
+    model.geom_friction[surface, 0] = 0.10
+    return run(prepared.world, prepared.controller, duration=1.3, pushes=[STEP_PUSH])
+
+
+@pytest.fixture(scope="module")
+def step_runs():
+    """{support compliance on: trajectory} for the pushed lower foot of a step stance."""
+    return {on: _step_run(on) for on in (False, True)}
+
+
+def test_the_support_compliance_shifts_load_off_a_slipping_foot(step_runs) -> None:
+    """V9 as in Fig. 6.18: the slipping foot is unloaded, the other takes the load.
+
+    The G1 stands with its left foot on an 8 cm step, its right foot on a floor of mu = 0.10
+    (0.7 modelled) pushed outward with 30 N for 1 s (friction holds 16 N). Q_sup weights the
+    foot torques 1000x above the forces (Exp. 3), so moments are carried by forces.
+    Without support compliances the foot slides 44 cm and is lost (0 N; the step foot
+    carries 274 N). With them the foot stops 1.5 cm out and the cQP holds it with an internal force
+    pair of 16.5 N (the compliance's share); measured over the push's last 0.3 s the slipping
+    foot's normal load falls from 162.9 N to 147.9 N and the step foot's rises from 164.2 N to
+    179.2 N. Mechanism (roll moments about the CoM, N·m): the pair acts 8 cm apart in height
+    (-1.2) and the slipped foot's lever arm grew from 0.100 to 0.115 m; the loads balance it
+    (+1.0) with 0.35 N·m of foot roll torque. With the default Q_sup (torques 3x) the feet's
+    CoPs carry it instead and the loads move under 1 N (docs/controllers.md).
+    """
+    off, on = step_runs[False], step_runs[True]
+    slip_off, slip_on = _slip(off)[1], _slip(on)[1]
+    assert slip_off > 0.2 and slip_on < 0.02 and slip_on < 0.1 * slip_off
+    normal = np.einsum("tkj,kj->tk", on.measured[:, :, :3], on.normals)
+    before, late = normal[100:300].mean(axis=0), normal[1000:1300].mean(axis=0)
+    assert late[1] < before[1] - 10.0  # the slipping foot's load drops
+    assert late[0] > before[0] + 10.0  # and the step foot's rises
+    assert normal[300:].min() > FMIN  # both feet keep their contacts
+    lost = np.einsum("tkj,kj->tk", off.measured[1000:1300, :, :3], off.normals)[:, 1]
+    assert lost.max() < 0.5 * FMIN  # without: the foot is lost
