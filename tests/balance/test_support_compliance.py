@@ -33,17 +33,27 @@ FMIN = 50.0 * SCALE
 PUSH = Push("left_ankle_roll_link", start=0.3, duration=1.0, force=(0.0, 30.0, 0.0))
 
 
-def _run(support_compliance: bool):  # noqa: FBT001
-    scene = Scene(name="g1-pushed-foot", contacts=feet(fmin=FMIN, friction=0.7), mass=G1_MASS,
-                  com=(0.0, 0.0, 0.66), robot="g1")
+def _simulate(scene: Scene, *, support_compliance: bool, slippery: str, mu: float,
+              duration: float, pushes=()):
+    """Run `scene` with the support compliances on or off and `slippery`'s surface at `mu`.
+
+    The controller's contact model keeps the scene's friction (the uncertain model of 6.7.1).
+    """
     prepared = prepare_validation(scene, ValidationSettings())
     ctl = prepared.controller
     ctl = ctl.with_options(dataclasses.replace(ctl.options,
                                                support_compliance=support_compliance))
     model = prepared.world.model
-    surface = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "surface:left_foot")
-    model.geom_friction[surface, 0] = 0.15
-    return run(prepared.world, ctl, duration=1.5, pushes=[PUSH])
+    surface = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, f"surface:{slippery}")
+    model.geom_friction[surface, 0] = mu
+    return run(prepared.world, ctl, duration=duration, pushes=pushes)
+
+
+def _run(support_compliance: bool):  # noqa: FBT001
+    scene = Scene(name="g1-pushed-foot", contacts=feet(fmin=FMIN, friction=0.7), mass=G1_MASS,
+                  com=(0.0, 0.0, 0.66), robot="g1")
+    return _simulate(scene, support_compliance=support_compliance, slippery="left_foot",
+                     mu=0.15, duration=1.5, pushes=[PUSH])
 
 
 @pytest.fixture(scope="module")
@@ -89,14 +99,8 @@ def _slope_run(support_compliance: bool):  # noqa: FBT001
     left, right = feet(fmin=FMIN, friction=0.7)
     scene = Scene(name="g1-slope-foot", robot="g1", mass=G1_MASS, com=(0.0, 0.0, 0.66),
                   contacts=(dataclasses.replace(left, rpy=(SLOPE, 0.0, 0.0)), right))
-    prepared = prepare_validation(scene, ValidationSettings())
-    ctl = prepared.controller
-    ctl = ctl.with_options(dataclasses.replace(ctl.options,
-                                               support_compliance=support_compliance))
-    model = prepared.world.model
-    surface = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "surface:left_foot")
-    model.geom_friction[surface, 0] = 0.15
-    return run(prepared.world, ctl, duration=1.0)
+    return _simulate(scene, support_compliance=support_compliance, slippery="left_foot",
+                     mu=0.15, duration=1.0)
 
 
 @pytest.fixture(scope="module")
@@ -140,13 +144,9 @@ def _step_run(support_compliance: bool):  # noqa: FBT001
     left, right = feet(fmin=FMIN, friction=0.7)
     scene = Scene(name="g1-step-pushed-foot", robot="g1", mass=G1_MASS, com=(0.0, 0.0, 0.66),
                   contacts=(dataclasses.replace(left, position=(0.0, 0.1, 0.08)), right),
-                  controller=SceneController(q_sup=(("default", TORQUE_WEIGHTED),),
-                                             support_compliance=support_compliance))
-    prepared = prepare_validation(scene, ValidationSettings())
-    model = prepared.world.model
-    surface = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "surface:right_foot")
-    model.geom_friction[surface, 0] = 0.10
-    return run(prepared.world, prepared.controller, duration=1.3, pushes=[STEP_PUSH])
+                  controller=SceneController(q_sup=(("default", TORQUE_WEIGHTED),)))
+    return _simulate(scene, support_compliance=support_compliance, slippery="right_foot",
+                     mu=0.10, duration=1.3, pushes=[STEP_PUSH])
 
 
 @pytest.fixture(scope="module")
