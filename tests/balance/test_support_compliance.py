@@ -46,14 +46,26 @@ def _simulate(scene: Scene, *, support_compliance: bool, slippery: str, mu: floa
     model = prepared.world.model
     surface = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, f"surface:{slippery}")
     model.geom_friction[surface, 0] = mu
-    return run(prepared.world, ctl, duration=duration, pushes=pushes)
+    return run(prepared.world, ctl, duration=duration, pushes=pushes), prepared, ctl
+
+
+def _same_state_without(prepared, ctl) -> tuple[np.ndarray, np.ndarray]:
+    """The feet's commanded wrenches (2, 6) at the run's last state: with F_sup^cpl, without.
+
+    The second is a fresh controller without support compliances (F_sup^def only) at the very
+    same state, so the difference is what F_sup^cpl itself does to the distribution.
+    """
+    nq, nv = ctl.robot.model.nq, ctl.robot.model.nv
+    q, v = prepared.world.data.qpos[:nq].copy(), prepared.world.data.qvel[:nv].copy()
+    without = ctl.with_options(dataclasses.replace(ctl.options, support_compliance=False))
+    return ctl.step(q, v).wrenches[:2].copy(), without.step(q, v).wrenches[:2].copy()
 
 
 def _run(support_compliance: bool):  # noqa: FBT001
     scene = Scene(name="g1-pushed-foot", contacts=feet(fmin=FMIN, friction=0.7), mass=G1_MASS,
                   com=(0.0, 0.0, 0.66), robot="g1")
     return _simulate(scene, support_compliance=support_compliance, slippery="left_foot",
-                     mu=0.15, duration=1.5, pushes=[PUSH])
+                     mu=0.15, duration=1.5, pushes=[PUSH])[0]
 
 
 @pytest.fixture(scope="module")
@@ -100,7 +112,7 @@ def _slope_run(support_compliance: bool):  # noqa: FBT001
     scene = Scene(name="g1-slope-foot", robot="g1", mass=G1_MASS, com=(0.0, 0.0, 0.66),
                   contacts=(dataclasses.replace(left, rpy=(SLOPE, 0.0, 0.0)), right))
     return _simulate(scene, support_compliance=support_compliance, slippery="left_foot",
-                     mu=0.15, duration=1.0)
+                     mu=0.15, duration=1.0)[0]
 
 
 @pytest.fixture(scope="module")
@@ -151,8 +163,11 @@ def _step_run(support_compliance: bool):  # noqa: FBT001
 
 @pytest.fixture(scope="module")
 def step_runs():
-    """{support compliance on: trajectory} for the pushed lower foot of a step stance."""
-    return {on: _step_run(on) for on in (False, True)}
+    """{support compliance on: trajectory} for the pushed lower foot of a step stance, and
+    under "same state" :func:`_same_state_without` at the end of the run with them."""
+    runs = {on: _step_run(on) for on in (False, True)}
+    return {False: runs[False][0], True: runs[True][0],
+            "same state": _same_state_without(*runs[True][1:])}
 
 
 def test_the_support_compliance_shifts_load_off_a_slipping_foot(step_runs) -> None:
@@ -180,3 +195,16 @@ def test_the_support_compliance_shifts_load_off_a_slipping_foot(step_runs) -> No
     assert normal[300:].min() > FMIN  # both feet keep their contacts
     lost = np.einsum("tkj,kj->tk", off.measured[1000:1300, :, :3], off.normals)[:, 1]
     assert lost.max() < 0.5 * FMIN  # without: the foot is lost
+
+
+def test_the_load_shift_is_the_support_compliances_own(step_runs) -> None:
+    """At the same (slipped) state, the cQP without F_sup^cpl gives back part of the shift.
+
+    Commanded normal loads at the end of the push (N): with F_sup^cpl 179.6 (step foot) and
+    148.1 (slipping foot); a controller without it, at the very same state, 173.1 and 154.6.
+    The rest of the shift (from 164.2 / 163.5 before the push) is the slipped foot's longer
+    lever arm. The same probe on flat ground, or at the default Q_sup, moves under 1 N.
+    """
+    with_cpl, without = step_runs["same state"]
+    assert with_cpl[0, 2] > without[0, 2] + 5.0 and with_cpl[1, 2] < without[1, 2] - 5.0
+    assert with_cpl[0, 1] > 10.0 > abs(without[0, 1])  # the compliance's internal pair
