@@ -25,8 +25,8 @@ def _analysis(prepared):
 
 @pytest.fixture(scope="module")
 def kneeling():
-    scene = load_library_scene("knees_confined_space")
-    prepared = prepare_validation(scene, ValidationSettings())
+    scene = load_library_scene("knees_confined_space")  # its kind is hmcb: (7.32) is the MCB's
+    prepared = prepare_validation(scene, ValidationSettings(controller="mcb"))
     return scene, prepared, *_analysis(prepared)
 
 
@@ -63,8 +63,8 @@ def test_kneeling_is_blind_along_the_thighs_and_not_at_the_hands(kneeling) -> No
 
 
 def test_a_thigh_push_goes_unseen_and_a_hand_push_does_not(kneeling) -> None:
-    """30 N from 0.6 s: along the blind thigh direction, the simulated support forces differ
-    from the commanded ones by the push (25-32 N, mean over 1.1-1.4 s); a
+    """Under the MCB, 30 N from 0.6 s: along the blind thigh direction, the simulated support
+    forces differ from the commanded ones by the push (25-32 N, mean over 1.1-1.4 s); a
     vertical push on the left hand is seen (gap < 5 N). Neither run falls."""
     scene, _, _, blind = kneeling
     thigh = next(b for b in blind if b.body == "left_hip_yaw_link").directions[0]
@@ -74,7 +74,8 @@ def test_a_thigh_push_goes_unseen_and_a_hand_push_does_not(kneeling) -> None:
                                        force=30.0 * thigh)),
                         ("hand", Push("left_wrist_yaw_link", start=0.6, duration=1.0,
                                       force=[0.0, 0.0, -30.0]))):
-        report = validate_scene(scene, settings=ValidationSettings(duration=1.4, pushes=(push,)))
+        report = validate_scene(scene, settings=ValidationSettings(duration=1.4, pushes=(push,),
+                                                                   controller="mcb"))
         tr = report.trajectory
         n = len(tr.support_names)
         window = tr.time >= 1.1
