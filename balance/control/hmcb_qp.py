@@ -31,6 +31,7 @@ from scipy.linalg import lapack
 
 from balance.control.active_set_reuse import ActiveSetReuse
 from balance.control.clarabel_solver import ClarabelDenseQp, ClarabelOptions
+from balance.control.dense_active_set import DenseActiveSetReuse
 from balance.control.mcb_controller import FAST_CLARABEL, SupportTask
 from balance.control.reduced_wrench_qp import ReducedWrenchQp
 from balance.control.torque_screening import TorqueScreenedSolver, default_cost_scale
@@ -65,6 +66,21 @@ class _Step:
     w: np.ndarray
     tau_ctrl: np.ndarray
     support_default: np.ndarray | None
+
+
+@dataclass(frozen=True)
+class _HeldBuffers:
+    """The held problem's arrays for one set of held joints (k of them), refilled each step.
+
+    b_mat: [U; L_held] (6 + k, sum m_t); lifted: [[G T, 0], [0, I_k]]; offset: (G F0 - w; 0);
+    a, b: the contact rows (constant) then the k upper and k lower torque rows.
+    """
+
+    b_mat: np.ndarray
+    lifted: np.ndarray
+    offset: np.ndarray
+    a: np.ndarray
+    b: np.ndarray
 
 
 @dataclass(slots=True)
@@ -121,6 +137,13 @@ class HmcbWrenchQp:
         self._empty = np.zeros(0)
         self._held: tuple[int, ...] = ()
         self._held_solvers: dict[tuple[int, ...], ClarabelDenseQp] = {}
+        #: the held problem first on its last active set (KKT-certified); its rows' layout
+        #: depends on the held joints (`_reuse_key`)
+        self.held_reuse = DenseActiveSetReuse()
+        self._held_cache: dict[tuple[int, ...], _HeldBuffers] = {}
+        self._gram: tuple[np.ndarray, np.ndarray] | None = None
+        self._rotations_seen = np.zeros(0)
+        self._reuse_key: tuple[int, ...] | None = None
         self.slots = 6
         self.hold_ratio = 0.8
         self.max_rounds = 4
@@ -148,19 +171,18 @@ class HmcbWrenchQp:
         if bias is not None:
             w += bias[:6]
             tau_ctrl += bias[6:]
-        s = (upper * self._inv_weights) @ upper.T
-        chol = _cholesky(s)
-        g_scaled, _ = lapack.dtrtrs(chol, wrench_map, lower=True)
-        w_scaled, _ = lapack.dtrtrs(chol, w, lower=True)
-        rq = self.reduced
-        rq.update(wrench_map=np.asarray(g_scaled), joint_jacobian=joint_jacobian,
-                  support_rotations=rotations, com_wrench=np.asarray(w_scaled),
-                  interaction_wrench=self._empty, support_default=support_default)
+        step = _Step(wrench_map, joint_jacobian, upper, lower, w, tau_ctrl, support_default)
+        held = self._held if self.formulation == "reduced" else ()
+        # the relaxation's data (S, its Cholesky, the scaled cQP) only when it is solved; the
+        # held and reference problems read the workspace's T, F0 and contact rows, which
+        # change only with the supports' axes
+        chol = (None if held and np.array_equal(rotations, self._rotations_seen)
+                else self._update_relaxation(step, rotations))
         if self.formulation == "reduced":
-            step = _Step(wrench_map, joint_jacobian, upper, lower, w, tau_ctrl, support_default)
-            held = self._held
             iterations = 0
             for _ in range(self.max_rounds):
+                if not held and chol is None:
+                    chol = self._update_relaxation(step, rotations)
                 solution = (self._solve_free(step, chol) if not held
                             else self._solve_held(step, held))
                 if solution is None:
@@ -182,6 +204,19 @@ class HmcbWrenchQp:
                 held = tuple(sorted({*held, *over}))
         return self._solve_reference(wrench_map, joint_jacobian, upper, lower, w, tau_ctrl,
                                      support_default)
+
+    def _update_relaxation(self, step: _Step, rotations: np.ndarray) -> np.ndarray:
+        """Refill the relaxation's reduced cQP (G' = L_S^-1 G, w' = L_S^-1 w); return L_S."""
+        upper = step.upper
+        chol = _cholesky((upper * self._inv_weights) @ upper.T)
+        g_scaled, _ = lapack.dtrtrs(chol, step.g, lower=True)
+        w_scaled, _ = lapack.dtrtrs(chol, step.w, lower=True)
+        self.reduced.update(wrench_map=np.asarray(g_scaled), joint_jacobian=step.j_sup,
+                            support_rotations=rotations, com_wrench=np.asarray(w_scaled),
+                            interaction_wrench=self._empty,
+                            support_default=step.support_default)
+        self._rotations_seen = rotations.copy()
+        return chol
 
     def _solve_free(self, step: _Step, chol: np.ndarray) -> HmcbSolution | None:
         """The problem without (7.21) on F_sup alone (Q_c = S^-1); None when unsolved."""
@@ -221,6 +256,30 @@ class HmcbWrenchQp:
         return TorqueScreenedSolver(self.reduced, screened, full_factory=full,
                                     cost_scale=scale, reuse=reuse)
 
+    def _held_buffers(self, held: tuple[int, ...]) -> _HeldBuffers:
+        """The held problem's buffers for joints `held` (contact rows and identities filled)."""
+        buf = self._held_cache.get(held)
+        if buf is None:
+            rq, k = self.reduced, len(held)
+            nx, r = rq.nx, rq.contact_unit_a.shape[0]
+            lifted = np.zeros((6 + k, nx + k))
+            lifted[6:, nx:] = np.eye(k)
+            a = np.zeros((r + 2 * k, nx + k))
+            a[:r, :nx] = rq.contact_unit_a
+            a[r:r + k, nx:] = np.eye(k)
+            a[r + k:, nx:] = -np.eye(k)
+            b = np.zeros(r + 2 * k)
+            b[:r] = rq.contact_unit_b
+            buf = self._held_cache[held] = _HeldBuffers(np.zeros((6 + k, self.weights.shape[0])),
+                                                        lifted, np.zeros(6 + k), a, b)
+        return buf
+
+    def _support_gram(self, t: np.ndarray) -> np.ndarray:
+        """T^T Q_sup T (nx, nx), recomputed only when T (the supports' axes) changed."""
+        if self._gram is None or not np.array_equal(self._gram[0], t):
+            self._gram = (t.copy(), t.T @ (self.q_sup[:, None] * t))
+        return self._gram[1]
+
     def _solve_held(self, step: _Step, held: tuple[int, ...]) -> HmcbSolution | None:
         """The problem with the torque rows of joints `held`, on (z, s), s = L_held delta.
 
@@ -231,44 +290,74 @@ class HmcbWrenchQp:
         rq, scale, k = self.reduced, self.cost_scale, len(held)
         rows = list(held)
         t, f0, nx = rq.transform, rq.offset, rq.nx
-        b_mat = np.vstack([step.upper, step.lower[rows]])
+        buf = self._held_buffers(held)
+        b_mat = buf.b_mat
+        b_mat[:6] = step.upper
+        np.take(step.lower, rows, axis=0, out=b_mat[6:])
         chol = _cholesky((b_mat * self._inv_weights) @ b_mat.T)
-        lifted = np.zeros((6 + k, nx + k))
-        lifted[:6, :nx] = step.g @ t
-        lifted[6:, nx:] = np.eye(k)
-        offset = np.zeros(6 + k)
+        np.matmul(step.g, t, out=buf.lifted[:6, :nx])
+        offset = buf.offset
         offset[:6] = step.g @ f0 - step.w
-        h, _ = lapack.dtrtrs(chol, lifted, lower=True)
+        h, _ = lapack.dtrtrs(chol, buf.lifted, lower=True)
         r0, _ = lapack.dtrtrs(chol, offset, lower=True)
         p = h.T @ h
-        p[:nx, :nx] += t.T @ (self.q_sup[:, None] * t)
+        p[:nx, :nx] += self._support_gram(t)
         ref = f0 if step.support_default is None else f0 - step.support_default
         q = h.T @ r0
         q[:nx] += t.T @ (self.q_sup * ref)
-        j_rows = step.j_sup.T[rows] @ t  # (k, nx)
-        free = step.tau_ctrl[rows] - step.j_sup.T[rows] @ f0
-        tau_rows = np.hstack([-j_rows, np.eye(k)])
+        j_held = step.j_sup.T[rows]  # (k, 6 psi_sup)
         r = rq.contact_unit_a.shape[0]
-        a = np.vstack([np.hstack([rq.contact_unit_a, np.zeros((r, k))]), tau_rows, -tau_rows])
+        a, b = buf.a, buf.b
+        b[:r] = rq.contact_unit_b
+        np.matmul(j_held, t, out=a[r + k:, :nx])  # -(-J'_j^T T): the lower rows
+        np.negative(a[r + k:, :nx], out=a[r:r + k, :nx])
+        free = step.tau_ctrl[rows] - j_held @ f0
         limit = self.torque_limits[rows]
-        b = np.concatenate([rq.contact_unit_b, limit - free, limit + free])
-        solver = self._held_solvers.get(held)
-        if solver is None:
-            fast = dataclasses.replace(FAST_CLARABEL, tolerance=self._tolerance)
-            mask = a != 0.0  # the contact rows' block pattern (constant); torque rows dense
-            mask[r:] = True
-            solver = self._held_solvers[held] = ClarabelDenseQp(p * scale, q * scale, a, b,
-                                                                options=fast, a_mask=mask)
-        solver.update(p * scale, q * scale, a, b)
-        x, status, solved, iterations = solver.solve()
-        if x is None:
+        np.subtract(limit, free, out=b[r:r + k])
+        np.add(limit, free, out=b[r + k:])
+        p *= scale
+        q *= scale
+        solved_qp = self._held_qp(held, p, q, a, b)
+        if solved_qp is None:
             return None
+        x, status, solved, iterations = solved_qp
         wrenches = rq.wrenches(x[:nx])
         e = np.concatenate([step.g @ wrenches - step.w, x[nx:]])
         y, _ = lapack.dpotrs(chol, e, lower=True)
         residuals = self._inv_weights * (b_mat.T @ y)
         torques = step.tau_ctrl + step.lower @ residuals - step.j_sup.T @ wrenches
         return HmcbSolution(wrenches, residuals, torques, status, solved, iterations, "reduced")
+
+    def _held_qp(self, held: tuple[int, ...], p: np.ndarray, q: np.ndarray, a: np.ndarray,
+                 b: np.ndarray) -> tuple[np.ndarray, str, bool, int] | None:
+        """Return (x, status, solved, iterations) of the held problem, or None.
+
+        Scaled P, q; rows A x <= b. First on the last active set (:class:`DenseActiveSetReuse`,
+        KKT-certified), else by Clarabel (whose active set is then the next step's).
+        """
+        r = self.reduced.contact_unit_a.shape[0]
+        reuse = self.held_reuse
+        if self._reuse_key != held:
+            reuse.reset()
+            self._reuse_key = held
+        certified = reuse.solve(p, q, a, b)
+        if certified is not None:
+            x, status, solved, iterations = certified[0], "Solved", True, 0
+        else:
+            solver = self._held_solvers.get(held)
+            if solver is None:
+                fast = dataclasses.replace(FAST_CLARABEL, tolerance=self._tolerance)
+                mask = a != 0.0  # the contact rows' block pattern (constant); torque rows dense
+                mask[r:] = True
+                a = a.copy()  # the solver keeps its own rows
+                solver = self._held_solvers[held] = ClarabelDenseQp(p, q, a, b, options=fast,
+                                                                    a_mask=mask)
+            solver.update(p, q, a, b)
+            x, status, solved, iterations = solver.solve()
+            if x is None:
+                return None
+            reuse.observe(a, b, x)
+        return x, status, solved, iterations
 
     def _solve_reference(self, g, j_sup, upper, lower, w, tau_ctrl, support_default
                          ) -> HmcbSolution:
