@@ -94,11 +94,12 @@ class DenseActiveSetReuse:
             working = working[~negative]
         else:
             return None
-        if (a @ x - b > self.primal_tolerance).any():
+        slack = b - a @ x
+        if (slack < -self.primal_tolerance).any():
             return None
         z = np.zeros(b.shape[0])
         z[working] = np.maximum(z_w, 0.0)
-        self.observe(a, b, x)
+        self.working = np.flatnonzero(slack < self.active_tolerance)
         self.certified += 1
         return x, z
 

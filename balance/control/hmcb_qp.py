@@ -141,7 +141,7 @@ class HmcbWrenchQp:
         #: depends on the held joints (`_reuse_key`)
         self.held_reuse = DenseActiveSetReuse()
         self._held_cache: dict[tuple[int, ...], _HeldBuffers] = {}
-        self._gram: tuple[np.ndarray, np.ndarray] | None = None
+        self._gram: np.ndarray | None = None
         self._rotations_seen = np.zeros(0)
         self._reuse_key: tuple[int, ...] | None = None
         self.slots = 6
@@ -216,6 +216,7 @@ class HmcbWrenchQp:
                             interaction_wrench=self._empty,
                             support_default=step.support_default)
         self._rotations_seen = rotations.copy()
+        self._gram = None
         return chol
 
     def _solve_free(self, step: _Step, chol: np.ndarray) -> HmcbSolution | None:
@@ -275,10 +276,10 @@ class HmcbWrenchQp:
         return buf
 
     def _support_gram(self, t: np.ndarray) -> np.ndarray:
-        """T^T Q_sup T (nx, nx), recomputed only when T (the supports' axes) changed."""
-        if self._gram is None or not np.array_equal(self._gram[0], t):
-            self._gram = (t.copy(), t.T @ (self.q_sup[:, None] * t))
-        return self._gram[1]
+        """T^T Q_sup T (nx, nx), recomputed after each refill of the workspace's T."""
+        if self._gram is None:
+            self._gram = t.T @ (self.q_sup[:, None] * t)
+        return self._gram
 
     def _solve_held(self, step: _Step, held: tuple[int, ...]) -> HmcbSolution | None:
         """The problem with the torque rows of joints `held`, on (z, s), s = L_held delta.
@@ -305,7 +306,7 @@ class HmcbWrenchQp:
         ref = f0 if step.support_default is None else f0 - step.support_default
         q = h.T @ r0
         q[:nx] += t.T @ (self.q_sup * ref)
-        j_held = step.j_sup.T[rows]  # (k, 6 psi_sup)
+        j_held = np.take(step.j_sup, rows, axis=1).T  # (k, 6 psi_sup)
         r = rq.contact_unit_a.shape[0]
         a, b = buf.a, buf.b
         b[:r] = rq.contact_unit_b
