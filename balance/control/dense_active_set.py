@@ -115,7 +115,7 @@ class DenseActiveSetReuse:
         s_factor, info = lapack.dpotrf(a_w @ p_inv_at, lower=True)
         if info != 0:
             return None
-        pivots = np.abs(np.diag(s_factor))
+        pivots = s_factor.diagonal()  # positive
         if pivots.min() < PIVOT_RATIO * pivots.max():
             return None
         z_w, _ = lapack.dpotrs(s_factor, b[working] + a_w @ p_inv_q, lower=True)

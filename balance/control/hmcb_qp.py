@@ -73,7 +73,8 @@ class _HeldBuffers:
     """The held problem's arrays for one set of held joints (k of them), refilled each step.
 
     b_mat: [U; L_held] (6 + k, sum m_t); lifted: [[G T, 0], [0, I_k]]; offset: (G F0 - w; 0);
-    a, b: the contact rows (constant) then the k upper and k lower torque rows.
+    a, b: the contact rows (constant) then the k upper and k lower torque rows; limits: the
+    held joints' tau_max.
     """
 
     b_mat: np.ndarray
@@ -81,6 +82,7 @@ class _HeldBuffers:
     offset: np.ndarray
     a: np.ndarray
     b: np.ndarray
+    limits: np.ndarray
 
 
 @dataclass(slots=True)
@@ -141,7 +143,7 @@ class HmcbWrenchQp:
         #: depends on the held joints (`_reuse_key`)
         self.held_reuse = DenseActiveSetReuse()
         self._held_cache: dict[tuple[int, ...], _HeldBuffers] = {}
-        self._gram: np.ndarray | None = None
+        self._gram: tuple[np.ndarray, np.ndarray, np.ndarray | None] | None = None
         self._rotations_seen = np.zeros(0)
         self._reuse_key: tuple[int, ...] | None = None
         self.slots = 6
@@ -272,14 +274,21 @@ class HmcbWrenchQp:
             b = np.zeros(r + 2 * k)
             b[:r] = rq.contact_unit_b
             buf = self._held_cache[held] = _HeldBuffers(np.zeros((6 + k, self.weights.shape[0])),
-                                                        lifted, np.zeros(6 + k), a, b)
+                                                        lifted, np.zeros(6 + k), a, b,
+                                                        self.torque_limits[list(held)])
         return buf
 
-    def _support_gram(self, t: np.ndarray) -> np.ndarray:
-        """T^T Q_sup T (nx, nx), recomputed after each refill of the workspace's T."""
-        if self._gram is None:
-            self._gram = t.T @ (self.q_sup[:, None] * t)
-        return self._gram
+    def _support_terms(self, t: np.ndarray, f0: np.ndarray, support_default: np.ndarray | None
+                       ) -> tuple[np.ndarray, np.ndarray]:
+        """(T^T Q_sup T (nx, nx), T^T Q_sup (F0 - F_sup^def) (nx,)), the support cost's terms.
+
+        Recomputed after each refill of the workspace's T and F0 or a new F_sup^def.
+        """
+        if self._gram is None or self._gram[2] is not support_default:
+            ref = f0 if support_default is None else f0 - support_default
+            self._gram = (t.T @ (self.q_sup[:, None] * t), t.T @ (self.q_sup * ref),
+                          support_default)
+        return self._gram[0], self._gram[1]
 
     def _solve_held(self, step: _Step, held: tuple[int, ...]) -> HmcbSolution | None:
         """The problem with the torque rows of joints `held`, on (z, s), s = L_held delta.
@@ -302,10 +311,10 @@ class HmcbWrenchQp:
         h, _ = lapack.dtrtrs(chol, buf.lifted, lower=True)
         r0, _ = lapack.dtrtrs(chol, offset, lower=True)
         p = h.T @ h
-        p[:nx, :nx] += self._support_gram(t)
-        ref = f0 if step.support_default is None else f0 - step.support_default
+        gram, linear = self._support_terms(t, f0, step.support_default)
+        p[:nx, :nx] += gram
         q = h.T @ r0
-        q[:nx] += t.T @ (self.q_sup * ref)
+        q[:nx] += linear
         j_held = np.take(step.j_sup, rows, axis=1).T  # (k, 6 psi_sup)
         r = rq.contact_unit_a.shape[0]
         a, b = buf.a, buf.b
@@ -313,7 +322,7 @@ class HmcbWrenchQp:
         np.matmul(j_held, t, out=a[r + k:, :nx])  # -(-J'_j^T T): the lower rows
         np.negative(a[r + k:, :nx], out=a[r:r + k, :nx])
         free = step.tau_ctrl[rows] - j_held @ f0
-        limit = self.torque_limits[rows]
+        limit = buf.limits
         np.subtract(limit, free, out=b[r:r + k])
         np.add(limit, free, out=b[r + k:])
         p *= scale
