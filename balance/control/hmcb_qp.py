@@ -45,9 +45,8 @@ S_REGULARISATION = 1e-12
 
 
 def _cholesky(s: np.ndarray) -> np.ndarray:
-    """Return L (lower), L L^T = S + eps tr(S) I (`S_REGULARISATION`)."""
-    s = s.copy()
-    s[np.diag_indices(s.shape[0])] += S_REGULARISATION * max(float(np.trace(s)), 1e-300)
+    """Return L (lower), L L^T = S + eps tr(S) I (`S_REGULARISATION`); S is overwritten."""
+    s.flat[::s.shape[0] + 1] += S_REGULARISATION * max(float(s.trace()), 1e-300)
     chol, info = lapack.dpotrf(s, lower=True, clean=True)
     if info != 0:
         raise QpSolverError("the tasks' weight matrix S is not positive definite",
@@ -74,7 +73,7 @@ class _HeldBuffers:
 
     b_mat: [U; L_held] (6 + k, sum m_t); lifted: [[G T, 0], [0, I_k]]; offset: (G F0 - w; 0);
     a, b: the contact rows (constant) then the k upper and k lower torque rows; limits: the
-    held joints' tau_max.
+    held joints' tau_max; rows: their indices.
     """
 
     b_mat: np.ndarray
@@ -83,6 +82,7 @@ class _HeldBuffers:
     a: np.ndarray
     b: np.ndarray
     limits: np.ndarray
+    rows: np.ndarray
 
 
 @dataclass(slots=True)
@@ -275,7 +275,8 @@ class HmcbWrenchQp:
             b[:r] = rq.contact_unit_b
             buf = self._held_cache[held] = _HeldBuffers(np.zeros((6 + k, self.weights.shape[0])),
                                                         lifted, np.zeros(6 + k), a, b,
-                                                        self.torque_limits[list(held)])
+                                                        self.torque_limits[list(held)],
+                                                        np.array(held, dtype=np.intp))
         return buf
 
     def _support_terms(self, t: np.ndarray, f0: np.ndarray, support_default: np.ndarray | None
@@ -298,12 +299,12 @@ class HmcbWrenchQp:
         joints' torques -J'_j^T F_sup + tau_j^ctrl + s_j are bounded by +- tau_max,j.
         """
         rq, scale, k = self.reduced, self.cost_scale, len(held)
-        rows = list(held)
         t, f0, nx = rq.transform, rq.offset, rq.nx
         buf = self._held_buffers(held)
+        rows = buf.rows
         b_mat = buf.b_mat
         b_mat[:6] = step.upper
-        np.take(step.lower, rows, axis=0, out=b_mat[6:])
+        b_mat[6:] = step.lower[rows]
         chol = _cholesky((b_mat * self._inv_weights) @ b_mat.T)
         np.matmul(step.g, t, out=buf.lifted[:6, :nx])
         offset = buf.offset
@@ -315,7 +316,7 @@ class HmcbWrenchQp:
         p[:nx, :nx] += gram
         q = h.T @ r0
         q[:nx] += linear
-        j_held = np.take(step.j_sup, rows, axis=1).T  # (k, 6 psi_sup)
+        j_held = step.j_sup.T[rows]  # (k, 6 psi_sup)
         r = rq.contact_unit_a.shape[0]
         a, b = buf.a, buf.b
         b[:r] = rq.contact_unit_b
