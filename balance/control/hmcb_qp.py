@@ -15,8 +15,12 @@ delta_t = Q_t^-1 U_t^T S^-1 e, S = sum_t U_t Q_t^-1 U_t^T (6 x 6), of cost 1/2 e
 without (7.21) the problem is the MCB's reduced cQP on F_sup alone with Q_c = S^-1 (written as
 G' = L_S^-1 G, w' = L_S^-1 w, Q_c = I, :class:`ReducedWrenchQp`). When its solution keeps every
 torque strictly within tau_max it is the optimum of the whole problem (a relaxation's optimum
-that is feasible); otherwise the step is solved as written (``reference``: z and every delta_t
-as variables, the 6 equalities and 2 n torque rows), on the same :class:`ClarabelDenseQp`.
+that is feasible); otherwise the torque rows of the joints near their limit are held in it
+(:meth:`HmcbWrenchQp._solve_held`), first on the last step's active set, KKT-certified
+(:class:`~balance.control.dense_active_set.DenseActiveSetReuse`: the same solution, no
+interior point) and else by Clarabel; when that fails the step is solved as written
+(``reference``: z and every delta_t as variables, the 6 equalities and 2 n torque rows), on the
+same :class:`ClarabelDenseQp`.
 """
 
 from __future__ import annotations

@@ -99,8 +99,9 @@ def _no_fall_no_violation(outcome, scene_fmin=50.0 * 33.341142 / 76.4):
 
 def test_v2_int_over_com_keeps_the_hand_through_a_com_step(com_step):
     """+5 cm CoM step: the right hand's peak error under 'Int over CoM' is 0.61x the MCB's
-    (10 vs 17 mm; the thesis's 0.5x is missed, see the next test) and under 0.3x 'CoM over
-    Int''s (49 mm); no fall, no commanded wrench outside its contact model."""
+    (10 vs 17 mm; the thesis's 0.5x is missed, see the next test; joint friction compensation
+    in the torque command made it worse, docs/controllers.md) and under 0.3x 'CoM over Int''s
+    (49 mm); no fall, no commanded wrench outside its contact model."""
     peak = {c: _peak_after_step(o, o.hand_error) for c, o in com_step.items()}
     int_over_com = peak[("hmcb", "int-over-com")]
     assert int_over_com < 0.7 * peak[("mcb", None)]
