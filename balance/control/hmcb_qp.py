@@ -187,10 +187,12 @@ class HmcbWrenchQp:
         if self.formulation == "reduced":
             iterations = 0
             for _ in range(self.max_rounds):
-                if not held and chol is None:
-                    chol = self._update_relaxation(step, rotations)
-                solution = (self._solve_free(step, chol) if not held
-                            else self._solve_held(step, held))
+                if not held:
+                    if chol is None:
+                        chol = self._update_relaxation(step, rotations)
+                    solution = self._solve_free(step, chol)
+                else:
+                    solution = self._solve_held(step, held)
                 if solution is None:
                     break
                 iterations += solution.iterations
@@ -368,9 +370,10 @@ class HmcbWrenchQp:
                 solver = self._held_solvers[held] = ClarabelDenseQp(p, q, a, b, options=fast,
                                                                     a_mask=mask)
             solver.update(p, q, a, b)
-            x, status, solved, iterations = solver.solve()
-            if x is None:
+            found, status, solved, iterations = solver.solve()
+            if found is None:
                 return None
+            x = found
             reuse.observe(a, b, x)
         return x, status, solved, iterations
 
