@@ -32,8 +32,9 @@ from scipy.linalg import lapack
 
 __all__ = ["DenseActiveSetReuse"]
 
-#: smallest diagonal of S_W's Cholesky factor relative to its largest (else W is degenerate)
-PIVOT_RATIO = 1e-7
+#: smallest diagonal of S_W's Cholesky factor relative to its largest (else W is taken as
+#: degenerate: cond(S_W) above ~1e10 leaves its multipliers unreliable)
+PIVOT_RATIO = 1e-5
 
 
 class DenseActiveSetReuse:
