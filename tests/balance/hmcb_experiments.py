@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from balance.control.friction_feedforward import FrictionFeedforward
 from balance.sim.harness import run
 from balance.validate import ValidationSettings, prepare_validation
 from feasibility.spatial import Transform, matrix_to_quat_wxyz
@@ -47,11 +48,19 @@ class Outcome:
 
 
 def run_experiment(scene: Scene, controller: str, hierarchy: str | None, *, duration: float,
-                   com_step: float = 0.0, hand_step: float = 0.0) -> Outcome:
-    """Run `scene` for `duration` s; at STEP_TIME step the CoM and/or hand set points up."""
+                   com_step: float = 0.0, hand_step: float = 0.0,
+                   friction_feedforward: bool = False) -> Outcome:
+    """Run `scene` for `duration` s; at STEP_TIME step the CoM and/or hand set points up.
+
+    `friction_feedforward`: the controller wrapped in :class:`FrictionFeedforward` with the
+    simulated model's joint friction (``dof_frictionloss``).
+    """
     prepared = prepare_validation(scene, ValidationSettings(controller=controller,
                                                             hierarchy=hierarchy))
     ctl = prepared.controller
+    if friction_feedforward:
+        nv = ctl.robot.model.nv
+        ctl = FrictionFeedforward(ctl, prepared.world.model.dof_frictionloss[6:nv])
     n_sup = len(ctl.supports)
     com0 = ctl.com_target.copy()
     hands0 = [t.transform_target_to_world for t in ctl.interactions]

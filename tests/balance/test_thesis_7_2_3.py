@@ -99,14 +99,33 @@ def _no_fall_no_violation(outcome, scene_fmin=50.0 * 33.341142 / 76.4):
 
 def test_v2_int_over_com_keeps_the_hand_through_a_com_step(com_step):
     """+5 cm CoM step: the right hand's peak error under 'Int over CoM' is 0.61x the MCB's
-    (10 vs 17 mm; the thesis's 0.5x is missed, see the next test; joint friction compensation
-    in the torque command made it worse, docs/controllers.md) and under 0.3x 'CoM over Int''s
-    (49 mm); no fall, no commanded wrench outside its contact model."""
+    (10 vs 17 mm) without friction compensation (with it 0.42x, the next test) and under 0.3x
+    'CoM over Int''s (49 mm); no fall, no commanded wrench outside its contact model."""
     peak = {c: _peak_after_step(o, o.hand_error) for c, o in com_step.items()}
     int_over_com = peak[("hmcb", "int-over-com")]
     assert int_over_com < 0.7 * peak[("mcb", None)]
     assert int_over_com < 0.3 * peak[("hmcb", "com-over-int")]
     for outcome in com_step.values():
+        _no_fall_no_violation(outcome)
+
+
+@pytest.fixture(scope="module")
+def com_step_compensated():
+    """V2 as `com_step`, MCB and 'int-over-com', both with the joint-friction feed-forward."""
+    scene = hands_scene(0.0)
+    return {c: run_experiment(scene, *c, duration=1.5, com_step=0.05, friction_feedforward=True)
+            for c in CONTROLLERS[:2]}
+
+
+def test_v2_with_friction_feedforward_meets_the_thesis(com_step_compensated):
+    """+5 cm CoM step, the G1 model as shipped (joint friction 0.3 N·m), both controllers with
+    the friction feed-forward in the direction of their command's predicted joint acceleration
+    (FrictionFeedforward): 'Int over CoM''s peak hand error is under 0.5x the MCB's (measured:
+    4.7 vs 11.0 mm, 0.42x); no fall, no commanded wrench outside its contact model."""
+    peak = {c: _peak_after_step(o, o.hand_error) for c, o in com_step_compensated.items()}
+    assert peak[("hmcb", "int-over-com")] < 0.5 * peak[("mcb", None)]
+    assert peak[("mcb", None)] > 0.005  # the MCB's hand still moves: the step happened
+    for outcome in com_step_compensated.values():
         _no_fall_no_violation(outcome)
 
 
