@@ -94,6 +94,18 @@ class PreparedRun:
     schedule: motion_run.MotionSchedule | None = None
 
 
+def _with_friction_feedforward(controller, scene: Scene, settings: ValidationSettings, world,
+                               robot):
+    """Wrap `controller` in FrictionFeedforward with the world's joint friction."""
+    if settings.controller not in ("mcb", "mcb+", "hmcb"):
+        raise InvalidInputError(f"{scene.file}: friction feed-forward runs under mcb, mcb+ or "
+                                f"hmcb, not {settings.controller}")
+    from balance.control.friction_feedforward import FrictionFeedforward
+
+    nv = robot.model.nv
+    return FrictionFeedforward(controller, world.model.dof_frictionloss[6:nv])
+
+
 def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRun:
     """Solve the posture, build the world and the controller of `scene`, in one pass.
 
@@ -144,6 +156,8 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     schedule = motion_run.motion_schedule(scene, mcb, robot, frame_of, gravity, gains)
     controller = _controller_of_choice(mcb, scene, settings, effective, frame_of, gains,
                                        gravity, notes)
+    if settings.friction_feedforward:
+        controller = _with_friction_feedforward(controller, scene, settings, world, robot)
     prepared = PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
                            controller=controller, posture_residuals=posture.residuals,
                            notes=tuple(notes), loads=tuple(loads),

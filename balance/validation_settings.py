@@ -81,6 +81,9 @@ class ValidationSettings:
             (default: every body in contact with nothing).
         hierarchy: with hmcb (7.2), a Table 7.2 preset (default: the scene's levels, confined).
         ground: platforms added to the scene's ``ground:`` (``--ground``); pc: MCB-PC's options.
+        friction_feedforward: with mcb, mcb+ or hmcb, add the simulated joints' dry friction in
+            the direction of the command's predicted acceleration
+            (:class:`~balance.control.friction_feedforward.FrictionFeedforward`).
     """
 
     duration: float = 5.0
@@ -106,6 +109,7 @@ class ValidationSettings:
     disturbance_bodies: tuple[str, ...] = ()
     hierarchy: str | None = None
     ground: GroundList = ()
+    friction_feedforward: bool = False
     pc: PcSettings = PcSettings()
 
     def __post_init__(self) -> None:

@@ -12,7 +12,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from balance.control.friction_feedforward import FrictionFeedforward
 from balance.sim.harness import run
 from balance.validate import ValidationSettings, prepare_validation
 from feasibility.spatial import Transform, matrix_to_quat_wxyz
@@ -52,15 +51,12 @@ def run_experiment(scene: Scene, controller: str, hierarchy: str | None, *, dura
                    friction_feedforward: bool = False) -> Outcome:
     """Run `scene` for `duration` s; at STEP_TIME step the CoM and/or hand set points up.
 
-    `friction_feedforward`: the controller wrapped in :class:`FrictionFeedforward` with the
-    simulated model's joint friction (``dof_frictionloss``).
+    `friction_feedforward`: ValidationSettings' (the controller wrapped in FrictionFeedforward
+    with the simulated model's joint friction).
     """
-    prepared = prepare_validation(scene, ValidationSettings(controller=controller,
-                                                            hierarchy=hierarchy))
+    prepared = prepare_validation(scene, ValidationSettings(
+        controller=controller, hierarchy=hierarchy, friction_feedforward=friction_feedforward))
     ctl = prepared.controller
-    if friction_feedforward:
-        nv = ctl.robot.model.nv
-        ctl = FrictionFeedforward(ctl, prepared.world.model.dof_frictionloss[6:nv])
     n_sup = len(ctl.supports)
     com0 = ctl.com_target.copy()
     hands0 = [t.transform_target_to_world for t in ctl.interactions]
