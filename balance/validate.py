@@ -94,12 +94,8 @@ class PreparedRun:
     schedule: motion_run.MotionSchedule | None = None
 
 
-def _with_friction_feedforward(controller, scene: Scene, settings: ValidationSettings, world,
-                               robot):
+def _with_friction_feedforward(controller, world, robot):
     """Wrap `controller` in FrictionFeedforward with the world's joint friction."""
-    if settings.controller not in ("mcb", "mcb+", "hmcb"):
-        raise InvalidInputError(f"{scene.file}: friction feed-forward runs under mcb, mcb+ or "
-                                f"hmcb, not {settings.controller}")
     from balance.control.friction_feedforward import FrictionFeedforward
 
     nv = robot.model.nv
@@ -119,6 +115,9 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         RobotModelError, PostureUnreachable, SimulationError, InvalidInputError: one line.
     """
     notes: list[str] = []
+    if settings.friction_feedforward and settings.controller not in ("mcb", "mcb+", "hmcb"):
+        raise InvalidInputError(f"{scene.file}: --friction-feedforward runs under mcb, mcb+ or "
+                                f"hmcb, not {settings.controller}")
     profile, robot, load_scale, mass_scale = _robot_for(scene, settings, notes)
     frame_of = {c.name: contact_frame_name(c) for c in scene.contacts}
     soft = {name: settings.soft_ground for name in settings.soft_contacts}
@@ -157,7 +156,7 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     controller = _controller_of_choice(mcb, scene, settings, effective, frame_of, gains,
                                        gravity, notes)
     if settings.friction_feedforward:
-        controller = _with_friction_feedforward(controller, scene, settings, world, robot)
+        controller = _with_friction_feedforward(controller, world, robot)
     prepared = PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
                            controller=controller, posture_residuals=posture.residuals,
                            notes=tuple(notes), loads=tuple(loads),

@@ -48,6 +48,10 @@ def validate(
     hierarchy: Annotated[str | None, typer.Option(
         "--hierarchy", help="With hmcb: com-over-int, int-over-com, confined or mcb-equivalent "
         "(thesis Table 7.2); default: the scene's controller.levels, else confined.")] = None,
+    friction_feedforward: Annotated[bool, typer.Option(
+        "--friction-feedforward", help="With mcb, mcb+ or hmcb: add the simulated joints' dry "
+        "friction in the direction of the command's predicted acceleration "
+        "(docs/controllers.md).")] = False,
     ground: Annotated[list[str] | None, typer.Option(
         "--ground", help="A platform under a contact: moving:CONTACT:AMPLITUDE:PERIOD[:CYCLES"
         "[:START]] (position servo, [m], [s]; default 2 cycles from 0.5 s) or compliant:CONTACT:"
@@ -101,6 +105,7 @@ def validate(
                                   robot=robot, soft_contacts=tuple(soft or ()),
                                   controller=controller or _scene_kind(loaded),
                                   hierarchy=hierarchy,
+                                  friction_feedforward=friction_feedforward,
                                   com_step=ComStep.parse(com_step) if com_step else None,
                                   state=state, alpha_imu=alpha_imu,
                                   disturbance_bodies=tuple(disturbance or ()),
