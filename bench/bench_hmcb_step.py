@@ -2,12 +2,12 @@
 
 Stances: the library's knees in a confined space (2 feet + 2 knees: 4 supports), its ladder
 (2 feet + 2 palms on rungs: 4 supports; the G1's wrist torques bind, so the HMCB's cQP holds
-their rows), feet + 2 hands holding a box (2 supports + 2
-interaction tasks: 4 task frames), and hand-on-strut (3 supports). Per stance and controller
-(MCB; HMCB 'confined' and 'mcb-equivalent') `REPEATS` runs of `DURATION` s, the controllers
-alternating; prints the pooled step median (dynamics + QP) [ms], p99, the real-time factor of the
-whole loop (controller + MuJoCo + recording, one core: BLAS single-threaded) and the HMCB / MCB
-ratio of the step medians of the same alternating runs.
+their rows, solved on the last active set and KKT-certified), feet + 2 hands holding a box
+(2 supports + 2 interaction tasks: 4 task frames), and hand-on-strut (3 supports). Per stance
+and controller (MCB; HMCB 'confined' and 'mcb-equivalent') `REPEATS` runs of `DURATION` s, the
+controllers alternating; prints the pooled step median (dynamics + QP) [ms], p99, the real-time
+factor of the whole loop (controller + MuJoCo + recording, one core: BLAS single-threaded) and
+the HMCB / MCB ratio of the step medians of the same alternating runs.
 Goal (issue 16): HMCB median within 2x of the MCB's on a 4-contact stance, RTF > 1.
 Run: .venv/bin/python bench/bench_hmcb_step.py [REPEATS]  (also the end of
 bench_controller_step.py)
