@@ -7,6 +7,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
+from balance.control.controller_protocol import BalanceController
 from balance.control.friction_feedforward import FrictionFeedforward
 from balance.conventions import mujoco_to_pinocchio_state
 from balance.validate import ValidationSettings, prepare_validation
@@ -26,6 +27,7 @@ def test_predicted_acceleration_is_the_aba_with_the_commanded_wrenches(box):
     at a state with velocity and the controller's torques perturbed (a nonzero q_ddot)."""
     ctl = box.controller
     assert isinstance(ctl, FrictionFeedforward)
+    assert isinstance(ctl, BalanceController)  # the harness's protocol, by delegation
     data = box.world.data
     rng = np.random.default_rng(3)
     qvel = data.qvel.copy()
