@@ -95,6 +95,14 @@ class PreparedRun:
     schedule: motion_run.MotionSchedule | None = None
 
 
+def _with_friction_feedforward(controller, world, robot):
+    """Wrap `controller` in FrictionFeedforward with the world's joint friction."""
+    from balance.control.friction_feedforward import FrictionFeedforward
+
+    nv = robot.model.nv
+    return FrictionFeedforward(controller, world.model.dof_frictionloss[6:nv])
+
+
 def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRun:
     """Solve the posture, build the world and the controller of `scene`, in one pass.
 
@@ -109,6 +117,9 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     """
     settings = for_scene(settings, scene)
     notes: list[str] = []
+    if settings.friction_feedforward and settings.controller not in ("mcb", "mcb+", "hmcb"):
+        raise InvalidInputError(f"{scene.file}: --friction-feedforward runs under mcb, mcb+ or "
+                                f"hmcb, not {settings.controller}")
     profile, robot, load_scale, mass_scale = _robot_for(scene, settings, notes)
     frame_of = {c.name: contact_frame_name(c) for c in scene.contacts}
     soft = {name: settings.soft_ground for name in settings.soft_contacts}
@@ -146,6 +157,8 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     schedule = motion_run.motion_schedule(scene, mcb, robot, frame_of, gravity, gains)
     controller = _controller_of_choice(mcb, scene, settings, effective, frame_of, gains,
                                        gravity, notes)
+    if settings.friction_feedforward:
+        controller = _with_friction_feedforward(controller, world, robot)
     prepared = PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
                            controller=controller, posture_residuals=posture.residuals,
                            notes=tuple(notes), loads=tuple(loads),

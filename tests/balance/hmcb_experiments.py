@@ -47,10 +47,15 @@ class Outcome:
 
 
 def run_experiment(scene: Scene, controller: str, hierarchy: str | None, *, duration: float,
-                   com_step: float = 0.0, hand_step: float = 0.0) -> Outcome:
-    """Run `scene` for `duration` s; at STEP_TIME step the CoM and/or hand set points up."""
-    prepared = prepare_validation(scene, ValidationSettings(controller=controller,
-                                                            hierarchy=hierarchy))
+                   com_step: float = 0.0, hand_step: float = 0.0,
+                   friction_feedforward: bool = False) -> Outcome:
+    """Run `scene` for `duration` s; at STEP_TIME step the CoM and/or hand set points up.
+
+    `friction_feedforward`: ValidationSettings' (the controller wrapped in FrictionFeedforward
+    with the simulated model's joint friction).
+    """
+    prepared = prepare_validation(scene, ValidationSettings(
+        controller=controller, hierarchy=hierarchy, friction_feedforward=friction_feedforward))
     ctl = prepared.controller
     n_sup = len(ctl.supports)
     com0 = ctl.com_target.copy()
