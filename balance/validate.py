@@ -56,6 +56,7 @@ from balance.sim.base_estimation import table_5_1_estimator
 from balance.sim.harness import run
 from balance.sim.metrics import RunMetrics, compute_metrics
 from balance.sim.scene_loads import AppliedLoad, load_frame_targets, place_loads
+from balance.sim.table import table_displacement, table_schedule
 from balance.sim.world_builder import World, build_world
 from balance.stance_analysis import stance_analysis
 from balance.validation_report import ValidationReport
@@ -325,6 +326,8 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     if settings.com_step is not None and settings.controller in ("mcb", "mcb+", "hmcb",
                                                                  "lipm-mpc"):
         schedule = _step_schedule(settings.com_step, prepared.controller, schedule)
+    if scene.table is not None:  # the hands' set points push the table (balance.sim.table)
+        schedule = table_schedule(scene.table, prepared.controller, schedule)
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
                      pushes=pushes, schedule=schedule, loads=prepared.loads,
                      estimator=estimator)
@@ -333,6 +336,9 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                               surface_supports=[c.has_area for c in scene.contacts],
                               frictionless=[c.friction == 0.0 for c in scene.contacts])
     notes = list(prepared.notes)
+    if scene.table is not None:
+        world = prepared.world
+        notes.append(f"the table slid {table_displacement(world.model, world.data):.3f} m")
     hook = getattr(prepared.controller, "com_wrench_hook", None)
     notes += [hook.summary()] if hasattr(hook, "summary") else []
     if rank is not None and not rank.full:

@@ -16,6 +16,7 @@ import numpy as np
 from scenes.controller_block import controller_problems
 from scenes.exceptions import SceneError
 from scenes.ground_block import ground_problems
+from scenes.table_block import table_problems
 
 if TYPE_CHECKING:
     from scenes.scene import Scene
@@ -79,6 +80,7 @@ def scene_problems(scene: Scene) -> Iterator[tuple[str, str]]:
     if scene.controller is not None:
         yield from controller_problems(scene.controller, {c.name for c in scene.contacts})
     yield from ground_problems(scene.ground, {c.name for c in scene.contacts})
+    yield from table_problems(scene.table, [(ld.name, ld.link) for ld in scene.loads])
 
 
 def vector_problems(path: str, values: Sequence[float], length: int) -> Iterator[tuple[str, str]]:

@@ -32,6 +32,7 @@ from scenes.pymanoid_json import is_pymanoid_stance, pymanoid_to_scene_data
 from scenes.robot_registry import read_robot_model, resolve_robot
 from scenes.scene import DEFAULT_GRAVITY, Scene, SceneLoad
 from scenes.schema import SceneModel
+from scenes.table_block import table_from_model
 from scenes.validation_errors import describe_value, first_problem
 
 __all__ = ["load_scene", "read_scene_document", "scene_from_data", "scene_from_text"]
@@ -268,6 +269,7 @@ def scene_from_data(
         expect=model.expect,
         controller=None if model.controller is None else controller_from_model(model.controller),
         ground=ground_from_model(model.ground, file),
+        table=table_from_model(model.table),
         file=file,
     )
     if build_stance:

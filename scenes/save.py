@@ -21,6 +21,7 @@ from scenes.controller_block import controller_data
 from scenes.exceptions import SceneError
 from scenes.ground_block import ground_data
 from scenes.scene import DEFAULT_GRAVITY, Scene
+from scenes.table_block import table_data
 
 __all__ = ["save_scene", "scene_to_data", "scene_to_yaml"]
 
@@ -72,6 +73,8 @@ def scene_to_data(scene: Scene) -> dict[str, Any]:
         data["controller"] = controller_data(scene.controller)
     if scene.ground:
         data["ground"] = ground_data(scene.ground)
+    if scene.table is not None:
+        data["table"] = table_data(scene.table)
     if scene.loads:
         data["loads"] = [
             {"name": ld.name, "point": list(ld.point), "wrench": list(ld.wrench),

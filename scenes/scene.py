@@ -21,6 +21,7 @@ import numpy.typing as npt
 from scenes.contacts import SceneContact
 from scenes.controller_block import SceneController
 from scenes.ground_block import SceneGround
+from scenes.table_block import SceneTable
 
 if TYPE_CHECKING:
     from feasibility.stance.stance import Stance
@@ -69,6 +70,7 @@ class Scene:
         expect: the verdict the author expects at `com` ("feasible"/"infeasible"), or None.
         controller: the ``controller:`` block (validation's MCB inputs), or None.
         ground: the ``ground:`` platforms (moving or compliant) under named contacts.
+        table: the ``table:`` the hands push in validation (E-ACT2), or None.
         file: where the scene was read from (for messages; not part of equality).
 
     Raises:
@@ -88,6 +90,7 @@ class Scene:
     expect: Literal["feasible", "infeasible"] | None = None
     controller: SceneController | None = None
     ground: tuple[SceneGround, ...] = ()
+    table: SceneTable | None = None
     file: str = field(default="<scene>", compare=False)
 
     def __post_init__(self) -> None:

@@ -15,6 +15,7 @@ from pydantic import Field, StrictFloat, StrictInt, StrictStr
 from scenes.controller_block import ControllerModel
 from scenes.ground_block import GroundModel
 from scenes.schema_types import Name, Vec2, Vec3, Vec4, Vec6, _Model
+from scenes.table_block import TableModel
 
 __all__ = [
     "ContactModel",
@@ -157,4 +158,8 @@ class SceneModel(_Model):
     ground: list[GroundModel] = Field(
         default_factory=list, description="Moving or compliant platforms under named contacts "
         "in validation (MCB-PC, thesis 6.4).",
+    )
+    table: TableModel | None = Field(
+        default=None, description="A heavy table on the floor that named loads' hands push "
+        "along +x in validation (a sliding body; MCB-ACT's table push, thesis 6.5).",
     )

@@ -18,6 +18,7 @@
   air behind kneeling shins).
 * ``ground``: moving or compliant platforms under named contacts (:mod:`balance.sim.platforms`);
   their joints follow the robot's in qpos, the servos are the world's ``drives``.
+* ``scene.table``: a heavy table on a slide joint the hands push (:mod:`balance.sim.table`).
 * Loads: :class:`AttachedMass` bodies fixed to robot frames (a box in the hands has mass); a
   scene's loads are wrenches (:mod:`balance.sim.scene_loads`), applied by the harness.
 * ``mass_scale``: every robot body's mass and inertia scaled (a scene's mass that differs from
@@ -37,6 +38,7 @@ from balance.exceptions import SimulationError
 from balance.robots.profile import RobotProfile
 from balance.robots.torque_motors import load_spec_with_torque_motors
 from balance.sim.platforms import add_platform, platform_drives
+from balance.sim.table import TablePlacement, add_table, place_table
 from feasibility.spatial import matrix_to_quat_wxyz
 from scenes.ground_block import SceneGround
 from scenes.scene import Scene
@@ -78,6 +80,7 @@ class World:
             contact force is credited to the contact whose body it touches, so that a foot
             standing partly on a neighbour's surface is still counted as that foot).
         drives: drive(t, data) before each step (moving platforms' servos).
+        table: the scene's table as built (its pads), or None.
     """
 
     model: mujoco.MjModel
@@ -86,6 +89,7 @@ class World:
     timestep: float = 0.001
     contact_bodies: dict[str, int] = field(default_factory=dict)
     drives: tuple[Callable[[float, mujoco.MjData], None], ...] = ()
+    table: TablePlacement | None = None
 
     def support_ids(self, names: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
         """Return the surface geom ids and robot body ids (-1: unknown) of contacts `names`."""
@@ -250,6 +254,8 @@ def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
     _add_floor(spec, lowest - 0.05)
     for k, load in enumerate(attached):
         _add_load(spec, profile, k, load)
+    if scene.table is not None:
+        add_table(spec, scene, profile)
     try:
         model = spec.compile()
     except ValueError as exc:  # MuJoCo's compiler message
@@ -266,7 +272,9 @@ def build_world(scene: Scene, profile: RobotProfile, qpos: np.ndarray, *,
     data.qpos[:len(qpos)] = qpos  # platform joints (after the robot's) start at rest
     data.qvel[:] = 0.0
     mujoco.mj_forward(model, data)
+    table = None if scene.table is None else place_table(model, data, scene)
     _lower_floor_below_robot(model, data, profile.base_body)
     surfaces = {c.name: model.geom(f"surface:{c.name}").id for c in scene.contacts}
     bodies = {c.name: model.body(profile.frame(frame_of[c.name]).body).id for c in scene.contacts}
-    return World(model, data, surfaces, timestep, bodies, platform_drives(model, tuple(ground)))
+    return World(model, data, surfaces, timestep, bodies, platform_drives(model, tuple(ground)),
+                 table)

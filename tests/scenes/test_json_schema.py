@@ -96,7 +96,7 @@ def test_schema_structure():
     assert all(o.get("additionalProperties") is False for o in objects)
     assert set(schema["$defs"]) == {"ContactModel", "ExtentModel", "LoadModel", "PyramidModel",
                                     "ControllerModel", "InteractionTaskModel",
-                                    "ContactSwitchModel", "GroundModel"}
+                                    "ContactSwitchModel", "GroundModel", "TableModel"}
     contact = schema["$defs"]["ContactModel"]["properties"]
     assert contact["type"]["enum"] == ["rectangle", "point", "polygon"]
     assert "[N]" in contact["fmin"]["description"]
