@@ -28,6 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from balance.control.dof_split import split_compliances
+from balance.control.friction_compensation import FrictionCompensation
 from balance.control.gains import McbGains
 from balance.control.hmcb_setup import hmcb_for_validation, hmcb_residuals
 from balance.control.mcb_act import act_for_validation
@@ -136,6 +137,10 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         gains = dataclasses.replace(gains, **scene.controller.gain_overrides)
     mcb = _mcb_controller(scene, settings, robot, profile, posture.q, loads, effective,
                           frame_of, gains, gravity)
+    if settings.friction_compensation:  # the model's joint friction, as the robot's is known
+        friction = world.model.dof_frictionloss[6:robot.model.nv].copy()
+        mcb = mcb.with_options(dataclasses.replace(
+            mcb.options, friction_compensation=FrictionCompensation(friction)))
     controller = _controller_of_choice(mcb, scene, settings, effective, frame_of, gains,
                                        gravity, notes)
     prepared = PreparedRun(scene=scene, profile=profile, robot=robot, world=world,

@@ -17,7 +17,7 @@ from balance.sim.pushes import Push
 from balance.sim.world_builder import SoftGround
 from feasibility.exceptions import InvalidInputError
 
-__all__ = ["MAX_DURATION", "Outcome", "ValidationSettings"]
+__all__ = ["FRICTION_COMPENSATED", "MAX_DURATION", "Outcome", "ValidationSettings"]
 
 MAX_DURATION = 3600.0
 """Longest validation [s] of simulated time (an hour; the default is 5 s)."""
@@ -43,6 +43,10 @@ _OUTCOME_MESSAGES = {
     Outcome.SLIPPED: "slipped: a support moved more than the slip tolerance",
     Outcome.QP_INFEASIBLE: "qp infeasible: the controller found no admissible contact wrenches",
 }
+
+
+FRICTION_COMPENSATED = ("mcb", "mcb+", "mcb-act", "mcb-pc")
+"""The controllers whose torques are the MCB's (``friction_compensation`` applies to them)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -81,6 +85,9 @@ class ValidationSettings:
             (default: every body in contact with nothing).
         hierarchy: with hmcb (7.2), a Table 7.2 preset (default: the scene's levels, confined).
         ground: platforms added to the scene's ``ground:`` (``--ground``); pc: MCB-PC's options.
+        friction_compensation: the controllers on the MCB's torques (FRICTION_COMPENSATED)
+            add f tanh(qdot / v0) to them, f the model's joint friction (``--friction-compensation``;
+            :mod:`balance.control.friction_compensation`).
     """
 
     duration: float = 5.0
@@ -107,6 +114,7 @@ class ValidationSettings:
     hierarchy: str | None = None
     ground: GroundList = ()
     pc: PcSettings = PcSettings()
+    friction_compensation: bool = False
 
     def __post_init__(self) -> None:
         if self.controller not in CONTROLLERS:
@@ -121,6 +129,9 @@ class ValidationSettings:
             raise InvalidInputError(f"sole_margin must be in [0, 0.05) m, got {self.sole_margin}")
         if self.state not in ("true", "estimated"):
             raise InvalidInputError(f"state must be 'true' or 'estimated', got {self.state!r}")
+        if self.friction_compensation and self.controller not in FRICTION_COMPENSATED:
+            raise InvalidInputError(f"--friction-compensation works with "
+                                    f"{', '.join(FRICTION_COMPENSATED)}, not {self.controller!r}")
         if not 0.0 <= self.alpha_imu <= 1.0:
             raise InvalidInputError(f"alpha_imu must be in [0, 1], got {self.alpha_imu}")
         if not self.delta_c_limit > 0.0:

@@ -14,7 +14,8 @@ One :meth:`McbController.step`:
    (:class:`ActiveSetReuse`);
    ``formulation="reference"`` solves :func:`build_wrench_qp`'s problem as written;
 4. tau = -J'^T F_opt (6.17) with the CoM-coordinate J' (3.22), which already compensates gravity;
-5. tau' = tau + N_null tau_pose (6.31)-(6.33), clipped to the torque limits.
+5. tau' = tau + N_null tau_pose (6.31)-(6.33) (+ the joints' friction compensation when
+   ``options.friction_compensation``), clipped to the torque limits.
 
 Moving set points enter the compliances as Delta v = v - Omega v_d (Table 4.4). Supports stay
 in the cQP whether active or not (the fixed-size cQP, 6.108-6.112: an inactive support's rows
@@ -445,6 +446,8 @@ class McbController:
         tau = self._null_space(kin.joint, m_qq, tau_pose)
         tau -= kin.joint.T @ wrenches  # -J'^T F_opt (6.17)
         tau += tau_ff  # (6.50)
+        if self.options.friction_compensation is not None:
+            tau += self.options.friction_compensation.torque(v[6:])
         np.minimum(tau, robot.torque_limits, out=tau)  # the motors' clamp: the robot's limits
         np.maximum(tau, np.negative(robot.torque_limits, out=self._neg_torque_limits), out=tau)
         end = time.perf_counter()

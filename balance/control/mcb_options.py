@@ -8,6 +8,7 @@ from typing import Literal
 import numpy as np
 
 from balance.control.clarabel_solver import ClarabelOptions
+from balance.control.friction_compensation import FrictionCompensation
 from balance.control.gains import McbGains
 from balance.control.qp_status import QpStatus
 
@@ -60,6 +61,9 @@ class McbOptions:
         pinv_damping: rho [-] of the damped pseudo-inverse (J')^+_rho (6.52) (the thesis
             gives no value; J' is 6 psi x n, not square, on the robots here).
         timestep: the control period [s] (MCB+'s backward differences of T_bc, T_TS^-1).
+        friction_compensation: when given, f tanh(qdot / v0) is added to the torques (the
+            joints' static friction compensated, :mod:`balance.control.friction_compensation`);
+            None (default): no compensation.
     """
 
     gains: McbGains
@@ -75,6 +79,7 @@ class McbOptions:
     tracking: bool = False
     pinv_damping: float = 1e-3
     timestep: float = 0.001
+    friction_compensation: FrictionCompensation | None = None
 
 
 @dataclass(slots=True)  # built at 1 kHz: a frozen dataclass costs ~3 us to build, this ~1

@@ -71,6 +71,9 @@ def validate(
         "--disturbance", metavar="BODY", help="Robot body whose blind force directions "
         "(thesis 7.32) to report (repeatable; default: every body in contact with nothing).")
     ] = None,
+    friction_compensation: Annotated[bool, typer.Option(
+        "--friction-compensation", help="mcb, mcb+, mcb-act, mcb-pc: add f tanh(qdot / 0.01 "
+        "rad/s) to the torques, f the model's joint friction (docs/controllers.md).")] = False,
 ) -> None:
     """Validate a stance in simulation. Exit: 0 pass, 1 fail, 2 bad input, 3 posture unreachable.
 
@@ -101,7 +104,8 @@ def validate(
                                   state=state, alpha_imu=alpha_imu,
                                   disturbance_bodies=tuple(disturbance or ()),
                                   ground=tuple(parse_ground(g) for g in ground or ()),
-                                  pc=PcSettings.parse(pc_tanks, pc_margin))
+                                  pc=PcSettings.parse(pc_tanks, pc_margin),
+                                  friction_compensation=friction_compensation)
     report = validate_scene(loaded, settings=settings)
     if plot is not None:
         from cli.figures.trajectory_plots import save_trajectory_plots

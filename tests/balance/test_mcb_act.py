@@ -7,7 +7,11 @@ Static moment balance with the resultant's CoP kept: the CoM moves back by F (x_
 / (m g) = 60 x 0.215 / 327 = 3.9 cm. The G1 model's joints carry 0.3 N·m of static friction
 (frictionloss), which holds the slow lean ~1 cm short (a static mismatch between the commanded
 and the realised hand forces); these runs set it to zero, as TORO's joint torque control
-compensates friction (thesis Ch. 5).
+compensates friction (thesis Ch. 5). With the model's friction as shipped and the controllers'
+friction compensation (``friction_compensation``) the final state meets the same numbers, the
+ramp does not (the arms stick and slip: the CoP's excursion is 2.4 cm, not 1 cm); uncompensated,
+the CoM moved 0.85 cm forward instead of 3.9 cm back (the arms' friction carries the load, so
+V_P never sees it).
 """
 
 from __future__ import annotations
@@ -45,14 +49,16 @@ class RampedForce:
         return self._force * min(1.0, (self._t - self.start) / (self.end - self.start))
 
 
-def _box_run(controller: str):
+def _box_run(controller: str, *, friction: bool = False):
     base = lift_box_scene()
     loads = tuple(dataclasses.replace(load, wrench=(0.0,) * 6,
                                       point=(HANDS[0], np.sign(load.point[1]) * HANDS[1],
                                              HANDS[2])) for load in base.loads)
     scene = dataclasses.replace(base, loads=loads, com=(0.035, 0.0, 0.66))
-    prepared = prepare_validation(scene, ValidationSettings(controller=controller))
-    prepared.world.model.dof_frictionloss[:] = 0.0
+    prepared = prepare_validation(scene, ValidationSettings(controller=controller,
+                                                            friction_compensation=friction))
+    if not friction:
+        prepared.world.model.dof_frictionloss[:] = 0.0
     pushes = [RampedForce(load.body, [0.0, 0.0, -HAND_FORCE], *RAMP) for load in prepared.loads]
     trajectory = run(prepared.world, prepared.controller, duration=DURATION, pushes=pushes)
     return prepared, trajectory
@@ -116,4 +122,29 @@ def test_act_keeps_min_distance_positive_and_tracks_the_minimiser(box_runs) -> N
     assert distances.min() > 15.0
     assert distances[-1] > distances[0] + 2.0
     assert np.linalg.norm(tr.com[-1, :2] - log.minimiser[-1]) < 0.01
+    assert tr.qp_solved.all()
+
+
+@pytest.fixture(scope="module")
+def compensated_run():
+    """(prepared, trajectory) under MCB-ACT with the G1's joint friction as shipped (0.3 N·m)
+    and the controller's friction compensation."""
+    return _box_run("mcb-act", friction=True)
+
+
+def test_friction_compensation_restores_the_lean(compensated_run) -> None:
+    """With the joint friction as shipped and compensated, the CoM still moves back 3.9 cm
+    (within 25 %) and the feet's CoP ends within 3 mm of where it started (uncompensated: the
+    CoM moved 0.85 cm forward, the CoP 3.8 cm to the toes); during the ramp the CoP's excursion
+    stays under 3 cm (about 1 cm without friction: stick-slip in the arms)."""
+    prepared, tr = compensated_run
+    assert prepared.world.model.dof_frictionloss.max() == pytest.approx(0.3)  # as shipped
+    assert prepared.controller.options.friction_compensation is not None
+    weight = prepared.robot.mass * 9.81
+    start, end = _window(tr, 0.2, 0.3), _window(tr, 4.0, DURATION)
+    cop = _feet_cop_x(tr)
+    expected = -2 * HAND_FORCE * (HANDS[0] - cop[start].mean()) / weight
+    assert tr.com[end, 0].mean() - tr.com[start, 0].mean() == pytest.approx(expected, rel=0.25)
+    assert abs(cop[end].mean() - cop[start].mean()) < 0.003
+    assert np.abs(cop[tr.time >= 0.2] - cop[start].mean()).max() < 0.03
     assert tr.qp_solved.all()
