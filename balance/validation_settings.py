@@ -86,8 +86,8 @@ class ValidationSettings:
         hierarchy: with hmcb (7.2), a Table 7.2 preset (default: the scene's levels, confined).
         ground: platforms added to the scene's ``ground:`` (``--ground``); pc: MCB-PC's options.
         friction_compensation: the controllers on the MCB's torques (FRICTION_COMPENSATED)
-            add f tanh(qdot / v0) to them, f the model's joint friction (``--friction-compensation``;
-            :mod:`balance.control.friction_compensation`).
+            add f tanh(qdot / v0) to them, f the model's joint friction
+            (``--friction-compensation``; :mod:`balance.control.friction_compensation`).
     """
 
     duration: float = 5.0

@@ -8,7 +8,7 @@ from scenes import list_library
 
 REQUIRED = {"flat-double-support", "hand-on-wall", "lift-box", "knees-confined-space",
             "ridge-fig-3-3", "ladder-hands-on-rungs", "stairs-with-handrail", "tilted-feet",
-            "push-table", "one-foot-and-hand", "toe-off", "infeasible-slope"}
+            "push-table", "one-foot-and-hand", "toe-off", "infeasible-slope", "g1-table-push"}
 
 
 def test_lists_every_library_scene(run_cli):

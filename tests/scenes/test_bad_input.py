@@ -28,7 +28,7 @@ def _vertices(text: str) -> str:
 CASES = [
     ("unknown_top_key", "s.yaml", BASE + "colour: red\n",
      "s.yaml: colour: unknown key (valid keys: name, description, source, robot, mass, com, "
-     "gravity, expect, contacts, loads, controller, ground)"),
+     "gravity, expect, contacts, loads, controller, ground, table)"),
     ("unknown_key_close", "s.yaml", BASE.replace("com:", "comm:"),
      "s.yaml: comm: unknown key (did you mean 'com'?)"),
     ("unknown_contact_key", "s.yaml", BASE + "    frction: 0.7\n",

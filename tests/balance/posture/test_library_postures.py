@@ -60,7 +60,7 @@ def test_library_scene_has_a_g1_posture(entry) -> None:
         return
     robot = prepared.robot
     assert robot.profile.name == "g1"
-    q = mujoco_to_pinocchio_q(prepared.world.data.qpos)
+    q = mujoco_to_pinocchio_q(prepared.world.data.qpos[:robot.model.nq])  # less a table's
     robot.update(q)
     for contact in scene.contacts:
         pose = robot.frame_transform(contact_frame_name(contact))
