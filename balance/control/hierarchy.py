@@ -17,6 +17,7 @@ J_breve^-1 = [J_1^{M+}, Z_2^T, ...] (7.8), Lambda_breve = blkdiag((J_1 M^-1 J_1^
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -26,7 +27,7 @@ from scipy.linalg import lapack
 from feasibility.exceptions import NumericalError
 
 __all__ = ["RANK_TOLERANCE", "HierarchyDecomposition", "consistent_jacobian", "dc_pinv",
-           "decompose", "projector"]
+           "decompose", "decompose_stacked", "projector"]
 
 #: singular values of a level's projected W below this fraction of its W's largest are zero
 RANK_TOLERANCE = 1e-9
@@ -108,33 +109,94 @@ def decompose(mass_matrix: np.ndarray, levels: Sequence[np.ndarray], *,
     Raises:
         NumericalError: M is not positive definite.
     """
-    factor = _cholesky(mass_matrix)
     nv = mass_matrix.shape[0]
     stacked = np.vstack(levels) if levels else np.zeros((0, nv))
-    w_all, info = lapack.dtrtrs(factor, np.ascontiguousarray(stacked.T), lower=True)
+    return decompose_stacked(mass_matrix, stacked, [j.shape[0] for j in levels],
+                             last_basis=last_basis)
+
+
+def _block_cholesky_qr(factor: np.ndarray, w_all: np.ndarray, jt_all: np.ndarray,
+                       edges: Sequence[int], *, last_basis: bool
+                       ) -> HierarchyDecomposition | None:
+    """All levels at once by Cholesky QR of the upper levels' W (block Gram-Schmidt).
+
+    W = Q R (R from the Cholesky of W^T W; a second pass when R's pivots span more than 1e3,
+    which keeps Q orthogonal to ~1e-10): the columns of each level's block Q_k span (I - P_k) W_k
+    and (I - P_k) W_k = Q_k R_kk, so V_k = Q_k and Xi_k = L Q_k R_kk; the lowest level, when
+    its basis is not wanted, is Xi_r = J_r^T - (L Q) (Q^T W_r) (L W_r = J_r^T: `jt_all`).
+    Only when no level loses a direction to the ones above (every pivot of R above 1e-4 of its
+    level's largest column norm): None otherwise (the rank-revealing path).
+    """
+    nv, levels = factor.shape[0], len(edges) - 1
+    top = levels if last_basis else levels - 1
+    cols = edges[top]
+    if top == 0 or cols > nv:
+        return None
+    w = w_all[:, :cols]
+    gram = w.T @ w
+    r, info = lapack.dpotrf(gram, lower=False, clean=True)
+    if info != 0:
+        return None
+    pivots, norms = np.diagonal(r), np.diagonal(gram)  # norms: squared column norms
+    for k in range(top):
+        a, b = edges[k], edges[k + 1]
+        if b > a and pivots[a:b].min() ** 2 <= 1e-8 * norms[a:b].max():
+            return None
+    q = np.asarray(lapack.dtrtrs(r, w.T, lower=False, trans=1)[0]).T  # W R^-1
+    if pivots.min() < 1e-3 * pivots.max():  # the second pass (orthogonality ~ eps / ratio^2)
+        r2, info = lapack.dpotrf(q.T @ q, lower=False, clean=True)
+        if info != 0:
+            return None
+        q = np.asarray(lapack.dtrtrs(r2, q.T, lower=False, trans=1)[0]).T
+        r = r2 @ r
+    lq = factor @ q
+    xi = [lq[:, edges[k]:edges[k + 1]] @ r[edges[k]:edges[k + 1], edges[k]:edges[k + 1]]
+          for k in range(top)]
+    bases = [q[:, edges[k]:edges[k + 1]] for k in range(top)]
+    if top < levels:
+        xi.append(jt_all[:, cols:] - lq @ (q.T @ w_all[:, cols:]))
+        bases.append(np.zeros((nv, 0)))
+    return HierarchyDecomposition(factor, tuple(xi), tuple(bases))
+
+
+def decompose_stacked(mass_matrix: np.ndarray, stacked: np.ndarray, sizes: Sequence[int], *,
+                      last_basis: bool = True) -> HierarchyDecomposition:
+    """:func:`decompose` of the levels stacked in `stacked` (sum m_k, nv), `sizes` rows each."""
+    factor = _cholesky(mass_matrix)
+    nv = mass_matrix.shape[0]
+    jt_all = np.ascontiguousarray(stacked.T)
+    w_all, info = lapack.dtrtrs(factor, jt_all, lower=True)
     if info != 0:
         raise NumericalError("the mass matrix's Cholesky factor is singular")
     w_all = np.asarray(w_all)
-    taken = np.zeros((nv, 0))
-    xi, bases = [], []
-    start = 0
-    for k, jacobian in enumerate(levels):
-        w = w_all[:, start:start + jacobian.shape[0]]
-        start += jacobian.shape[0]
-        free = w - taken @ (taken.T @ w) if taken.shape[1] else w
-        xi.append(factor @ free)
-        if k + 1 < len(levels) or last_basis:
+    edges = [0, *itertools.accumulate(sizes)]
+    fast = _block_cholesky_qr(factor, w_all, jt_all, edges, last_basis=last_basis)
+    if fast is not None:
+        return fast
+    free_all = w_all.copy()
+    taken = np.zeros((nv, nv))  # the bases found so far, columns [0, used)
+    used = 0
+    bases = []
+    for k in range(len(sizes)):
+        w, free = w_all[:, edges[k]:edges[k + 1]], free_all[:, edges[k]:edges[k + 1]]
+        if used:
+            above = taken[:, :used]
+            free -= above @ (above.T @ w)
+        if k + 1 < len(sizes) or last_basis:
             scale = float(np.sqrt(np.vdot(w, w)))  # Frobenius: >= the largest singular value
             basis, by_svd = _range_basis(free, scale)
             # re-orthogonalise against the levels above (round-off)
-            if by_svd and taken.shape[1] and basis.shape[1]:
-                basis = basis - taken @ (taken.T @ basis)
+            if by_svd and used and basis.shape[1]:
+                basis = basis - taken[:, :used] @ (taken[:, :used].T @ basis)
                 basis, _ = np.linalg.qr(basis)
-            taken = np.hstack([taken, basis])
+            taken[:, used:used + basis.shape[1]] = basis
+            used += basis.shape[1]
         else:
             basis = np.zeros((nv, 0))
         bases.append(basis)
-    return HierarchyDecomposition(factor, tuple(xi), tuple(bases))
+    xi_all = factor @ free_all
+    xi = tuple(xi_all[:, edges[k]:edges[k + 1]] for k in range(len(sizes)))
+    return HierarchyDecomposition(factor, xi, tuple(bases))
 
 
 def consistent_jacobian(mass_matrix: np.ndarray, levels: Sequence[np.ndarray]

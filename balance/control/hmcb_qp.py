@@ -167,12 +167,17 @@ class HmcbWrenchQp:
                     break
                 iterations += solution.iterations
                 ratio = np.abs(solution.torques) / self.torque_limits
-                over = [int(j) for j in np.flatnonzero(ratio > 1.0 + 1e-7) if j not in held]
+                worst = float(ratio.max())
+                over = ([int(j) for j in np.flatnonzero(ratio > 1.0 + 1e-7) if j not in held]
+                        if worst > 1.0 + 1e-7 else [])
                 if not over:
                     solution.iterations = iterations
-                    order = np.argsort(-ratio)[:self.slots]
-                    self._held = tuple(sorted(int(j) for j in order
-                                              if ratio[j] >= self.hold_ratio))
+                    if worst < self.hold_ratio:
+                        self._held = ()
+                    else:
+                        order = np.argsort(-ratio)[:self.slots]
+                        self._held = tuple(sorted(int(j) for j in order
+                                                  if ratio[j] >= self.hold_ratio))
                     return solution
                 held = tuple(sorted({*held, *over}))
         return self._solve_reference(wrench_map, joint_jacobian, upper, lower, w, tau_ctrl,
@@ -250,8 +255,10 @@ class HmcbWrenchQp:
         solver = self._held_solvers.get(held)
         if solver is None:
             fast = dataclasses.replace(FAST_CLARABEL, tolerance=self._tolerance)
+            mask = a != 0.0  # the contact rows' block pattern (constant); torque rows dense
+            mask[r:] = True
             solver = self._held_solvers[held] = ClarabelDenseQp(p * scale, q * scale, a, b,
-                                                                options=fast)
+                                                                options=fast, a_mask=mask)
         solver.update(p * scale, q * scale, a, b)
         x, status, solved, iterations = solver.solve()
         if x is None:

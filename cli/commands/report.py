@@ -113,8 +113,13 @@ def report(
     duration: Annotated[float, typer.Option(
         "--duration", help="Simulated time of each validation [s].")] = 5.0,
     controller: Annotated[str, typer.Option(
-        "--controller", help="Balancing controller of the validations: mcb, mcb+, mcb-act, hmcb, "
-        "li-mpc, li-mpc-reduced or lipm-mpc (docs/controllers.md).")] = "mcb",
+        "--controller", help="Balancing controller of the validations: mcb, mcb+, mcb-pc, "
+        "mcb-act, hmcb, li-mpc, "
+        "li-mpc-reduced or lipm-mpc (docs/controllers.md).")] = "mcb",
+    hierarchy: Annotated[str | None, typer.Option(
+        "--hierarchy", help="With hmcb: com-over-int, int-over-com, confined or "
+        "mcb-equivalent (thesis Table 7.2); default: each scene's controller.levels, else "
+        "confined.")] = None,
     workers: Annotated[int | None, typer.Option(
         "--workers", help="Scenes run in parallel (default: the CPU count).")] = None,
     executor: Annotated[Executor, typer.Option(
@@ -139,7 +144,7 @@ def report(
     Exit status: 0 all scenes done, 1 some scene failed, 2 bad input, 130 interrupted (rerun
     to resume).
     """
-    from balance.validate import MAX_DURATION  # lazily: the simulator stack is heavy
+    from balance.validation_settings import MAX_DURATION  # lazily: the simulator stack is heavy
     from cli.console import stdout_console
     from cli.exit_codes import ExitCode
     from cli.report.batch import BatchOptions
@@ -150,7 +155,7 @@ def report(
                             f"{duration}")
     settings = JobSettings(method=polygon_method(method), robustness=robustness,
                            validate=validate, duration=duration, posture_image=images,
-                           controller=controller, regions=regions)
+                           controller=controller, regions=regions, hierarchy=hierarchy)
     options = BatchOptions(output=output, settings=settings,
                            workers=_default_workers() if workers is None else workers,
                            executor=executor.value, scheduler=scheduler, use_cache=cache)

@@ -200,7 +200,51 @@ def _validation_html(record: dict[str, Any]) -> str:
                    for k in keys)
     notes = "".join(f"<li>{_e(n)}</li>" for n in validation.get("notes") or ())
     return (f"<h2>Simulation (MuJoCo)</h2>\n<dl>{rows}</dl>\n"
-            + (f"<ul>{notes}</ul>" if notes else ""))
+            + (f"<ul>{notes}</ul>" if notes else "")
+            + _residuals_html(validation.get("task_residuals")))
+
+
+def _residuals_html(residuals: dict[str, Any] | None) -> str:
+    """The HMCB's task residuals delta_k (7.19): level, size, whether and when sacrificed."""
+    if not residuals:
+        return ""
+    head = "".join(f'<th class="text">{c}</th>' for c in (
+        "task", "level", "max |delta| force [N]", "max |delta| torque [N·m]", "at [s]",
+        "sacrificed", "from [s]", "for [s]"))
+    rows = "".join(
+        "<tr>" + "".join(f'<td class="text">{_e(v)}</td>' for v in (
+            task, e["level"], f"{e['max_force']:.3g}", f"{e['max_torque']:.3g}",
+            f"{e['time_of_max']:.3f}", "yes" if e["sacrificed"] else "no",
+            "-" if e["first_sacrificed"] is None else f"{e['first_sacrificed']:.3f}",
+            f"{e['sacrificed_time']:.3f}")) + "</tr>"
+        for task, e in residuals.items())
+    return (f"<h3>Task residuals (HMCB)</h3>\n<table><thead><tr>{head}</tr></thead>"
+            f"<tbody>{rows}</tbody></table>")
+
+
+def _phases_html(record: dict[str, Any]) -> str:
+    """A motion's table: a row per phase, the check's verdict and, validated, the run's."""
+    checked = ((record.get("check") or {}).get("motion") or {}).get("phases") or []
+    simulated = {p["index"]: p for p in (record.get("validation") or {}).get("phases") or []}
+    if not checked:
+        return ""
+    head = "".join(f'<th class="text">{c}</th>' for c in (
+        "#", "phase", "start [s]", "end [s]", "contacts", "check", "CoM margin [mm]",
+        "simulated", "CoM error max [cm]", "min normal force [N]"))
+    rows = []
+    for phase in checked:
+        run = simulated.get(phase["index"], {})
+        margin = "-" if phase.get("margin") is None else f"{phase['margin'] * 1e3:.1f}"
+        passed = "-" if not run else ("passed" if run["passed"] else "FAILED")
+        error = "-" if not run else f"{run['com_error_max'] * 100:.2f}"
+        forces = "-" if not run else ", ".join(f"{k} {v:.0f}" for k, v in
+                                                run["min_normal_force"].items())
+        cells = (phase["index"] + 1, phase["name"], f"{phase['start']:g}", f"{phase['end']:g}",
+                 ", ".join(phase["contacts"]), phase["verdict"], margin, passed, error, forces)
+        rows.append("<tr>" + "".join(f'<td class="text">{_e(v)}</td>' for v in cells) + "</tr>")
+    warnings = "".join(f"<li>{_e(w)}</li>" for w in record["check"]["motion"]["warnings"])
+    return (f"<h2>Motion phases</h2>\n<table><thead><tr>{head}</tr></thead><tbody>"
+            f"{''.join(rows)}</tbody></table>" + (f"<ul>{warnings}</ul>" if warnings else ""))
 
 
 def scene_page(record: dict[str, Any]) -> str:
@@ -217,6 +261,7 @@ def scene_page(record: dict[str, Any]) -> str:
     if figures:
         parts.append(f"<h2>Figures</h2>\n<div>{figures}</div>")
     parts.append(_validation_html(record))
+    parts.append(_phases_html(record))
     notes = "".join(f"<li>{_e(n)}</li>" for n in record.get("notes") or ())
     if notes:
         parts.append(f"<h2>Notes</h2><ul>{notes}</ul>")

@@ -8,7 +8,7 @@ from scenes import list_library
 
 REQUIRED = {"flat-double-support", "hand-on-wall", "lift-box", "knees-confined-space",
             "ridge-fig-3-3", "ladder-hands-on-rungs", "stairs-with-handrail", "tilted-feet",
-            "push-table", "one-foot-and-hand", "toe-off", "infeasible-slope", "g1-table-push"}
+            "push-table", "one-foot-and-hand", "toe-off", "infeasible-slope", "table-push-g1"}
 
 
 def test_lists_every_library_scene(run_cli):
@@ -35,7 +35,7 @@ def test_unknown_scene_name_exits_2(run_cli):
     result = run_cli("scenes", "moonwalk")
     assert result.exit_code == 2
     assert result.stderr.startswith("error: moonwalk: no built-in scene of that name; built-in "
-                                    "scenes are flat-double-support, hand-on-wall,")
+                                    "scenes are flat-double-support, hand-on-strut, hand-on-wall,")
 
 
 def test_robots_lists_masses(run_cli):

@@ -1,4 +1,4 @@
-"""`validate g1-table-push`: the scene's `table:` pushed in MuJoCo (E-ACT2), model as shipped."""
+"""`validate table-push-g1`: the scene's `table:` pushed in MuJoCo (E-ACT2), model as shipped."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ def test_mcb_act_pushes_the_table_with_friction_compensated(run_cli):
     compensated: passed, the table slid > 3 cm (4.5 cm measured), min d_k stayed > 0 (17.2
     measured; uncompensated it fell to -32.8: outside P(A, b)) and argmin V_P ends > 10 cm
     ahead (beyond the toes' 12 cm less the sole margin: 13.9 cm measured)."""
-    result = run_cli("validate", "g1-table-push", "--friction-compensation", "--duration",
+    result = run_cli("validate", "table-push-g1", "--friction-compensation", "--duration",
                      "4.5", "--json")  # the scene's controller.kind: mcb-act
     assert result.exit_code == 0, result.output
     report = json.loads(result.stdout)

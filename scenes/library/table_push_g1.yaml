@@ -3,7 +3,7 @@
 # Coulomb friction on the floor, a sliding MuJoCo body in `validate` (`table:`). The hands'
 # compliance is 160 N/m (19 cm ~ 30 N per hand). Under `--controller mcb-act` the CoM leans
 # beyond the toes while the table slides; under mcb (CoM fixed) the robot rocks back off it.
-name: g1-table-push
+name: table-push-g1
 description: The G1 pushes a heavy sliding table with both hands (E-ACT2, validate with mcb-act).
 source: thesis 6.5.3 (Fig. 6.16; Abi-Farraj et al. 2019), scaled to the G1
 robot: g1
