@@ -11,15 +11,9 @@ from scenes.exceptions import SceneError
 from scenes.load import scene_from_text
 from scenes.save import scene_to_yaml
 from scenes.table_block import SceneTable
+from tests.scenes.test_ground_block import SCENE as FEET  # both feet, robot g1
 
-SCENE = """
-name: table-push
-robot: g1
-contacts:
-  - {name: left_foot, link: left_foot, type: rectangle, position: [0.0, 0.1, 0.0],
-     size: [0.17, 0.05], friction: 0.7, pyramid: {kind: inner, edges: 4}}
-  - {name: right_foot, link: right_foot, type: rectangle, position: [0.0, -0.1, 0.0],
-     size: [0.17, 0.05], friction: 0.7, pyramid: {kind: inner, edges: 4}}
+SCENE = FEET + """
 loads:
   - {name: push_left, link: left_hand, point: [0.25, 0.15, 0.75], wrench: [0, 0, 0, 0, 0, 0]}
   - {name: push_right, link: right_hand, point: [0.25, -0.15, 0.75], wrench: [0, 0, 0, 0, 0, 0]}
@@ -37,23 +31,26 @@ def test_table_loads_and_round_trips():
     assert scene.table.offset(9.0) == pytest.approx(0.19)
 
 
-@pytest.mark.parametrize(("entry", "field", "words"), [
-    ("{loads: [nobody]}", "table.loads[0]", "not a load"),
-    ("{loads: [free]}", "table.loads[0]", "names no `link`"),
-    ("{loads: [push_left, push_left]}", "table.loads[1]", "named twice"),
-    ("{loads: [push_left], reach: 0.8}", "table.reach", "within"),
-    ("{loads: [push_left], ramp: [2.0, 1.0]}", "table.ramp", "start < end"),
-    ("{loads: [push_left], mass: -1.0}", "table.mass", "must be > 0, got -1"),
-    ("{loads: [push_left], friction: -5.0}", "table.friction", "must be >= 0, got -5"),
-    ("{loads: []}", "table.loads", "at least 1"),
-    ("{loads: [push_left], height: 1.0}", "table.height", "unknown key (valid keys: loads, mass"),
-])
-def test_bad_tables_are_one_line_errors(entry, field, words):
-    with pytest.raises(SceneError) as error:
-        scene_from_text(SCENE + f"table: {entry}\n", file="bad.yaml")
-    message = str(error.value)
-    assert "\n" not in message and "bad.yaml" in message
-    assert field in message and words in message
+BAD_TABLES = {  # entry -> the message's field path and words
+    "{loads: [nobody]}": ("table.loads[0]", "not a load"),
+    "{loads: [free]}": ("table.loads[0]", "names no `link`"),
+    "{loads: [push_left, push_left]}": ("table.loads[1]", "named twice"),
+    "{loads: [push_left], reach: 0.8}": ("table.reach", "within"),
+    "{loads: [push_left], ramp: [2.0, 1.0]}": ("table.ramp", "start < end"),
+    "{loads: [push_left], mass: -1.0}": ("table.mass", "must be > 0, got -1"),
+    "{loads: [push_left], friction: -5.0}": ("table.friction", "must be >= 0, got -5"),
+    "{loads: []}": ("table.loads", "at least 1"),
+    "{loads: [push_left], height: 1.0}": ("table.height", "unknown key (valid keys: loads, mass"),
+}
+
+
+@pytest.mark.parametrize("entry", BAD_TABLES)
+def test_bad_tables_are_one_line_errors(entry):
+    """`bad.yaml: FIELD: PROBLEM`, one line."""
+    field, words = BAD_TABLES[entry]
+    with pytest.raises(SceneError, match=r"^bad\.yaml: [^\n]*$") as error:
+        scene_from_text(f"{SCENE}table: {entry}\n", file="bad.yaml")
+    assert error.value.field_path == field and words in error.value.problem
 
 
 def test_the_table_is_a_sliding_body_touching_the_hands():
