@@ -319,6 +319,9 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
         if push.start >= settings.duration:
             raise InvalidInputError(f"push on {push.body!r} starts at {push.start:g} s, after the "
                                     f"end of the {settings.duration:g} s run")
+    if scene.table is not None and settings.controller == "lipm-mpc":  # its own servo world
+        raise InvalidInputError(f"{scene.file}: table: is pushed under the MCB's controllers, "
+                                "not lipm-mpc (position-servoed legs)")
     prepared = prepare_validation(scene, settings)
     mcb = isinstance(prepared.controller, McbController) or settings.controller == "hmcb"
     rank, blind = stance_analysis(prepared.robot, prepared.controller, prepared.profile,

@@ -127,6 +127,10 @@ class McbPcController:
         """The MCB's passivity terms (6.23), (6.27) at the last step's state."""
         return self.mcb.storage_terms()
 
+    def set_interaction_target(self, name: str, transform_target_to_world) -> None:
+        """Move the MCB's interaction task `name` (a scene table's push)."""
+        self.mcb.set_interaction_target(name, transform_target_to_world)
+
     def step(self, qpos: npt.ArrayLike, qvel: npt.ArrayLike) -> McbStep:
         """Move the set points by the last step's power split, then run the MCB's step.
 

@@ -22,3 +22,14 @@ def test_mcb_act_pushes_the_table_with_friction_compensated(run_cli):
     assert float(summary.split("min d_k ")[1].split()[0]) > 0.0
     best_x = float(summary.split("argmin V_P at the end (")[1].split(",")[0])
     assert best_x > 0.10
+
+
+def test_a_table_under_lipm_mpc_is_one_line(run_cli):
+    """lipm-mpc builds its own position-servo world: a table is refused in one line, exit 2."""
+    result = run_cli("validate", "table-push-g1", "--controller", "lipm-mpc", "--duration",
+                     "0.1")
+    assert result.exit_code == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].endswith(
+        "table_push_g1.yaml: table: is pushed under the MCB's controllers, not lipm-mpc "
+        "(position-servoed legs)")
