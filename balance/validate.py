@@ -28,6 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from balance import motion_metrics, motion_reach, motion_run
+from balance.control.controller_protocol import BalanceController, refuse
 from balance.control.dof_split import split_compliances
 from balance.control.friction_compensation import FrictionCompensation
 from balance.control.gains import McbGains
@@ -61,7 +62,7 @@ from balance.sim.table import table_displacement, table_schedule
 from balance.sim.world_builder import World, build_world
 from balance.stance_analysis import stance_analysis
 from balance.validation_report import ValidationReport
-from balance.validation_settings import Outcome, ValidationSettings
+from balance.validation_settings import Outcome, ValidationSettings, for_scene
 from feasibility.exceptions import InvalidInputError
 from scenes.scene import Scene
 
@@ -87,7 +88,7 @@ class PreparedRun:
     profile: RobotProfile
     robot: RobotModel
     world: World
-    controller: McbController
+    controller: BalanceController
     posture_residuals: Mapping[str, float]
     notes: tuple[str, ...]
     loads: tuple[AppliedLoad, ...] = ()
@@ -108,6 +109,9 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     Raises:
         RobotModelError, PostureUnreachable, SimulationError, InvalidInputError: one line.
     """
+    settings = for_scene(settings, scene)
+    if settings.friction_compensation:
+        refuse(settings.controller, "friction_compensation")
     notes: list[str] = []
     profile, robot, load_scale, mass_scale = _robot_for(scene, settings, notes)
     frame_of = {c.name: contact_frame_name(c) for c in scene.contacts}
@@ -230,7 +234,9 @@ def _controller_of_choice(mcb: McbController, scene: Scene, settings: Validation
                                     gravity=gravity, timestep=settings.timestep)
     controller = mcb_pc(controller, effective, scene, gains, gravity, settings, notes)
     if settings.controller == "lipm-mpc":
-        notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos")
+        notes.append("controller lipm-mpc (thesis 8.1): legs and waist on position servos"
+                     + ("; the scene's loads are not fed forward: the momentum observer (8.6)-"
+                        "(8.9) estimates them" if scene.loads else ""))
     return controller
 
 
@@ -305,7 +311,11 @@ def _outcome(metrics: RunMetrics, settings: ValidationSettings, notes: list[str]
 
 def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                    ) -> ValidationReport:
-    """Run `scene` in MuJoCo under the MCB controller and judge it.
+    """Run `scene` in MuJoCo under ``settings.controller`` and judge it.
+
+    Every controller gets the stance analysis (7.31)-(7.32), pushes, loads, ``--state
+    estimated`` and ``--com-step``, or a one-line refusal naming it and the reason
+    (:func:`balance.control.controller_protocol.refusal`).
 
     Returns:
         The :class:`ValidationReport` (metrics in SI units, world frame).
@@ -313,22 +323,21 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     Raises:
         RobotModelError, PostureUnreachable, SimulationError, InvalidInputError.
     """
-    settings = settings or ValidationSettings(duration=motion_run.run_length(scene))
+    settings = for_scene(settings or ValidationSettings(duration=motion_run.run_length(scene)),
+                         scene)
     motion_reach.check_motion_run(scene, settings)
     for push in settings.pushes:
         if push.start >= settings.duration:
             raise InvalidInputError(f"push on {push.body!r} starts at {push.start:g} s, after the "
                                     f"end of the {settings.duration:g} s run")
+    if settings.com_step is not None:
+        refuse(settings.controller, "com_step")
     if scene.table is not None and settings.controller == "lipm-mpc":  # its own servo world
         raise InvalidInputError(f"{scene.file}: table: is pushed under the MCB's controllers, "
                                 "not lipm-mpc (position-servoed legs)")
     prepared = prepare_validation(scene, settings)
-    mcb = isinstance(prepared.controller, McbController) or settings.controller == "hmcb"
     rank, blind = stance_analysis(prepared.robot, prepared.controller, prepared.profile,
-                                  settings.disturbance_bodies or None) if mcb else (None, [])
-    if settings.state == "estimated" and not mcb:
-        raise InvalidInputError(f"--state estimated needs the mcb controller, not "
-                                f"{settings.controller!r}")
+                                  settings.disturbance_bodies or None)
     estimator = None if settings.state == "true" else table_5_1_estimator(
         prepared.robot, prepared.scene, prepared.controller.supports, prepared.world.data.qpos,
         alpha_imu=settings.alpha_imu, imu=settings.imu)
@@ -338,8 +347,7 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                              for i in range(prepared.world.model.nbody)}:
             raise InvalidInputError(f"push body {push.body!r} is not a body of the robot")
     schedule = motion_run.chain_schedules(prepared.schedule, settings.schedule)
-    if settings.com_step is not None and settings.controller in ("mcb", "mcb+", "hmcb",
-                                                                 "lipm-mpc"):
+    if settings.com_step is not None:  # li-mpc previews it too (its MPC's horizon)
         schedule = _step_schedule(settings.com_step, prepared.controller, schedule)
     if scene.table is not None:  # the hands' set points push the table (balance.sim.table)
         schedule = table_schedule(scene.table, prepared.controller, schedule)
@@ -355,9 +363,10 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
         world = prepared.world
         notes.append(f"the table slid {table_displacement(world.model, world.data):.3f} m")
     metrics, phases = motion_metrics.by_phase(scene, trajectory, metrics, settings, notes)
-    hook = getattr(prepared.controller, "com_wrench_hook", None)
-    notes += [hook.summary()] if hasattr(hook, "summary") else []
-    if rank is not None and not rank.full:
+    mcb = prepared.controller.mcb
+    hook = None if mcb is None else mcb.com_wrench_hook  # MCB-ACT's V_P gradient (6.101)
+    notes += [hook.summary()] if hook is not None else []
+    if not rank.full:
         notes.append(rank.note())
     weight = prepared.robot.mass * float(np.linalg.norm(scene.gravity))
     sacrificed = _assumption_notes(metrics, weight, settings, notes)
@@ -379,12 +388,12 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                             phases=phases)
 
 
-def _step_schedule(step: ComStep, controller: McbController,
-                   inner: Callable[[float, McbController], None] | None):
-    """Return schedule(t, controller) applying `step` to the MCB's set point (then `inner`)."""
+def _step_schedule(step: ComStep, controller: BalanceController,
+                   inner: Callable[[float, BalanceController], None] | None):
+    """Return schedule(t, controller): `step` on the controller's set point, then `inner`."""
     target = step.preview(controller.com_target)
 
-    def schedule(t: float, ctl: McbController) -> None:
+    def schedule(t: float, ctl: BalanceController) -> None:
         ctl.set_com_target(target(t))
         if inner is not None:
             inner(t, ctl)

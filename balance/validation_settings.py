@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import dataclasses
 import enum
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Literal
 
+from balance.control.controller_protocol import BalanceController
 from balance.control.gains import McbGains
-from balance.control.mcb_controller import McbController
 from balance.control.mcb_pc_setup import GroundList, PcSettings
 from balance.control.mpc_setup import ComStep
 from balance.controller_names import CONTROLLERS
@@ -16,8 +17,9 @@ from balance.sim.base_estimation import ImuModel
 from balance.sim.pushes import Push
 from balance.sim.world_builder import SoftGround
 from feasibility.exceptions import InvalidInputError
+from scenes.scene import Scene
 
-__all__ = ["FRICTION_COMPENSATED", "MAX_DURATION", "Outcome", "ValidationSettings"]
+__all__ = ["MAX_DURATION", "Outcome", "ValidationSettings", "for_scene"]
 
 MAX_DURATION = 3600.0
 """Longest validation [s] of simulated time (an hour; the default is 5 s)."""
@@ -43,10 +45,6 @@ _OUTCOME_MESSAGES = {
     Outcome.SLIPPED: "slipped: a support moved more than the slip tolerance",
     Outcome.QP_INFEASIBLE: "qp infeasible: the controller found no admissible contact wrenches",
 }
-
-
-FRICTION_COMPENSATED = ("mcb", "mcb+", "mcb-act", "mcb-pc")
-"""The controllers whose torques are the MCB's (``friction_compensation`` applies to them)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -76,18 +74,16 @@ class ValidationSettings:
             (thesis 5.2: contact kinematics and an IMU, :mod:`balance.sim.base_estimation`).
         alpha_imu: with "estimated", the trust in the IMU's tilt and rate (Table 5.1: 1).
         imu: with "estimated", the simulated IMU's noise and yaw drift.
-        controller: "mcb" (6.1), "mcb+" (6.3: MCB with the tracking feedforward F_ff,
-            tau_ff), "li-mpc" (8.2, the locked-inertia cQP-MPC),
-            "li-mpc-reduced" (8.2.2, later steps' resultant in P(A, b)) or "lipm-mpc" (8.1, the
-            LIPM MPC with a momentum observer on position-actuated legs); docs/controllers.md.
+        controller: one of :data:`~balance.controller_names.CONTROLLERS` (docs/controllers.md),
+            or None: the scene's ``controller.kind``, else "mcb" (:func:`for_scene`).
         com_step: a step in the CoM set point (the MPCs preview it over their horizon).
         disturbance_bodies: the robot bodies whose blind force directions (7.32) are reported
             (default: every body in contact with nothing).
         hierarchy: with hmcb (7.2), a Table 7.2 preset (default: the scene's levels, confined).
         ground: platforms added to the scene's ``ground:`` (``--ground``); pc: MCB-PC's options.
-        friction_compensation: the controllers on the MCB's torques (FRICTION_COMPENSATED)
-            add f tanh(qdot / v0) to them, f the model's joint friction
-            (``--friction-compensation``; :mod:`balance.control.friction_compensation`).
+        friction_compensation: the controllers on the MCB's torques (mcb, mcb+, mcb-act,
+            mcb-pc; the others refuse it) add f tanh(qdot / v0) to them, f the model's joint
+            friction (``--friction-compensation``; :mod:`balance.control.friction_compensation`).
     """
 
     duration: float = 5.0
@@ -107,8 +103,8 @@ class ValidationSettings:
     state: Literal["true", "estimated"] = "true"
     alpha_imu: float = 1.0
     imu: ImuModel = ImuModel()
-    schedule: Callable[[float, McbController], None] | None = field(default=None, compare=False)
-    controller: str = "mcb"
+    schedule: Callable[[float, BalanceController], None] | None = field(default=None, compare=False)
+    controller: str | None = None
     com_step: ComStep | None = None
     disturbance_bodies: tuple[str, ...] = ()
     hierarchy: str | None = None
@@ -117,7 +113,7 @@ class ValidationSettings:
     friction_compensation: bool = False
 
     def __post_init__(self) -> None:
-        if self.controller not in CONTROLLERS:
+        if self.controller is not None and self.controller not in CONTROLLERS:
             raise InvalidInputError(f"--controller must be one of {', '.join(CONTROLLERS)}, got "
                                     f"{self.controller!r}")
         if not 0.0 < self.duration <= MAX_DURATION:
@@ -129,10 +125,19 @@ class ValidationSettings:
             raise InvalidInputError(f"sole_margin must be in [0, 0.05) m, got {self.sole_margin}")
         if self.state not in ("true", "estimated"):
             raise InvalidInputError(f"state must be 'true' or 'estimated', got {self.state!r}")
-        if self.friction_compensation and self.controller not in FRICTION_COMPENSATED:
-            raise InvalidInputError(f"--friction-compensation works with "
-                                    f"{', '.join(FRICTION_COMPENSATED)}, not {self.controller!r}")
         if not 0.0 <= self.alpha_imu <= 1.0:
             raise InvalidInputError(f"alpha_imu must be in [0, 1], got {self.alpha_imu}")
         if not self.delta_c_limit > 0.0:
             raise InvalidInputError(f"delta_c_limit must be > 0, got {self.delta_c_limit}")
+
+
+def for_scene(settings: ValidationSettings, scene: Scene) -> ValidationSettings:
+    """Return `settings` with its controller resolved (the scene is simulated as written).
+
+    As given, else the scene's ``controller.kind``, else "mcb".
+    """
+    if settings.controller is not None:
+        return settings
+    block = scene.controller
+    kind = block.kind if block is not None and block.kind is not None else "mcb"
+    return dataclasses.replace(settings, controller=kind)

@@ -28,6 +28,7 @@ import numpy.typing as npt
 import pinocchio as pin
 
 from balance.control.compliance import CartesianCompliance, StackedCompliances
+from balance.control.controller_protocol import StandaloneController
 from balance.control.gains import McbGains
 from balance.control.hierarchy import HierarchyDecomposition, decompose_stacked
 from balance.control.hmcb_qp import HmcbWrenchQp
@@ -82,7 +83,7 @@ class HmcbStep:
             ``HmcbController.tasks`` (NaN when the cQP failed); :meth:`HmcbController.
             residual_norms` gives their sizes.
         qp_status, qp_solved, energy (V^K of the compliances [J]), time_dynamics, time_qp,
-        time_total [s]: as :class:`~balance.control.mcb_controller.McbStep`.
+        time_total [s], ctrl (None): as :class:`~balance.control.mcb_controller.McbStep`.
     """
 
     torques: np.ndarray
@@ -96,6 +97,7 @@ class HmcbStep:
     time_dynamics: float
     time_qp: float
     time_total: float
+    ctrl: np.ndarray | None = None
 
 
 def _compliance(stiffness, damping) -> CartesianCompliance:
@@ -103,7 +105,7 @@ def _compliance(stiffness, damping) -> CartesianCompliance:
     return CartesianCompliance(np.diag(stiffness[:3]), np.diag(stiffness[3:]), np.diag(damping))
 
 
-class HmcbController:
+class HmcbController(StandaloneController):
     """HMCB for fixed supports and interaction tasks (regulation: v_d = 0).
 
     Args: as :class:`~balance.control.mcb_controller.McbController`'s, with

@@ -26,6 +26,7 @@ import numpy as np
 import numpy.typing as npt
 
 from balance.control.clarabel_solver import ClarabelOptions
+from balance.control.controller_protocol import StandaloneController
 from balance.control.cqp_mpc import (
     CqpMpcProblem,
     CqpMpcSolver,
@@ -145,7 +146,7 @@ def static_default(positions: np.ndarray, rotations: np.ndarray, points: np.ndar
     return f_def
 
 
-class LockedInertiaMpc:
+class LockedInertiaMpc(StandaloneController):
     """The locked-inertia cQP-MPC (8.2), full or with F_res in P(A, b) after the first step.
 
     Args:

@@ -24,10 +24,13 @@ def test_velocity_must_be_positive(velocity):
 
 
 def test_validate_rejects_it_for_controllers_with_their_own_torques():
-    from balance.validation_settings import ValidationSettings
+    """hmcb sends its own torques: one line before any posture is solved."""
+    from balance.validate import ValidationSettings, prepare_validation
     from feasibility.exceptions import InvalidInputError
+    from scenes.g1_samples import lift_box_scene
 
-    assert ValidationSettings(controller="mcb-act", friction_compensation=True)
-    with pytest.raises(InvalidInputError, match=r"^--friction-compensation works with mcb, "
-                       r"mcb\+, mcb-act, mcb-pc, not 'hmcb'$"):
-        ValidationSettings(controller="hmcb", friction_compensation=True)
+    with pytest.raises(InvalidInputError, match=r"^--friction-compensation does not apply to "
+                       r"--controller hmcb: it sends its own torques, not the MCB's \(the "
+                       r"compensation applies to mcb, mcb\+, mcb-act, mcb-pc\)$"):
+        prepare_validation(lift_box_scene(), ValidationSettings(controller="hmcb",
+                                                                friction_compensation=True))
