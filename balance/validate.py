@@ -30,6 +30,7 @@ import numpy as np
 from balance import motion_metrics, motion_reach, motion_run
 from balance.control.controller_protocol import BalanceController, refuse
 from balance.control.dof_split import split_compliances
+from balance.control.friction_compensation import FrictionCompensation
 from balance.control.gains import McbGains
 from balance.control.hmcb_setup import hmcb_for_validation, hmcb_residuals
 from balance.control.mcb_act import act_for_validation
@@ -57,6 +58,7 @@ from balance.sim.base_estimation import table_5_1_estimator
 from balance.sim.harness import run
 from balance.sim.metrics import RunMetrics, compute_metrics
 from balance.sim.scene_loads import AppliedLoad, load_frame_targets, place_loads
+from balance.sim.table import table_displacement, table_schedule
 from balance.sim.world_builder import World, build_world
 from balance.stance_analysis import stance_analysis
 from balance.validation_report import ValidationReport
@@ -116,6 +118,8 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         RobotModelError, PostureUnreachable, SimulationError, InvalidInputError: one line.
     """
     settings = for_scene(settings, scene)
+    if settings.friction_compensation:
+        refuse(settings.controller, "friction_compensation")
     notes: list[str] = []
     if settings.friction_feedforward and settings.controller not in ("mcb", "mcb+", "hmcb"):
         raise InvalidInputError(f"{scene.file}: --friction-feedforward runs under mcb, mcb+ or "
@@ -150,6 +154,10 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         gains = dataclasses.replace(gains, **scene.controller.gain_overrides)
     mcb = _mcb_controller(scene, settings, robot, profile, posture.q, loads, effective,
                           frame_of, gains, gravity)
+    if settings.friction_compensation:  # the model's joint friction, as the robot's is known
+        friction = world.model.dof_frictionloss[6:robot.model.nv].copy()
+        mcb = mcb.with_options(dataclasses.replace(
+            mcb.options, friction_compensation=FrictionCompensation(friction)))
     if scene.motion is not None and settings.controller not in ("mcb", "mcb+"):
         raise InvalidInputError(f"{scene.file}: motion: runs under --controller mcb or mcb+ "
                                 f"(its set points and contact events drive the MCB), not "
@@ -337,6 +345,9 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                                     f"end of the {settings.duration:g} s run")
     if settings.com_step is not None:
         refuse(settings.controller, "com_step")
+    if scene.table is not None and settings.controller == "lipm-mpc":  # its own servo world
+        raise InvalidInputError(f"{scene.file}: table: is pushed under the MCB's controllers, "
+                                "not lipm-mpc (position-servoed legs)")
     prepared = prepare_validation(scene, settings)
     rank, blind = stance_analysis(prepared.robot, prepared.controller, prepared.profile,
                                   settings.disturbance_bodies or None)
@@ -351,6 +362,8 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
     schedule = motion_run.chain_schedules(prepared.schedule, settings.schedule)
     if settings.com_step is not None:  # li-mpc previews it too (its MPC's horizon)
         schedule = _step_schedule(settings.com_step, prepared.controller, schedule)
+    if scene.table is not None:  # the hands' set points push the table (balance.sim.table)
+        schedule = table_schedule(scene.table, prepared.controller, schedule)
     trajectory = run(prepared.world, prepared.controller, duration=settings.duration,
                      pushes=pushes, schedule=schedule, loads=prepared.loads,
                      estimator=estimator, load_scale=motion_run.load_scale(prepared))
@@ -359,6 +372,9 @@ def validate_scene(scene: Scene, *, settings: ValidationSettings | None = None
                               surface_supports=motion_run.surface_supports(scene),
                               frictionless=[c.friction == 0.0 for c in scene.contacts])
     notes = list(prepared.notes)
+    if scene.table is not None:
+        world = prepared.world
+        notes.append(f"the table slid {table_displacement(world.model, world.data):.3f} m")
     metrics, phases = motion_metrics.by_phase(scene, trajectory, metrics, settings, notes)
     mcb = prepared.controller.mcb
     hook = None if mcb is None else mcb.com_wrench_hook  # MCB-ACT's V_P gradient (6.101)

@@ -84,6 +84,9 @@ class ValidationSettings:
         friction_feedforward: with mcb, mcb+ or hmcb, add the simulated joints' dry friction in
             the direction of the command's predicted acceleration
             (:class:`~balance.control.friction_feedforward.FrictionFeedforward`).
+        friction_compensation: the controllers on the MCB's torques (mcb, mcb+, mcb-act,
+            mcb-pc; the others refuse it) add f tanh(qdot / v0) to them, f the model's joint
+            friction (``--friction-compensation``; :mod:`balance.control.friction_compensation`).
     """
 
     duration: float = 5.0
@@ -111,6 +114,7 @@ class ValidationSettings:
     ground: GroundList = ()
     friction_feedforward: bool = False
     pc: PcSettings = PcSettings()
+    friction_compensation: bool = False
 
     def __post_init__(self) -> None:
         if self.controller is not None and self.controller not in CONTROLLERS:

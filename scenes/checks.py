@@ -16,6 +16,7 @@ import numpy as np
 from scenes.controller_block import controller_problems
 from scenes.exceptions import SceneError
 from scenes.ground_block import ground_problems
+from scenes.table_block import table_problems
 
 if TYPE_CHECKING:
     from scenes.scene import Scene
@@ -83,6 +84,7 @@ def scene_problems(scene: Scene) -> Iterator[tuple[str, str]]:
         from scenes.motion_phases import phase_problems  # imports this module
 
         yield from phase_problems(scene)
+    yield from table_problems(scene.table, [(ld.name, ld.link) for ld in scene.loads])
 
 
 def vector_problems(path: str, values: Sequence[float], length: int) -> Iterator[tuple[str, str]]:

@@ -22,6 +22,7 @@ from scenes.exceptions import SceneError
 from scenes.ground_block import ground_data
 from scenes.motion_block import motion_data
 from scenes.scene import DEFAULT_GRAVITY, Scene
+from scenes.table_block import table_data
 
 __all__ = ["save_scene", "scene_to_data", "scene_to_yaml"]
 
@@ -75,6 +76,8 @@ def scene_to_data(scene: Scene) -> dict[str, Any]:
         data["ground"] = ground_data(scene.ground)
     if scene.motion is not None:
         data["motion"] = motion_data(scene.motion)
+    if scene.table is not None:
+        data["table"] = table_data(scene.table)
     if scene.loads:
         data["loads"] = [
             {"name": ld.name, "point": list(ld.point), "wrench": list(ld.wrench),

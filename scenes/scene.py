@@ -22,6 +22,7 @@ from scenes.contacts import SceneContact
 from scenes.controller_block import SceneController
 from scenes.ground_block import SceneGround
 from scenes.motion_block import SceneMotion
+from scenes.table_block import SceneTable
 
 if TYPE_CHECKING:
     from feasibility.stance.stance import Stance
@@ -71,6 +72,7 @@ class Scene:
         controller: the ``controller:`` block (validation's MCB inputs), or None.
         ground: the ``ground:`` platforms (moving or compliant) under named contacts.
         motion: the ``motion:`` block (a timeline of set points and events), or None.
+        table: the ``table:`` the hands push in validation (E-ACT2), or None.
         file: where the scene was read from (for messages; not part of equality).
 
     Raises:
@@ -91,6 +93,7 @@ class Scene:
     controller: SceneController | None = None
     ground: tuple[SceneGround, ...] = ()
     motion: SceneMotion | None = None
+    table: SceneTable | None = None
     file: str = field(default="<scene>", compare=False)
 
     def __post_init__(self) -> None:

@@ -16,6 +16,7 @@ from scenes.controller_block import ControllerModel
 from scenes.ground_block import GroundModel
 from scenes.motion_block import MotionModel
 from scenes.schema_types import Name, Vec2, Vec3, Vec4, Vec6, _Model
+from scenes.table_block import TableModel
 
 __all__ = [
     "ContactModel",
@@ -162,4 +163,8 @@ class SceneModel(_Model):
     motion: MotionModel | None = Field(
         default=None, description="A timeline: CoM, base and end-effector set points over time, "
         "contact make/break events (thesis 6.7.3), load events and pushes.",
+    )
+    table: TableModel | None = Field(
+        default=None, description="A heavy table on the floor that named loads' hands push "
+        "along +x in validation (a sliding body; MCB-ACT's table push, thesis 6.5).",
     )

@@ -101,7 +101,8 @@ def test_schema_structure():
     assert all(o.get("additionalProperties") is False for o in objects)
     assert set(schema["$defs"]) == {"ContactModel", "ExtentModel", "LoadModel", "PyramidModel",
                                     "ControllerModel", "InteractionTaskModel",
-                                    "ContactSwitchModel", "GroundModel", *MOTION_MODELS}
+                                    "ContactSwitchModel", "GroundModel", "TableModel",
+                                    *MOTION_MODELS}
     contact = schema["$defs"]["ContactModel"]["properties"]
     assert contact["type"]["enum"] == ["rectangle", "point", "polygon"]
     assert "[N]" in contact["fmin"]["description"]
