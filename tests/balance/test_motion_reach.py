@@ -70,7 +70,7 @@ def test_a_foot_waypoint_out_of_reach_is_one_line(g1) -> None:
     with pytest.raises(InvalidInputError, match=r"motion.interactions\[0\].waypoints\[0\]: "
                        r"2.\d\d m from the CoM set point at t = 1.5 s"):
         check_reach(scene, g1)
-    for name in ("motion-kneel", "motion-lift-foot-hand-on-wall", "motion-com-sinusoid"):
+    for name in ("motion-kneel", "motion-lift-foot", "motion-com-sinusoid"):
         check_reach(load_library_scene(name), g1)
 
 

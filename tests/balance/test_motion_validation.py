@@ -17,7 +17,7 @@ from scenes import load_library_scene
 
 @pytest.fixture(scope="module")
 def lift():
-    return validate_scene(load_library_scene("motion-lift-foot-hand-on-wall"))
+    return validate_scene(load_library_scene("motion-lift-foot"))
 
 
 @pytest.fixture(scope="module")
@@ -110,7 +110,7 @@ def test_the_plot_marks_phases_and_transitions(lift) -> None:
     from cli.figures.trajectory_plots import trajectory_figure
     from cli.motion_output import motion_spans
 
-    scene = load_library_scene("motion-lift-foot-hand-on-wall")
+    scene = load_library_scene("motion-lift-foot")
     spans = motion_spans(scene, lift.phases)
     assert spans["transitions"] == [(2.0, 2.75, "break right_foot"),
                                     (3.4, 4.15, "make right_foot")]

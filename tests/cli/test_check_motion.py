@@ -19,13 +19,13 @@ motion:
 
 
 def test_the_library_lift_has_three_feasible_phases(run_cli) -> None:
-    """motion-lift-foot-hand-on-wall: three phases, every one and every switch feasible, exit 0;
+    """motion-lift-foot: three phases, every one and every switch feasible, exit 0;
     the text has the phase table, the JSON the same phases."""
-    text = run_cli("check", "motion-lift-foot-hand-on-wall", "--no-robustness")
+    text = run_cli("check", "motion-lift-foot", "--no-robustness")
     assert text.exit_code == 0, text.stdout
     assert "motion phases" in text.stdout and "warning" not in text.stdout
     assert "break right_foot" in text.stdout
-    document = json.loads(run_cli("check", "motion-lift-foot-hand-on-wall", "--json",
+    document = json.loads(run_cli("check", "motion-lift-foot", "--json",
                                   "--no-robustness").stdout)
     phases = document["motion"]["phases"]
     assert [(p["start"], p["end"], p["verdict"]) for p in phases] == [

@@ -46,9 +46,9 @@ class _Gui:
 
 
 def test_the_caption_names_the_phase_at_the_slider() -> None:
-    """motion-lift-foot-hand-on-wall at 3.0 s: phase 2 of 3 (break right_foot, 2.5-3.65 s),
+    """motion-lift-foot at 3.0 s: phase 2 of 3 (break right_foot, 2.5-3.65 s),
     on the left foot and the hand; before 0 the first phase, after the end the last."""
-    timeline = phases(load_library_scene("motion-lift-foot-hand-on-wall"))
+    timeline = phases(load_library_scene("motion-lift-foot"))
     assert phase_at(timeline, 3.0).index == 1
     assert phase_caption(timeline, 3.0) == ("**Phase 2/3** break right_foot (2.5-3.65 s): "
                                             "left_foot, right_hand")
@@ -63,7 +63,7 @@ def test_playback_adds_an_event_at_the_slider_time() -> None:
     playback = Playback(_Gui(), pose=lambda q: None, on_event=got.append)
     assert playback.add_event.disabled
     playback.load(np.array([0.0, 1.0, 2.0, 3.0]), np.zeros((4, 3)))
-    scene = load_library_scene("motion-lift-foot-hand-on-wall")
+    scene = load_library_scene("motion-lift-foot")
     playback.timeline(phases(scene), tuple(c.name for c in scene.contacts))
     assert not playback.add_event.disabled
     assert playback.event_contact.options == ("left_foot", "right_foot", "right_hand")
@@ -79,7 +79,7 @@ def test_the_event_edits_the_scene_or_is_refused_in_one_line() -> None:
     """Adding a break of the hand at 4.5 s gives a fourth phase from 5 s; making the right foot
     at 3.5 s overlaps its make at 3.4 s and is refused; a first event on a scene without a
     motion makes one long enough to hold it."""
-    scene = load_library_scene("motion-lift-foot-hand-on-wall")
+    scene = load_library_scene("motion-lift-foot")
     edited = apply_edit(scene, AddContactEvent(4.5, "right_hand", "break"))
     assert not isinstance(edited, EditRejected)
     assert [p.start for p in phases(edited)] == pytest.approx([0.0, 2.5, 3.65, 5.0])

@@ -41,7 +41,7 @@ def test_a_motion_gets_a_row_per_phase():
     from cli.report.scene_job import JobSettings, SceneJob, run_scene_job
     from scenes import load_library_scene
 
-    scene = load_library_scene("motion-lift-foot-hand-on-wall")
+    scene = load_library_scene("motion-lift-foot")
     record = run_scene_job(SceneJob("m", "m.yaml", {}, scene, JobSettings(
         robustness=False, posture_image=False))).record
     phases = record["check"]["motion"]["phases"]

@@ -7,7 +7,7 @@
 # torque (thesis: 25-50 N on TORO). In MuJoCo the hand's simulated force dips to 0 N for a few
 # steps around 1.6 s while the CoM shifts (commanded: 9 N) and it slides 7 mm up the wall (the
 # slip tolerance is 1 cm); with f_min = 15 N it slid 8 mm.
-name: motion-lift-foot-hand-on-wall
+name: motion-lift-foot
 description: Hand on a wall, the CoM shifted left, the right foot lifted 5 cm and put back.
 source: thesis 7.3.2 E3 phases I-III (Fig. 7.8; Henze et al. 2017) and 6.7.3 (Fig. 6.19)
 robot: g1
