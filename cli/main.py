@@ -91,8 +91,9 @@ app = typer.Typer(
     name="stancelab",
     cls=_StancelabGroup,
     help="Contact feasibility of multi-contact humanoid stances: support polygons, contact "
-    "wrench cones and cddlib conversions.\n\nExit status: 0 feasible/ok, 1 infeasible, "
-    "2 bad input, 101 internal error, 130 interrupted (Ctrl-C).",
+    "wrench cones and cddlib conversions, validated in MuJoCo by the thesis's balancing "
+    "controllers.\n\nExit status: 0 feasible/ok, 1 infeasible (or validation failed), "
+    "2 bad input, 3 posture unreachable, 101 internal error, 130 interrupted (Ctrl-C).",
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
