@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import numpy.typing as npt
 
-from feasibility.exceptions import InvalidInputError
+from feasibility.exceptions import InvalidInputError, StancelabError
 
 if TYPE_CHECKING:
     import trimesh
@@ -87,7 +87,8 @@ class RobotMeshes:
                 self.model = load_urdf_spec(model_path, visual=True).compile()
             else:
                 self.model = mujoco.MjModel.from_xml_path(str(model_path))
-        except Exception as exc:  # MuJoCo's adapter boundary: any load failure is bad input
+        except (ValueError, mujoco.FatalError, OSError, StancelabError) as exc:  # MuJoCo's XML
+            # and compile errors are ValueError; a URDF our loader refuses is a StancelabError
             raise InvalidInputError(f"robot file {model_path.name!r} cannot be loaded by "
                                     f"MuJoCo: {exc}") from exc
         self.data = mujoco.MjData(self.model)

@@ -19,6 +19,7 @@ from scipy import sparse
 
 from balance.control.wrench_qp import WrenchQp
 from balance.exceptions import QpSolverError
+from feasibility.clarabel_errors import clarabel_errors
 
 __all__ = ["ClarabelDenseQp", "ClarabelOptions", "ClarabelWrenchSolver", "QpSolution"]
 
@@ -145,11 +146,10 @@ class ClarabelDenseQp:
         settings = (options or ClarabelOptions()).settings()
         cones = [clarabel.ZeroConeT(n_eq)] if n_eq else []
         cones.append(clarabel.NonnegativeConeT(a.shape[0] - n_eq))
-        try:
+        with clarabel_errors(lambda exc: QpSolverError(
+                f"Clarabel rejected the wrench QP: {exc}", "SetupError")):
             self._solver = clarabel.DefaultSolver(p_csc, np.array(q, float), a_csc,
                                                   np.array(b, float), cones, settings)
-        except BaseException as exc:  # Rust panics surface as BaseException subclasses
-            raise QpSolverError(f"Clarabel rejected the wrench QP: {exc}", "SetupError") from exc
         self._fresh = True
 
     def update(self, p: np.ndarray | None, q: np.ndarray, a: np.ndarray | None,
@@ -170,10 +170,9 @@ class ClarabelDenseQp:
             data["A"] = a.take(self._a_flat).tolist()
         if b is not None:
             data["b"] = b.tolist()
-        try:
+        with clarabel_errors(lambda exc: QpSolverError(f"Clarabel update failed: {exc}",
+                                                       "UpdateError")):
             self._solver.update(**data)
-        except BaseException as exc:
-            raise QpSolverError(f"Clarabel update failed: {exc}", "UpdateError") from exc
 
     def solve(self) -> tuple[np.ndarray | None, str, bool, int]:
         """Return (x or None, status name, solved, iterations); never raises on infeasibility.
@@ -182,10 +181,8 @@ class ClarabelDenseQp:
         PrimalInfeasible when the constraints contradict each other.
         """
         self._fresh = False
-        try:
+        with clarabel_errors(lambda exc: QpSolverError(f"Clarabel failed: {exc}", "Panic")):
             solution = self._solver.solve()
-        except BaseException as exc:
-            raise QpSolverError(f"Clarabel failed: {exc}", "Panic") from exc
         self._solution = solution
         status = str(solution.status).split(".")[-1]
         solved = status in _SOLVED

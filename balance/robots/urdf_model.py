@@ -84,7 +84,8 @@ def _readable_mesh(path: Path) -> Path:
 
         try:
             mesh = trimesh.load(path, force="mesh")
-        except Exception as exc:  # trimesh raises ValueError/KeyError/... per format
+        except (ValueError, KeyError, IndexError, TypeError, NotImplementedError,
+                OSError) as exc:  # what trimesh's loaders raise on a bad or unknown file
             raise RobotModelError(f"mesh {path} cannot be converted to STL: {exc}") from exc
         target.parent.mkdir(parents=True, exist_ok=True)
         partial = target.with_suffix(f".{os.getpid()}.tmp")

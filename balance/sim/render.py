@@ -65,7 +65,7 @@ def render_video(scene, report, path: Path, settings: VideoSettings = VideoSetti
     data = mujoco.MjData(model)
     try:
         renderer = mujoco.Renderer(model, height=settings.height, width=settings.width)
-    except Exception as exc:  # no GL context
+    except (mujoco.FatalError, RuntimeError) as exc:  # no GL context (mjr_makeContext, EGL)
         raise RenderUnavailable(f"cannot create an OpenGL context ({exc})") from exc
     trajectory = report.trajectory
     sample_dt = trajectory.qpos_every * model.opt.timestep

@@ -50,7 +50,7 @@ def render_posture_png(scene: Scene, *, width: int = 480, height: int = 360) -> 
     model, data = prepared.world.model, prepared.world.data
     try:
         renderer = mujoco.Renderer(model, height=height, width=width)
-    except Exception as exc:  # MuJoCo raises plain errors when no GL context can be made
+    except (mujoco.FatalError, RuntimeError) as exc:  # no GL context (mjr_makeContext, EGL)
         raise PostureImageUnavailable(f"cannot create an OpenGL context ({exc})") from exc
     try:
         mujoco.mj_forward(model, data)
@@ -59,7 +59,7 @@ def render_posture_png(scene: Scene, *, width: int = 480, height: int = 360) -> 
         camera.lookat[:] = data.subtree_com[1] if model.nbody > 1 else data.subtree_com[0]
         renderer.update_scene(data, camera)
         pixels = renderer.render()
-    except Exception as exc:  # a failing render call: same adapter boundary
+    except (mujoco.FatalError, RuntimeError, ValueError) as exc:  # MuJoCo's render errors
         raise PostureImageUnavailable(f"rendering failed ({exc})") from exc
     finally:
         renderer.close()

@@ -36,6 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
+from feasibility.clarabel_errors import clarabel_errors
 from feasibility.csc import dense_to_csc
 from feasibility.exceptions import InvalidInputError, SolverError
 from feasibility.spatial import skew
@@ -191,13 +192,10 @@ def _solve_socp(*, basis: list[np.ndarray], mu: np.ndarray, total: np.ndarray,
     cones += [clarabel.SecondOrderConeT(3) for _ in range(k)]
     settings = clarabel.DefaultSettings()
     settings.verbose = False
-    try:
+    with clarabel_errors(lambda exc: SolverError(f"the robustness SOCP failed in Clarabel: "
+                                                 f"{exc}")):
         solution = clarabel.DefaultSolver(dense_to_csc(np.zeros((n, n))), q, dense_to_csc(a),
                                           b, cones, settings).solve()
-    except BaseException as exc:  # Clarabel's Rust panics surface as BaseException subclasses
-        if isinstance(exc, KeyboardInterrupt | SystemExit):
-            raise
-        raise SolverError(f"the robustness SOCP failed in Clarabel: {exc}") from exc
     name = str(solution.status).split(".")[-1]
     status = _STATUS.get(name)
     if status is None:

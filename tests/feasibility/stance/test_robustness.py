@@ -107,8 +107,10 @@ def test_solver_failures_become_solver_errors(monkeypatch):
     """A failure inside Clarabel (here a stand-in for a Rust panic) is a SolverError, cause kept."""
     import clarabel
 
-    class Panic(BaseException):
+    class Panic(BaseException):  # PyO3's PanicException: a BaseException of pyo3_runtime
         pass
+
+    Panic.__module__ = "pyo3_runtime"
 
     def boom(*args, **kwargs):
         raise Panic("Clarabel panicked")
