@@ -28,7 +28,8 @@ window); ``/ref`` is the step median over the reference formulation's in the sam
 runs, which changes far less with the machine's speed than either does.
 Goal: controller step (dynamics + QP) median < 0.5 ms; simulation faster than real time.
 Then MCB against MCB+ on the thesis's 20 s CoM sinusoid (6.3.3: 6 cm along y at 1/3 Hz, 5/10/5 s
-envelope) on the feet: step median and p99 [ms] and the real-time factor of the whole loop by
+envelope; the library scene motion-com-sinusoid, its motion timeline as the schedule) on the
+feet: step median and p99 [ms] and the real-time factor of the whole loop by
 wall time and by CPU time on one core (BLAS single-threaded, as every run here). After the
 table, the reduced locked-inertia MPC's step next to the MCB's on the V10 wall stance
 (``bench_mpc_step.step_rows``), then the HMCB's next to the MCB's (``bench_hmcb_step``).
@@ -117,7 +118,7 @@ def motion_rows(repeats: int = 1) -> None:
     single-threaded in the loop), and the largest horizontal CoM error."""
     import time
 
-    from tests.balance.com_sinusoid import com_sinusoid
+    from scenes import load_library_scene
 
     print(f"{'motion':<24}{'controller':<12}{'step med':>9}{'step p99':>9}{'RTF wall':>9}"
           f"{'RTF cpu':>9}{'CoM err max':>13}")
@@ -125,12 +126,13 @@ def motion_rows(repeats: int = 1) -> None:
     cpu: dict[str, list[float]] = {"mcb": [], "mcb+": []}
     for _ in range(repeats):
         for name in rows:
-            prepared = prepare_validation(flat_feet_scene(0.0),
-                                          ValidationSettings(controller=name))
+            # the library's 6.3.3 scene: its motion timeline is the schedule validate runs
+            prepared = prepare_validation(load_library_scene("motion_com_sinusoid"),
+                                          ValidationSettings(controller=name, duration=20.0))
             ctl = prepared.controller
-            schedule = com_sinusoid(ctl.com_target.copy(), 0.06, 5.0, 10.0)
             start = time.process_time()
-            rows[name].append(run(prepared.world, ctl, duration=20.0, schedule=schedule))
+            rows[name].append(run(prepared.world, ctl, duration=20.0,
+                                  schedule=prepared.schedule))
             cpu[name].append(20.0 / (time.process_time() - start))
     for name, runs in rows.items():
         step = np.concatenate([(r.step_time[:, 0] + r.step_time[:, 1]) * 1e3 for r in runs])
