@@ -118,12 +118,9 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         RobotModelError, PostureUnreachable, SimulationError, InvalidInputError: one line.
     """
     settings = for_scene(settings, scene)
-    if settings.friction_compensation:
-        refuse(settings.controller, "friction_compensation")
+    if settings.friction_compensation is not None:
+        refuse(settings.controller, f"friction_{settings.friction_compensation}")
     notes: list[str] = []
-    if settings.friction_feedforward and settings.controller not in ("mcb", "mcb+", "hmcb"):
-        raise InvalidInputError(f"{scene.file}: --friction-feedforward runs under mcb, mcb+ or "
-                                f"hmcb, not {settings.controller}")
     profile, robot, load_scale, mass_scale = _robot_for(scene, settings, notes)
     frame_of = {c.name: contact_frame_name(c) for c in scene.contacts}
     soft = {name: settings.soft_ground for name in settings.soft_contacts}
@@ -154,7 +151,7 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
         gains = dataclasses.replace(gains, **scene.controller.gain_overrides)
     mcb = _mcb_controller(scene, settings, robot, profile, posture.q, loads, effective,
                           frame_of, gains, gravity)
-    if settings.friction_compensation:  # the model's joint friction, as the robot's is known
+    if settings.friction_compensation == "velocity":  # the model's joint friction
         friction = world.model.dof_frictionloss[6:robot.model.nv].copy()
         mcb = mcb.with_options(dataclasses.replace(
             mcb.options, friction_compensation=FrictionCompensation(friction)))
@@ -165,7 +162,7 @@ def prepare_validation(scene: Scene, settings: ValidationSettings) -> PreparedRu
     schedule = motion_run.motion_schedule(scene, mcb, robot, frame_of, gravity, gains)
     controller = _controller_of_choice(mcb, scene, settings, effective, frame_of, gains,
                                        gravity, notes)
-    if settings.friction_feedforward:
+    if settings.friction_compensation == "acceleration":
         controller = _with_friction_feedforward(controller, world, robot)
     prepared = PreparedRun(scene=scene, profile=profile, robot=robot, world=world,
                            controller=controller, posture_residuals=posture.residuals,

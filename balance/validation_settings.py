@@ -81,12 +81,15 @@ class ValidationSettings:
             (default: every body in contact with nothing).
         hierarchy: with hmcb (7.2), a Table 7.2 preset (default: the scene's levels, confined).
         ground: platforms added to the scene's ``ground:`` (``--ground``); pc: MCB-PC's options.
-        friction_feedforward: with mcb, mcb+ or hmcb, add the simulated joints' dry friction in
-            the direction of the command's predicted acceleration
-            (:class:`~balance.control.friction_feedforward.FrictionFeedforward`).
-        friction_compensation: the controllers on the MCB's torques (mcb, mcb+, mcb-act,
-            mcb-pc; the others refuse it) add f tanh(qdot / v0) to them, f the model's joint
-            friction (``--friction-compensation``; :mod:`balance.control.friction_compensation`).
+        friction_compensation: the model's joint dry friction f added to the torques
+            (``--friction-compensation``), None for none:
+
+            - "velocity": f tanh(qdot / v0) in the MCB's torques (mcb, mcb+, mcb-act, mcb-pc;
+              :mod:`balance.control.friction_compensation`);
+            - "acceleration": f tanh(qddot / a0), qddot predicted from the controller's own
+              command (mcb, mcb+, hmcb; :mod:`balance.control.friction_feedforward`).
+
+            Controllers a model does not apply to refuse it in one line.
     """
 
     duration: float = 5.0
@@ -112,9 +115,8 @@ class ValidationSettings:
     disturbance_bodies: tuple[str, ...] = ()
     hierarchy: str | None = None
     ground: GroundList = ()
-    friction_feedforward: bool = False
     pc: PcSettings = PcSettings()
-    friction_compensation: bool = False
+    friction_compensation: Literal["velocity", "acceleration"] | None = None
 
     def __post_init__(self) -> None:
         if self.controller is not None and self.controller not in CONTROLLERS:
@@ -131,6 +133,9 @@ class ValidationSettings:
             raise InvalidInputError(f"state must be 'true' or 'estimated', got {self.state!r}")
         if not 0.0 <= self.alpha_imu <= 1.0:
             raise InvalidInputError(f"alpha_imu must be in [0, 1], got {self.alpha_imu}")
+        if self.friction_compensation not in (None, "velocity", "acceleration"):
+            raise InvalidInputError(f"--friction-compensation must be velocity or acceleration, "
+                                    f"got {self.friction_compensation!r}")
         if not self.delta_c_limit > 0.0:
             raise InvalidInputError(f"delta_c_limit must be > 0, got {self.delta_c_limit}")
 

@@ -139,13 +139,18 @@ _REFUSALS = {
     ("mcb-pc", "com_step"): "its set points move with the supports (thesis 6.4)",
     ("mcb-act", "com_step"): "MCB-ACT sets the CoM set point's x, y to argmin V_P itself "
                              "(thesis 6.5); there is no set point to step",
-    **{(name, "friction_compensation"): "it sends its own torques, not the MCB's (the "
+    **{(name, "friction_velocity"): "it sends its own torques, not the MCB's (velocity "
        "compensation applies to mcb, mcb+, mcb-act, mcb-pc)"
        for name in ("hmcb", "li-mpc", "li-mpc-reduced", "lipm-mpc")},
+    **{(name, "friction_acceleration"): "acceleration compensation predicts the joints from "
+       "the MCB's or the HMCB's own command (mcb, mcb+, hmcb)"
+       for name in ("mcb-act", "mcb-pc", "li-mpc", "li-mpc-reduced", "lipm-mpc")},
 }
 """(controller, feature) -> why the controller cannot run the feature."""
 
-_FEATURES = {"com_step": "--com-step", "friction_compensation": "--friction-compensation"}
+_FEATURES = {"com_step": "--com-step",
+             "friction_velocity": "--friction-compensation velocity",
+             "friction_acceleration": "--friction-compensation acceleration"}
 
 
 def refusal(controller: str, feature: str) -> str | None:

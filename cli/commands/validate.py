@@ -48,10 +48,6 @@ def validate(
     hierarchy: Annotated[str | None, typer.Option(
         "--hierarchy", help="With hmcb: com-over-int, int-over-com, confined or mcb-equivalent "
         "(thesis Table 7.2); default: the scene's controller.levels, else confined.")] = None,
-    friction_feedforward: Annotated[bool, typer.Option(
-        "--friction-feedforward", help="With mcb, mcb+ or hmcb: add the simulated joints' dry "
-        "friction in the direction of the command's predicted acceleration "
-        "(docs/controllers.md).")] = False,
     ground: Annotated[list[str] | None, typer.Option(
         "--ground", help="A platform under a contact: moving:CONTACT:AMPLITUDE:PERIOD[:CYCLES"
         "[:START]] (position servo, [m], [s]; default 2 cycles from 0.5 s) or compliant:CONTACT:"
@@ -77,9 +73,11 @@ def validate(
         "--disturbance", metavar="BODY", help="Robot body whose blind force directions "
         "(thesis 7.32) to report (repeatable; default: every body in contact with nothing).")
     ] = None,
-    friction_compensation: Annotated[bool, typer.Option(
-        "--friction-compensation", help="mcb, mcb+, mcb-act, mcb-pc: add f tanh(qdot / 0.01 "
-        "rad/s) to the torques, f the model's joint friction (docs/controllers.md).")] = False,
+    friction_compensation: Annotated[str | None, typer.Option(
+        "--friction-compensation", metavar="velocity|acceleration", help="Add the model's "
+        "joint friction f to the torques: velocity, f tanh(qdot / 0.01 rad/s) (mcb, mcb+, "
+        "mcb-act, mcb-pc); acceleration, f tanh(qddot / 0.5 rad/s^2) with qddot predicted from "
+        "the command (mcb, mcb+, hmcb); docs/controllers.md.")] = None,
 ) -> None:
     """Validate a stance in simulation. Exit: 0 pass, 1 fail, 2 bad input, 3 posture unreachable.
 
@@ -106,9 +104,8 @@ def validate(
     settings = ValidationSettings(duration=duration,
                                   pushes=tuple(Push.parse(p) for p in push or ()),
                                   robot=robot, soft_contacts=tuple(soft or ()),
-                                  controller=controller or _scene_kind(loaded),
+                                  controller=controller,
                                   hierarchy=hierarchy,
-                                  friction_feedforward=friction_feedforward,
                                   com_step=ComStep.parse(com_step) if com_step else None,
                                   state=state, alpha_imu=alpha_imu,
                                   disturbance_bodies=tuple(disturbance or ()),
@@ -136,12 +133,6 @@ def validate(
     else:
         _print_report(report)
     raise typer.Exit(int(ExitCode.OK if report.passed else ExitCode.NEGATIVE))
-
-
-def _scene_kind(scene) -> str:
-    """The scene's ``controller.kind``, else mcb."""
-    block = scene.controller
-    return block.kind if block is not None and block.kind is not None else "mcb"
 
 
 def _vec(values, digits: int) -> str:

@@ -51,11 +51,12 @@ def run_experiment(scene: Scene, controller: str, hierarchy: str | None, *, dura
                    friction_feedforward: bool = False) -> Outcome:
     """Run `scene` for `duration` s; at STEP_TIME step the CoM and/or hand set points up.
 
-    `friction_feedforward`: ValidationSettings' (the controller wrapped in FrictionFeedforward
-    with the simulated model's joint friction).
+    `friction_feedforward`: ValidationSettings' friction_compensation "acceleration" (the
+    controller wrapped in FrictionFeedforward with the simulated model's joint friction).
     """
     prepared = prepare_validation(scene, ValidationSettings(
-        controller=controller, hierarchy=hierarchy, friction_feedforward=friction_feedforward))
+        controller=controller, hierarchy=hierarchy,
+        friction_compensation="acceleration" if friction_feedforward else None))
     ctl = prepared.controller
     n_sup = len(ctl.supports)
     com0 = ctl.com_target.copy()

@@ -29,8 +29,8 @@ def test_validate_rejects_it_for_controllers_with_their_own_torques():
     from feasibility.exceptions import InvalidInputError
     from scenes.g1_samples import lift_box_scene
 
-    with pytest.raises(InvalidInputError, match=r"^--friction-compensation does not apply to "
-                       r"--controller hmcb: it sends its own torques, not the MCB's \(the "
-                       r"compensation applies to mcb, mcb\+, mcb-act, mcb-pc\)$"):
-        prepare_validation(lift_box_scene(), ValidationSettings(controller="hmcb",
-                                                                friction_compensation=True))
+    with pytest.raises(InvalidInputError, match=r"^--friction-compensation velocity does not "
+                       r"apply to --controller hmcb: it sends its own torques, not the MCB's "
+                       r"\(velocity compensation applies to mcb, mcb\+, mcb-act, mcb-pc\)$"):
+        prepare_validation(lift_box_scene(), ValidationSettings(
+            controller="hmcb", friction_compensation="velocity"))

@@ -55,8 +55,8 @@ def _box_run(controller: str, *, friction: bool = False):
                                       point=(HANDS[0], np.sign(load.point[1]) * HANDS[1],
                                              HANDS[2])) for load in base.loads)
     scene = dataclasses.replace(base, loads=loads, com=(0.035, 0.0, 0.66))
-    prepared = prepare_validation(scene, ValidationSettings(controller=controller,
-                                                            friction_compensation=friction))
+    prepared = prepare_validation(scene, ValidationSettings(
+        controller=controller, friction_compensation="velocity" if friction else None))
     if not friction:
         prepared.world.model.dof_frictionloss[:] = 0.0
     pushes = [RampedForce(load.body, [0.0, 0.0, -HAND_FORCE], *RAMP) for load in prepared.loads]

@@ -10,8 +10,8 @@ def test_mcb_act_pushes_the_table_with_friction_compensated(run_cli):
     compensated: passed, the table slid > 3 cm (4.5 cm measured), min d_k stayed > 0 (17.2
     measured; uncompensated it fell to -32.8: outside P(A, b)) and argmin V_P ends > 10 cm
     ahead (beyond the toes' 12 cm less the sole margin: 13.9 cm measured)."""
-    result = run_cli("validate", "table-push-g1", "--friction-compensation", "--duration",
-                     "4.5", "--json")  # the scene's controller.kind: mcb-act
+    result = run_cli("validate", "table-push-g1", "--friction-compensation", "velocity",
+                     "--duration", "4.5", "--json")  # the scene's controller.kind: mcb-act
     assert result.exit_code == 0, result.output
     report = json.loads(result.stdout)
     notes = report["notes"]

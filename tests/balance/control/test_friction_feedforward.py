@@ -17,7 +17,7 @@ from scenes.g1_samples import lift_box_scene
 @pytest.fixture(scope="module")
 def box():
     prepared = prepare_validation(lift_box_scene(), ValidationSettings(
-        controller="hmcb", hierarchy="int-over-com", friction_feedforward=True))
+        controller="hmcb", hierarchy="int-over-com", friction_compensation="acceleration"))
     return prepared
 
 
